@@ -1,0 +1,604 @@
+//! # hydroarm-ode
+//!
+//! Small, dependency-free ODE integrators for the hydroarm plant models:
+//!
+//! * [`Dopri5`]: the embedded explicit Runge-Kutta pair of Dormand & Prince, order 5(4),
+//!   with the "first same as last" (FSAL) property, mixed absolute/relative per-component
+//!   error control and the PI step-size controller of Hairer, Nørsett & Wanner,
+//!   *Solving Ordinary Differential Equations I*, 2nd ed., Sec. II.4-II.5 (Table 5.2 for the
+//!   coefficients, Eq. (4.11) for the error norm, Sec. IV.2 / Gustafsson for the PI control).
+//! * [`Rk4`]: the classic fixed-step fourth-order Runge-Kutta method (HNW I, Table 1.2).
+//!
+//! All work buffers are allocated once in the constructor: `integrate` and `step` do not
+//! allocate. Every failure (non-finite state or derivative, step-size underflow, too many
+//! steps, a failing right-hand side) is returned as an [`OdeError`]; nothing panics on
+//! bad numbers.
+//!
+//! Determinism: the integrators use only IEEE-754 arithmetic in a fixed order, so the same
+//! inputs, tolerances and [`WarmStart`] give bit-identical results.
+
+use std::fmt;
+
+/// Error reported by a right-hand side.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RhsError {
+    /// Human-readable reason.
+    pub message: String,
+}
+
+impl RhsError {
+    /// Build an error from a message.
+    pub fn new(message: impl Into<String>) -> Self {
+        RhsError { message: message.into() }
+    }
+}
+
+impl fmt::Display for RhsError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for RhsError {}
+
+/// A first-order system `dx/dt = f(t, x)`.
+pub trait OdeSystem {
+    /// Number of state components.
+    fn dim(&self) -> usize;
+    /// Evaluate `dxdt = f(t, x)`. `x.len() == dxdt.len() == self.dim()`.
+    fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError>;
+}
+
+/// Integration failure. The state slice passed to `integrate` then holds the last
+/// accepted state, at time `t` reported in the variant.
+#[derive(Debug, Clone, PartialEq)]
+pub enum OdeError {
+    /// The system dimension or state length does not match the integrator.
+    DimensionMismatch { expected: usize, got: usize },
+    /// Invalid arguments (t1 < t0, non-finite times, bad tolerances).
+    InvalidArgument(&'static str),
+    /// The state contains NaN or infinity.
+    NonFiniteState { t: f64 },
+    /// The right-hand side returned NaN or infinity (and shrinking the step did not help).
+    NonFiniteDerivative { t: f64 },
+    /// The step size would have to drop below `h_min` to meet the tolerance.
+    StepSizeUnderflow { t: f64, h: f64 },
+    /// More than `max_steps` steps (accepted + rejected) in one `integrate` call.
+    TooManySteps { t: f64, steps: u64 },
+    /// The right-hand side reported an error.
+    Rhs { t: f64, error: RhsError },
+}
+
+impl fmt::Display for OdeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            OdeError::DimensionMismatch { expected, got } => {
+                write!(f, "dimension mismatch: expected {expected}, got {got}")
+            }
+            OdeError::InvalidArgument(s) => write!(f, "invalid argument: {s}"),
+            OdeError::NonFiniteState { t } => write!(f, "non-finite state at t = {t}"),
+            OdeError::NonFiniteDerivative { t } => write!(f, "non-finite derivative at t = {t}"),
+            OdeError::StepSizeUnderflow { t, h } => {
+                write!(f, "step size underflow at t = {t} (h = {h:e})")
+            }
+            OdeError::TooManySteps { t, steps } => write!(f, "too many steps ({steps}) at t = {t}"),
+            OdeError::Rhs { t, error } => write!(f, "right-hand side failed at t = {t}: {error}"),
+        }
+    }
+}
+
+impl std::error::Error for OdeError {}
+
+/// Tolerances and limits of [`Dopri5`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerances {
+    /// Relative tolerance (applied per component to `max(|x_old|, |x_new|)`).
+    pub rtol: f64,
+    /// Absolute tolerance (default for every component; see [`Dopri5::set_atol_components`]).
+    pub atol: f64,
+    /// Largest step size.
+    pub h_max: f64,
+    /// Smallest step size before [`OdeError::StepSizeUnderflow`].
+    pub h_min: f64,
+    /// Maximum number of (accepted + rejected) steps per `integrate` call.
+    pub max_steps: u64,
+}
+
+impl Default for Tolerances {
+    fn default() -> Self {
+        Tolerances { rtol: 1e-6, atol: 1e-9, h_max: f64::INFINITY, h_min: 1e-14, max_steps: 100_000 }
+    }
+}
+
+/// Counters of one `integrate` call.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Stats {
+    pub accepted: u64,
+    pub rejected: u64,
+    pub rhs_evals: u64,
+    /// Warm-start step size after the call.
+    pub h_next: f64,
+}
+
+/// The integrator's mutable state carried from one `integrate` call to the next. Saving it
+/// and restoring it with [`Dopri5::set_warm_start`] gives bit-identical continuation.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WarmStart {
+    /// Next step size to try (0 = choose automatically, HNW I Sec. II.4 "starting step size").
+    pub h: f64,
+    /// Previous accepted error norm of the PI controller.
+    pub err_old: f64,
+}
+
+impl WarmStart {
+    /// As plain data: `[h, err_old]`.
+    pub fn to_array(&self) -> [f64; 2] {
+        [self.h, self.err_old]
+    }
+    /// From `[h, err_old]`.
+    pub fn from_array(a: [f64; 2]) -> Self {
+        WarmStart { h: a[0], err_old: a[1] }
+    }
+}
+
+// Dormand-Prince 5(4) coefficients, HNW I Table 5.2.
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+// Error weights e = b(5) - b(4).
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+// PI step-size control constants (HNW I, Sec. II.4 and the DOPRI5 code).
+const SAFETY: f64 = 0.9;
+const FAC_MIN: f64 = 0.2; // h_new >= 0.2 h
+const FAC_MAX: f64 = 10.0; // h_new <= 10 h
+const BETA: f64 = 0.04; // PI (Lund stabilisation) exponent
+const EXPO1: f64 = 0.2 - BETA * 0.75;
+
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Adaptive Dormand-Prince 5(4) integrator with preallocated work buffers.
+#[derive(Debug, Clone)]
+pub struct Dopri5 {
+    dim: usize,
+    tol: Tolerances,
+    atol: Vec<f64>,
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    k5: Vec<f64>,
+    k6: Vec<f64>,
+    k7: Vec<f64>,
+    xs: Vec<f64>,
+    xn: Vec<f64>,
+    warm: WarmStart,
+}
+
+impl Dopri5 {
+    /// New integrator for systems of dimension `dim`.
+    pub fn new(dim: usize, tol: Tolerances) -> Self {
+        let z = || vec![0.0; dim];
+        Dopri5 {
+            dim,
+            tol,
+            atol: vec![tol.atol; dim],
+            k1: z(),
+            k2: z(),
+            k3: z(),
+            k4: z(),
+            k5: z(),
+            k6: z(),
+            k7: z(),
+            xs: z(),
+            xn: z(),
+            warm: WarmStart::default(),
+        }
+    }
+
+    /// Dimension this integrator was built for.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    /// Current tolerances.
+    pub fn tolerances(&self) -> Tolerances {
+        self.tol
+    }
+
+    /// Replace the tolerances (resets per-component absolute tolerances to `tol.atol`).
+    pub fn set_tolerances(&mut self, tol: Tolerances) {
+        self.tol = tol;
+        self.atol.iter_mut().for_each(|a| *a = tol.atol);
+    }
+
+    /// Per-component absolute tolerances (length must equal `dim`).
+    pub fn set_atol_components(&mut self, atol: &[f64]) -> Result<(), OdeError> {
+        if atol.len() != self.dim {
+            return Err(OdeError::DimensionMismatch { expected: self.dim, got: atol.len() });
+        }
+        if atol.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
+            return Err(OdeError::InvalidArgument("atol must be finite and >= 0"));
+        }
+        self.atol.copy_from_slice(atol);
+        Ok(())
+    }
+
+    /// Per-component absolute tolerances.
+    pub fn atol_components(&self) -> &[f64] {
+        &self.atol
+    }
+
+    /// Warm-start state (last proposed step size and PI memory).
+    pub fn warm_start(&self) -> WarmStart {
+        self.warm
+    }
+
+    /// Restore a warm-start state saved with [`Dopri5::warm_start`].
+    pub fn set_warm_start(&mut self, w: WarmStart) {
+        self.warm = w;
+    }
+
+    /// Forget the warm start (the next call picks its initial step automatically).
+    pub fn reset(&mut self) {
+        self.warm = WarmStart::default();
+    }
+
+    /// Weighted RMS norm of `v` with scale `atol_i + rtol * max(|a_i|, |b_i|)` (HNW I Eq. 4.11).
+    fn norm(&self, v: &[f64], a: &[f64], b: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for i in 0..self.dim {
+            let sc = self.atol[i] + self.tol.rtol * a[i].abs().max(b[i].abs());
+            let r = v[i] / sc;
+            s += r * r;
+        }
+        if self.dim == 0 {
+            0.0
+        } else {
+            (s / self.dim as f64).sqrt()
+        }
+    }
+
+    /// Initial step-size heuristic, HNW I Sec. II.4 ("Starting step size", algorithm a-f).
+    /// Uses k1 = f(t0, x0); leaves k1 intact. Returns the step or an error.
+    fn initial_step<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        x: &[f64],
+        span: f64,
+        evals: &mut u64,
+    ) -> Result<f64, OdeError> {
+        let d0 = self.norm(x, x, x);
+        let d1 = self.norm(&self.k1, x, x);
+        let mut h0 = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+        h0 = h0.min(self.tol.h_max).min(span);
+        for i in 0..self.dim {
+            self.xs[i] = x[i] + h0 * self.k1[i];
+        }
+        sys.rhs(t + h0, &self.xs, &mut self.k2).map_err(|error| OdeError::Rhs { t, error })?;
+        *evals += 1;
+        if !all_finite(&self.k2) {
+            // Cannot judge the curvature; start cautiously.
+            return Ok((h0 * 1e-3).max(self.tol.h_min));
+        }
+        for i in 0..self.dim {
+            self.k3[i] = (self.k2[i] - self.k1[i]) / h0;
+        }
+        let d2 = self.norm(&self.k3, x, x);
+        let m = d1.max(d2);
+        let h1 = if m <= 1e-15 { (h0 * 1e-3).max(1e-6) } else { (0.01 / m).powf(0.2) };
+        Ok((100.0 * h0).min(h1).min(self.tol.h_max).min(span))
+    }
+
+    /// Integrate `x` from `t0` to exactly `t1` (the last step is clipped). On success `x`
+    /// holds `x(t1)`; on error it holds the last accepted state. The right-hand side is
+    /// evaluated once at `(t0, x)` at the start of every call (inputs may have changed
+    /// between calls), then reused through FSAL.
+    pub fn integrate<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        x: &mut [f64],
+    ) -> Result<Stats, OdeError> {
+        let n = self.dim;
+        if sys.dim() != n {
+            return Err(OdeError::DimensionMismatch { expected: n, got: sys.dim() });
+        }
+        if x.len() != n {
+            return Err(OdeError::DimensionMismatch { expected: n, got: x.len() });
+        }
+        if !(t0.is_finite() && t1.is_finite()) || t1 < t0 {
+            return Err(OdeError::InvalidArgument("need finite t0 <= t1"));
+        }
+        let tol = self.tol;
+        if !(tol.rtol >= 0.0 && tol.rtol.is_finite() && tol.h_min >= 0.0 && tol.h_max > 0.0) {
+            return Err(OdeError::InvalidArgument("bad tolerances"));
+        }
+        let mut stats = Stats { h_next: self.warm.h, ..Stats::default() };
+        if !all_finite(x) {
+            return Err(OdeError::NonFiniteState { t: t0 });
+        }
+        if t1 == t0 {
+            return Ok(stats);
+        }
+        let mut t = t0;
+        sys.rhs(t, x, &mut self.k1).map_err(|error| OdeError::Rhs { t, error })?;
+        stats.rhs_evals += 1;
+        if !all_finite(&self.k1) {
+            return Err(OdeError::NonFiniteDerivative { t });
+        }
+        let mut h = self.warm.h;
+        if !(h.is_finite() && h > 0.0) {
+            h = self.initial_step(sys, t, x, t1 - t0, &mut stats.rhs_evals)?;
+        }
+        h = h.min(tol.h_max);
+        let mut err_old = if self.warm.err_old > 0.0 { self.warm.err_old } else { 1e-4 };
+        let mut last_rejected = false;
+        let mut steps: u64 = 0;
+
+        loop {
+            if steps >= tol.max_steps {
+                self.warm = WarmStart { h, err_old };
+                return Err(OdeError::TooManySteps { t, steps });
+            }
+            if h < tol.h_min {
+                self.warm = WarmStart { h: tol.h_min.max(f64::MIN_POSITIVE), err_old };
+                return Err(OdeError::StepSizeUnderflow { t, h });
+            }
+            steps += 1;
+            let h_unclipped = h;
+            // Clip the step to land exactly on t1 (and avoid a sliver of a last step).
+            let last = t + 1.01 * h >= t1;
+            let hs = if last { t1 - t } else { h };
+
+            // Stages 2..7.
+            let ok = self.stages(sys, t, hs, x, &mut stats)?;
+            if !ok {
+                // Non-finite stage derivative: treat as a failed step and shrink.
+                stats.rejected += 1;
+                last_rejected = true;
+                h = hs * 0.1;
+                if h < tol.h_min {
+                    self.warm = WarmStart { h: tol.h_min.max(f64::MIN_POSITIVE), err_old };
+                    return Err(OdeError::NonFiniteDerivative { t });
+                }
+                continue;
+            }
+            // Error estimate into xs.
+            for i in 0..n {
+                self.xs[i] = hs
+                    * (E1 * self.k1[i]
+                        + E3 * self.k3[i]
+                        + E4 * self.k4[i]
+                        + E5 * self.k5[i]
+                        + E6 * self.k6[i]
+                        + E7 * self.k7[i]);
+            }
+            let err = self.norm(&self.xs, x, &self.xn);
+            if !err.is_finite() {
+                stats.rejected += 1;
+                last_rejected = true;
+                h = hs * FAC_MIN;
+                continue;
+            }
+            // PI controller (HNW I, DOPRI5 code).
+            let fac11 = err.powf(EXPO1);
+            if err <= 1.0 {
+                let mut fac = fac11 / err_old.powf(BETA);
+                fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
+                let mut h_new = hs / fac;
+                if last_rejected {
+                    h_new = h_new.min(hs);
+                }
+                err_old = err.max(1e-4);
+                // Accept: x <- xn, k1 <- k7 (FSAL).
+                x.copy_from_slice(&self.xn);
+                std::mem::swap(&mut self.k1, &mut self.k7);
+                stats.accepted += 1;
+                last_rejected = false;
+                if last {
+                    // A clipped step says little about the natural step size: keep the
+                    // unclipped proposal unless the error says smaller steps are needed.
+                    let warm_h = if hs < h_unclipped && h_new >= hs { h_new.max(h_unclipped) } else { h_new };
+                    let warm_h = warm_h.min(tol.h_max);
+                    self.warm = WarmStart { h: warm_h, err_old };
+                    stats.h_next = warm_h;
+                    return Ok(stats);
+                }
+                t += hs;
+                h = h_new.min(tol.h_max);
+            } else {
+                stats.rejected += 1;
+                last_rejected = true;
+                h = hs / (fac11 / SAFETY).min(1.0 / FAC_MIN);
+            }
+        }
+    }
+
+    /// Evaluate stages 2..7 and the 5th-order solution into `xn`, using `k1 = f(t, x)`.
+    /// Returns `Ok(false)` if a stage derivative was non-finite.
+    fn stages<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t: f64,
+        h: f64,
+        x: &[f64],
+        stats: &mut Stats,
+    ) -> Result<bool, OdeError> {
+        let n = self.dim;
+        macro_rules! eval {
+            ($tt:expr, $k:ident) => {{
+                sys.rhs($tt, &self.xs, &mut self.$k).map_err(|error| OdeError::Rhs { t, error })?;
+                stats.rhs_evals += 1;
+                if !all_finite(&self.$k) {
+                    return Ok(false);
+                }
+            }};
+        }
+        for i in 0..n {
+            self.xs[i] = x[i] + h * A21 * self.k1[i];
+        }
+        eval!(t + C2 * h, k2);
+        for i in 0..n {
+            self.xs[i] = x[i] + h * (A31 * self.k1[i] + A32 * self.k2[i]);
+        }
+        eval!(t + C3 * h, k3);
+        for i in 0..n {
+            self.xs[i] = x[i] + h * (A41 * self.k1[i] + A42 * self.k2[i] + A43 * self.k3[i]);
+        }
+        eval!(t + C4 * h, k4);
+        for i in 0..n {
+            self.xs[i] = x[i]
+                + h * (A51 * self.k1[i] + A52 * self.k2[i] + A53 * self.k3[i] + A54 * self.k4[i]);
+        }
+        eval!(t + C5 * h, k5);
+        for i in 0..n {
+            self.xs[i] = x[i]
+                + h * (A61 * self.k1[i]
+                    + A62 * self.k2[i]
+                    + A63 * self.k3[i]
+                    + A64 * self.k4[i]
+                    + A65 * self.k5[i]);
+        }
+        eval!(t + h, k6);
+        for i in 0..n {
+            self.xn[i] = x[i]
+                + h * (A71 * self.k1[i]
+                    + A73 * self.k3[i]
+                    + A74 * self.k4[i]
+                    + A75 * self.k5[i]
+                    + A76 * self.k6[i]);
+        }
+        if !all_finite(&self.xn) {
+            return Ok(false);
+        }
+        // Stage 7 at the new point (FSAL: becomes k1 of the next step).
+        sys.rhs(t + h, &self.xn, &mut self.k7).map_err(|error| OdeError::Rhs { t, error })?;
+        stats.rhs_evals += 1;
+        if !all_finite(&self.k7) {
+            return Ok(false);
+        }
+        Ok(true)
+    }
+}
+
+/// Classic fixed-step fourth-order Runge-Kutta (HNW I, Table 1.2), allocation-free.
+#[derive(Debug, Clone)]
+pub struct Rk4 {
+    dim: usize,
+    k1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    xs: Vec<f64>,
+}
+
+impl Rk4 {
+    /// New integrator for dimension `dim`.
+    pub fn new(dim: usize) -> Self {
+        Rk4 { dim, k1: vec![0.0; dim], k2: vec![0.0; dim], k3: vec![0.0; dim], k4: vec![0.0; dim], xs: vec![0.0; dim] }
+    }
+
+    /// One step of size `h` from `(t, x)`; `x` is overwritten with `x(t + h)`.
+    pub fn step<S: OdeSystem + ?Sized>(&mut self, sys: &mut S, t: f64, h: f64, x: &mut [f64]) -> Result<(), OdeError> {
+        let n = self.dim;
+        if sys.dim() != n || x.len() != n {
+            return Err(OdeError::DimensionMismatch { expected: n, got: x.len().min(sys.dim()) });
+        }
+        if !all_finite(x) {
+            return Err(OdeError::NonFiniteState { t });
+        }
+        let f = |sys: &mut S, tt: f64, xx: &[f64], k: &mut [f64]| -> Result<(), OdeError> {
+            sys.rhs(tt, xx, k).map_err(|error| OdeError::Rhs { t, error })?;
+            if all_finite(k) {
+                Ok(())
+            } else {
+                Err(OdeError::NonFiniteDerivative { t })
+            }
+        };
+        f(sys, t, x, &mut self.k1)?;
+        for i in 0..n {
+            self.xs[i] = x[i] + 0.5 * h * self.k1[i];
+        }
+        f(sys, t + 0.5 * h, &self.xs, &mut self.k2)?;
+        for i in 0..n {
+            self.xs[i] = x[i] + 0.5 * h * self.k2[i];
+        }
+        f(sys, t + 0.5 * h, &self.xs, &mut self.k3)?;
+        for i in 0..n {
+            self.xs[i] = x[i] + h * self.k3[i];
+        }
+        f(sys, t + h, &self.xs, &mut self.k4)?;
+        for i in 0..n {
+            x[i] += h / 6.0 * (self.k1[i] + 2.0 * self.k2[i] + 2.0 * self.k3[i] + self.k4[i]);
+        }
+        if !all_finite(x) {
+            return Err(OdeError::NonFiniteState { t: t + h });
+        }
+        Ok(())
+    }
+
+    /// `n_steps` equal steps from `t0` to `t1`.
+    pub fn integrate<S: OdeSystem + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        t0: f64,
+        t1: f64,
+        n_steps: usize,
+        x: &mut [f64],
+    ) -> Result<(), OdeError> {
+        if n_steps == 0 || !(t1 >= t0) {
+            return Err(OdeError::InvalidArgument("need n_steps > 0 and t1 >= t0"));
+        }
+        let h = (t1 - t0) / n_steps as f64;
+        for i in 0..n_steps {
+            self.step(sys, t0 + i as f64 * h, h, x)?;
+        }
+        Ok(())
+    }
+}
+
+/// Adapter turning a closure `f(t, x, dxdt)` into an [`OdeSystem`].
+pub struct FnSystem<F> {
+    pub dim: usize,
+    pub f: F,
+}
+
+impl<F: FnMut(f64, &[f64], &mut [f64]) -> Result<(), RhsError>> OdeSystem for FnSystem<F> {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+    fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError> {
+        (self.f)(t, x, dxdt)
+    }
+}
