@@ -1,0 +1,39 @@
+//! `hydroarm-control`: the conventional impedance controller and the hybrid impedance
+//! controller (impedance + PID + hydrodynamic compensation) of the reference paper, for the
+//! dual-arm planar underwater manipulator, as a pure-Rust sampled-data library.
+//!
+//! No FFI and no FMI here: an FMI wrapper is built on top. The controller is a
+//! [`Controller`] over a [`NominalModel`] per arm, called once per communication step with
+//! [`Controller::sample`].
+//!
+//! Conventions: SI units; planar frame Y horizontal, Z vertical up, gravity -Z; points are
+//! `[y, z]`; kinematics of paper Eq. 11-12 (see [`model::PlanarChain`]); the contact
+//! surface and its task frame are described in [`task`]; the gain mapping of the paper's
+//! Eq. 15-16 in [`params`].
+//!
+//! Torque composition (everything is logged separately in [`ArmOutputs`]):
+//!
+//! ```text
+//! tau_IC  = J^T [K_p (x_r - x) + K_v (v_r - v)] + J^T (-F_d n) - b q' + G(q)      (Eq. 9-10)
+//! tau_PID = J^T [-PID_F(F_d - F_n) n + PID_t(s_ref - s) t]                         (Eq. 6)
+//! tau_H   = M_A J^# (a_ref - J'q') + C(q,q')q' + D(q', v_c) + friction ff          (Eq. 5)
+//! tau     = sat(tau_IC [+ tau_PID + tau_H] + tau_boundary)
+//! ```
+
+pub mod boundary;
+pub mod controller;
+pub mod model;
+pub mod params;
+pub mod pid;
+pub mod reference;
+pub mod task;
+
+pub use boundary::{BoundaryParams, HalfPlane};
+pub use controller::{
+    dls_solve, saturate, ArmInputs, ArmOutputs, ArmState, Controller, ControllerState, InputFault, Inputs, Outputs,
+};
+pub use model::{NominalModel, PlanarChain};
+pub use params::{Axes, ControllerParams, HybridParams, ImpedanceParams, Mode, ParamError};
+pub use pid::{Gating, PidParams, PidState, PidTerms};
+pub use reference::{eq20_profile, Phase, RampShape, ReferenceParams, ReferenceState, TaskReference};
+pub use task::SurfaceParams;

@@ -1,0 +1,105 @@
+//! The controller's *nominal* model of one arm.
+//!
+//! The controller never sees the plant; it only sees a [`NominalModel`], which it queries
+//! for kinematics (tip position, Jacobian) and for the model-based compensation terms
+//! (gravity/buoyancy, Coriolis, drag, added mass). Keeping this behind a trait lets the
+//! nominal parameters differ from the plant's (to study plant-model mismatch) and lets tests
+//! plug in independent closed-form references.
+//!
+//! Sign conventions: every generalised-force quantity is the term as it appears on the
+//! left-hand side of the plant equation (paper Eq. 2)
+//! `M(q) q'' + C(q,q') q' + D(q', v_c) + G(q) + J^T F_e = tau`,
+//! so that *adding* it to the command compensates it.
+
+/// Nominal model of one planar serial arm with `dof()` revolute joints, in the shared
+/// planar frame (Y horizontal, Z vertical up; a point is `[y, z]`).
+pub trait NominalModel {
+    /// Number of joints N (>= 1).
+    fn dof(&self) -> usize;
+    /// Tip position `[y, z]` (m) for joint angles `q` (rad), paper Eq. 11-12.
+    fn tip(&self, q: &[f64]) -> [f64; 2];
+    /// Tip Jacobian, one column `[dy/dq_j, dz/dq_j]` per joint (m/rad).
+    fn jacobian(&self, q: &[f64]) -> Vec<[f64; 2]>;
+    /// `J'(q, q') q'`: the tip acceleration at zero joint acceleration (m/s^2).
+    fn tip_bias_acceleration(&self, q: &[f64], qd: &[f64]) -> [f64; 2];
+    /// Added-mass part `M_A(q)` of the joint-space inertia, row-major N x N (kg m^2).
+    fn added_mass_matrix(&self, q: &[f64]) -> Vec<f64>;
+    /// Coriolis and centrifugal torques `C(q, q') q'` (N m) of the total inertia.
+    fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64>;
+    /// Gravity minus buoyancy `G(q)` (N m): the torque that holds the arm still.
+    fn gravity_buoyancy(&self, q: &[f64]) -> Vec<f64>;
+    /// Hydrodynamic drag torques `D(q', v_c)` (N m) at joint rates `qd` in a uniform
+    /// current `current = [v_y, v_z]` (m/s).
+    fn drag(&self, q: &[f64], qd: &[f64], current: [f64; 2]) -> Vec<f64>;
+}
+
+/// Planar chain kinematics of paper Eq. 11-12 for any N (used by the controller when the
+/// nominal model does not override them, and as an independent check in tests).
+///
+/// Shoulder at `r (sin beta, cos beta)`; link i has absolute angle
+/// `phi_i = beta + theta_1 + ... + theta_i` from +Z towards +Y; tip = shoulder +
+/// `sum L_i (sin phi_i, cos phi_i)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanarChain {
+    /// Shoulder distance from the base centre (m).
+    pub r: f64,
+    /// Shoulder base angle (rad).
+    pub beta: f64,
+    /// Link lengths (m).
+    pub lengths: Vec<f64>,
+}
+
+impl PlanarChain {
+    /// Shoulder position `[y, z]`.
+    pub fn shoulder(&self) -> [f64; 2] {
+        [self.r * self.beta.sin(), self.r * self.beta.cos()]
+    }
+
+    /// Absolute link angles `phi_i`.
+    pub fn link_angles(&self, q: &[f64]) -> Vec<f64> {
+        let mut phi = self.beta;
+        q.iter()
+            .map(|qi| {
+                phi += qi;
+                phi
+            })
+            .collect()
+    }
+
+    /// Tip position.
+    pub fn tip(&self, q: &[f64]) -> [f64; 2] {
+        let mut p = self.shoulder();
+        for (l, phi) in self.lengths.iter().zip(self.link_angles(q)) {
+            p[0] += l * phi.sin();
+            p[1] += l * phi.cos();
+        }
+        p
+    }
+
+    /// Tip Jacobian columns: `dp/dq_j = sum_{i >= j} L_i (cos phi_i, -sin phi_i)`.
+    pub fn jacobian(&self, q: &[f64]) -> Vec<[f64; 2]> {
+        let phi = self.link_angles(q);
+        let n = self.lengths.len().min(q.len());
+        let mut cols = vec![[0.0; 2]; n];
+        let mut acc = [0.0; 2];
+        for i in (0..n).rev() {
+            acc[0] += self.lengths[i] * phi[i].cos();
+            acc[1] -= self.lengths[i] * phi[i].sin();
+            cols[i] = acc;
+        }
+        cols
+    }
+
+    /// `J' q' = sum_i L_i phidot_i^2 (-sin phi_i, -cos phi_i)`.
+    pub fn tip_bias_acceleration(&self, q: &[f64], qd: &[f64]) -> [f64; 2] {
+        let phi = self.link_angles(q);
+        let mut w = 0.0;
+        let mut a = [0.0; 2];
+        for i in 0..self.lengths.len().min(q.len()).min(qd.len()) {
+            w += qd[i];
+            a[0] -= self.lengths[i] * w * w * phi[i].sin();
+            a[1] -= self.lengths[i] * w * w * phi[i].cos();
+        }
+        a
+    }
+}

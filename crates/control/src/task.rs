@@ -1,0 +1,89 @@
+//! Task frame of the contact surface.
+//!
+//! The surface is a line in the Y-Z plane with tilt `alpha` (rad): tangent
+//! `t = (cos alpha, sin alpha)` and normal `n = (-sin alpha, cos alpha)` (`[y, z]`), so that
+//! `alpha = 0` is a horizontal floor below the arms with `n = +Z` pointing out of the
+//! surface towards the arms (use `alpha = pi` for a ceiling, `alpha = -pi/2` for a wall at
+//! +Y, ...). The line is `{p : n.p = offset + normal_velocity * t}`. The surface material
+//! slides along `t` at `tangential_velocity` (Table 2: -0.2 m/s); this does not move the
+//! line but sets the friction direction and the relative velocity of the contact point.
+//!
+//! Task coordinates of a point `p`: normal `x_n = n.p - offset(t)` (> 0 on the free side),
+//! tangential `s = t.p`. Forces: `F_n >= 0` is the compressive normal force (the surface
+//! pushes the tip along +n), `F_t` the tangential component along `t` of the force of the
+//! surface on the tip, both as measured by the tip force sensor.
+
+/// The contact surface as the controller knows it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceParams {
+    /// Tilt angle (rad), default 10 deg (brief's Table 2 scenario).
+    pub alpha: f64,
+    /// Signed offset of the line along `n` at t = 0 (m), default -0.75 (0.75 m below the base centre).
+    pub offset: f64,
+    /// Velocity of the line along its normal (m/s), default 0.
+    pub normal_velocity: f64,
+    /// Sliding velocity of the surface material along `t` (m/s), default -0.2.
+    pub tangential_velocity: f64,
+}
+
+impl Default for SurfaceParams {
+    fn default() -> Self {
+        SurfaceParams {
+            alpha: 10f64.to_radians(),
+            offset: -0.75,
+            normal_velocity: 0.0,
+            tangential_velocity: -0.2,
+        }
+    }
+}
+
+impl SurfaceParams {
+    pub(crate) fn validate(&self) -> Result<(), String> {
+        if [self.alpha, self.offset, self.normal_velocity, self.tangential_velocity]
+            .iter()
+            .any(|v| !v.is_finite())
+        {
+            return Err("surface: parameters must be finite".into());
+        }
+        Ok(())
+    }
+
+    /// Unit normal `n` (out of the surface, towards the free side).
+    pub fn normal(&self) -> [f64; 2] {
+        [-self.alpha.sin(), self.alpha.cos()]
+    }
+
+    /// Unit tangent `t`.
+    pub fn tangent(&self) -> [f64; 2] {
+        [self.alpha.cos(), self.alpha.sin()]
+    }
+
+    /// Offset of the line at time `t`.
+    pub fn offset_at(&self, t: f64) -> f64 {
+        self.offset + self.normal_velocity * t
+    }
+
+    /// Task coordinates `(x_n, s)` of point `p` at time `t`.
+    pub fn to_task(&self, p: [f64; 2], t: f64) -> (f64, f64) {
+        (dot(self.normal(), p) - self.offset_at(t), dot(self.tangent(), p))
+    }
+
+    /// World point of task coordinates `(x_n, s)` at time `t`.
+    pub fn to_world(&self, xn: f64, s: f64, t: f64) -> [f64; 2] {
+        let n = self.normal();
+        let tg = self.tangent();
+        let h = xn + self.offset_at(t);
+        [h * n[0] + s * tg[0], h * n[1] + s * tg[1]]
+    }
+
+    /// World vector of task components `(along n, along t)`.
+    pub fn vec_to_world(&self, vn: f64, vt: f64) -> [f64; 2] {
+        let n = self.normal();
+        let tg = self.tangent();
+        [vn * n[0] + vt * tg[0], vn * n[1] + vt * tg[1]]
+    }
+}
+
+pub(crate) fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
