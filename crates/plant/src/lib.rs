@@ -1,0 +1,38 @@
+//! # hydroarm-plant
+//!
+//! A planar dual-arm underwater manipulator, the plant of the paper's Eq. (2)-(3):
+//! `M(q) qdd + C(q, qd) qd + D(qd) + G(q) + F_h + F_e = tau`, `M = M_RB + M_A`.
+//!
+//! * [`chain`]: arm parameters and the kinematics / dynamics functions (forward kinematics,
+//!   tip Jacobian, CRBA mass matrix, RNEA inverse dynamics, bias, gravity-buoyancy and drag
+//!   torques) that a controller can reuse with its own nominal parameters.
+//! * [`multibody`]: the planar CRBA/RNEA engine on the base + arms tree.
+//! * [`water`]: uniform current, Airy waves with depth decay, current gust.
+//! * [`contact`]: moving tilted surface, Hunt-Crossley normal force, smoothed Coulomb
+//!   friction, force sensor with seeded noise.
+//! * [`plant`]: the [`Plant`] (parameters with the brief's Table 2 defaults, inputs,
+//!   outputs, energy account, bit-exact snapshots).
+//!
+//! No FFI and no FMI knowledge: the FMU wrapper is built on top.
+//!
+//! Not yet modelled: flexible links (the paper's Euler-beam segments). They can be added as
+//! extra tree bodies (a link split into segments joined by revolute joints with torsional
+//! springs) without changing the public API; the current links are rigid. Also neglected:
+//! the Munk moment of the *current* relative to the body (the added-mass velocity terms use
+//! the absolute body velocity, exact in still water) and the Froude-Krylov force of the
+//! input current (held constant over a step, so du/dt = 0).
+
+pub mod chain;
+pub mod contact;
+pub mod multibody;
+pub mod plant;
+pub mod quadrature;
+pub mod water;
+
+pub use chain::{ArmModel, BasePose, Fluid, LinkParams};
+pub use contact::{ContactState, ForceSensor, Surface};
+pub use plant::{
+    ArmOutputs, BaseMode, EnergyAccount, ExternalWrench, FloatingParams, FoundationParams, Plant, PlantError,
+    PlantInputs, PlantOutputs, PlantParams, PlantSnapshot, Work, NWORK,
+};
+pub use water::{AiryWave, Gust, StillWater, UniformCurrent, Water, WaterField};

@@ -1,0 +1,538 @@
+//! Planar multibody engine in *absolute* (world) coordinates.
+//!
+//! Featherstone, *Rigid Body Dynamics Algorithms* (RBDA), Springer 2008: planar spatial
+//! vectors (Sec. 2.16 "planar vectors"), spatial vectors in absolute coordinates with
+//! joint axes `s_i` expressed at the world origin (Sec. 2.9-2.12, and the absolute-coordinate
+//! variants noted in Sec. 5.3 and 6.2), the recursive Newton-Euler algorithm (RNEA, Table 5.1)
+//! and the composite-rigid-body algorithm (CRBA, Table 6.2). In absolute coordinates no
+//! coordinate transforms are needed: composite inertias are plain sums.
+//!
+//! Sign conventions (the paper's Eq. 11-12): a planar motion vector is `(omega, v_Oy, v_Oz)`,
+//! where `omega` is positive from +Z towards +Y (i.e. about -X), and `v_O` is the velocity of
+//! the body-fixed point at the world origin. A force vector is `(n_O, F_y, F_z)` with the
+//! moment `n_O` about the origin in the same sense. The velocity of a point at offset r
+//! from a pivot rotating at omega is `omega (r_z, -r_y)`; the moment of F at r is
+//! `r_z F_y - r_y F_z`.
+//!
+//! The tree: an optional planar base (prismatic Y, prismatic Z, revolute psi at the base
+//! centre; two massless intermediate bodies) carrying any number of serial revolute arms.
+//! Body index == degree-of-freedom index; parents precede children.
+//!
+//! Added mass (Newman, *Marine Hydrodynamics*, Sec. 4.13-4.17; strip theory) is body-fixed
+//! inertia added to each body's spatial inertia: `f = (I_RB + I_A) a + v x* (I_RB + I_A) v` is
+//! Kirchhoff's equation of a body in ideal fluid at rest, so `M = M_RB + M_A` (paper Eq. 3)
+//! comes out of the CRBA and the Munk moments out of the RNEA, conserving energy.
+
+use crate::chain::{ArmModel, BasePose, Fluid};
+use crate::water::WaterField;
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
+
+pub(crate) type V2 = Vector2<f64>;
+pub(crate) type V3 = Vector3<f64>;
+pub(crate) type M3 = Matrix3<f64>;
+
+const NONE: usize = usize::MAX;
+
+/// Planar motion cross product `v x m` (RBDA Eq. 2.31, planar form).
+#[inline]
+pub(crate) fn crm(v: &V3, m: &V3) -> V3 {
+    V3::new(0.0, v[0] * m[2] - m[0] * v[2], -v[0] * m[1] + m[0] * v[1])
+}
+
+/// Planar force cross product `v x* f = -(v x)^T f` (RBDA Eq. 2.32, planar form).
+#[inline]
+pub(crate) fn crf(v: &V3, f: &V3) -> V3 {
+    V3::new(v[2] * f[1] - v[1] * f[2], v[0] * f[2], -v[0] * f[1])
+}
+
+/// Moment (phi sense) of force `f` applied at `p`, about the origin.
+#[inline]
+pub(crate) fn moment(p: V2, f: V2) -> f64 {
+    p.y * f.x - p.x * f.y
+}
+
+/// Spatial force of a point force `f` at `p`.
+#[inline]
+pub(crate) fn point_force(p: V2, f: V2) -> V3 {
+    V3::new(moment(p, f), f.x, f.y)
+}
+
+/// Velocity of the body point at `p` for spatial velocity `v`.
+#[inline]
+pub(crate) fn point_velocity(v: &V3, p: V2) -> V2 {
+    V2::new(v[1] + v[0] * p.y, v[2] - v[0] * p.x)
+}
+
+/// Spatial inertia about the origin of a body part at point `c` with 2x2 translational
+/// inertia `a` (world axes) and rotational inertia `j` about `c`:
+/// `I_O = j e1 e1^T + P(c)^T a P(c)`, where `v_c = P(c) v` (RBDA Eq. 2.62 planar, generalised
+/// to an anisotropic translational inertia for added mass).
+pub(crate) fn inertia_at(c: V2, a: &Matrix2<f64>, j: f64) -> M3 {
+    // P(c) = [[c_z, 1, 0], [-c_y, 0, 1]]
+    let p = nalgebra::Matrix2x3::new(c.y, 1.0, 0.0, -c.x, 0.0, 1.0);
+    let mut m = p.transpose() * a * p;
+    m[(0, 0)] += j;
+    m
+}
+
+/// Body kind of a tree node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Node {
+    BaseY,
+    BaseZ,
+    BaseR,
+    Link { arm: usize, k: usize },
+}
+
+/// Inertial parameters of a moving base.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseInertia {
+    /// Rigid-body mass, kg (centre of mass at the base centre).
+    pub mass: f64,
+    /// Rotational inertia about the base centre, kg m^2.
+    pub inertia: f64,
+    /// Added mass in the base frame (surge-like Y', heave-like Z', rotation): kg, kg, kg m^2.
+    pub added: [f64; 3],
+}
+
+/// Base model of the tree.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BaseDofs {
+    /// Base held at a fixed pose: no base degrees of freedom.
+    Fixed(BasePose),
+    /// Three planar base DOF `(y, z, psi)` (absolute pose).
+    Planar(BaseInertia),
+}
+
+/// The multibody tree with its preallocated workspace.
+#[derive(Debug, Clone)]
+pub struct Multibody {
+    pub(crate) base: BaseDofs,
+    pub(crate) arms: Vec<ArmModel>,
+    pub(crate) fluid: Fluid,
+    pub(crate) nq: usize,
+    pub(crate) nbase: usize,
+    pub(crate) parent: Vec<usize>,
+    #[allow(dead_code)]
+    pub(crate) node: Vec<Node>,
+    pub(crate) arm_offset: Vec<usize>,
+    gl_x: Vec<f64>,
+    gl_w: Vec<f64>,
+    // workspace, filled by `update`
+    pub(crate) pose: BasePose,
+    pub(crate) s: Vec<V3>,
+    pub(crate) v: Vec<V3>,
+    inert: Vec<M3>,
+    ic: Vec<M3>,
+    acc: Vec<V3>,
+    fw: Vec<V3>,
+    pub(crate) fext: Vec<V3>,
+    pub(crate) p0: Vec<V2>,
+    pub(crate) ax: Vec<V2>,
+    pub(crate) nm: Vec<V2>,
+    pub(crate) phi: Vec<f64>,
+    pub(crate) m: Vec<f64>,
+    pub(crate) c: Vec<f64>,
+    chol: Vec<f64>,
+}
+
+impl Multibody {
+    /// Build the tree: base DOFs (if any) then each arm's links in order.
+    pub fn new(base: BaseDofs, arms: Vec<ArmModel>, fluid: Fluid) -> Self {
+        let nbase = match base {
+            BaseDofs::Fixed(_) => 0,
+            BaseDofs::Planar(_) => 3,
+        };
+        let mut parent = vec![];
+        let mut node = vec![];
+        if nbase == 3 {
+            parent.extend_from_slice(&[NONE, 0, 1]);
+            node.extend_from_slice(&[Node::BaseY, Node::BaseZ, Node::BaseR]);
+        }
+        let mut arm_offset = vec![];
+        for (a, arm) in arms.iter().enumerate() {
+            arm_offset.push(parent.len());
+            for k in 0..arm.links.len() {
+                let p = if k == 0 {
+                    if nbase == 3 {
+                        2
+                    } else {
+                        NONE
+                    }
+                } else {
+                    parent.len() - 1
+                };
+                parent.push(p);
+                node.push(Node::Link { arm: a, k });
+            }
+        }
+        let nq = parent.len();
+        let (gl_x, gl_w) = crate::quadrature::gauss_legendre(fluid.quadrature_points.max(1));
+        let pose = match base {
+            BaseDofs::Fixed(p) => p,
+            _ => BasePose::default(),
+        };
+        Multibody {
+            base,
+            arms,
+            fluid,
+            nq,
+            nbase,
+            parent,
+            node,
+            arm_offset,
+            gl_x,
+            gl_w,
+            pose,
+            s: vec![V3::zeros(); nq],
+            v: vec![V3::zeros(); nq],
+            inert: vec![M3::zeros(); nq],
+            ic: vec![M3::zeros(); nq],
+            acc: vec![V3::zeros(); nq],
+            fw: vec![V3::zeros(); nq],
+            fext: vec![V3::zeros(); nq],
+            p0: vec![V2::zeros(); nq],
+            ax: vec![V2::zeros(); nq],
+            nm: vec![V2::zeros(); nq],
+            phi: vec![0.0; nq],
+            m: vec![0.0; nq * nq],
+            c: vec![0.0; nq],
+            chol: vec![0.0; nq * nq],
+        }
+    }
+
+    /// Number of generalised coordinates.
+    pub fn nq(&self) -> usize {
+        self.nq
+    }
+
+    /// Number of base DOFs (0 or 3).
+    pub fn nbase(&self) -> usize {
+        self.nbase
+    }
+
+    /// Index of arm `a`'s first joint in q.
+    pub fn arm_offset(&self, a: usize) -> usize {
+        self.arm_offset[a]
+    }
+
+    /// Body index of link `k` of arm `a`.
+    #[inline]
+    pub(crate) fn body(&self, a: usize, k: usize) -> usize {
+        self.arm_offset[a] + k
+    }
+
+    /// Forward kinematics and velocities (RBDA Sec. 4.2 / Table 5.1 forward pass, absolute
+    /// coordinates: `v_i = v_parent + s_i qd_i`, revolute `s_i = (1, -p_z, p_y)` at joint
+    /// point p, prismatic `s = (0, 1, 0)` or `(0, 0, 1)`), and body spatial inertias
+    /// `I_i = I_RB,i + I_A,i`. Joint points follow the paper's Eq. 11-12.
+    pub fn update(&mut self, q: &[f64], qd: &[f64]) {
+        let (b, psi) = match self.base {
+            BaseDofs::Fixed(p) => (V2::new(p.y, p.z), p.psi),
+            BaseDofs::Planar(bi) => {
+                let b = V2::new(q[0], q[1]);
+                let psi = q[2];
+                self.s[0] = V3::new(0.0, 1.0, 0.0);
+                self.s[1] = V3::new(0.0, 0.0, 1.0);
+                self.s[2] = V3::new(1.0, -b.y, b.x);
+                self.v[0] = self.s[0] * qd[0];
+                self.v[1] = self.v[0] + self.s[1] * qd[1];
+                self.v[2] = self.v[1] + self.s[2] * qd[2];
+                self.inert[0] = M3::zeros();
+                self.inert[1] = M3::zeros();
+                let (sp, cp) = psi.sin_cos();
+                let r = Matrix2::new(cp, sp, -sp, cp);
+                let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
+                self.inert[2] = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
+                (b, psi)
+            }
+        };
+        self.pose = BasePose { y: b.x, z: b.y, psi };
+        let water = self.fluid.water;
+        let rho = self.fluid.rho;
+        for a in 0..self.arms.len() {
+            let arm = &self.arms[a];
+            let off = self.arm_offset[a];
+            let mut phi = arm.beta + psi;
+            let mut p = b + V2::new(phi.sin(), phi.cos()) * arm.r;
+            let mut vpar = if self.nbase == 3 { self.v[2] } else { V3::zeros() };
+            for (k, l) in arm.links.iter().enumerate() {
+                let i = off + k;
+                phi += q[i];
+                let (sn, cs) = phi.sin_cos();
+                let ax = V2::new(sn, cs);
+                let nm = V2::new(cs, -sn);
+                let s = V3::new(1.0, -p.y, p.x);
+                let v = vpar + s * qd[i];
+                let com = p + ax * l.com;
+                let mut inert = inertia_at(com, &(Matrix2::identity() * l.mass), l.inertia);
+                if water && l.c_a != 0.0 {
+                    // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
+                    // the axis; the normal velocity of the strip at s is u(s).v with
+                    // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
+                    let ma = l.added_mass(rho);
+                    let u0 = V3::new(nm.x * p.y - nm.y * p.x, nm.x, nm.y);
+                    let e1 = V3::new(1.0, 0.0, 0.0);
+                    let ll = l.length;
+                    let ia = (u0 * u0.transpose()
+                        + (u0 * e1.transpose() + e1 * u0.transpose()) * (0.5 * ll)
+                        + e1 * e1.transpose() * (ll * ll / 3.0))
+                        * ma;
+                    inert += ia;
+                }
+                self.s[i] = s;
+                self.v[i] = v;
+                self.inert[i] = inert;
+                self.p0[i] = p;
+                self.ax[i] = ax;
+                self.nm[i] = nm;
+                self.phi[i] = phi;
+                vpar = v;
+                p += ax * l.length;
+            }
+        }
+    }
+
+    /// Joint space inertia matrix by the composite-rigid-body algorithm (RBDA Table 6.2):
+    /// `I^c_i = I_i + sum_children I^c_j`, `M_ii = s_i^T I^c_i s_i`, `M_ij = s_j^T I^c_i s_i`
+    /// for every ancestor j of i. Requires `update`.
+    pub fn crba(&mut self) {
+        let n = self.nq;
+        self.ic.copy_from_slice(&self.inert);
+        for i in (0..n).rev() {
+            let p = self.parent[i];
+            if p != NONE {
+                let ici = self.ic[i];
+                self.ic[p] += ici;
+            }
+        }
+        self.m.iter_mut().for_each(|x| *x = 0.0);
+        for i in 0..n {
+            let f = self.ic[i] * self.s[i];
+            self.m[i * n + i] = self.s[i].dot(&f);
+            let mut j = self.parent[i];
+            while j != NONE {
+                let mij = self.s[j].dot(&f);
+                self.m[i * n + j] = mij;
+                self.m[j * n + i] = mij;
+                j = self.parent[j];
+            }
+        }
+    }
+
+    /// Recursive Newton-Euler (RBDA Table 5.1, absolute coordinates, no gravity):
+    /// `a_i = a_parent + s_i qdd_i + (v_i x s_i) qd_i`, `f_i = I_i a_i + v_i x* I_i v_i`,
+    /// `tau_i = s_i^T f_i`, `f_parent += f_i`. Writes `tau = M(q) qdd + C(q, qd) qd` into `out`
+    /// (`qdd = None` gives the bias `C qd`). Requires `update`.
+    pub fn rnea(&mut self, qd: &[f64], qdd: Option<&[f64]>, out: &mut [f64]) {
+        let n = self.nq;
+        for i in 0..n {
+            let ap = if self.parent[i] == NONE { V3::zeros() } else { self.acc[self.parent[i]] };
+            let mut a = ap + crm(&self.v[i], &self.s[i]) * qd[i];
+            if let Some(qdd) = qdd {
+                a += self.s[i] * qdd[i];
+            }
+            self.acc[i] = a;
+            let iv = self.inert[i] * self.v[i];
+            self.fw[i] = self.inert[i] * a + crf(&self.v[i], &iv);
+        }
+        for i in (0..n).rev() {
+            out[i] = self.s[i].dot(&self.fw[i]);
+            let p = self.parent[i];
+            if p != NONE {
+                let fi = self.fw[i];
+                self.fw[p] += fi;
+            }
+        }
+    }
+
+    /// Bias torques `C(q, qd) qd` into `self.c`.
+    pub fn bias(&mut self, qd: &[f64]) {
+        let mut c = std::mem::take(&mut self.c);
+        self.rnea(qd, None, &mut c);
+        self.c = c;
+    }
+
+    /// Zero the external spatial forces.
+    pub fn clear_fext(&mut self) {
+        self.fext.iter_mut().for_each(|f| *f = V3::zeros());
+    }
+
+    /// Generalised forces of the external spatial forces, `Q_i = s_i^T sum_{j in subtree(i)} f_j`
+    /// (the backward pass of RNEA, RBDA Eq. 5.20), added into `out`.
+    pub fn project_fext(&mut self, out: &mut [f64]) {
+        let n = self.nq;
+        self.fw.copy_from_slice(&self.fext);
+        for i in (0..n).rev() {
+            out[i] += self.s[i].dot(&self.fw[i]);
+            let p = self.parent[i];
+            if p != NONE {
+                let fi = self.fw[i];
+                self.fw[p] += fi;
+            }
+        }
+    }
+
+    /// Apply point force `f` at world point `p` on body `i`; returns its power `f . v_p`.
+    #[inline]
+    pub(crate) fn apply_point_force(&mut self, i: usize, p: V2, f: V2) -> f64 {
+        self.fext[i] += point_force(p, f);
+        f.dot(&point_velocity(&self.v[i], p))
+    }
+
+    /// World position of arm `a`'s tip.
+    pub fn tip(&self, a: usize) -> V2 {
+        let i = self.body(a, self.arms[a].links.len() - 1);
+        self.p0[i] + self.ax[i] * self.arms[a].links.last().unwrap().length
+    }
+
+    /// World velocity of arm `a`'s tip.
+    pub fn tip_velocity(&self, a: usize) -> V2 {
+        let i = self.body(a, self.arms[a].links.len() - 1);
+        point_velocity(&self.v[i], self.tip(a))
+    }
+
+    /// Body index of arm `a`'s last link.
+    pub(crate) fn tip_body(&self, a: usize) -> usize {
+        self.body(a, self.arms[a].links.len() - 1)
+    }
+
+    /// Gravity at each link's COM and buoyancy `rho V g` at its centre of buoyancy (paper
+    /// Eq. 2 term G(q)), as external forces. Returns nothing: both are conservative and are
+    /// accounted for in the potential energy.
+    pub fn apply_gravity_buoyancy(&mut self) {
+        let g = self.fluid.g;
+        let rho = self.fluid.rho;
+        let water = self.fluid.water;
+        for a in 0..self.arms.len() {
+            for k in 0..self.arms[a].links.len() {
+                let i = self.body(a, k);
+                let l = self.arms[a].links[k];
+                let com = self.p0[i] + self.ax[i] * l.com;
+                self.fext[i] += point_force(com, V2::new(0.0, -l.mass * g));
+                if water {
+                    let cob = self.p0[i] + self.ax[i] * l.cob;
+                    self.fext[i] += point_force(cob, V2::new(0.0, rho * l.volume() * g));
+                }
+            }
+        }
+    }
+
+    /// Potential energy of the links' gravity and buoyancy (relative to z = 0).
+    pub fn link_potential(&self) -> f64 {
+        let g = self.fluid.g;
+        let mut e = 0.0;
+        for a in 0..self.arms.len() {
+            for k in 0..self.arms[a].links.len() {
+                let i = self.body(a, k);
+                let l = &self.arms[a].links[k];
+                e += l.mass * g * (self.p0[i] + self.ax[i] * l.com).y;
+                if self.fluid.water {
+                    e -= self.fluid.rho * l.volume() * g * (self.p0[i] + self.ax[i] * l.cob).y;
+                }
+            }
+        }
+        e
+    }
+
+    /// Morison strip theory on every link (DNV-RP-C205 Sec. 6.2; Morison et al. 1950),
+    /// integrated along the link with Gauss-Legendre quadrature: per unit length
+    /// `f = -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a
+    ///      + rho A du/dt + C_a rho A (du/dt . n) n`,
+    /// with `v_r = v - u` the velocity relative to the local water, `A = pi D^2/4`; the last
+    /// two terms are the Froude-Krylov and the flow-acceleration added-mass forces (the
+    /// body-acceleration part of the added mass is in M). Returns (drag power, Froude-Krylov
+    /// power). Requires `update`; does nothing when water is off.
+    pub fn apply_hydrodynamics<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) -> (f64, f64) {
+        if !self.fluid.water {
+            return (0.0, 0.0);
+        }
+        let rho = self.fluid.rho;
+        let (mut pd, mut pf) = (0.0, 0.0);
+        for a in 0..self.arms.len() {
+            for k in 0..self.arms[a].links.len() {
+                let i = self.body(a, k);
+                let l = self.arms[a].links[k];
+                let (p0, ax, nm, v) = (self.p0[i], self.ax[i], self.nm[i], self.v[i]);
+                let cn = 0.5 * rho * l.c_d * l.diameter;
+                let ct = 0.5 * rho * l.c_f * std::f64::consts::PI * l.diameter;
+                let area = l.area();
+                let mut fsum = V3::zeros();
+                for (x, w) in self.gl_x.iter().zip(&self.gl_w) {
+                    let sl = 0.5 * l.length * (x + 1.0);
+                    let wl = 0.5 * l.length * w;
+                    let p = p0 + ax * sl;
+                    let vp = point_velocity(&v, p);
+                    let u = water.velocity(t, p);
+                    let du = water.acceleration(t, p);
+                    let vr = vp - u;
+                    let vn = nm.dot(&vr);
+                    let vt = ax.dot(&vr);
+                    let fd = nm * (-cn * vn.abs() * vn) + ax * (-ct * vt.abs() * vt);
+                    let ff = du * (rho * area) + nm * (l.c_a * rho * area * du.dot(&nm));
+                    let f = (fd + ff) * wl;
+                    fsum += point_force(p, f);
+                    pd += wl * fd.dot(&vp);
+                    pf += wl * ff.dot(&vp);
+                }
+                self.fext[i] += fsum;
+            }
+        }
+        (pd, pf)
+    }
+
+    /// In-place Cholesky factorisation of M (copied) and solve `M x = b` (b overwritten).
+    /// Fails if M is not positive definite.
+    pub fn solve_mass(&mut self, b: &mut [f64]) -> Result<(), &'static str> {
+        let n = self.nq;
+        let l = &mut self.chol;
+        l.copy_from_slice(&self.m);
+        for j in 0..n {
+            let mut d = l[j * n + j];
+            for k in 0..j {
+                d -= l[j * n + k] * l[j * n + k];
+            }
+            if !(d > 0.0) || !d.is_finite() {
+                return Err("mass matrix not positive definite");
+            }
+            let d = d.sqrt();
+            l[j * n + j] = d;
+            for i in (j + 1)..n {
+                let mut s = l[i * n + j];
+                for k in 0..j {
+                    s -= l[i * n + k] * l[j * n + k];
+                }
+                l[i * n + j] = s / d;
+            }
+        }
+        for i in 0..n {
+            let mut s = b[i];
+            for k in 0..i {
+                s -= l[i * n + k] * b[k];
+            }
+            b[i] = s / l[i * n + i];
+        }
+        for i in (0..n).rev() {
+            let mut s = b[i];
+            for k in (i + 1)..n {
+                s -= l[k * n + i] * b[k];
+            }
+            b[i] = s / l[i * n + i];
+        }
+        Ok(())
+    }
+
+    /// Kinetic energy `1/2 qd^T M qd` (rigid body + added mass). Requires `crba`.
+    pub fn kinetic_energy(&self, qd: &[f64]) -> f64 {
+        let n = self.nq;
+        let mut e = 0.0;
+        for i in 0..n {
+            let mut r = 0.0;
+            for j in 0..n {
+                r += self.m[i * n + j] * qd[j];
+            }
+            e += qd[i] * r;
+        }
+        0.5 * e
+    }
+}

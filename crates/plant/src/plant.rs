@@ -1,0 +1,1023 @@
+//! The dual-arm underwater manipulator plant: parameters, inputs, outputs, energy account,
+//! integration with `hydroarm-ode`'s Dopri5, and bit-exact snapshots.
+//!
+//! # State vector layout
+//! With `nq = nbase + sum_a N_a` (`nbase` = 0 for a fixed base, 3 otherwise, ordered
+//! `(y, z, psi)`; then arm 0's joints, then arm 1's joints) and `na` arms:
+//!
+//! | range | content |
+//! | --- | --- |
+//! | `0 .. nq` | q: base pose (absolute y, z, psi) if moving, then joint angles theta |
+//! | `nq .. 2nq` | qd |
+//! | `2nq .. 2nq + 2na` | force-sensor filter states, per arm (F_n, F_t) |
+//! | `2nq + 2na .. + NWORK` | cumulative works, see [`Work`] |
+
+use crate::chain::{ArmModel, BasePose, Fluid, LinkParams};
+use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface};
+use crate::multibody::{point_velocity, BaseDofs, BaseInertia, Multibody, V2};
+use crate::water::{AiryWave, Gust, WaterField};
+use hydroarm_ode::{Dopri5, OdeError, OdeSystem, RhsError, Tolerances, WarmStart};
+use nalgebra::{Matrix2, Vector2};
+use std::f64::consts::PI;
+use std::fmt;
+
+/// Indices of the cumulative works in the state (each is the work done ON the system, J).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[repr(usize)]
+pub enum Work {
+    /// Joint actuator torques.
+    Actuators = 0,
+    /// Joint viscous + Coulomb friction (<= 0).
+    JointFriction,
+    /// Morison normal drag + tangential skin friction on the links (relative to the water).
+    HydroDrag,
+    /// Froude-Krylov + flow-acceleration added-mass forces on the links.
+    FroudeKrylov,
+    /// Contact damping (Hunt-Crossley, <= 0).
+    ContactDamping,
+    /// Contact friction against the slip (<= 0).
+    ContactFriction,
+    /// Work of the moving surface (normal and friction forces times the surface velocity).
+    Surface,
+    /// External wrench inputs.
+    External,
+    /// Passive-foundation dampers (<= 0).
+    FoundationDamping,
+    /// Floating-base hydrodynamic drag + Froude-Krylov.
+    BaseHydro,
+}
+
+/// Number of work accumulators.
+pub const NWORK: usize = 10;
+
+/// Base model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BaseMode {
+    /// Base clamped at `PlantParams::base_pose`.
+    Fixed,
+    /// Base on linear spring-dampers in Y, Z and rotation (the paper's Fig. 2 "passive foundation").
+    PassiveFoundation,
+    /// Free planar vehicle with rigid-body and added mass, buoyancy and quadratic drag.
+    Floating,
+}
+
+/// Passive-foundation parameters (brief Table 2 start point).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FoundationParams {
+    /// Base mass, kg (brief: 30).
+    pub mass: f64,
+    /// Base rotational inertia about its centre, kg m^2 (our choice: a 30 kg, 0.4 m x 0.4 m
+    /// block, m (a^2 + b^2)/12 = 0.8).
+    pub inertia: f64,
+    /// Spring stiffness (Y N/m, Z N/m, psi N m/rad) (brief: 2e4 N/m; rotation our choice
+    /// 1000 N m/rad, about 2 k r^2 at the shoulders).
+    pub stiffness: [f64; 3],
+    /// Damping (Y N s/m, Z N s/m, psi N m s/rad) (brief: 500 N s/m; rotation our choice
+    /// 25 N m s/rad, a similar damping ratio about 0.3).
+    pub damping: [f64; 3],
+}
+
+impl Default for FoundationParams {
+    fn default() -> Self {
+        FoundationParams { mass: 30.0, inertia: 0.8, stiffness: [2e4, 2e4, 1000.0], damping: [500.0, 500.0, 25.0] }
+    }
+}
+
+/// Floating-vehicle parameters (our plausible choices for a 30 kg mini-ROV frame).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FloatingParams {
+    /// Mass, kg.
+    pub mass: f64,
+    /// Rotational inertia about the centre, kg m^2.
+    pub inertia: f64,
+    /// Added mass in the vehicle frame (Y', Z', psi): kg, kg, kg m^2 (about 0.5 and 1.0 of
+    /// the displaced mass for a box-like frame, DNV-RP-C205 Table A-2 order of magnitude).
+    pub added: [f64; 3],
+    /// Displaced volume, m^3; `None` = neutral trim of the whole system (vehicle + arms).
+    pub volume: Option<f64>,
+    /// Centre of buoyancy above the centre of mass (vehicle frame Z'), m (righting moment).
+    pub cob_height: f64,
+    /// Linear drag (Y', Z', psi): N s/m, N s/m, N m s/rad.
+    pub drag_linear: [f64; 3],
+    /// Quadratic drag (Y', Z', psi): N s^2/m^2 (0.5 rho C_d A with C_d = 1, A = 0.16 m^2), N m s^2/rad^2.
+    pub drag_quadratic: [f64; 3],
+}
+
+impl Default for FloatingParams {
+    fn default() -> Self {
+        FloatingParams {
+            mass: 30.0,
+            inertia: 0.8,
+            added: [15.0, 30.0, 0.3],
+            volume: None,
+            cob_height: 0.05,
+            drag_linear: [10.0, 10.0, 1.0],
+            drag_quadratic: [82.0, 82.0, 2.0],
+        }
+    }
+}
+
+/// All plant parameters. `Default` is the brief's Table 2 scenario plant.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantParams {
+    /// Fluid (rho = 1025 kg/m^3 sea water, g = 9.81 m/s^2, water on, 8 Gauss points per link).
+    pub fluid: Fluid,
+    /// Arms: left (r 0.15 m, beta -pi/2) and right (r 0.15 m, beta +pi/2), two Table 2 links each.
+    pub arms: Vec<ArmModel>,
+    /// Base model (brief: passive foundation).
+    pub base_mode: BaseMode,
+    /// Initial (and for `Fixed`, permanent) base pose; foundation springs rest here.
+    pub base_pose: BasePose,
+    pub foundation: FoundationParams,
+    pub floating: FloatingParams,
+    /// Initial joint angles per arm. Default (2 links): left (-pi/2 + 0.4, -0.8), right
+    /// (pi/2 - 0.4, 0.8): the first links point down and outwards, the second down and
+    /// inwards, both tips 0.737 m below their shoulders.
+    pub q0: Vec<Vec<f64>>,
+    /// Initial joint rates per arm.
+    pub qd0: Vec<Vec<f64>>,
+    /// Contact surface (tilted 10 deg, moving at -0.2 m/s, K_e 1e4 N/m, mu 0.3).
+    pub surface: Surface,
+    /// Force sensor (ideal by default), one per arm tip.
+    pub sensor: ForceSensor,
+    /// Airy wave (off by default).
+    pub wave: AiryWave,
+    /// Current gust (brief: 0.5 m/s for 0.5 s from t = 3 s).
+    pub gust: Gust,
+    /// Integrator relative tolerance.
+    pub rtol: f64,
+    /// Integrator absolute tolerance.
+    pub atol: f64,
+    /// Largest internal step, s.
+    pub h_max: f64,
+    /// Smallest internal step, s.
+    pub h_min: f64,
+    /// Step limit per `step` call.
+    pub max_steps: u64,
+}
+
+/// Default initial joint angles for arm `a` (0 = left, beta < 0) with `n` links: first link
+/// 0.4 rad outwards from straight down, the remaining links bent back by 0.8 rad in total.
+pub fn default_q0(arm: &ArmModel, left: bool) -> Vec<f64> {
+    let n = arm.n();
+    let s = if left { 1.0 } else { -1.0 };
+    let phi1 = PI + s * 0.4;
+    let mut th1 = phi1 - arm.beta;
+    while th1 > PI {
+        th1 -= 2.0 * PI;
+    }
+    while th1 <= -PI {
+        th1 += 2.0 * PI;
+    }
+    let mut q = vec![th1];
+    for _ in 1..n {
+        q.push(-s * 0.8 / (n - 1) as f64);
+    }
+    q
+}
+
+impl Default for PlantParams {
+    fn default() -> Self {
+        Self::with_links(2)
+    }
+}
+
+impl PlantParams {
+    /// The Table 2 scenario with `n` identical Table 2 links per arm.
+    pub fn with_links(n: usize) -> Self {
+        let left = ArmModel::uniform(0.15, -PI / 2.0, n, LinkParams::default());
+        let right = ArmModel::uniform(0.15, PI / 2.0, n, LinkParams::default());
+        let q0 = vec![default_q0(&left, true), default_q0(&right, false)];
+        PlantParams {
+            fluid: Fluid::default(),
+            arms: vec![left, right],
+            base_mode: BaseMode::PassiveFoundation,
+            base_pose: BasePose::default(),
+            foundation: FoundationParams::default(),
+            floating: FloatingParams::default(),
+            qd0: vec![vec![0.0; n]; 2],
+            q0,
+            surface: Surface::default(),
+            sensor: ForceSensor::default(),
+            wave: AiryWave::default(),
+            gust: Gust::default(),
+            rtol: 1e-7,
+            atol: 1e-9,
+            h_max: 2e-3,
+            h_min: 1e-12,
+            max_steps: 200_000,
+        }
+    }
+
+    /// Calm conditions: no gust, no waves, contact off (convenient for tests and tuning).
+    pub fn calm(mut self) -> Self {
+        self.gust.speed = 0.0;
+        self.wave.height = 0.0;
+        self.surface.enabled = false;
+        self
+    }
+}
+
+/// External wrench on a link, applied at the link's mid-length point: forces along world
+/// Y and Z (N) and a moment about the world +X axis (N m; right-handed X = Y x Z, so
+/// `mx > 0` turns from +Y towards +Z, i.e. *decreases* phi).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ExternalWrench {
+    pub fy: f64,
+    pub fz: f64,
+    pub mx: f64,
+}
+
+/// Plant inputs, held constant over a `step`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantInputs {
+    /// Joint torques per arm and joint, N m (positive increases theta).
+    pub tau: Vec<Vec<f64>>,
+    /// Uniform current (vy, vz), m/s.
+    pub current: Vector2<f64>,
+    /// External wrench per arm and link.
+    pub wrench: Vec<Vec<ExternalWrench>>,
+}
+
+/// Per-arm outputs.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ArmOutputs {
+    pub q: Vec<f64>,
+    pub qd: Vec<f64>,
+    /// Tip position (Y, Z), world, m.
+    pub tip: Vector2<f64>,
+    /// Tip velocity (Y, Z), world, m/s.
+    pub tip_velocity: Vector2<f64>,
+    /// True contact state.
+    pub contact: ContactState,
+    /// Force-sensor normal reading, N.
+    pub sensor_f_n: f64,
+    /// Force-sensor tangential reading, N.
+    pub sensor_f_t: f64,
+}
+
+/// Energy account, J. `residual = total - initial_total - work_total` is zero up to the
+/// integration error.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EnergyAccount {
+    /// 1/2 qd^T M qd, rigid body + added mass.
+    pub kinetic: f64,
+    /// Gravity minus buoyancy potential of links and base.
+    pub potential_gravity_buoyancy: f64,
+    /// Contact springs 1/2 K_e delta^2.
+    pub spring_contact: f64,
+    /// Foundation springs (incl. the preload that balances the initial weight).
+    pub spring_foundation: f64,
+    /// Sum of the four above.
+    pub total: f64,
+    /// Cumulative works, indexed by [`Work`].
+    pub works: [f64; NWORK],
+    /// Sum of the works.
+    pub work_total: f64,
+    /// Total energy at t = 0.
+    pub initial_total: f64,
+    /// total - initial_total - work_total.
+    pub residual: f64,
+}
+
+/// All outputs after the last step.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PlantOutputs {
+    pub time: f64,
+    pub arms: Vec<ArmOutputs>,
+    /// Base pose (for `Fixed` the parameter pose).
+    pub base_pose: BasePose,
+    /// Base velocity (ydot, zdot, psidot).
+    pub base_velocity: [f64; 3],
+    pub energy: EnergyAccount,
+}
+
+/// Plant errors.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlantError {
+    InvalidParameter(String),
+    InvalidInput(String),
+    Integration(OdeError),
+    Snapshot(String),
+}
+
+impl fmt::Display for PlantError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PlantError::InvalidParameter(s) => write!(f, "invalid parameter: {s}"),
+            PlantError::InvalidInput(s) => write!(f, "invalid input: {s}"),
+            PlantError::Integration(e) => write!(f, "integration failed: {e}"),
+            PlantError::Snapshot(s) => write!(f, "invalid snapshot: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for PlantError {}
+
+/// Water seen by the links during one right-hand-side evaluation: uniform current and gust
+/// (evaluated once) plus the Airy wave with a cached wave number.
+struct WaterEval {
+    uniform_v: V2,
+    uniform_a: V2,
+    wave: AiryWave,
+    k: f64,
+}
+
+impl WaterField for WaterEval {
+    fn velocity(&self, t: f64, p: V2) -> V2 {
+        if self.wave.height == 0.0 {
+            self.uniform_v
+        } else {
+            self.uniform_v + self.wave.kinematics_with_k(self.k, t, p).0
+        }
+    }
+    fn acceleration(&self, t: f64, p: V2) -> V2 {
+        if self.wave.height == 0.0 {
+            self.uniform_a
+        } else {
+            self.uniform_a + self.wave.kinematics_with_k(self.k, t, p).1
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+struct PlantSystem {
+    mb: Multibody,
+    mode: BaseMode,
+    foundation: FoundationParams,
+    floating: FloatingParams,
+    floating_volume: f64,
+    surface: Surface,
+    sensor_omega: f64,
+    wave: AiryWave,
+    k_wave: f64,
+    gust: Gust,
+    inputs: PlantInputs,
+    preload: [f64; 3],
+    rest: [f64; 3],
+    contact: Vec<ContactState>,
+    dim: usize,
+}
+
+impl PlantSystem {
+    fn nq(&self) -> usize {
+        self.mb.nq()
+    }
+
+    fn base_mass(&self) -> f64 {
+        match self.mode {
+            BaseMode::Fixed => 0.0,
+            BaseMode::PassiveFoundation => self.foundation.mass,
+            BaseMode::Floating => self.floating.mass,
+        }
+    }
+
+    /// Base weight (and for a floating base, buoyancy) as external forces on the base body.
+    fn apply_base_gravity(&mut self) {
+        if self.mode == BaseMode::Fixed {
+            return;
+        }
+        let g = self.mb.fluid.g;
+        let b = V2::new(self.mb.pose.y, self.mb.pose.z);
+        let w = self.base_mass() * g;
+        self.mb.apply_point_force(2, b, V2::new(0.0, -w));
+        if self.mode == BaseMode::Floating && self.mb.fluid.water {
+            let cob = self.base_cob();
+            self.mb.apply_point_force(2, cob, V2::new(0.0, self.mb.fluid.rho * self.floating_volume * g));
+        }
+    }
+
+    fn base_rot(&self) -> Matrix2<f64> {
+        let (s, c) = self.mb.pose.psi.sin_cos();
+        Matrix2::new(c, s, -s, c)
+    }
+
+    fn base_cob(&self) -> V2 {
+        V2::new(self.mb.pose.y, self.mb.pose.z) + self.base_rot() * V2::new(0.0, self.floating.cob_height)
+    }
+
+    fn base_potential(&self) -> f64 {
+        let g = self.mb.fluid.g;
+        let mut e = 0.0;
+        if self.mode != BaseMode::Fixed {
+            e += self.base_mass() * g * self.mb.pose.z;
+        }
+        if self.mode == BaseMode::Floating && self.mb.fluid.water {
+            e -= self.mb.fluid.rho * self.floating_volume * g * self.base_cob().y;
+        }
+        e
+    }
+
+    fn foundation_energy(&self, q: &[f64]) -> f64 {
+        if self.mode != BaseMode::PassiveFoundation {
+            return 0.0;
+        }
+        (0..3)
+            .map(|i| {
+                let d = q[i] - self.rest[i];
+                0.5 * self.foundation.stiffness[i] * d * d - self.preload[i] * d
+            })
+            .sum()
+    }
+
+    fn contact_energy(&self) -> f64 {
+        self.contact.iter().map(|c| 0.5 * self.surface.stiffness * c.penetration * c.penetration).sum()
+    }
+
+    fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), RhsError> {
+        let nq = self.nq();
+        let na = self.mb.arms.len();
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(RhsError::new("non-finite state"));
+        }
+        let (q, rest) = x.split_at(nq);
+        let qd = &rest[..nq];
+        self.mb.update(q, qd);
+        self.mb.crba();
+        self.mb.bias(qd);
+        self.mb.clear_fext();
+        self.mb.apply_gravity_buoyancy();
+        self.apply_base_gravity();
+        let mut pw = [0.0; NWORK];
+
+        // Water: uniform current input + gust + wave.
+        let (gv, ga) = self.gust.kinematics(t);
+        let water = WaterEval { uniform_v: self.inputs.current + gv, uniform_a: ga, wave: self.wave, k: self.k_wave };
+        let (pd, pf) = self.mb.apply_hydrodynamics(t, &water);
+        pw[Work::HydroDrag as usize] += pd;
+        pw[Work::FroudeKrylov as usize] += pf;
+
+        // External wrenches at mid-link.
+        for a in 0..na {
+            for k in 0..self.mb.arms[a].n() {
+                let w = self.inputs.wrench[a][k];
+                if w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0 {
+                    continue;
+                }
+                let i = self.mb.body(a, k);
+                let pm = self.mb.p0[i] + self.mb.ax[i] * (0.5 * self.mb.arms[a].links[k].length);
+                let f = V2::new(w.fy, w.fz);
+                let m_phi = -w.mx;
+                pw[Work::External as usize] += self.mb.apply_point_force(i, pm, f);
+                self.mb.fext[i][0] += m_phi;
+                pw[Work::External as usize] += m_phi * self.mb.v[i][0];
+            }
+        }
+
+        // Contact at each tip.
+        let vs = self.surface.velocity();
+        let (ns, ts) = (self.surface.normal(), self.surface.tangent());
+        for a in 0..na {
+            let tip = self.mb.tip(a);
+            let vt = self.mb.tip_velocity(a);
+            let c = self.surface.contact(t, tip, vt);
+            if c.in_contact {
+                let i = self.mb.tip_body(a);
+                self.mb.apply_point_force(i, tip, c.force);
+                let k = self.surface.stiffness;
+                pw[Work::ContactDamping as usize] += -(c.f_n - k * c.penetration) * c.penetration_rate;
+                pw[Work::ContactFriction as usize] += c.f_t * c.slip;
+                pw[Work::Surface as usize] += c.f_n * ns.dot(&vs) + c.f_t * ts.dot(&vs);
+            }
+            self.contact[a] = c;
+        }
+
+        // Floating-base hydrodynamics: quadratic + linear drag in the vehicle frame relative
+        // to the water at the base centre, Froude-Krylov + added-mass flow-acceleration force.
+        if self.mode == BaseMode::Floating && self.mb.fluid.water {
+            let b = V2::new(self.mb.pose.y, self.mb.pose.z);
+            let vb = point_velocity(&self.mb.v[2], b);
+            let w = self.mb.v[2][0];
+            let r = self.base_rot();
+            let vr = r.transpose() * (vb - water.velocity(t, b));
+            let fp = &self.floating;
+            let fl = V2::new(
+                -(fp.drag_linear[0] * vr.x + fp.drag_quadratic[0] * vr.x.abs() * vr.x),
+                -(fp.drag_linear[1] * vr.y + fp.drag_quadratic[1] * vr.y.abs() * vr.y),
+            );
+            let m = -(fp.drag_linear[2] * w + fp.drag_quadratic[2] * w.abs() * w);
+            let du = water.acceleration(t, b);
+            let ffk = du * (self.mb.fluid.rho * self.floating_volume)
+                + r * Matrix2::new(fp.added[0], 0.0, 0.0, fp.added[1]) * (r.transpose() * du);
+            let f = r * fl + ffk;
+            pw[Work::BaseHydro as usize] += self.mb.apply_point_force(2, b, f);
+            self.mb.fext[2][0] += m;
+            pw[Work::BaseHydro as usize] += m * w;
+        }
+
+        // Generalised forces: external spatial forces projected on the joint axes...
+        let (dq, rest) = dx.split_at_mut(nq);
+        let (qdd, rest) = rest.split_at_mut(nq);
+        dq.copy_from_slice(qd);
+        qdd.iter_mut().for_each(|v| *v = 0.0);
+        self.mb.project_fext(qdd);
+        // ... plus joint-space actuators, friction and foundation.
+        for a in 0..na {
+            let off = self.mb.arm_offset(a);
+            for (k, l) in self.mb.arms[a].links.iter().enumerate() {
+                let i = off + k;
+                let tau = self.inputs.tau[a][k];
+                let w = qd[i];
+                let fr = -(l.joint_viscous * w + l.joint_coulomb * (w / l.joint_coulomb_eps).tanh());
+                qdd[i] += tau + fr;
+                pw[Work::Actuators as usize] += tau * w;
+                pw[Work::JointFriction as usize] += fr * w;
+            }
+        }
+        if self.mode == BaseMode::PassiveFoundation {
+            for i in 0..3 {
+                let fs = -self.foundation.stiffness[i] * (q[i] - self.rest[i]) + self.preload[i];
+                let fd = -self.foundation.damping[i] * qd[i];
+                qdd[i] += fs + fd;
+                pw[Work::FoundationDamping as usize] += fd * qd[i];
+            }
+        }
+        for i in 0..nq {
+            qdd[i] -= self.mb.c[i];
+        }
+        self.mb.solve_mass(qdd).map_err(RhsError::new)?;
+
+        // Sensor filters.
+        let (sens, works) = rest.split_at_mut(2 * na);
+        let ys = &x[2 * nq..2 * nq + 2 * na];
+        for a in 0..na {
+            if self.sensor_omega > 0.0 {
+                sens[2 * a] = self.sensor_omega * (self.contact[a].f_n - ys[2 * a]);
+                sens[2 * a + 1] = self.sensor_omega * (self.contact[a].f_t - ys[2 * a + 1]);
+            } else {
+                sens[2 * a] = 0.0;
+                sens[2 * a + 1] = 0.0;
+            }
+        }
+        works.copy_from_slice(&pw);
+        if dx.iter().any(|v| !v.is_finite()) {
+            return Err(RhsError::new("non-finite derivative"));
+        }
+        Ok(())
+    }
+}
+
+impl OdeSystem for PlantSystem {
+    fn dim(&self) -> usize {
+        self.dim
+    }
+    fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError> {
+        self.eval(t, x, dxdt)
+    }
+}
+
+/// Plain-data snapshot of the whole mutable plant state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantSnapshot {
+    pub time: f64,
+    pub x: Vec<f64>,
+    pub warm_start: [f64; 2],
+    pub rng_state: u64,
+    /// Last noise samples per arm (n, t).
+    pub noise: Vec<f64>,
+    pub initial_energy: f64,
+    pub inputs: PlantInputs,
+}
+
+impl PlantSnapshot {
+    /// Flatten to plain `f64` and `u64` arrays (for an FMI serialisation).
+    pub fn to_vecs(&self) -> (Vec<f64>, Vec<u64>) {
+        let mut f = vec![self.time, self.initial_energy, self.warm_start[0], self.warm_start[1]];
+        f.extend_from_slice(&self.x);
+        f.extend_from_slice(&self.noise);
+        for t in &self.inputs.tau {
+            f.extend_from_slice(t);
+        }
+        f.push(self.inputs.current.x);
+        f.push(self.inputs.current.y);
+        for ws in &self.inputs.wrench {
+            for w in ws {
+                f.extend_from_slice(&[w.fy, w.fz, w.mx]);
+            }
+        }
+        (f, vec![1, self.rng_state, self.x.len() as u64, self.noise.len() as u64])
+    }
+}
+
+/// The plant.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    params: PlantParams,
+    sys: PlantSystem,
+    ode: Dopri5,
+    x: Vec<f64>,
+    x_backup: Vec<f64>,
+    scratch: Vec<f64>,
+    time: f64,
+    rng: SplitMix64,
+    noise: Vec<f64>,
+    e0: f64,
+    out: PlantOutputs,
+}
+
+fn finite(v: f64, what: &str) -> Result<(), PlantError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(PlantError::InvalidParameter(format!("{what} must be finite")))
+    }
+}
+
+fn positive(v: f64, what: &str) -> Result<(), PlantError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(PlantError::InvalidParameter(format!("{what} must be finite and > 0 (got {v})")))
+    }
+}
+
+fn validate(p: &PlantParams) -> Result<(), PlantError> {
+    if p.arms.is_empty() {
+        return Err(PlantError::InvalidParameter("at least one arm".into()));
+    }
+    if p.q0.len() != p.arms.len() || p.qd0.len() != p.arms.len() {
+        return Err(PlantError::InvalidParameter("q0/qd0 need one entry per arm".into()));
+    }
+    positive(p.fluid.rho, "rho")?;
+    finite(p.fluid.g, "g")?;
+    if p.fluid.quadrature_points == 0 || p.fluid.quadrature_points > 64 {
+        return Err(PlantError::InvalidParameter("quadrature_points in 1..=64".into()));
+    }
+    for (a, arm) in p.arms.iter().enumerate() {
+        if arm.links.is_empty() {
+            return Err(PlantError::InvalidParameter(format!("arm {a} has no links")));
+        }
+        finite(arm.r, "r")?;
+        finite(arm.beta, "beta")?;
+        if p.q0[a].len() != arm.n() || p.qd0[a].len() != arm.n() {
+            return Err(PlantError::InvalidParameter(format!("arm {a}: q0/qd0 length != links")));
+        }
+        for v in p.q0[a].iter().chain(&p.qd0[a]) {
+            finite(*v, "q0/qd0")?;
+        }
+        for l in &arm.links {
+            positive(l.length, "link length")?;
+            positive(l.diameter, "link diameter")?;
+            positive(l.mass, "link mass")?;
+            positive(l.inertia, "link inertia")?;
+            for (v, n) in [(l.com, "com"), (l.cob, "cob")] {
+                finite(v, n)?;
+            }
+            for (v, n) in [
+                (l.c_a, "C_a"),
+                (l.c_d, "C_d"),
+                (l.c_f, "C_f"),
+                (l.joint_viscous, "joint viscous friction"),
+                (l.joint_coulomb, "joint Coulomb friction"),
+            ] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(PlantError::InvalidParameter(format!("{n} must be finite and >= 0")));
+                }
+            }
+            positive(l.joint_coulomb_eps, "joint Coulomb eps")?;
+        }
+    }
+    let s = &p.surface;
+    for (v, n) in [
+        (s.tilt, "surface tilt"),
+        (s.offset, "surface offset"),
+        (s.velocity_normal, "surface velocity"),
+        (s.velocity_tangential, "surface velocity"),
+    ] {
+        finite(v, n)?;
+    }
+    for (v, n) in [(s.stiffness, "contact stiffness"), (s.hc_damping, "contact damping"), (s.friction, "friction")] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(PlantError::InvalidParameter(format!("{n} must be finite and >= 0")));
+        }
+    }
+    positive(s.friction_eps, "friction eps")?;
+    if !(p.sensor.bandwidth_hz > 0.0) || !p.sensor.noise_std.is_finite() || p.sensor.noise_std < 0.0 {
+        return Err(PlantError::InvalidParameter("sensor bandwidth > 0, noise_std >= 0".into()));
+    }
+    positive(p.rtol, "rtol")?;
+    positive(p.atol, "atol")?;
+    positive(p.h_max, "h_max")?;
+    if !(p.h_min >= 0.0 && p.h_min < p.h_max) {
+        return Err(PlantError::InvalidParameter("0 <= h_min < h_max".into()));
+    }
+    if p.wave.height != 0.0 {
+        positive(p.wave.height, "wave height")?;
+        positive(p.wave.period, "wave period")?;
+        if !(p.wave.depth > 0.0) {
+            return Err(PlantError::InvalidParameter("wave depth > 0 (inf = deep)".into()));
+        }
+    }
+    match p.base_mode {
+        BaseMode::Fixed => {}
+        BaseMode::PassiveFoundation => {
+            let f = &p.foundation;
+            positive(f.mass, "foundation mass")?;
+            positive(f.inertia, "foundation inertia")?;
+            for i in 0..3 {
+                if !(f.stiffness[i] >= 0.0 && f.damping[i] >= 0.0 && f.stiffness[i].is_finite() && f.damping[i].is_finite()) {
+                    return Err(PlantError::InvalidParameter("foundation stiffness/damping >= 0".into()));
+                }
+            }
+        }
+        BaseMode::Floating => {
+            let f = &p.floating;
+            positive(f.mass, "floating mass")?;
+            positive(f.inertia, "floating inertia")?;
+        }
+    }
+    Ok(())
+}
+
+impl Plant {
+    /// Build a plant in its initial state (t = 0).
+    pub fn new(params: PlantParams) -> Result<Self, PlantError> {
+        validate(&params)?;
+        let p = &params;
+        let base = match p.base_mode {
+            BaseMode::Fixed => BaseDofs::Fixed(p.base_pose),
+            BaseMode::PassiveFoundation => BaseDofs::Planar(BaseInertia {
+                mass: p.foundation.mass,
+                inertia: p.foundation.inertia,
+                added: [0.0; 3],
+            }),
+            BaseMode::Floating => BaseDofs::Planar(BaseInertia {
+                mass: p.floating.mass,
+                inertia: p.floating.inertia,
+                added: if p.fluid.water { p.floating.added } else { [0.0; 3] },
+            }),
+        };
+        let mb = Multibody::new(base, p.arms.clone(), p.fluid);
+        let nq = mb.nq();
+        let na = p.arms.len();
+        let dim = 2 * nq + 2 * na + NWORK;
+        let link_mass: f64 = p.arms.iter().flat_map(|a| a.links.iter()).map(|l| l.mass).sum();
+        let link_vol: f64 = p.arms.iter().flat_map(|a| a.links.iter()).map(|l| l.volume()).sum();
+        let floating_volume = p.floating.volume.unwrap_or((p.floating.mass + link_mass) / p.fluid.rho - link_vol);
+        let inputs = PlantInputs {
+            tau: p.arms.iter().map(|a| vec![0.0; a.n()]).collect(),
+            current: Vector2::zeros(),
+            wrench: p.arms.iter().map(|a| vec![ExternalWrench::default(); a.n()]).collect(),
+        };
+        let mut sys = PlantSystem {
+            mb,
+            mode: p.base_mode,
+            foundation: p.foundation,
+            floating: p.floating,
+            floating_volume,
+            surface: p.surface,
+            sensor_omega: p.sensor.omega(),
+            wave: p.wave,
+            k_wave: if p.wave.height != 0.0 { AiryWave { g: p.fluid.g, ..p.wave }.wave_number() } else { 0.0 },
+            gust: p.gust,
+            inputs,
+            preload: [0.0; 3],
+            rest: [0.0; 3],
+            contact: vec![ContactState::default(); na],
+            dim,
+        };
+        sys.wave.g = p.fluid.g;
+        let mut x = vec![0.0; dim];
+        let nb = sys.mb.nbase();
+        if nb == 3 {
+            x[0] = p.base_pose.y;
+            x[1] = p.base_pose.z;
+            x[2] = p.base_pose.psi;
+            sys.rest = [p.base_pose.y, p.base_pose.z, p.base_pose.psi];
+        }
+        for a in 0..na {
+            let off = sys.mb.arm_offset(a);
+            for k in 0..p.arms[a].n() {
+                x[off + k] = p.q0[a][k];
+                x[nq + off + k] = p.qd0[a][k];
+            }
+        }
+        // Foundation preload: the springs carry the initial weight (minus buoyancy) so that
+        // the base starts in equilibrium.
+        if p.base_mode == BaseMode::PassiveFoundation {
+            let (q, rest) = x.split_at(nq);
+            sys.mb.update(q, &vec![0.0; nq]);
+            let _ = rest;
+            sys.mb.clear_fext();
+            sys.mb.apply_gravity_buoyancy();
+            sys.apply_base_gravity();
+            let mut qg = vec![0.0; nq];
+            sys.mb.project_fext(&mut qg);
+            sys.preload = [-qg[0], -qg[1], -qg[2]];
+        }
+        let tol = Tolerances { rtol: p.rtol, atol: p.atol, h_max: p.h_max, h_min: p.h_min, max_steps: p.max_steps };
+        let ode = Dopri5::new(dim, tol);
+        let mut plant = Plant {
+            sys,
+            ode,
+            x_backup: x.clone(),
+            scratch: vec![0.0; dim],
+            x,
+            time: 0.0,
+            rng: SplitMix64::new(p.sensor.seed),
+            noise: vec![0.0; 2 * na],
+            e0: 0.0,
+            out: PlantOutputs::default(),
+            params,
+        };
+        // Initial contact and sensor state.
+        plant.evaluate().map_err(|e| PlantError::InvalidParameter(format!("initial state: {e}")))?;
+        for a in 0..na {
+            plant.x[2 * nq + 2 * a] = plant.sys.contact[a].f_n;
+            plant.x[2 * nq + 2 * a + 1] = plant.sys.contact[a].f_t;
+        }
+        plant.draw_noise();
+        plant.evaluate().map_err(|e| PlantError::InvalidParameter(format!("initial state: {e}")))?;
+        plant.e0 = plant.out.energy.total;
+        plant.evaluate().map_err(|e| PlantError::InvalidParameter(format!("initial state: {e}")))?;
+        Ok(plant)
+    }
+
+    /// Parameters the plant was built with.
+    pub fn params(&self) -> &PlantParams {
+        &self.params
+    }
+
+    /// Current time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Current inputs.
+    pub fn inputs(&self) -> &PlantInputs {
+        &self.sys.inputs
+    }
+
+    /// Mutable inputs (held over the next `step`).
+    pub fn inputs_mut(&mut self) -> &mut PlantInputs {
+        &mut self.sys.inputs
+    }
+
+    /// Set the joint torques of arm `a`.
+    pub fn set_torques(&mut self, a: usize, tau: &[f64]) -> Result<(), PlantError> {
+        let t = self.sys.inputs.tau.get_mut(a).ok_or_else(|| PlantError::InvalidInput(format!("no arm {a}")))?;
+        if t.len() != tau.len() {
+            return Err(PlantError::InvalidInput(format!("arm {a} has {} joints", t.len())));
+        }
+        t.copy_from_slice(tau);
+        Ok(())
+    }
+
+    /// Outputs at the current time.
+    pub fn outputs(&self) -> &PlantOutputs {
+        &self.out
+    }
+
+    /// The raw state vector (layout in the module docs).
+    pub fn state(&self) -> &[f64] {
+        &self.x
+    }
+
+    /// Number of generalised coordinates.
+    pub fn nq(&self) -> usize {
+        self.sys.mb.nq()
+    }
+
+    /// Integrator statistics-free warm start (the next internal step size).
+    pub fn warm_start(&self) -> WarmStart {
+        self.ode.warm_start()
+    }
+
+    fn check_inputs(&self) -> Result<(), PlantError> {
+        let i = &self.sys.inputs;
+        for (a, arm) in self.params.arms.iter().enumerate() {
+            if i.tau.len() <= a || i.tau[a].len() != arm.n() || i.wrench.len() <= a || i.wrench[a].len() != arm.n() {
+                return Err(PlantError::InvalidInput(format!("arm {a}: inputs sized wrongly")));
+            }
+        }
+        let bad = i.tau.iter().flatten().any(|v| !v.is_finite())
+            || !i.current.x.is_finite()
+            || !i.current.y.is_finite()
+            || i.wrench.iter().flatten().any(|w| !(w.fy.is_finite() && w.fz.is_finite() && w.mx.is_finite()));
+        if bad {
+            return Err(PlantError::InvalidInput("non-finite input".into()));
+        }
+        Ok(())
+    }
+
+    /// Advance from `t` to `t + h` with the inputs held constant. On error the state is left
+    /// unchanged (at `t`).
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), PlantError> {
+        if !(t.is_finite() && h.is_finite() && h > 0.0) {
+            return Err(PlantError::InvalidInput(format!("need finite t and h > 0 (t = {t}, h = {h})")));
+        }
+        self.check_inputs()?;
+        self.x_backup.copy_from_slice(&self.x);
+        let warm = self.ode.warm_start();
+        let t1 = t + h;
+        if let Err(e) = self.ode.integrate(&mut self.sys, t, t1, &mut self.x) {
+            self.x.copy_from_slice(&self.x_backup);
+            self.ode.set_warm_start(warm);
+            let _ = self.evaluate();
+            return Err(PlantError::Integration(e));
+        }
+        let t_old = self.time;
+        self.time = t1;
+        self.draw_noise();
+        if let Err(e) = self.evaluate() {
+            self.x.copy_from_slice(&self.x_backup);
+            self.ode.set_warm_start(warm);
+            self.time = t_old;
+            let _ = self.evaluate();
+            return Err(PlantError::Integration(OdeError::Rhs { t: t1, error: RhsError::new(e.to_string()) }));
+        }
+        Ok(())
+    }
+
+    fn draw_noise(&mut self) {
+        let na = self.params.arms.len();
+        for a in 0..na {
+            let (n1, n2) = self.rng.normal_pair();
+            self.noise[2 * a] = n1;
+            self.noise[2 * a + 1] = n2;
+        }
+    }
+
+    /// Recompute the outputs from the state at `self.time`.
+    fn evaluate(&mut self) -> Result<(), PlantError> {
+        let t = self.time;
+        self.sys.eval(t, &self.x, &mut self.scratch).map_err(|e| {
+            PlantError::Integration(OdeError::Rhs { t, error: e })
+        })?;
+        let nq = self.nq();
+        let na = self.params.arms.len();
+        let (q, rest) = self.x.split_at(nq);
+        let qd = &rest[..nq];
+        let sens = &self.x[2 * nq..2 * nq + 2 * na];
+        let works = &self.x[2 * nq + 2 * na..];
+        let out = &mut self.out;
+        out.time = t;
+        out.arms.resize_with(na, ArmOutputs::default);
+        let ideal = self.params.sensor.is_ideal_filter();
+        let sp = &self.params.sensor;
+        for a in 0..na {
+            let off = self.sys.mb.arm_offset(a);
+            let n = self.params.arms[a].n();
+            let ao = &mut out.arms[a];
+            ao.q.clear();
+            ao.q.extend_from_slice(&q[off..off + n]);
+            ao.qd.clear();
+            ao.qd.extend_from_slice(&qd[off..off + n]);
+            ao.tip = self.sys.mb.tip(a);
+            ao.tip_velocity = self.sys.mb.tip_velocity(a);
+            ao.contact = self.sys.contact[a];
+            let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
+            ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
+            ao.sensor_f_t = ft + sp.bias_t + sp.noise_std * self.noise[2 * a + 1];
+        }
+        out.base_pose = self.sys.mb.pose;
+        out.base_velocity = if self.sys.mb.nbase() == 3 { [qd[0], qd[1], qd[2]] } else { [0.0; 3] };
+        let e = &mut out.energy;
+        e.kinetic = self.sys.mb.kinetic_energy(qd);
+        e.potential_gravity_buoyancy = self.sys.mb.link_potential() + self.sys.base_potential();
+        e.spring_contact = self.sys.contact_energy();
+        e.spring_foundation = self.sys.foundation_energy(q);
+        e.total = e.kinetic + e.potential_gravity_buoyancy + e.spring_contact + e.spring_foundation;
+        e.works.copy_from_slice(works);
+        e.work_total = works.iter().sum();
+        e.initial_total = self.e0;
+        e.residual = e.total - self.e0 - e.work_total;
+        Ok(())
+    }
+
+    /// Export the whole mutable state.
+    pub fn save(&self) -> PlantSnapshot {
+        PlantSnapshot {
+            time: self.time,
+            x: self.x.clone(),
+            warm_start: self.ode.warm_start().to_array(),
+            rng_state: self.rng.state,
+            noise: self.noise.clone(),
+            initial_energy: self.e0,
+            inputs: self.sys.inputs.clone(),
+        }
+    }
+
+    /// Import a state saved by [`Plant::save`] from a plant with the same parameters; the
+    /// plant then continues bit-identically.
+    pub fn restore(&mut self, s: &PlantSnapshot) -> Result<(), PlantError> {
+        if s.x.len() != self.x.len() || s.noise.len() != self.noise.len() {
+            return Err(PlantError::Snapshot("state size does not match these parameters".into()));
+        }
+        if s.inputs.tau.len() != self.sys.inputs.tau.len() || s.inputs.wrench.len() != self.sys.inputs.wrench.len() {
+            return Err(PlantError::Snapshot("input size does not match".into()));
+        }
+        if s.x.iter().any(|v| !v.is_finite()) || !s.time.is_finite() {
+            return Err(PlantError::Snapshot("non-finite state".into()));
+        }
+        self.time = s.time;
+        self.x.copy_from_slice(&s.x);
+        self.ode.set_warm_start(WarmStart::from_array(s.warm_start));
+        self.rng.state = s.rng_state;
+        self.noise.copy_from_slice(&s.noise);
+        self.e0 = s.initial_energy;
+        self.sys.inputs = s.inputs.clone();
+        self.check_inputs().map_err(|e| PlantError::Snapshot(e.to_string()))?;
+        self.evaluate()
+    }
+}

@@ -1,0 +1,216 @@
+//! Water kinematics: uniform current, linear (Airy) waves with depth decay, and a
+//! parameterised current gust.
+//!
+//! Frame: Y horizontal, Z vertical up; waves propagate along +Y (or -Y).
+//! Airy theory: Dean & Dalrymple, *Water Wave Mechanics for Engineers and Scientists*,
+//! Ch. 3-4; DNV-RP-C205 (2021) Sec. 3.2. With wave amplitude `a = H/2`, angular frequency
+//! `omega = 2 pi / T`, wave number `k` from the dispersion relation
+//! `omega^2 = g k tanh(k d)` (deep water: `omega^2 = g k`), phase `theta = k s - omega t`
+//! (s = position along the propagation direction) and `zeta = z - z_surface <= 0`:
+//!
+//! * `u_s = a omega cosh(k (zeta + d)) / sinh(k d) cos(theta)`
+//! * `u_z = a omega sinh(k (zeta + d)) / sinh(k d) sin(theta)`
+//!
+//! and the local accelerations are their time derivatives. Both decay like `exp(k zeta)` in deep water.
+
+use nalgebra::Vector2;
+
+/// A water velocity field (world frame, components (Y, Z)).
+pub trait WaterField {
+    /// Water velocity at time `t`, point `p` = (y, z).
+    fn velocity(&self, t: f64, p: Vector2<f64>) -> Vector2<f64>;
+    /// Local water acceleration du/dt at time `t`, point `p` (used for the Froude-Krylov force).
+    fn acceleration(&self, _t: f64, _p: Vector2<f64>) -> Vector2<f64> {
+        Vector2::zeros()
+    }
+}
+
+/// Still water.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StillWater;
+impl WaterField for StillWater {
+    fn velocity(&self, _t: f64, _p: Vector2<f64>) -> Vector2<f64> {
+        Vector2::zeros()
+    }
+}
+
+/// A uniform, steady current.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct UniformCurrent(pub Vector2<f64>);
+impl WaterField for UniformCurrent {
+    fn velocity(&self, _t: f64, _p: Vector2<f64>) -> Vector2<f64> {
+        self.0
+    }
+}
+
+/// Linear Airy wave parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AiryWave {
+    /// Wave height H (crest to trough), m. 0 disables the waves.
+    pub height: f64,
+    /// Wave period T, s.
+    pub period: f64,
+    /// +1: propagates towards +Y, -1: towards -Y.
+    pub direction: f64,
+    /// Mean water depth d, m (`f64::INFINITY` = deep water dispersion).
+    pub depth: f64,
+    /// Z of the mean free surface in the world frame, m.
+    pub surface_z: f64,
+    /// Phase offset, rad.
+    pub phase: f64,
+    /// Gravity, m/s^2 (for the dispersion relation).
+    pub g: f64,
+}
+
+impl Default for AiryWave {
+    /// Waves off (H = 0); when enabled: T = 6 s, 50 m depth, mean surface 10 m above the base.
+    fn default() -> Self {
+        AiryWave { height: 0.0, period: 6.0, direction: 1.0, depth: 50.0, surface_z: 10.0, phase: 0.0, g: 9.81 }
+    }
+}
+
+impl AiryWave {
+    /// Angular frequency omega = 2 pi / T.
+    pub fn omega(&self) -> f64 {
+        2.0 * std::f64::consts::PI / self.period
+    }
+
+    /// Wave number k solving omega^2 = g k tanh(k d) (Newton iteration from the deep-water
+    /// value; deep water when `depth` is infinite).
+    pub fn wave_number(&self) -> f64 {
+        let w2 = self.omega().powi(2);
+        let k_deep = w2 / self.g;
+        if !self.depth.is_finite() {
+            return k_deep;
+        }
+        let d = self.depth;
+        // Start from the shallow-water guess if it is smaller, which keeps Newton monotone.
+        let mut k = k_deep.max(self.omega() / (self.g * d).sqrt());
+        for _ in 0..60 {
+            let th = (k * d).tanh();
+            let f = self.g * k * th - w2;
+            let df = self.g * th + self.g * k * d * (1.0 - th * th);
+            let dk = f / df;
+            k -= dk;
+            if dk.abs() <= 1e-15 * k {
+                break;
+            }
+        }
+        k
+    }
+
+    /// (cosh(k(zeta+d))/sinh(kd), sinh(k(zeta+d))/sinh(kd)), evaluated without overflow.
+    fn depth_factors(&self, k: f64, zeta: f64) -> (f64, f64) {
+        let zeta = zeta.min(0.0);
+        if !self.depth.is_finite() {
+            let e = (k * zeta).exp();
+            return (e, e);
+        }
+        let d = self.depth;
+        let zz = (zeta + d).max(0.0); // at or above the bed
+        // cosh(k zz)/sinh(k d) = (e^{k(zz-d)} + e^{-k(zz+d)}) / (1 - e^{-2kd})
+        let den = 1.0 - (-2.0 * k * d).exp();
+        let a = (k * (zz - d)).exp();
+        let b = (-k * (zz + d)).exp();
+        ((a + b) / den, (a - b) / den)
+    }
+
+    /// Velocity and local acceleration at (t, p).
+    pub fn kinematics(&self, t: f64, p: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+        if self.height == 0.0 {
+            return (Vector2::zeros(), Vector2::zeros());
+        }
+        self.kinematics_with_k(self.wave_number(), t, p)
+    }
+
+    /// As [`AiryWave::kinematics`] with a precomputed wave number `k` (hot loop).
+    pub fn kinematics_with_k(&self, k: f64, t: f64, p: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+        if self.height == 0.0 {
+            return (Vector2::zeros(), Vector2::zeros());
+        }
+        let w = self.omega();
+        let a = 0.5 * self.height;
+        let s = self.direction.signum() * p.x;
+        let th = k * s - w * t + self.phase;
+        let (ch, sh) = self.depth_factors(k, p.y - self.surface_z);
+        let (sn, cs) = th.sin_cos();
+        let us = a * w * ch * cs;
+        let uz = a * w * sh * sn;
+        let as_ = a * w * w * ch * sn;
+        let az = -a * w * w * sh * cs;
+        let dir = self.direction.signum();
+        (Vector2::new(dir * us, uz), Vector2::new(dir * as_, az))
+    }
+}
+
+/// A current gust: speed ramps up with a raised cosine over `ramp` seconds from `onset`,
+/// holds, and ramps down over `ramp` seconds ending at `onset + duration`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gust {
+    /// Onset time, s.
+    pub onset: f64,
+    /// Duration (onset to end of the down-ramp), s.
+    pub duration: f64,
+    /// Peak speed, m/s (0 disables).
+    pub speed: f64,
+    /// Direction angle in the Y-Z plane measured from +Y towards +Z, rad.
+    pub direction: f64,
+    /// Ramp time, s (clamped to half the duration).
+    pub ramp: f64,
+}
+
+impl Default for Gust {
+    /// Brief, Table 2 scenario: 0.5 m/s for 0.5 s from t = 3 s, horizontal (+Y), 50 ms ramps.
+    fn default() -> Self {
+        Gust { onset: 3.0, duration: 0.5, speed: 0.5, direction: 0.0, ramp: 0.05 }
+    }
+}
+
+impl Gust {
+    /// Shape factor w(t) in [0, 1] and its time derivative.
+    pub fn shape(&self, t: f64) -> (f64, f64) {
+        if self.speed == 0.0 || self.duration <= 0.0 {
+            return (0.0, 0.0);
+        }
+        let tr = self.ramp.clamp(0.0, 0.5 * self.duration);
+        let t0 = self.onset;
+        let t3 = self.onset + self.duration;
+        if t <= t0 || t >= t3 {
+            return (0.0, 0.0);
+        }
+        let pi = std::f64::consts::PI;
+        if tr > 0.0 && t < t0 + tr {
+            let x = (t - t0) / tr;
+            (0.5 - 0.5 * (pi * x).cos(), 0.5 * pi / tr * (pi * x).sin())
+        } else if tr > 0.0 && t > t3 - tr {
+            let x = (t3 - t) / tr;
+            (0.5 - 0.5 * (pi * x).cos(), -0.5 * pi / tr * (pi * x).sin())
+        } else {
+            (1.0, 0.0)
+        }
+    }
+
+    /// Gust velocity and acceleration at time t (uniform in space).
+    pub fn kinematics(&self, t: f64) -> (Vector2<f64>, Vector2<f64>) {
+        let (w, dw) = self.shape(t);
+        let e = Vector2::new(self.direction.cos(), self.direction.sin());
+        (e * (self.speed * w), e * (self.speed * dw))
+    }
+}
+
+/// Total water field: uniform current (held constant, e.g. an input) + gust + Airy wave.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Water {
+    pub current: Vector2<f64>,
+    pub gust: Gust,
+    pub wave: AiryWave,
+}
+
+impl WaterField for Water {
+    fn velocity(&self, t: f64, p: Vector2<f64>) -> Vector2<f64> {
+        self.current + self.gust.kinematics(t).0 + self.wave.kinematics(t, p).0
+    }
+    fn acceleration(&self, t: f64, p: Vector2<f64>) -> Vector2<f64> {
+        self.gust.kinematics(t).1 + self.wave.kinematics(t, p).1
+    }
+}
