@@ -396,7 +396,7 @@ impl<M: NominalModel> Controller<M> {
         let f_t = a.force_tangential;
 
         // Contact detection with hysteresis and release time.
-        let rp = &prm.reference;
+        let rp = &prm.reference[i];
         if f_n >= rp.contact_on_force {
             st.in_contact = true;
             st.below_time = 0.0;

@@ -229,7 +229,9 @@ pub struct ControllerParams {
     /// Conventional or hybrid (default hybrid).
     pub mode: Mode,
     pub surface: SurfaceParams,
-    pub reference: ReferenceParams,
+    /// Reference generator per arm (index 0 left, 1 right); both default to
+    /// [`ReferenceParams::default`]. See [`ControllerParams::set_reference`].
+    pub reference: [ReferenceParams; 2],
     pub impedance: ImpedanceParams,
     pub hybrid: HybridParams,
     pub boundaries: BoundaryParams,
@@ -248,7 +250,7 @@ impl Default for ControllerParams {
         ControllerParams {
             mode: Mode::Hybrid,
             surface: SurfaceParams::default(),
-            reference: ReferenceParams::default(),
+            reference: [ReferenceParams::default(), ReferenceParams::default()],
             impedance: ImpedanceParams::default(),
             hybrid: HybridParams::default(),
             boundaries: BoundaryParams::default(),
@@ -277,11 +279,18 @@ impl ControllerParams {
         ControllerParams { impedance: ImpedanceParams::paper(), ..Self::default() }
     }
 
+    /// Use the same reference parameters for both arms.
+    pub fn set_reference(&mut self, r: ReferenceParams) {
+        self.reference = [r.clone(), r];
+    }
+
     /// Check every parameter (finite, signs, hysteresis order, ...).
     pub fn validate(&self) -> Result<(), ParamError> {
         let e = |s: String| ParamError(s);
         self.surface.validate().map_err(e)?;
-        self.reference.validate().map_err(e)?;
+        for r in &self.reference {
+            r.validate().map_err(e)?;
+        }
         self.boundaries.validate().map_err(e)?;
         self.hybrid.force_pid.validate("hybrid.force_pid").map_err(e)?;
         self.hybrid.tangential_pid.validate("hybrid.tangential_pid").map_err(e)?;
