@@ -1,0 +1,1097 @@
+//! One FMU instance: the FMI 2.0 Co-Simulation state machine (standard section 4.2.4),
+//! argument checks, logging and FMU states. Every `pub unsafe fn` here is the body of one
+//! exported C function; [`crate::export_fmu`] generates the `extern "C"` wrappers.
+#![allow(non_upper_case_globals)]
+
+use crate::interface::{Interface, LOG_CATEGORIES};
+use crate::model::{Experiment, FmuModel, StepFailure};
+use crate::snapshot::{self, StateError, StateReader, StateWriter};
+use crate::variables::{BaseType, TypeSpec, ValueStore, VariableSpec};
+use hydroarm_fmi2_abi::*;
+use std::any::TypeId;
+use std::ffi::{c_char, CStr, CString};
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::sync::Mutex;
+
+/// States of the Co-Simulation state machine. `StepInProgress` and `StepCanceled` cannot
+/// occur: `fmi2DoStep` is synchronous (`canRunAsynchronuously="false"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Phase {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+    Fatal,
+}
+
+impl Phase {
+    fn code(self) -> u8 {
+        self as u8
+    }
+    fn from_code(b: u8) -> Option<Phase> {
+        use Phase::*;
+        [Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal].get(b as usize).copied()
+    }
+}
+
+use Phase::*;
+
+/// Phases in which each function may be called (standard section 4.2.4, state table).
+pub mod allowed {
+    use super::Phase::{self, *};
+    pub const SETUP_EXPERIMENT: &[Phase] = &[Instantiated];
+    pub const ENTER_INITIALIZATION_MODE: &[Phase] = &[Instantiated];
+    pub const EXIT_INITIALIZATION_MODE: &[Phase] = &[InitializationMode];
+    pub const TERMINATE: &[Phase] = &[StepComplete, StepFailed];
+    pub const GET: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const SET: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+    pub const FMU_STATE: &[Phase] = &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const DIRECTIONAL_DERIVATIVE: &[Phase] = &[InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const SET_INPUT_DERIVATIVES: &[Phase] = &[Instantiated, InitializationMode, StepComplete];
+    pub const GET_OUTPUT_DERIVATIVES: &[Phase] = &[StepComplete, StepFailed, Terminated, Error];
+    pub const DO_STEP: &[Phase] = &[StepComplete];
+    pub const GET_STATUS: &[Phase] = &[StepComplete, StepFailed, Terminated];
+    pub const RESET: &[Phase] = &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error];
+    pub const ANY: &[Phase] = &[Instantiated, InitializationMode, StepComplete, StepFailed, Terminated, Error, Fatal];
+}
+
+/// Addresses of live instances and FMU states: a pointer not in here is never dereferenced,
+/// so a stale, freed or foreign pointer gets `fmi2Error` instead of undefined behaviour.
+/// Instances are registered with their model type, states with their owning instance.
+static LIVE_INSTANCES: Mutex<Vec<(usize, TypeId)>> = Mutex::new(Vec::new());
+static LIVE_STATES: Mutex<Vec<(usize, usize)>> = Mutex::new(Vec::new());
+
+fn registry<T>(m: &'static Mutex<T>) -> std::sync::MutexGuard<'static, T> {
+    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// A saved FMU state (`fmi2FMUstate` points at one of these).
+#[derive(Clone)]
+pub struct Snapshot<M> {
+    phase: Phase,
+    time: f64,
+    experiment: Experiment,
+    values: ValueStore,
+    model: Option<M>,
+    parameters_dirty: bool,
+}
+
+/// The data behind an `fmi2Component`.
+pub struct Instance<M: FmuModel> {
+    name: CString,
+    environment: fmi2ComponentEnvironment,
+    logger: fmi2CallbackLogger,
+    logging_on: bool,
+    categories: Vec<bool>,
+    phase: Phase,
+    time: f64,
+    experiment: Experiment,
+    values: ValueStore,
+    model: Option<M>,
+    /// A parameter changed since the model was built (before initialization ends).
+    parameters_dirty: bool,
+    /// Owned strings handed out by `fmi2GetString`, valid until the next call.
+    string_buffer: Vec<CString>,
+}
+
+type Result<T> = std::result::Result<T, Failure>;
+
+/// A rejected call: the status to return and the message to log.
+pub struct Failure {
+    status: fmi2Status,
+    message: String,
+}
+
+fn error<T>(message: impl Into<String>) -> Result<T> {
+    Err(Failure { status: fmi2Error, message: message.into() })
+}
+
+impl<M: FmuModel> Instance<M> {
+    fn iface() -> &'static Interface {
+        M::interface()
+    }
+
+    /// Emit a message through the master's logger. Error and fatal messages are always
+    /// emitted; others only with logging on and their category enabled.
+    pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
+        let Some(logger) = self.logger else { return };
+        let always = status == fmi2Error || status == fmi2Fatal;
+        let enabled = self.logging_on
+            && Self::iface().log_category(category).is_some_and(|i| self.categories.get(i).copied().unwrap_or(false));
+        if !(always || enabled) {
+            return;
+        }
+        let category = CString::new(category).unwrap_or_default();
+        let message = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+        // SAFETY: the logger comes from the master's callback struct; all strings are
+        // NUL-terminated and outlive the call; no varargs are passed and `%` is escaped.
+        unsafe { logger(self.environment, self.name.as_ptr(), status, category.as_ptr(), message.as_ptr()) };
+    }
+
+    fn log_call(&self, text: impl FnOnce() -> String) {
+        if self.logging_on && self.categories.get(Self::iface().log_category("logCalls").unwrap()).copied().unwrap_or(false) {
+            self.log(fmi2OK, "logCalls", &text());
+        }
+    }
+
+    fn check_phase(&self, function: &str, allowed: &[Phase]) -> Result<()> {
+        if allowed.contains(&self.phase) {
+            Ok(())
+        } else if self.phase == Fatal {
+            Err(Failure { status: fmi2Fatal, message: format!("{function}: the instance is in the fatal state") })
+        } else {
+            error(format!("{function} may not be called in state {:?}", self.phase))
+        }
+    }
+
+    fn build_model(&mut self) -> Result<()> {
+        if self.model.is_none() || self.parameters_dirty {
+            match M::initialize(&self.values, &self.experiment) {
+                Ok(m) => {
+                    self.model = Some(m);
+                    self.parameters_dirty = false;
+                }
+                Err(e) => return error(format!("invalid parameters: {e}")),
+            }
+        }
+        Ok(())
+    }
+
+    fn refresh_outputs(&mut self) -> Result<()> {
+        if self.phase == InitializationMode {
+            self.build_model()?;
+        }
+        if let Some(model) = &self.model {
+            model.compute_outputs(self.time, &mut self.values);
+        }
+        Ok(())
+    }
+
+    fn variable(&self, function: &str, vr: fmi2ValueReference, ty: BaseType) -> Result<&'static VariableSpec> {
+        let Some(v) = Self::iface().table.get(vr) else {
+            return error(format!("{function}: unknown value reference {vr}"));
+        };
+        if v.ty.base_type() != ty {
+            return error(format!("{function}: value reference {vr} ({}) is {:?}, not {ty:?}", v.name, v.ty.base_type()));
+        }
+        Ok(v)
+    }
+
+    fn check_settable(&self, function: &str, vr: fmi2ValueReference, v: &VariableSpec) -> Result<()> {
+        let ok = match self.phase {
+            Instantiated | InitializationMode => v.settable_before_initialization(),
+            StepComplete => v.settable_during_simulation(),
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else {
+            error(format!(
+                "{function}: {} (vr {vr}, {:?} {:?}) cannot be set in state {:?}",
+                v.name, v.causality, v.variability, self.phase
+            ))
+        }
+    }
+
+    fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            phase: self.phase,
+            time: self.time,
+            experiment: self.experiment.clone(),
+            values: self.values.clone(),
+            model: self.model.clone(),
+            parameters_dirty: self.parameters_dirty,
+        }
+    }
+
+    fn restore(&mut self, s: &Snapshot<M>) {
+        self.phase = s.phase;
+        self.time = s.time;
+        self.experiment = s.experiment.clone();
+        self.values = s.values.clone();
+        self.model = s.model.clone();
+        self.parameters_dirty = s.parameters_dirty;
+    }
+}
+
+// ---------------------------------------------------------------------------------------
+// Pointer and string helpers.
+
+/// `n` elements at `p`; NULL is accepted only for `n == 0`.
+unsafe fn slice<'a, T>(function: &str, what: &str, p: *const T, n: usize) -> Result<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return error(format!("{function}: {what} is NULL but n = {n}"));
+    }
+    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
+        return error(format!("{function}: n = {n} is impossibly large"));
+    }
+    Ok(std::slice::from_raw_parts(p, n))
+}
+
+unsafe fn slice_mut<'a, T>(function: &str, what: &str, p: *mut T, n: usize) -> Result<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return error(format!("{function}: {what} is NULL but n = {n}"));
+    }
+    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
+        return error(format!("{function}: n = {n} is impossibly large"));
+    }
+    Ok(std::slice::from_raw_parts_mut(p, n))
+}
+
+unsafe fn c_str<'a>(p: *const c_char) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+/// The local folder of an `fmuResourceLocation` URI. Accepts `file:///abs/path`,
+/// `file:/abs/path` and `file://localhost/abs/path`, and percent-decodes (RFC 3986).
+pub fn resource_path(uri: &str) -> std::result::Result<PathBuf, String> {
+    let rest = uri.strip_prefix("file:").ok_or_else(|| format!("{uri:?} is not a file: URI"))?;
+    let path = if let Some(after) = rest.strip_prefix("//") {
+        let slash = after.find('/').ok_or_else(|| format!("{uri:?} has no path"))?;
+        let host = &after[..slash];
+        if !(host.is_empty() || host.eq_ignore_ascii_case("localhost")) {
+            return Err(format!("{uri:?} names a remote host {host:?}"));
+        }
+        &after[slash..]
+    } else if rest.starts_with('/') {
+        rest
+    } else {
+        return Err(format!("{uri:?} is not an absolute file URI"));
+    };
+    let bytes = path.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%' {
+            let hex = bytes.get(i + 1..i + 3).and_then(|h| std::str::from_utf8(h).ok());
+            let byte = hex.and_then(|h| u8::from_str_radix(h, 16).ok()).ok_or_else(|| format!("{uri:?} has a bad percent escape"))?;
+            out.push(byte);
+            i += 3;
+        } else {
+            out.push(bytes[i]);
+            i += 1;
+        }
+    }
+    let decoded = String::from_utf8(out).map_err(|_| format!("{uri:?} decodes to invalid UTF-8"))?;
+    Ok(PathBuf::from(decoded))
+}
+
+fn stderr_note(function: &str, message: &str) {
+    eprintln!("hydroarm FMU: {function}: {message}");
+}
+
+/// Run `body` with panics caught: a panic becomes `on_panic()`, never unwinds into C.
+fn guarded<T>(function: &str, on_panic: T, body: impl FnOnce() -> T) -> T {
+    match catch_unwind(AssertUnwindSafe(body)) {
+        Ok(v) => v,
+        Err(payload) => {
+            let what = payload
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| payload.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown panic".into());
+            stderr_note(function, &format!("internal panic: {what}"));
+            on_panic
+        }
+    }
+}
+
+/// Look up a live instance, run `body` on it, log its failure, and turn panics into
+/// `fmi2Fatal` (the instance then stays in the fatal state).
+unsafe fn with_instance<M: FmuModel>(
+    c: fmi2Component,
+    function: &'static str,
+    allowed: &[Phase],
+    body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status>,
+) -> fmi2Status {
+    let address = c as usize;
+    if c.is_null() || !registry(&LIVE_INSTANCES).contains(&(address, TypeId::of::<M>())) {
+        stderr_note(function, "called with a NULL or unknown fmi2Component");
+        return fmi2Error;
+    }
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the address is registered, so it is a live Box<Instance<M>> of this library.
+        let inst = &mut *(c as *mut Instance<M>);
+        let result = inst.check_phase(function, allowed).and_then(|()| body(inst));
+        match result {
+            Ok(status) => status,
+            Err(Failure { status, message }) => {
+                let category = match status {
+                    fmi2Warning => "logStatusWarning",
+                    fmi2Discard => "logStatusDiscard",
+                    fmi2Fatal => "logStatusFatal",
+                    _ => "logStatusError",
+                };
+                inst.log(status, category, &message);
+                status
+            }
+        }
+    }));
+    outcome.unwrap_or_else(|payload| {
+        let what = payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".into());
+        let _ = catch_unwind(AssertUnwindSafe(|| {
+            let inst = &mut *(c as *mut Instance<M>);
+            inst.phase = Fatal;
+            inst.log(fmi2Fatal, "logStatusFatal", &format!("{function}: internal panic: {what}"));
+        }));
+        fmi2Fatal
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Inquire version numbers, logging (standard 2.1.4, 2.1.5).
+
+pub fn get_types_platform() -> *const c_char {
+    fmi2TypesPlatform.as_ptr().cast()
+}
+
+/// The model description as a C string that lives as long as the library.
+pub fn model_description_c_str<M: FmuModel>() -> *const c_char {
+    static XML: std::sync::OnceLock<CString> = std::sync::OnceLock::new();
+    guarded("hydroarmModelDescription", std::ptr::null(), || {
+        XML.get_or_init(|| {
+            let xml = M::interface().model_description_xml().unwrap_or_else(|e| format!("<!-- error: {e} -->"));
+            CString::new(xml).unwrap_or_default()
+        })
+        .as_ptr()
+    })
+}
+
+pub fn get_version() -> *const c_char {
+    fmi2Version.as_ptr().cast()
+}
+
+pub unsafe fn set_debug_logging<M: FmuModel>(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetDebugLogging", allowed::ANY, |inst| {
+        let names = slice("fmi2SetDebugLogging", "categories", categories, n)?;
+        let mut chosen = Vec::with_capacity(n);
+        for &p in names {
+            let Some(name) = c_str(p) else { return error("fmi2SetDebugLogging: a category is NULL or not UTF-8") };
+            match Instance::<M>::iface().log_category(name) {
+                Some(i) => chosen.push(i),
+                None => {
+                    let known: Vec<_> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    return error(format!("fmi2SetDebugLogging: unknown log category {name:?} (declared: {known:?})"));
+                }
+            }
+        }
+        let on = logging_on != fmi2False;
+        if chosen.is_empty() {
+            inst.categories.iter_mut().for_each(|c| *c = on);
+        } else {
+            chosen.into_iter().for_each(|i| inst.categories[i] = on);
+        }
+        inst.logging_on = inst.categories.iter().any(|&c| c);
+        inst.log_call(|| format!("fmi2SetDebugLogging(loggingOn={logging_on}, nCategories={n})"));
+        Ok(fmi2OK)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Creation and destruction (standard 2.1.5).
+
+pub unsafe fn instantiate<M: FmuModel>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    guarded("fmi2Instantiate", std::ptr::null_mut(), || {
+        if functions.is_null() {
+            stderr_note("fmi2Instantiate", "functions (the callback struct) is NULL");
+            return std::ptr::null_mut();
+        }
+        let callbacks = *functions;
+        let name = c_str(instance_name).unwrap_or("");
+        let early = |message: &str| {
+            match callbacks.logger {
+                Some(logger) => {
+                    let shown = CString::new(if name.is_empty() { "?" } else { name }).unwrap_or_default();
+                    let msg = CString::new(message.replace('%', "%%").replace('\0', " ")).unwrap_or_default();
+                    logger(callbacks.componentEnvironment, shown.as_ptr(), fmi2Error, c"logStatusError".as_ptr(), msg.as_ptr());
+                }
+                None => stderr_note("fmi2Instantiate", message),
+            }
+            std::ptr::null_mut()
+        };
+        if callbacks.logger.is_none() {
+            return early("functions->logger is NULL");
+        }
+        if name.is_empty() {
+            return early("instanceName is NULL, empty or not UTF-8");
+        }
+        let iface = M::interface();
+        if fmu_type != fmi2CoSimulation {
+            return early(&format!(
+                "fmuType is {fmu_type}; {} supports only Co-Simulation (fmi2CoSimulation = 1)",
+                iface.model_identifier
+            ));
+        }
+        match c_str(guid) {
+            Some(g) if g == iface.guid => {}
+            Some(g) => return early(&format!("GUID {g} does not match this FMU's {}", iface.guid)),
+            None => return early("fmuGUID is NULL"),
+        }
+        let resource_dir = match c_str(resource_location) {
+            None if resource_location.is_null() => None,
+            None => return early("fmuResourceLocation is not UTF-8"),
+            Some("") => None,
+            Some(uri) => match resource_path(uri) {
+                Ok(p) => Some(p),
+                Err(e) => return early(&format!("fmuResourceLocation: {e}")),
+            },
+        };
+        let on = logging_on != fmi2False;
+        let inst = Box::new(Instance::<M> {
+            name: CString::new(name).unwrap_or_default(),
+            environment: callbacks.componentEnvironment,
+            logger: callbacks.logger,
+            logging_on: on,
+            categories: vec![on; LOG_CATEGORIES.len()],
+            phase: Instantiated,
+            time: 0.0,
+            experiment: Experiment { resource_dir, ..Experiment::default() },
+            values: iface.table.start_values(),
+            model: None,
+            parameters_dirty: false,
+            string_buffer: Vec::new(),
+        });
+        inst.log_call(|| format!("fmi2Instantiate(instanceName={name:?}, loggingOn={logging_on})"));
+        let ptr = Box::into_raw(inst);
+        registry(&LIVE_INSTANCES).push((ptr as usize, TypeId::of::<M>()));
+        ptr.cast()
+    })
+}
+
+pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
+    guarded("fmi2FreeInstance", (), || {
+        let address = c as usize;
+        let mut live = registry(&LIVE_INSTANCES);
+        let Some(pos) = live.iter().position(|&a| a == (address, TypeId::of::<M>())) else {
+            drop(live);
+            stderr_note("fmi2FreeInstance", "called with a NULL or unknown fmi2Component");
+            return;
+        };
+        live.swap_remove(pos);
+        drop(live);
+        // SAFETY: registered addresses are Box<Instance<M>> pointers, removed exactly once.
+        let inst = Box::from_raw(c as *mut Instance<M>);
+        inst.log_call(|| "fmi2FreeInstance()".into());
+        // Freeing an instance frees every FMU state it handed out (standard 2.1.5).
+        let mut states = registry(&LIVE_STATES);
+        for &(s, _) in states.iter().filter(|&&(_, owner)| owner == address) {
+            drop(Box::from_raw(s as *mut Snapshot<M>));
+        }
+        states.retain(|&(_, owner)| owner != address);
+        drop(states);
+        drop(inst);
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Initialization, termination, reset (standard 2.1.6).
+
+pub unsafe fn setup_experiment<M: FmuModel>(
+    c: fmi2Component,
+    tolerance_defined: fmi2Boolean,
+    tolerance: fmi2Real,
+    start_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetupExperiment", allowed::SETUP_EXPERIMENT, |inst| {
+        inst.log_call(|| {
+            format!("fmi2SetupExperiment(toleranceDefined={tolerance_defined}, tolerance={tolerance}, startTime={start_time}, stopTimeDefined={stop_time_defined}, stopTime={stop_time})")
+        });
+        if !start_time.is_finite() {
+            return error(format!("fmi2SetupExperiment: startTime {start_time} is not finite"));
+        }
+        let tolerance = if tolerance_defined != fmi2False {
+            if !(tolerance.is_finite() && tolerance > 0.0) {
+                return error(format!("fmi2SetupExperiment: tolerance {tolerance} must be positive and finite"));
+            }
+            Some(tolerance)
+        } else {
+            None
+        };
+        let stop = if stop_time_defined != fmi2False {
+            if !(stop_time.is_finite() && stop_time >= start_time) {
+                return error(format!("fmi2SetupExperiment: stopTime {stop_time} must be finite and >= startTime {start_time}"));
+            }
+            Some(stop_time)
+        } else {
+            None
+        };
+        inst.experiment.start_time = start_time;
+        inst.experiment.stop_time = stop;
+        inst.experiment.tolerance = tolerance;
+        inst.time = start_time;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2EnterInitializationMode", allowed::ENTER_INITIALIZATION_MODE, |inst| {
+        inst.log_call(|| "fmi2EnterInitializationMode()".into());
+        inst.phase = InitializationMode;
+        inst.time = inst.experiment.start_time;
+        inst.parameters_dirty = true;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2ExitInitializationMode", allowed::EXIT_INITIALIZATION_MODE, |inst| {
+        inst.log_call(|| "fmi2ExitInitializationMode()".into());
+        inst.refresh_outputs()?;
+        inst.phase = StepComplete;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Terminate", allowed::TERMINATE, |inst| {
+        inst.log_call(|| "fmi2Terminate()".into());
+        inst.phase = Terminated;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Reset", allowed::RESET, |inst| {
+        inst.log_call(|| "fmi2Reset()".into());
+        inst.phase = Instantiated;
+        inst.time = 0.0;
+        inst.experiment = Experiment { resource_dir: inst.experiment.resource_dir.take(), ..Experiment::default() };
+        inst.values = Instance::<M>::iface().table.start_values();
+        inst.model = None;
+        inst.parameters_dirty = false;
+        Ok(fmi2OK)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Getting and setting variable values (standard 2.1.7).
+
+/// One typed accessor of the [`ValueStore`], so a single get/set body serves all four types.
+trait Access: Copy {
+    const TYPE: BaseType;
+    const GET: &'static str;
+    fn read(store: &ValueStore, slot: usize) -> Self;
+}
+
+impl Access for fmi2Real {
+    const TYPE: BaseType = BaseType::Real;
+    const GET: &'static str = "fmi2GetReal";
+    fn read(store: &ValueStore, slot: usize) -> Self {
+        store.reals[slot]
+    }
+}
+
+impl Access for fmi2Integer {
+    const TYPE: BaseType = BaseType::Integer;
+    const GET: &'static str = "fmi2GetInteger";
+    fn read(store: &ValueStore, slot: usize) -> Self {
+        store.integers[slot]
+    }
+}
+
+/// fmi2Boolean is a C int, distinct from fmi2Integer only in meaning.
+#[derive(Clone, Copy)]
+#[repr(transparent)]
+struct Bool(fmi2Boolean);
+
+impl Access for Bool {
+    const TYPE: BaseType = BaseType::Boolean;
+    const GET: &'static str = "fmi2GetBoolean";
+    fn read(store: &ValueStore, slot: usize) -> Self {
+        Bool(if store.booleans[slot] { fmi2True } else { fmi2False })
+    }
+}
+
+unsafe fn get_values<M: FmuModel, T: Access>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut T,
+) -> fmi2Status {
+    with_instance::<M>(c, T::GET, allowed::GET, |inst| {
+        let vrs = slice(T::GET, "vr", vr, n)?;
+        let out = slice_mut(T::GET, "value", value, n)?;
+        inst.log_call(|| format!("{}(vr={vrs:?})", T::GET));
+        let slots = vrs
+            .iter()
+            .map(|&r| inst.variable(T::GET, r, T::TYPE).map(|v| v.slot))
+            .collect::<Result<Vec<_>>>()?;
+        inst.refresh_outputs()?;
+        for (o, s) in out.iter_mut().zip(slots) {
+            *o = T::read(&inst.values, s);
+        }
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn get_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Real) -> fmi2Status {
+    get_values::<M, fmi2Real>(c, vr, n, value)
+}
+pub unsafe fn get_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Integer) -> fmi2Status {
+    get_values::<M, fmi2Integer>(c, vr, n, value)
+}
+pub unsafe fn get_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2Boolean) -> fmi2Status {
+    get_values::<M, Bool>(c, vr, n, value.cast())
+}
+
+pub unsafe fn get_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *mut fmi2String) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    with_instance::<M>(c, F, allowed::GET, |inst| {
+        let vrs = slice(F, "vr", vr, n)?;
+        let out = slice_mut(F, "value", value, n)?;
+        let slots = vrs.iter().map(|&r| inst.variable(F, r, BaseType::String).map(|v| v.slot)).collect::<Result<Vec<_>>>()?;
+        inst.refresh_outputs()?;
+        inst.string_buffer = slots.iter().map(|&s| CString::new(inst.values.strings[s].replace('\0', " ")).unwrap_or_default()).collect();
+        for (o, s) in out.iter_mut().zip(&inst.string_buffer) {
+            *o = s.as_ptr();
+        }
+        Ok(fmi2OK)
+    })
+}
+
+/// Validate every value first, then write all of them: a rejected call changes nothing.
+fn set_checked<M: FmuModel>(
+    inst: &mut Instance<M>,
+    function: &'static str,
+    vrs: &[fmi2ValueReference],
+    ty: BaseType,
+    check: &dyn Fn(usize, &VariableSpec) -> std::result::Result<(), String>,
+    write: &mut dyn FnMut(&mut ValueStore, usize, usize),
+) -> Result<fmi2Status> {
+    let mut targets = Vec::with_capacity(vrs.len());
+    for (k, &r) in vrs.iter().enumerate() {
+        let v = inst.variable(function, r, ty)?;
+        inst.check_settable(function, r, v)?;
+        check(k, v).map_err(|m| Failure { status: fmi2Error, message: format!("{function}: {} (vr {r}): {m}", v.name) })?;
+        targets.push((k, v));
+    }
+    let before = inst.values.clone();
+    let mut parameter_changed = false;
+    for &(k, v) in &targets {
+        write(&mut inst.values, k, v.slot);
+        parameter_changed |= v.causality != hydroarm_fmi2_schema::Causality::Input;
+    }
+    if parameter_changed {
+        match inst.phase {
+            Instantiated | InitializationMode => inst.parameters_dirty = true,
+            _ => {
+                if let Some(model) = inst.model.as_mut() {
+                    if let Err(e) = model.parameters_changed(&inst.values) {
+                        inst.values = before;
+                        return error(format!("{function}: rejected parameter change: {e}"));
+                    }
+                }
+            }
+        }
+    }
+    Ok(fmi2OK)
+}
+
+fn in_range(x: f64, min: Option<f64>, max: Option<f64>) -> std::result::Result<(), String> {
+    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+        Err(format!("{x} is outside [{}, {}]", min.unwrap_or(f64::NEG_INFINITY), max.unwrap_or(f64::INFINITY)))
+    } else {
+        Ok(())
+    }
+}
+
+pub unsafe fn set_real<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Real) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    with_instance::<M>(c, F, allowed::SET, |inst| {
+        let vrs = slice(F, "vr", vr, n)?;
+        let vals = slice(F, "value", value, n)?;
+        inst.log_call(|| format!("{F}(vr={vrs:?}, value={vals:?})"));
+        let check = |k: usize, v: &VariableSpec| {
+            let x = vals[k];
+            if !x.is_finite() {
+                return Err(format!("{x} is not a finite number"));
+            }
+            match v.ty {
+                TypeSpec::Real { min, max, .. } => in_range(x, min, max),
+                _ => Ok(()),
+            }
+        };
+        set_checked(inst, F, vrs, BaseType::Real, &check, &mut |s, k, slot| s.reals[slot] = vals[k])
+    })
+}
+
+pub unsafe fn set_integer<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Integer) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    with_instance::<M>(c, F, allowed::SET, |inst| {
+        let vrs = slice(F, "vr", vr, n)?;
+        let vals = slice(F, "value", value, n)?;
+        inst.log_call(|| format!("{F}(vr={vrs:?}, value={vals:?})"));
+        let iface = Instance::<M>::iface();
+        let check = |k: usize, v: &VariableSpec| {
+            let x = vals[k];
+            match v.ty {
+                TypeSpec::Integer { min, max, .. } => in_range(x as f64, min.map(f64::from), max.map(f64::from)),
+                TypeSpec::Enumeration { declared_type, .. } => {
+                    let items = iface.enumerations.iter().find(|t| t.name == declared_type).map(|t| &t.enumeration.items);
+                    if items.is_some_and(|items| items.iter().any(|i| i.value == x)) {
+                        Ok(())
+                    } else {
+                        Err(format!("{x} is not an item of enumeration {declared_type}"))
+                    }
+                }
+                _ => Ok(()),
+            }
+        };
+        set_checked(inst, F, vrs, BaseType::Integer, &check, &mut |s, k, slot| s.integers[slot] = vals[k])
+    })
+}
+
+pub unsafe fn set_boolean<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2Boolean) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    with_instance::<M>(c, F, allowed::SET, |inst| {
+        let vrs = slice(F, "vr", vr, n)?;
+        let vals = slice(F, "value", value, n)?;
+        inst.log_call(|| format!("{F}(vr={vrs:?}, value={vals:?})"));
+        set_checked(inst, F, vrs, BaseType::Boolean, &|_, _| Ok(()), &mut |s, k, slot| s.booleans[slot] = vals[k] != fmi2False)
+    })
+}
+
+pub unsafe fn set_string<M: FmuModel>(c: fmi2Component, vr: *const fmi2ValueReference, n: usize, value: *const fmi2String) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    with_instance::<M>(c, F, allowed::SET, |inst| {
+        let vrs = slice(F, "vr", vr, n)?;
+        let ptrs = slice(F, "value", value, n)?;
+        let strings = ptrs
+            .iter()
+            .map(|&p| c_str(p).map(str::to_string).ok_or_else(|| Failure { status: fmi2Error, message: format!("{F}: a value is NULL or not UTF-8") }))
+            .collect::<Result<Vec<_>>>()?;
+        set_checked(inst, F, vrs, BaseType::String, &|_, _| Ok(()), &mut |s, k, slot| s.strings[slot] = strings[k].clone())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// FMU state (standard 2.1.8).
+
+fn state_address<M: FmuModel>(function: &str, owner: usize, state: fmi2FMUstate) -> Result<*mut Snapshot<M>> {
+    let address = state as usize;
+    match registry(&LIVE_STATES).iter().find(|&&(s, _)| s == address) {
+        _ if state.is_null() => error(format!("{function}: fmi2FMUstate is NULL")),
+        None => error(format!("{function}: unknown fmi2FMUstate (never created or already freed)")),
+        Some(&(_, o)) if o != owner => error(format!("{function}: the fmi2FMUstate belongs to another instance")),
+        // Registered with this owner, so it is a live Box<Snapshot<M>>.
+        Some(_) => Ok(state as *mut Snapshot<M>),
+    }
+}
+
+fn store_snapshot<M: FmuModel>(out: &mut fmi2FMUstate, owner: usize, snap: Snapshot<M>) -> Result<()> {
+    if out.is_null() {
+        let ptr = Box::into_raw(Box::new(snap));
+        registry(&LIVE_STATES).push((ptr as usize, owner));
+        *out = ptr.cast();
+    } else {
+        let existing = state_address::<M>("fmi2GetFMUstate", owner, *out)?;
+        // SAFETY: validated above.
+        unsafe { *existing = snap };
+    }
+    Ok(())
+}
+
+pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetFMUstate", allowed::FMU_STATE, |inst| {
+        if state.is_null() {
+            return error("fmi2GetFMUstate: FMUstate is NULL");
+        }
+        inst.log_call(|| "fmi2GetFMUstate()".into());
+        let snap = inst.snapshot();
+        store_snapshot(&mut *state, c as usize, snap)?;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetFMUstate", allowed::FMU_STATE, |inst| {
+        inst.log_call(|| "fmi2SetFMUstate()".into());
+        let snap = state_address::<M>("fmi2SetFMUstate", c as usize, state)?;
+        inst.restore(&*snap);
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2FreeFMUstate", allowed::FMU_STATE, |inst| {
+        inst.log_call(|| "fmi2FreeFMUstate()".into());
+        if state.is_null() {
+            return error("fmi2FreeFMUstate: FMUstate is NULL");
+        }
+        if (*state).is_null() {
+            return Ok(fmi2OK);
+        }
+        let snap = state_address::<M>("fmi2FreeFMUstate", c as usize, *state)?;
+        registry(&LIVE_STATES).retain(|&(a, _)| a != snap as usize);
+        drop(Box::from_raw(snap));
+        *state = std::ptr::null_mut();
+        Ok(fmi2OK)
+    })
+}
+
+fn serialize_snapshot<M: FmuModel>(s: &Snapshot<M>) -> Vec<u8> {
+    let mut w = StateWriter::default();
+    w.u8(s.phase.code());
+    w.f64(s.time);
+    w.f64(s.experiment.start_time);
+    w.opt_f64(s.experiment.stop_time);
+    w.opt_f64(s.experiment.tolerance);
+    w.bool(s.parameters_dirty);
+    w.f64s(&s.values.reals);
+    w.u64(s.values.integers.len() as u64);
+    s.values.integers.iter().for_each(|&x| w.i32(x));
+    w.u64(s.values.booleans.len() as u64);
+    s.values.booleans.iter().for_each(|&x| w.bool(x));
+    w.u64(s.values.strings.len() as u64);
+    s.values.strings.iter().for_each(|x| w.str(x));
+    w.bool(s.model.is_some());
+    if let Some(m) = &s.model {
+        let mut mw = StateWriter::default();
+        m.save_state(&mut mw);
+        w.bytes(&mw.bytes);
+    }
+    snapshot::frame(&M::interface().guid, &w.bytes)
+}
+
+fn deserialize_snapshot<M: FmuModel>(resource_dir: Option<PathBuf>, bytes: &[u8]) -> std::result::Result<Snapshot<M>, StateError> {
+    let iface = M::interface();
+    let payload = snapshot::unframe(&iface.guid, bytes)?;
+    let mut r = StateReader::new(payload);
+    let phase = Phase::from_code(r.u8()?).ok_or_else(|| StateError("invalid state-machine state".into()))?;
+    let time = r.f64()?;
+    let experiment = Experiment { start_time: r.f64()?, stop_time: r.opt_f64()?, tolerance: r.opt_f64()?, resource_dir };
+    let parameters_dirty = r.bool()?;
+    let mut values = iface.table.start_values();
+    r.f64s_into(&mut values.reals)?;
+    let count = |r: &mut StateReader, expected: usize, what: &str| -> std::result::Result<(), StateError> {
+        let n = r.u64()?;
+        if n != expected as u64 {
+            return Err(StateError(format!("expected {expected} {what} values, found {n}")));
+        }
+        Ok(())
+    };
+    count(&mut r, values.integers.len(), "Integer")?;
+    for x in values.integers.iter_mut() {
+        *x = r.i32()?;
+    }
+    count(&mut r, values.booleans.len(), "Boolean")?;
+    for x in values.booleans.iter_mut() {
+        *x = r.bool()?;
+    }
+    count(&mut r, values.strings.len(), "String")?;
+    for x in values.strings.iter_mut() {
+        *x = r.str()?.to_string();
+    }
+    let model = if r.bool()? {
+        let mut mr = StateReader::new(r.bytes()?);
+        let m = M::load_state(&values, &experiment, &mut mr)?;
+        mr.finish()?;
+        Some(m)
+    } else {
+        None
+    };
+    r.finish()?;
+    Ok(Snapshot { phase, time, experiment, values, model, parameters_dirty })
+}
+
+pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializedFMUstateSize", allowed::FMU_STATE, |_inst| {
+        if size.is_null() {
+            return error("fmi2SerializedFMUstateSize: size is NULL");
+        }
+        let snap = state_address::<M>("fmi2SerializedFMUstateSize", c as usize, state)?;
+        *size = serialize_snapshot(&*snap).len();
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn serialize_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializeFMUstate", allowed::FMU_STATE, |_inst| {
+        let snap = state_address::<M>("fmi2SerializeFMUstate", c as usize, state)?;
+        let data = serialize_snapshot(&*snap);
+        if size != data.len() {
+            return error(format!("fmi2SerializeFMUstate: size is {size}, the state needs exactly {} bytes", data.len()));
+        }
+        let out = slice_mut("fmi2SerializeFMUstate", "serializedState", bytes.cast::<u8>(), size)?;
+        out.copy_from_slice(&data);
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn deserialize_fmu_state<M: FmuModel>(c: fmi2Component, bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DeSerializeFMUstate", allowed::FMU_STATE, |inst| {
+        if state.is_null() {
+            return error("fmi2DeSerializeFMUstate: FMUstate is NULL");
+        }
+        let data = slice("fmi2DeSerializeFMUstate", "serializedState", bytes.cast::<u8>(), size)?;
+        let snap = deserialize_snapshot::<M>(inst.experiment.resource_dir.clone(), data)
+            .map_err(|e| Failure { status: fmi2Error, message: format!("fmi2DeSerializeFMUstate: {e}") })?;
+        store_snapshot(&mut *state, c as usize, snap)?;
+        Ok(fmi2OK)
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Capabilities this layer does not offer; modelDescription.xml declares each as absent.
+
+pub unsafe fn get_directional_derivative<M: FmuModel>(
+    c: fmi2Component,
+    _unknowns: *const fmi2ValueReference,
+    _n_unknowns: usize,
+    _knowns: *const fmi2ValueReference,
+    _n_knowns: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetDirectionalDerivative", allowed::DIRECTIONAL_DERIVATIVE, |_| {
+        error("fmi2GetDirectionalDerivative is not supported (providesDirectionalDerivative=\"false\")")
+    })
+}
+
+pub unsafe fn set_real_input_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetRealInputDerivatives", allowed::SET_INPUT_DERIVATIVES, |_| {
+        error("fmi2SetRealInputDerivatives is not supported (canInterpolateInputs=\"false\")")
+    })
+}
+
+pub unsafe fn get_real_output_derivatives<M: FmuModel>(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _n: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetRealOutputDerivatives", allowed::GET_OUTPUT_DERIVATIVES, |_| {
+        error("fmi2GetRealOutputDerivatives is not supported (maxOutputDerivativeOrder=\"0\")")
+    })
+}
+
+pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2CancelStep", allowed::ANY, |inst| {
+        error(format!("fmi2CancelStep: no step is in progress in state {:?} (fmi2DoStep is synchronous)", inst.phase))
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// Computation (standard 4.2.2) and status (4.2.3).
+
+pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _no_set_prior: fmi2Boolean) -> fmi2Status {
+    const F: &str = "fmi2DoStep";
+    with_instance::<M>(c, F, allowed::DO_STEP, |inst| {
+        inst.log_call(|| format!("{F}(currentCommunicationPoint={t}, communicationStepSize={h})"));
+        if !(h.is_finite() && h > 0.0) {
+            return error(format!("{F}: communicationStepSize {h} must be positive and finite"));
+        }
+        let tolerance = 1e-9 * inst.time.abs().max(1.0);
+        if !t.is_finite() || (t - inst.time).abs() > tolerance {
+            return error(format!("{F}: currentCommunicationPoint {t} does not match the FMU time {}", inst.time));
+        }
+        let t_end = t + h;
+        if let Some(stop) = inst.experiment.stop_time {
+            if t_end > stop + 1e-9 * stop.abs().max(1.0) {
+                return error(format!("{F}: step to {t_end} goes past stopTime {stop}"));
+            }
+        }
+        let model = inst.model.as_mut().expect("a model exists after initialization");
+        match model.do_step(t, h, &inst.values) {
+            Ok(()) => {
+                inst.time = t_end;
+                inst.refresh_outputs()?;
+                Ok(fmi2OK)
+            }
+            Err(StepFailure::Discard(m)) => {
+                inst.phase = StepFailed;
+                Err(Failure { status: fmi2Discard, message: format!("{F} from t = {t}: {m}") })
+            }
+            Err(StepFailure::Error(m)) => {
+                inst.phase = Error;
+                error(format!("{F} from t = {t}: {m}"))
+            }
+        }
+    })
+}
+
+pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetStatus", allowed::GET_STATUS, |_| {
+        let _ = value;
+        error(format!("fmi2GetStatus: status kind {kind} is not available (steps never return fmi2Pending)"))
+    })
+}
+
+pub unsafe fn get_real_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetRealStatus", allowed::GET_STATUS, |inst| {
+        if value.is_null() {
+            return error("fmi2GetRealStatus: value is NULL");
+        }
+        if kind != fmi2LastSuccessfulTime {
+            return error(format!("fmi2GetRealStatus: status kind {kind} is not a Real status (use fmi2LastSuccessfulTime = 2)"));
+        }
+        *value = inst.time;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn get_integer_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2Integer) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetIntegerStatus", allowed::GET_STATUS, |_| {
+        error(format!("fmi2GetIntegerStatus: FMI 2.0 defines no Integer status (kind {kind})"))
+    })
+}
+
+pub unsafe fn get_boolean_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetBooleanStatus", allowed::GET_STATUS, |inst| {
+        if value.is_null() {
+            return error("fmi2GetBooleanStatus: value is NULL");
+        }
+        if kind != fmi2Terminated {
+            return error(format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status (use fmi2Terminated = 3)"));
+        }
+        // The model never asks the master to end the simulation early.
+        let _ = inst;
+        *value = fmi2False;
+        Ok(fmi2OK)
+    })
+}
+
+pub unsafe fn get_string_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, _value: *mut fmi2String) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetStringStatus", allowed::GET_STATUS, |_| {
+        error(format!("fmi2GetStringStatus: status kind {kind} is not available (steps never return fmi2Pending)"))
+    })
+}

@@ -1,0 +1,249 @@
+//! A model's whole FMI interface, and the `modelDescription.xml` generated from it.
+
+use crate::variables::{TypeSpec, VariableTable};
+use hydroarm_fmi2_schema as schema;
+use hydroarm_fmi2_schema::{Causality, Initial};
+
+/// Log categories every hydroarm FMU declares, with what each carries.
+pub const LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logStatusWarning", "Messages of calls that return fmi2Warning"),
+    ("logStatusDiscard", "Messages of calls that return fmi2Discard"),
+    ("logStatusError", "Messages of calls that return fmi2Error (always emitted)"),
+    ("logStatusFatal", "Messages of calls that return fmi2Fatal (always emitted)"),
+    ("logCalls", "Every FMI function call with its arguments"),
+    ("logModel", "Diagnostics of the model's own computations"),
+];
+
+/// Everything an FMU declares about itself.
+#[derive(Clone, Debug)]
+pub struct Interface {
+    pub model_identifier: &'static str,
+    pub model_name: &'static str,
+    pub description: &'static str,
+    pub version: &'static str,
+    pub table: VariableTable,
+    pub enumerations: Vec<schema::SimpleType>,
+    pub default_experiment: schema::DefaultExperiment,
+    /// Derived from the rest of the interface by [`Interface::new`].
+    pub guid: String,
+}
+
+impl Interface {
+    /// Assemble an interface and derive its GUID from its model description.
+    pub fn new(
+        model_identifier: &'static str,
+        model_name: &'static str,
+        description: &'static str,
+        table: VariableTable,
+        enumerations: Vec<schema::SimpleType>,
+        default_experiment: schema::DefaultExperiment,
+    ) -> Self {
+        let mut iface = Interface {
+            model_identifier,
+            model_name,
+            description,
+            version: env!("CARGO_PKG_VERSION"),
+            table,
+            enumerations,
+            default_experiment,
+            guid: String::new(),
+        };
+        let md = iface.model_description().expect("every unit of the table is known");
+        iface.guid = schema::interface_guid(&md).expect("model description serializes");
+        iface
+    }
+
+    /// Index of a log category, if declared.
+    pub fn log_category(&self, name: &str) -> Option<usize> {
+        LOG_CATEGORIES.iter().position(|(n, _)| *n == name)
+    }
+
+    /// The model description, built from the same table that dispatches value references.
+    pub fn model_description(&self) -> Result<schema::ModelDescription, String> {
+        let vars = &self.table.vars;
+        let mut units: Vec<String> = vars
+            .iter()
+            .filter_map(|v| match &v.ty {
+                TypeSpec::Real { unit: Some(u), .. } => Some(u.to_string()),
+                _ => None,
+            })
+            .collect();
+        units.sort();
+        units.dedup();
+        let units = units
+            .into_iter()
+            .map(|name| {
+                let base = si_base_unit(&name).ok_or_else(|| format!("unit {name:?} is not an SI unit expression"))?;
+                Ok(schema::Unit { name, base_unit: Some(base) })
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+
+        let opt = |x: Option<f64>| x.map(schema::real_attr);
+        let model_variables = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| {
+                let kind = match &v.ty {
+                    TypeSpec::Real { start, unit, min, max } => schema::VariableKind::Real(schema::RealAttributes {
+                        unit: unit.map(str::to_string),
+                        min: opt(*min),
+                        max: opt(*max),
+                        start: opt(*start),
+                    }),
+                    TypeSpec::Integer { start, min, max } => schema::VariableKind::Integer(schema::IntegerAttributes {
+                        min: min.map(|x| x.to_string()),
+                        max: max.map(|x| x.to_string()),
+                        start: start.map(|x| x.to_string()),
+                    }),
+                    TypeSpec::Enumeration { start, declared_type } => {
+                        schema::VariableKind::Enumeration(schema::EnumerationAttributes {
+                            declared_type: declared_type.to_string(),
+                            min: None,
+                            max: None,
+                            start: start.map(|x| x.to_string()),
+                        })
+                    }
+                    TypeSpec::Boolean { start } => schema::VariableKind::Boolean(schema::BooleanAttributes {
+                        start: start.map(|b| b.to_string()),
+                    }),
+                    TypeSpec::String { start } => {
+                        schema::VariableKind::String(schema::StringAttributes { start: start.clone() })
+                    }
+                };
+                schema::ScalarVariable {
+                    name: v.name.clone(),
+                    value_reference: i as u32,
+                    description: Some(v.description.clone()),
+                    causality: v.causality,
+                    variability: v.variability,
+                    initial: v.initial,
+                    kind,
+                }
+            })
+            .collect();
+
+        let index_list = |ids: &[crate::VarId]| -> String {
+            let mut idx: Vec<u32> = ids.iter().map(|id| id.0 + 1).collect();
+            idx.sort_unstable();
+            idx.dedup();
+            idx.iter().map(u32::to_string).collect::<Vec<_>>().join(" ")
+        };
+        let outputs: Vec<schema::Unknown> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+            .map(|(i, v)| schema::Unknown {
+                index: i as u32 + 1,
+                dependencies: Some(index_list(&v.dependencies.inputs)),
+            })
+            .collect();
+        let initial_unknowns: Vec<schema::Unknown> = vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| {
+                let init = v.initial.or_else(|| schema::default_initial(v.causality, v.variability));
+                (v.causality == Causality::Output && matches!(init, Some(Initial::Approx | Initial::Calculated)))
+                    || v.causality == Causality::CalculatedParameter
+            })
+            .map(|(i, v)| schema::Unknown {
+                index: i as u32 + 1,
+                dependencies: v.dependencies.initial.as_deref().map(index_list),
+            })
+            .collect();
+
+        Ok(schema::ModelDescription {
+            fmi_version: "2.0".into(),
+            model_name: self.model_name.into(),
+            guid: self.guid.clone(),
+            description: Some(self.description.into()),
+            version: Some(self.version.into()),
+            generation_tool: Some(format!("hydroarm {}", env!("CARGO_PKG_VERSION"))),
+            variable_naming_convention: "structured".into(),
+            number_of_event_indicators: 0,
+            co_simulation: schema::CoSimulation {
+                model_identifier: self.model_identifier.into(),
+                needs_execution_tool: false,
+                can_handle_variable_communication_step_size: true,
+                can_interpolate_inputs: false,
+                max_output_derivative_order: 0,
+                can_run_asynchronuously: false,
+                can_be_instantiated_only_once_per_process: false,
+                can_not_use_memory_management_functions: true,
+                can_get_and_set_fmu_state: true,
+                can_serialize_fmu_state: true,
+                provides_directional_derivative: false,
+            },
+            unit_definitions: (!units.is_empty()).then_some(schema::UnitDefinitions { units }),
+            type_definitions: (!self.enumerations.is_empty())
+                .then(|| schema::TypeDefinitions { simple_types: self.enumerations.clone() }),
+            log_categories: Some(schema::LogCategories {
+                categories: LOG_CATEGORIES
+                    .iter()
+                    .map(|(n, d)| schema::Category { name: n.to_string(), description: Some(d.to_string()) })
+                    .collect(),
+            }),
+            default_experiment: Some(self.default_experiment.clone()),
+            model_variables: schema::ModelVariables { variables: model_variables },
+            model_structure: schema::ModelStructure {
+                outputs: (!outputs.is_empty()).then_some(schema::UnknownList { unknowns: outputs }),
+                initial_unknowns: (!initial_unknowns.is_empty())
+                    .then_some(schema::UnknownList { unknowns: initial_unknowns }),
+            },
+        })
+    }
+
+    /// `modelDescription.xml` as written into the `.fmu`.
+    pub fn model_description_xml(&self) -> Result<String, String> {
+        let md = self.model_description()?;
+        schema::to_xml(&md).map_err(|e| e.to_string())
+    }
+}
+
+/// SI base-unit exponents of a unit expression such as `N.s/m`, `kg.m2` or `rad/s2`:
+/// factors joined by `.`, each a symbol with an optional integer exponent, at most one `/`.
+pub fn si_base_unit(expr: &str) -> Option<schema::BaseUnit> {
+    // exponents of (kg, m, s, A, K, mol, cd, rad)
+    fn symbol(s: &str) -> Option<[i32; 8]> {
+        Some(match s {
+            "kg" => [1, 0, 0, 0, 0, 0, 0, 0],
+            "m" => [0, 1, 0, 0, 0, 0, 0, 0],
+            "s" => [0, 0, 1, 0, 0, 0, 0, 0],
+            "A" => [0, 0, 0, 1, 0, 0, 0, 0],
+            "K" => [0, 0, 0, 0, 1, 0, 0, 0],
+            "mol" => [0, 0, 0, 0, 0, 1, 0, 0],
+            "cd" => [0, 0, 0, 0, 0, 0, 1, 0],
+            "rad" => [0, 0, 0, 0, 0, 0, 0, 1],
+            "N" => [1, 1, -2, 0, 0, 0, 0, 0],
+            "J" => [1, 2, -2, 0, 0, 0, 0, 0],
+            "W" => [1, 2, -3, 0, 0, 0, 0, 0],
+            "Pa" => [1, -1, -2, 0, 0, 0, 0, 0],
+            "Hz" => [0, 0, -1, 0, 0, 0, 0, 0],
+            "1" => [0; 8],
+            _ => return None,
+        })
+    }
+    fn product(s: &str) -> Option<[i32; 8]> {
+        let mut e = [0i32; 8];
+        for factor in s.split('.') {
+            let split = factor.find(|c: char| c.is_ascii_digit() || c == '-').filter(|&i| i > 0);
+            let (sym, pow) = match split {
+                Some(i) => (&factor[..i], factor[i..].parse::<i32>().ok()?),
+                None => (factor, 1),
+            };
+            let base = symbol(sym)?;
+            for k in 0..8 {
+                e[k] += pow * base[k];
+            }
+        }
+        Some(e)
+    }
+    let mut parts = expr.splitn(2, '/');
+    let mut e = product(parts.next()?)?;
+    if let Some(den) = parts.next() {
+        let d = product(den)?;
+        for k in 0..8 {
+            e[k] -= d[k];
+        }
+    }
+    Some(schema::BaseUnit { kg: e[0], m: e[1], s: e[2], a: e[3], k: e[4], mol: e[5], cd: e[6], rad: e[7] })
+}

@@ -1,0 +1,49 @@
+//! What a model provides to become an FMU. Implementations are pure physics plus the
+//! mapping of their inputs, parameters and outputs onto a [`ValueStore`].
+
+use crate::interface::Interface;
+use crate::snapshot::{StateError, StateReader, StateWriter};
+use crate::variables::ValueStore;
+use std::path::PathBuf;
+
+/// Facts of the experiment known when a model is initialized.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    /// The master's relative tolerance from `fmi2SetupExperiment`, if defined.
+    pub tolerance: Option<f64>,
+    /// Local path of the unzipped `resources/` folder, if the master gave one.
+    pub resource_dir: Option<PathBuf>,
+}
+
+/// Why a communication step did not complete.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepFailure {
+    /// The step could not be taken (e.g. the integrator diverged); state is unchanged and
+    /// the master may retry with a smaller step or restore a saved state.
+    Discard(String),
+    /// The model cannot continue.
+    Error(String),
+}
+
+/// A model that the export layer turns into an FMI 2.0 Co-Simulation FMU.
+///
+/// Contract: `do_step` either succeeds or leaves `self` unchanged; `compute_outputs` is a
+/// pure function of the model state and the store (it may be called any number of times).
+pub trait FmuModel: Sized + Clone + Send + 'static {
+    /// The interface, built once (e.g. in a `OnceLock`).
+    fn interface() -> &'static Interface;
+    /// Build the model from parameters and start values; `Err` explains what is invalid.
+    fn initialize(values: &ValueStore, experiment: &Experiment) -> Result<Self, String>;
+    /// Write every output (and calculated parameter) for time `time`.
+    fn compute_outputs(&self, time: f64, values: &mut ValueStore);
+    /// Advance from `time` to `time + h` using the inputs in `values`.
+    fn do_step(&mut self, time: f64, h: f64, values: &ValueStore) -> Result<(), StepFailure>;
+    /// React to tunable parameters changed between steps; `Err` rejects the change.
+    fn parameters_changed(&mut self, values: &ValueStore) -> Result<(), String>;
+    /// Write the whole mutable state (not the parameters, which live in the store).
+    fn save_state(&self, w: &mut StateWriter);
+    /// Rebuild a model from parameters and a state written by `save_state`.
+    fn load_state(values: &ValueStore, experiment: &Experiment, r: &mut StateReader) -> Result<Self, StateError>;
+}

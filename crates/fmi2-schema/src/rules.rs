@@ -1,0 +1,325 @@
+//! The consistency rules an FMI 2.0 importer applies to a model description.
+
+use crate::types::*;
+use std::collections::{HashMap, HashSet};
+use std::fmt;
+
+/// One violated rule: where, and what the standard requires.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Problem {
+    pub location: String,
+    pub message: String,
+}
+
+impl fmt::Display for Problem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.location, self.message)
+    }
+}
+
+/// The `initial` an importer assumes when the attribute is absent, or `None` where
+/// `initial` must not be given (standard 2.2.7, the table after "initial").
+pub fn default_initial(c: Causality, v: Variability) -> Option<Initial> {
+    use Causality::*;
+    use Variability::*;
+    match (c, v) {
+        (Input, _) | (Independent, _) => None,
+        (_, Constant) => Some(Initial::Exact),
+        (Parameter, _) => Some(Initial::Exact),
+        _ => Some(Initial::Calculated),
+    }
+}
+
+/// Is the causality/variability pair one of the seven legal combinations of the table?
+fn combination_is_legal(c: Causality, v: Variability) -> bool {
+    use Causality::*;
+    use Variability::*;
+    matches!(
+        (v, c),
+        (Constant, Output | Local)
+            | (Fixed | Tunable, Parameter | CalculatedParameter | Local)
+            | (Discrete, Input | Output | Local)
+            | (Continuous, Input | Output | Local | Independent)
+    )
+}
+
+/// The values `initial` may take for a legal combination.
+fn allowed_initials(c: Causality, v: Variability) -> &'static [Initial] {
+    use Causality::*;
+    use Initial::*;
+    use Variability::*;
+    match (c, v) {
+        (Input, _) | (Independent, _) => &[],
+        (_, Constant) | (Parameter, _) => &[Exact],
+        (CalculatedParameter, _) | (Local, Fixed | Tunable) => &[Calculated, Approx],
+        _ => &[Calculated, Exact, Approx],
+    }
+}
+
+/// Is `name` a legal name under `variableNamingConvention="structured"` (standard 2.2.9):
+/// dot-separated identifiers, each optionally subscripted with `[i,j,...]`.
+pub fn is_structured_name(name: &str) -> bool {
+    fn identifier(s: &str) -> bool {
+        let mut chars = s.chars();
+        matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+            && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    }
+    fn part(p: &str) -> bool {
+        match p.find('[') {
+            None => identifier(p),
+            Some(open) => {
+                identifier(&p[..open])
+                    && p.ends_with(']')
+                    && p[open + 1..p.len() - 1]
+                        .split(',')
+                        .all(|i| !i.is_empty() && i.bytes().all(|b| b.is_ascii_digit()))
+            }
+        }
+    }
+    !name.is_empty() && name.split('.').all(part)
+}
+
+fn is_c_identifier(s: &str) -> bool {
+    let mut chars = s.chars();
+    matches!(chars.next(), Some(c) if c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// Check a model description against the rules of FMI 2.0 chapter 2.2; an empty result
+/// means an importer has nothing to object to.
+pub fn check(md: &ModelDescription) -> Vec<Problem> {
+    let mut problems = Vec::new();
+    let mut report = |location: String, message: String| problems.push(Problem { location, message });
+
+    if md.fmi_version != "2.0" {
+        report("fmiModelDescription".into(), format!("fmiVersion is {:?}, not \"2.0\"", md.fmi_version));
+    }
+    if !is_c_identifier(&md.co_simulation.model_identifier) {
+        report("CoSimulation".into(), "modelIdentifier must be a valid C identifier".into());
+    }
+    let guid_ok = md.guid.len() == 38 && md.guid.starts_with('{') && md.guid.ends_with('}');
+    if !guid_ok {
+        report("fmiModelDescription".into(), format!("guid {:?} is not of the form {{8-4-4-4-12}}", md.guid));
+    }
+    if !matches!(md.variable_naming_convention.as_str(), "flat" | "structured") {
+        report("fmiModelDescription".into(), "variableNamingConvention must be flat or structured".into());
+    }
+
+    let units: HashSet<&str> = md
+        .unit_definitions
+        .iter()
+        .flat_map(|u| u.units.iter().map(|u| u.name.as_str()))
+        .collect();
+    let enum_types: HashMap<&str, &SimpleType> = md
+        .type_definitions
+        .iter()
+        .flat_map(|t| t.simple_types.iter().map(|s| (s.name.as_str(), s)))
+        .collect();
+    if let Some(cats) = &md.log_categories {
+        let mut seen = HashSet::new();
+        for c in &cats.categories {
+            if !seen.insert(c.name.as_str()) {
+                report("LogCategories".into(), format!("category {} is declared twice", c.name));
+            }
+        }
+    }
+    if let Some(de) = &md.default_experiment {
+        if let (Some(a), Some(b)) = (de.start_time, de.stop_time) {
+            if !(a < b) {
+                report("DefaultExperiment".into(), "startTime must be less than stopTime".into());
+            }
+        }
+        for (name, v) in [("tolerance", de.tolerance), ("stepSize", de.step_size)] {
+            if let Some(v) = v {
+                if !(v > 0.0 && v.is_finite()) {
+                    report("DefaultExperiment".into(), format!("{name} must be positive and finite"));
+                }
+            }
+        }
+    }
+
+    let vars = &md.model_variables.variables;
+    let mut names = HashSet::new();
+    let mut value_refs = HashSet::new();
+    let mut independents = 0;
+    for (i, v) in vars.iter().enumerate() {
+        let at = format!("ScalarVariable {} ({})", i + 1, v.name);
+        if !names.insert(v.name.as_str()) {
+            report(at.clone(), "name is not unique".into());
+        }
+        if md.variable_naming_convention == "structured" && !is_structured_name(&v.name) {
+            report(at.clone(), "name is not a legal structured name".into());
+        }
+        let vr_class = match v.kind {
+            VariableKind::Enumeration(_) => "Integer",
+            ref k => k.type_name(),
+        };
+        if !value_refs.insert((vr_class, v.value_reference)) {
+            report(at.clone(), format!("valueReference {} is used twice for {vr_class}", v.value_reference));
+        }
+        if v.description.as_deref().map_or(true, str::is_empty) {
+            report(at.clone(), "has no description".into());
+        }
+        let (c, var) = (v.causality, v.variability);
+        if !combination_is_legal(c, var) {
+            report(at.clone(), format!("causality {c:?} with variability {var:?} is not allowed"));
+            continue;
+        }
+        if var == Variability::Continuous && !matches!(v.kind, VariableKind::Real(_)) {
+            report(at.clone(), "only Real variables may be continuous".into());
+        }
+        if c == Causality::Independent {
+            independents += 1;
+            if !matches!(v.kind, VariableKind::Real(_)) {
+                report(at.clone(), "the independent variable must be Real".into());
+            }
+        }
+        let allowed = allowed_initials(c, var);
+        match v.initial {
+            Some(init) if !allowed.contains(&init) => {
+                report(at.clone(), format!("initial {init:?} is not allowed for {c:?}/{var:?}"))
+            }
+            _ => {}
+        }
+        let initial = v.initial.or_else(|| default_initial(c, var));
+        let start = v.kind.start();
+        let start_required = matches!(initial, Some(Initial::Exact | Initial::Approx)) || c == Causality::Input;
+        let start_forbidden = initial == Some(Initial::Calculated) || c == Causality::Independent;
+        if start_required && start.is_none() {
+            report(at.clone(), "a start value is required (initial exact/approx or input)".into());
+        }
+        if start_forbidden && start.is_some() {
+            report(at.clone(), "a start value is not allowed (initial calculated or independent)".into());
+        }
+        match &v.kind {
+            VariableKind::Real(r) => {
+                if let Some(u) = &r.unit {
+                    if !units.contains(u.as_str()) {
+                        report(at.clone(), format!("unit {u} is not in UnitDefinitions"));
+                    }
+                }
+                check_range(&mut report, &at, r.min.as_deref(), r.max.as_deref(), r.start.as_deref(), |s| {
+                    s.parse::<f64>().ok().filter(|x| !x.is_nan())
+                });
+            }
+            VariableKind::Integer(r) => {
+                check_range(&mut report, &at, r.min.as_deref(), r.max.as_deref(), r.start.as_deref(), |s| {
+                    s.parse::<i32>().ok().map(f64::from)
+                })
+            }
+            VariableKind::Boolean(b) => {
+                if let Some(s) = &b.start {
+                    if s != "true" && s != "false" {
+                        report(at.clone(), format!("Boolean start {s:?} is not true/false"));
+                    }
+                }
+            }
+            VariableKind::String(_) => {}
+            VariableKind::Enumeration(e) => match enum_types.get(e.declared_type.as_str()) {
+                None => report(at.clone(), format!("declaredType {} is not defined", e.declared_type)),
+                Some(t) => {
+                    if let Some(s) = &e.start {
+                        let ok = s.parse::<i32>().is_ok_and(|x| t.enumeration.items.iter().any(|i| i.value == x));
+                        if !ok {
+                            report(at.clone(), format!("start {s} is not an item of {}", e.declared_type));
+                        }
+                    }
+                }
+            },
+        }
+    }
+    if independents > 1 {
+        report("ModelVariables".into(), "more than one independent variable".into());
+    }
+
+    let index_of = |k: u32| -> Option<&ScalarVariable> { vars.get((k as usize).checked_sub(1)?) };
+    let is_known_at_init = |sv: &ScalarVariable| {
+        sv.causality == Causality::Input
+            || sv.causality == Causality::Independent
+            || sv.initial.or_else(|| default_initial(sv.causality, sv.variability)) == Some(Initial::Exact)
+    };
+    let check_list = |report: &mut dyn FnMut(String, String),
+                      list: Option<&UnknownList>,
+                      what: &str,
+                      expected: Vec<u32>,
+                      dependency_ok: &dyn Fn(&ScalarVariable) -> bool| {
+        let listed: Vec<u32> = list.map(|l| l.unknowns.iter().map(|u| u.index).collect()).unwrap_or_default();
+        if listed != expected {
+            report(
+                format!("ModelStructure/{what}"),
+                format!("must list exactly the indices {expected:?} in order, lists {listed:?}"),
+            );
+        }
+        for u in list.iter().flat_map(|l| &l.unknowns) {
+            match u.dependency_indices() {
+                None => {}
+                Some(Err(_)) => report(format!("ModelStructure/{what}"), format!("index {}: unreadable dependencies", u.index)),
+                Some(Ok(deps)) => {
+                    for d in deps {
+                        match index_of(d) {
+                            Some(sv) if dependency_ok(sv) => {}
+                            Some(sv) => report(
+                                format!("ModelStructure/{what}"),
+                                format!("index {} may not depend on {} ({})", u.index, d, sv.name),
+                            ),
+                            None => report(format!("ModelStructure/{what}"), format!("index {}: no variable {d}", u.index)),
+                        }
+                    }
+                }
+            }
+        }
+    };
+    let outputs: Vec<u32> = (1..=vars.len() as u32)
+        .filter(|&k| index_of(k).is_some_and(|v| v.causality == Causality::Output))
+        .collect();
+    let initial_unknowns: Vec<u32> = (1..=vars.len() as u32)
+        .filter(|&k| {
+            index_of(k).is_some_and(|v| {
+                let init = v.initial.or_else(|| default_initial(v.causality, v.variability));
+                (v.causality == Causality::Output && matches!(init, Some(Initial::Approx | Initial::Calculated)))
+                    || v.causality == Causality::CalculatedParameter
+            })
+        })
+        .collect();
+    let mut rep = |l: String, m: String| problems.push(Problem { location: l, message: m });
+    check_list(&mut rep, md.model_structure.outputs.as_ref(), "Outputs", outputs, &|sv| {
+        matches!(sv.causality, Causality::Input | Causality::Independent)
+    });
+    check_list(
+        &mut rep,
+        md.model_structure.initial_unknowns.as_ref(),
+        "InitialUnknowns",
+        initial_unknowns,
+        &is_known_at_init,
+    );
+    problems
+}
+
+fn check_range(
+    report: &mut impl FnMut(String, String),
+    at: &str,
+    min: Option<&str>,
+    max: Option<&str>,
+    start: Option<&str>,
+    parse: impl Fn(&str) -> Option<f64>,
+) {
+    let mut value = |name: &str, s: Option<&str>| -> Option<f64> {
+        let s = s?;
+        let v = parse(s);
+        if v.is_none() {
+            report(at.to_string(), format!("{name} {s:?} is not a number of the variable's type"));
+        }
+        v
+    };
+    let (lo, hi, st) = (value("min", min), value("max", max), value("start", start));
+    if let (Some(lo), Some(hi)) = (lo, hi) {
+        if lo > hi {
+            report(at.to_string(), "min is greater than max".into());
+        }
+    }
+    if let Some(s) = st {
+        if lo.is_some_and(|lo| s < lo) || hi.is_some_and(|hi| s > hi) {
+            report(at.to_string(), "start is outside [min, max]".into());
+        }
+    }
+}
