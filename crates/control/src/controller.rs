@@ -592,6 +592,16 @@ impl<M: NominalModel> Controller<M> {
     }
 }
 
+#[cfg(feature = "plant")]
+impl Controller<crate::plant_model::PlantNominal> {
+    /// A controller whose nominal model is the brief's two arms
+    /// ([`PlantNominal::default_left`](crate::PlantNominal::default_left) / `default_right`).
+    pub fn with_plant_defaults(params: ControllerParams) -> Result<Self, ParamError> {
+        use crate::plant_model::PlantNominal;
+        Self::new(params, PlantNominal::default_left(), PlantNominal::default_right())
+    }
+}
+
 /// Replace a wrong-length or non-finite vector by zeros (defence in depth: never NaN).
 fn finite_or_zero(v: Vec<f64>, n: usize) -> Vec<f64> {
     if v.len() == n && v.iter().all(|x| x.is_finite()) {

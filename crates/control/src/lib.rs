@@ -11,6 +11,11 @@
 //! surface and its task frame are described in [`task`]; the gain mapping of the paper's
 //! Eq. 15-16 in [`params`].
 //!
+//! With the default `plant` feature, [`PlantNominal`] implements [`NominalModel`] with the
+//! `hydroarm-plant` chain functions (CRBA, RNEA, strip-theory drag) and the controller's own
+//! nominal parameters; [`Controller::with_plant_defaults`] builds a controller on the brief's
+//! two arms.
+//!
 //! Torque composition (everything is logged separately in [`ArmOutputs`]):
 //!
 //! ```text
@@ -25,6 +30,8 @@ pub mod controller;
 pub mod model;
 pub mod params;
 pub mod pid;
+#[cfg(feature = "plant")]
+pub mod plant_model;
 pub mod reference;
 pub mod task;
 
@@ -34,6 +41,8 @@ pub use controller::{
 };
 pub use model::{NominalModel, PlanarChain};
 pub use params::{Axes, ControllerParams, HybridParams, ImpedanceParams, Mode, ParamError};
+#[cfg(feature = "plant")]
+pub use plant_model::PlantNominal;
 pub use pid::{Gating, PidParams, PidState, PidTerms};
 pub use reference::{eq20_profile, Phase, RampShape, ReferenceParams, ReferenceState, TaskReference};
 pub use task::SurfaceParams;

@@ -1,0 +1,86 @@
+//! [`NominalModel`] backed by `hydroarm-plant`'s chain functions (CRBA mass matrix, RNEA bias
+//! and gravity/buoyancy, Morison strip-theory drag), evaluated with the controller's *own*
+//! nominal parameters: change `arm` / `fluid` here to study plant-model mismatch.
+//!
+//! The nominal base is fixed at `base` (the controller does not measure the base motion of a
+//! compliant or floating foundation; that is part of the mismatch).
+
+use crate::model::NominalModel;
+use hydroarm_plant::chain;
+use hydroarm_plant::water::UniformCurrent;
+use hydroarm_plant::{ArmModel, BasePose, Fluid};
+
+/// The controller's nominal model of one arm, computed by the plant crate's algorithms.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlantNominal {
+    /// Nominal arm geometry, masses and hydrodynamic coefficients.
+    pub arm: ArmModel,
+    /// Nominal fluid (density, gravity, water on/off).
+    pub fluid: Fluid,
+    /// Nominal base pose (fixed).
+    pub base: BasePose,
+    /// `fluid` with the water switched off, used to split `M = M_RB + M_A`.
+    dry: Fluid,
+}
+
+impl PlantNominal {
+    pub fn new(arm: ArmModel, fluid: Fluid, base: BasePose) -> Self {
+        PlantNominal { arm, fluid, base, dry: Fluid { water: false, ..fluid } }
+    }
+    /// The brief's left arm (r = 0.15 m, beta = -pi/2, two 0.4 m / 2 kg links) in sea water.
+    pub fn default_left() -> Self {
+        Self::new(ArmModel::default_left(), Fluid::default(), BasePose::default())
+    }
+    /// The brief's right arm (beta = +pi/2).
+    pub fn default_right() -> Self {
+        Self::new(ArmModel::default_right(), Fluid::default(), BasePose::default())
+    }
+}
+
+impl NominalModel for PlantNominal {
+    fn dof(&self) -> usize {
+        self.arm.n()
+    }
+    fn tip(&self, q: &[f64]) -> [f64; 2] {
+        let p = chain::tip_position(&self.arm, &self.base, q);
+        [p.x, p.y]
+    }
+    fn jacobian(&self, q: &[f64]) -> Vec<[f64; 2]> {
+        let j = chain::tip_jacobian(&self.arm, &self.base, q);
+        (0..j.ncols()).map(|c| [j[(0, c)], j[(1, c)]]).collect()
+    }
+    fn tip_bias_acceleration(&self, q: &[f64], qd: &[f64]) -> [f64; 2] {
+        // J'q' = sum_i L_i phidot_i^2 (-sin phi_i, -cos phi_i) (fixed base).
+        let fk = chain::forward_kinematics(&self.arm, &self.base, q);
+        let mut w = 0.0;
+        let mut a = [0.0; 2];
+        for ((l, phi), qdi) in self.arm.links.iter().zip(&fk.phi).zip(qd) {
+            w += qdi;
+            a[0] -= l.length * w * w * phi.sin();
+            a[1] -= l.length * w * w * phi.cos();
+        }
+        a
+    }
+    fn added_mass_matrix(&self, q: &[f64]) -> Vec<f64> {
+        let wet = chain::mass_matrix(&self.arm, &self.fluid, &self.base, q);
+        let dry = chain::mass_matrix(&self.arm, &self.dry, &self.base, q);
+        let n = self.arm.n();
+        let mut out = vec![0.0; n * n];
+        for r in 0..n {
+            for c in 0..n {
+                out[r * n + c] = wet[(r, c)] - dry[(r, c)];
+            }
+        }
+        out
+    }
+    fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64> {
+        chain::bias_torques(&self.arm, &self.fluid, &self.base, q, qd).iter().copied().collect()
+    }
+    fn gravity_buoyancy(&self, q: &[f64]) -> Vec<f64> {
+        chain::gravity_buoyancy_torques(&self.arm, &self.fluid, &self.base, q).iter().copied().collect()
+    }
+    fn drag(&self, q: &[f64], qd: &[f64], current: [f64; 2]) -> Vec<f64> {
+        let water = UniformCurrent(nalgebra::Vector2::new(current[0], current[1]));
+        chain::drag_torques(&self.arm, &self.fluid, &self.base, q, qd, 0.0, &water).iter().copied().collect()
+    }
+}
