@@ -1,0 +1,19 @@
+//! The misuse suite against the built `libPassiveFoundation.so`, through its C ABI.
+
+use hydroarm_fmi2_export::FmuModel;
+use PassiveFoundation::Model;
+
+/// The cdylib cargo built beside this test binary (target/<profile>/).
+fn library() -> std::path::PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    exe.parent().unwrap().parent().unwrap().join("libPassiveFoundation.so")
+}
+
+#[test]
+fn misuse_suite_passes() {
+    let md = Model::interface().model_description().unwrap();
+    let report = hydroarm_fmi2_conformance::run(&library(), &md);
+    println!("{} checks passed", report.passed.len());
+    assert!(report.failed.is_empty(), "failed checks:\n{}", report.failed.join("\n"));
+    assert!(report.passed.len() > 60, "only {} checks ran", report.passed.len());
+}
