@@ -188,11 +188,14 @@ impl ControllerState {
         for (i, a) in s.arms.iter_mut().enumerate() {
             let w = &v[i * ARM_LEN..(i + 1) * ARM_LEN];
             a.reference = ReferenceState {
-                phase: match w[0] {
-                    x if x == 0.0 => Phase::Idle,
-                    x if x == 1.0 => Phase::Approach,
-                    x if x == 2.0 => Phase::Contact,
-                    _ => return None,
+                phase: if w[0] == 0.0 {
+                    Phase::Idle
+                } else if w[0] == 1.0 {
+                    Phase::Approach
+                } else if w[0] == 2.0 {
+                    Phase::Contact
+                } else {
+                    return None;
                 },
                 xn0: w[1],
                 s0: w[2],

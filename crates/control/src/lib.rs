@@ -25,6 +25,9 @@
 //! tau     = sat(tau_IC [+ tau_PID + tau_H] + tau_boundary)
 //! ```
 
+// `!(x > 0.0)` is used on purpose: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod boundary;
 pub mod controller;
 pub mod model;

@@ -81,9 +81,10 @@ pub struct ReferenceParams {
     pub tangential_duration: f64,
     /// Contact is detected when the measured normal force reaches this (N), default 1.0.
     pub contact_on_force: f64,
-    /// Contact is considered lost when the force stays below this (N) ... default 0.2,
+    /// Contact is considered lost when the force stays below this (N), default 0.2, for at
+    /// least `contact_release_time`.
     pub contact_off_force: f64,
-    /// ... for at least this long (s), default 0.02.
+    /// Release time of the contact flag (s), default 0.02.
     pub contact_release_time: f64,
 }
 

@@ -4,7 +4,9 @@
 //! `t = (cos alpha, sin alpha)` and normal `n = (-sin alpha, cos alpha)` (`[y, z]`), so that
 //! `alpha = 0` is a horizontal floor below the arms with `n = +Z` pointing out of the
 //! surface towards the arms (use `alpha = pi` for a ceiling, `alpha = -pi/2` for a wall at
-//! +Y, ...). The line is `{p : n.p = offset + normal_velocity * t}`. The surface material
+//! +Y, ...). As in `hydroarm-plant`'s `Surface`, `offset` is the Z at which the line crosses
+//! Y = 0 at t = 0, and the line translates along n at `normal_velocity`:
+//! `{p : n.p = offset cos(alpha) + normal_velocity t}`. The surface material
 //! slides along `t` at `tangential_velocity` (Table 2: -0.2 m/s); this does not move the
 //! line but sets the friction direction and the relative velocity of the contact point.
 //!
@@ -18,7 +20,7 @@
 pub struct SurfaceParams {
     /// Tilt angle (rad), default 10 deg (brief's Table 2 scenario).
     pub alpha: f64,
-    /// Signed offset of the line along `n` at t = 0 (m), default -0.75 (0.75 m below the base centre).
+    /// Z where the line crosses Y = 0 at t = 0 (m), default -0.80 (the plant's default).
     pub offset: f64,
     /// Velocity of the line along its normal (m/s), default 0.
     pub normal_velocity: f64,
@@ -30,7 +32,7 @@ impl Default for SurfaceParams {
     fn default() -> Self {
         SurfaceParams {
             alpha: 10f64.to_radians(),
-            offset: -0.75,
+            offset: -0.80,
             normal_velocity: 0.0,
             tangential_velocity: -0.2,
         }
@@ -58,9 +60,9 @@ impl SurfaceParams {
         [self.alpha.cos(), self.alpha.sin()]
     }
 
-    /// Offset of the line at time `t`.
+    /// Signed distance of the line from the origin along `n` at time `t`.
     pub fn offset_at(&self, t: f64) -> f64 {
-        self.offset + self.normal_velocity * t
+        self.offset * self.alpha.cos() + self.normal_velocity * t
     }
 
     /// Task coordinates `(x_n, s)` of point `p` at time `t`.

@@ -1,6 +1,7 @@
 //! Closed-loop tests against the closed-form two-link plant with a spring wall
 //! (K_e = 1e4 N/m): both modes settle on the force target; virtual boundaries keep the tips
 //! on the allowed side.
+#![allow(clippy::field_reassign_with_default, clippy::type_complexity, clippy::needless_range_loop)]
 mod common;
 use common::*;
 use hydroarm_control::*;

@@ -1,5 +1,6 @@
 //! Controller-level tests: static holding, mode switch, singular configurations and bad
 //! inputs, snapshot/restore, determinism.
+#![allow(clippy::field_reassign_with_default, clippy::type_complexity, clippy::needless_range_loop)]
 mod common;
 use common::*;
 use hydroarm_control::*;

@@ -1,5 +1,6 @@
 //! Jacobian and J'q' against finite differences of the forward kinematics, through the
 //! `NominalModel` trait, for N = 1, 2, 3 and both arms.
+#![allow(clippy::field_reassign_with_default, clippy::type_complexity, clippy::needless_range_loop)]
 mod common;
 use common::*;
 use hydroarm_control::*;

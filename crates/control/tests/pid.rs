@@ -1,5 +1,6 @@
 //! PID: windup clamping, conditional integration, filtered-derivative step response against
 //! the first-order analytic solution, output saturation, contact gating.
+#![allow(clippy::field_reassign_with_default, clippy::type_complexity, clippy::needless_range_loop)]
 use hydroarm_control::*;
 
 fn params() -> PidParams {

@@ -2,6 +2,7 @@
 //! Jacobian vs finite differences (N = 1, 2, 3), gravity/buoyancy vs the closed-form
 //! two-link, exact static holding under the plant crate's forward dynamics, and a closed
 //! loop on the plant crate's dynamics with a mismatched nominal model.
+#![allow(clippy::field_reassign_with_default, clippy::type_complexity, clippy::needless_range_loop)]
 #![cfg(feature = "plant")]
 mod common;
 use common::*;
@@ -138,7 +139,7 @@ fn closed_loop(mode: Mode, plant: [PlantNominal; 2], nominal: [PlantNominal; 2],
     let mut q = [q0l.to_vec(), q0r.to_vec()];
     let mut qd = [vec![0.0; 2], vec![0.0; 2]];
     let dt = 1e-3;
-    let sub = 10;
+    let sub = 5;
     let h = dt / sub as f64;
     let mut forces = [(0.0, 0.0); 2];
     let mut trace = [vec![], vec![]];
@@ -198,7 +199,7 @@ fn both_modes_settle_on_the_plant_crate_dynamics_with_a_mismatched_nominal() {
             let f = &tr[arm];
             let kc = f.iter().position(|x| *x > 0.0).expect("no contact");
             let peak = f[kc..].iter().cloned().fold(0.0, f64::max);
-            let last_bad = (kc..f.len()).filter(|&k| (f[k] - 10.0).abs() > 0.5).last().unwrap_or(kc);
+            let last_bad = (kc..f.len()).rev().find(|&k| (f[k] - 10.0).abs() > 0.5).unwrap_or(kc);
             let late: Vec<f64> = f[kc + 500..].iter().map(|x| x - 10.0).collect();
             let r = rms(&late);
             rms_mode += r / 2.0;

@@ -1,4 +1,5 @@
 //! Reference generator against the closed form of Eq. 20, and ramp continuity.
+#![allow(clippy::field_reassign_with_default, clippy::type_complexity, clippy::needless_range_loop)]
 use hydroarm_control::*;
 use std::f64::consts::PI;
 

@@ -1,7 +1,7 @@
 //! Independent closed-form references for the tests: a two-link planar arm (uniform rods,
 //! isotropic added mass, linear drag) implementing `NominalModel`, a kinematics-only N-link
 //! model, and a small closed-loop simulator with a spring wall.
-#![allow(dead_code)]
+#![allow(dead_code, clippy::type_complexity, clippy::needless_range_loop)]
 
 use hydroarm_control::*;
 
@@ -188,7 +188,7 @@ pub fn no_current(_t: f64) -> [f64; 2] {
 impl World {
     pub fn floor(z: f64, alpha: f64) -> Self {
         World {
-            surface: SurfaceParams { alpha, offset: z * alpha.cos(), normal_velocity: 0.0, tangential_velocity: -0.2 },
+            surface: SurfaceParams { alpha, offset: z, normal_velocity: 0.0, tangential_velocity: -0.2 },
             k_e: 1e4,
             c_e: 20.0,
             mu: 0.0,
