@@ -105,16 +105,10 @@ fn energy_balance_closes_over_the_whole_run() {
         prev.disturbance_power = sys.disturbance * sys.x[ix::V_B];
         sys.advance(t, h).unwrap();
         let now = sys.ports(t + h);
-        let net = |f: &hydroarm_passive_foundation::Ports, damper_env: f64| {
-            f.actuator_power + f.disturbance_power - f.foundation_damper_power - damper_env
-        };
-        // Environment damper power from the force beyond the spring part.
-        let env_damper = |s: &PassiveFoundation, f: &hydroarm_passive_foundation::Ports| {
-            let pen = (s.x[ix::Z_T] - s.params.wall_position).max(0.0);
-            (f.environment_force - s.params.wall_stiffness * pen) * s.x[ix::V_T]
-        };
-        let _ = env_damper;
-        net_work += 0.5 * h * (net(&prev, 0.0) + net(&now, 0.0));
+        // Net power supplied to the system, excluding the environment port (its damper
+        // share is read from the state below, its spring share is stored energy).
+        let net = |f: &hydroarm_passive_foundation::Ports| f.actuator_power + f.disturbance_power - f.foundation_damper_power;
+        net_work += 0.5 * h * (net(&prev) + net(&now));
         prev = now;
         worst = worst.max(sys.energy_residual().abs());
         max_energy = max_energy.max(sys.energy().total());
