@@ -26,15 +26,20 @@
 //! ```
 //!
 //! In quasi-static contact this is a PI force loop acting through the position reference:
-//! proportional gain `G = K_p K_Fq + K_v K_Ft`, integral rate `K_p K_Ft`. With the paper
-//! preset on the normal axis `G = 2.3` and the integral rate `0.15 1/s` (time constant
-//! about 22 s, far slower than the 5 s run), and `K_p = 15 N/m` leaves the free-space normal
-//! position practically unregulated. On the tangential axis `K_p = 0` means no position
-//! tracking at all and `K_Ft = 1 (m/s)/N` turns the 3 N of friction into a 3 m/s velocity
-//! reference (clamped here by `velocity_shift_limit`). The paper preset is kept as
-//! [`ImpedanceParams::paper`]; the defaults ([`ImpedanceParams::default`]) are engineering
-//! values for the brief's plant (2 kg links, `K_e = 1e4 N/m`, `F_d = 10 N`), documented
-//! field by field.
+//! proportional gain `G = K_p K_Fq + K_v K_Ft`, integral rate
+//! `K_p K_Ft / (1 + G + K_p/K_e)`. With the paper preset on the normal axis `G = 2.3` and
+//! the integral rate `0.045 1/s` (time constant about 22 s, far slower than the 5 s run), so
+//! the force is held mostly by the feed-forward `tau_E` below, which is what makes the paper
+//! preset usable in contact at all (closed-loop test: RMS force error 0.04 N on a flat
+//! wall). Its weaknesses are elsewhere: `K_p = 15 N/m` leaves the free-space normal position
+//! practically unregulated (the tip tracks only the Eq. 20 *velocity* through `K_v` and falls
+//! short of the reference under drag and model error: with a 1 cm amplitude margin, contact
+//! came at 3.7 s instead of 0.74 s in the tests), and on the tangential axis `K_p = 0` means
+//! no position tracking at all while `K_Ft = 1 (m/s)/N` turns the 3 N of friction into a
+//! 3 m/s velocity reference (clamped here by `velocity_shift_limit`). The paper preset is
+//! kept as [`ImpedanceParams::paper`]; the defaults ([`ImpedanceParams::default`]) are
+//! engineering values for the brief's plant (2 kg links, `K_e = 1e4 N/m`, `F_d = 10 N`),
+//! documented field by field.
 //!
 //! Eq. 10's other terms: `tau_E` is the desired-contact-force feed-forward
 //! `J^T (-F_d n)` (the torque that balances the desired reaction), `tau_v` a joint-space
@@ -118,8 +123,10 @@ impl Default for ImpedanceParams {
     /// * `K_v = 200 N s/m` (the paper's value): damping ratio about 0.45 on the stiff contact
     ///   (`2 sqrt(1.2e4 * 4) = 438`), well inside the 1 ms sampling limit;
     /// * normal `K_Fq = 0`, `K_Ft = 0.002 (m/s)/N`: force-loop proportional gain
-    ///   `G = K_v K_Ft = 0.4` and integral rate `K_p K_Ft / (1 + G) = 2.9 1/s`; the desired
-    ///   force itself is fed forward (`tau_E`), so the loop only corrects model errors;
+    ///   `G = K_v K_Ft = 0.4` and integral rate `K_p K_Ft / (1 + G + K_p/K_e) = 2.5 1/s`
+    ///   (5 % settling in about 0.8 s in the closed-loop tests); the desired force itself is
+    ///   fed forward (`tau_E`), so the loop only corrects the static error of the stiffness
+    ///   (`F_d K_p/(K_e + K_p)`, 17 %) and model errors;
     /// * tangential `K_p = 1500 N/m`, `K_Fq = K_Ft = 0`: position tracking that rejects the
     ///   friction of the sliding surface (3 N -> 2 mm) instead of yielding to it.
     fn default() -> Self {
