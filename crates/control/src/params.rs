@@ -122,11 +122,14 @@ impl Default for ImpedanceParams {
     ///   adds 20 % to `K_e = 1e4`;
     /// * `K_v = 200 N s/m` (the paper's value): damping ratio about 0.45 on the stiff contact
     ///   (`2 sqrt(1.2e4 * 4) = 438`), well inside the 1 ms sampling limit;
-    /// * normal `K_Fq = 0`, `K_Ft = 0.002 (m/s)/N`: force-loop proportional gain
-    ///   `G = K_v K_Ft = 0.4` and integral rate `K_p K_Ft / (1 + G + K_p/K_e) = 2.5 1/s`
-    ///   (5 % settling in about 0.8 s in the closed-loop tests); the desired force itself is
-    ///   fed forward (`tau_E`), so the loop only corrects the static error of the stiffness
-    ///   (`F_d K_p/(K_e + K_p)`, 17 %) and model errors;
+    /// * normal `K_Fq = 0`, `K_Ft = 0.01 (m/s)/N` (the paper's value for this axis):
+    ///   force-loop proportional gain `G = K_v K_Ft = 2` and integral rate
+    ///   `K_p K_Ft / (1 + G + K_p/K_e) = 6.3 1/s`; the desired force itself is fed forward
+    ///   (`tau_E`), so the loop corrects the static error of the stiffness
+    ///   (`F_d K_p/(K_e + K_p)`, 17 %), model errors and disturbances. On hydroarm-plant's
+    ///   dual-arm plant with the passive foundation and the 0.5 m/s gust this halved the
+    ///   disturbance peak compared with `K_Ft = 0.002`, and it stayed stable up to
+    ///   `K_e = 3e5 N/m`;
     /// * tangential `K_p = 1500 N/m`, `K_Fq = K_Ft = 0`: position tracking that rejects the
     ///   friction of the sliding surface (3 N -> 2 mm) instead of yielding to it.
     fn default() -> Self {
@@ -134,7 +137,7 @@ impl Default for ImpedanceParams {
             kp: Axes::new(2000.0, 1500.0),
             kv: Axes::new(200.0, 200.0),
             k_fq: Axes::new(0.0, 0.0),
-            k_ft: Axes::new(0.002, 0.0),
+            k_ft: Axes::new(0.01, 0.0),
             position_shift_limit: 0.05,
             velocity_shift_limit: 0.2,
             force_feedforward: true,
@@ -162,8 +165,12 @@ impl Default for ImpedanceParams {
 /// `-mu F_n tanh((v_surface - v_t)/v_eps) t` from the measured normal force.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HybridParams {
-    /// Normal-force PID (N -> N). Defaults: `kp 0.3`, `ki 8 1/s`, `kd 0.002 s`, `tf 5 ms`,
-    /// integrator `+-10 N`, output `+-20 N`, [`Gating::Reset`] out of contact.
+    /// Normal-force PID (N -> N). Defaults: `kp 0.3`, `ki 10 1/s`, `kd 0` (a force
+    /// derivative on a stiff contact mostly amplifies the contact resonance; the filtered D
+    /// channel is there for tuning), `tf 5 ms`, integrator `+-10 N`, output `+-20 N`,
+    /// [`Gating::Reset`] out of contact. Together with the impedance force gain the total
+    /// proportional force gain is 2.3; at 3.0 (`kp 1`) the loop became oscillatory on a
+    /// `K_e = 3e5 N/m` surface.
     pub force_pid: PidParams,
     /// Tangential position PID (m -> N). Defaults: `kp 800 N/m`, `ki 4000 N/(m s)`,
     /// `kd 10 N s/m`, `tf 5 ms`, integrator `+-15 N`, output `+-30 N`, [`Gating::Run`].
@@ -188,8 +195,8 @@ impl Default for HybridParams {
             force_pid: PidParams {
                 enabled: true,
                 kp: 0.3,
-                ki: 8.0,
-                kd: 0.002,
+                ki: 10.0,
+                kd: 0.0,
                 tf: 0.005,
                 integrator_limit: 10.0,
                 output_limit: 20.0,
