@@ -108,6 +108,9 @@ pub struct ArmOutputs {
     pub boundary_distance: f64,
     /// Barrier force on the tip `[y, z]` (N).
     pub boundary_force: [f64; 2],
+    /// Manipulability `sqrt(det(J J^T))` (m^2): near 0 at a stretched or folded arm, where
+    /// the tip has no authority along the arm (the controller stays finite there).
+    pub manipulability: f64,
     /// Debounced contact flag, whether contact has been detected once, and when.
     pub in_contact: bool,
     pub contact_latched: bool,
@@ -586,6 +589,7 @@ impl<M: NominalModel> Controller<M> {
             compliance_offset: st.xi,
             boundary_distance: if boundary_distance.is_finite() { boundary_distance } else { f64::MAX },
             boundary_force: u_bar,
+            manipulability: manipulability(&k.jac),
             in_contact: contact,
             contact_latched: in_contact_phase,
             t_contact: in_contact_phase.then_some(st.reference.t_contact),
@@ -626,6 +630,17 @@ pub fn saturate(tau: &[f64], limit: f64) -> (Vec<f64>, f64) {
     }
     let scale = limit / peak;
     (tau.iter().map(|x| (x * scale).clamp(-limit, limit)).collect(), scale)
+}
+
+/// `sqrt(det(J J^T))` of a 2 x N Jacobian given by columns.
+pub fn manipulability(jac: &[[f64; 2]]) -> f64 {
+    let (mut a, mut b, mut c) = (0.0, 0.0, 0.0);
+    for col in jac {
+        a += col[0] * col[0];
+        b += col[0] * col[1];
+        c += col[1] * col[1];
+    }
+    (a * c - b * b).max(0.0).sqrt()
 }
 
 /// Damped least squares `J^T (J J^T + lambda^2 I)^-1 b` for a 2 x N Jacobian given by

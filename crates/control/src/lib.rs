@@ -40,7 +40,7 @@ pub mod task;
 
 pub use boundary::{BoundaryParams, HalfPlane};
 pub use controller::{
-    dls_solve, saturate, ArmInputs, ArmOutputs, ArmState, Controller, ControllerState, InputFault, Inputs, Outputs,
+    dls_solve, manipulability, saturate, ArmInputs, ArmOutputs, ArmState, Controller, ControllerState, InputFault, Inputs, Outputs,
 };
 pub use model::{NominalModel, PlanarChain};
 pub use params::{Axes, ControllerParams, HybridParams, ImpedanceParams, Mode, ParamError};

@@ -24,7 +24,7 @@ fn all_finite(o: &ArmOutputs) -> bool {
     let scalars = [
         o.saturation_scale, o.ref_force_normal, o.err_normal, o.err_tangential, o.err_normal_velocity,
         o.err_tangential_velocity, o.err_force, o.surface_distance, o.tangential_position, o.pid_force_integrator,
-        o.pid_tangential_integrator, o.boundary_distance, o.pid_force.output, o.pid_tangential.output,
+        o.pid_tangential_integrator, o.boundary_distance, o.manipulability, o.pid_force.output, o.pid_tangential.output,
     ];
     let pts = [
         o.tip, o.tip_velocity, o.ref_position, o.ref_velocity, o.ref_acceleration, o.shaped_position,
@@ -277,4 +277,8 @@ fn torque_saturation_preserves_direction() {
     assert!(x.iter().all(|v| v.is_finite() && v.abs() < 1e-9));
     let x = dls_solve(&[[0.8, 0.0], [0.4, 0.0]], [1.0, 0.0], 0.02);
     assert!(x.iter().all(|v| v.is_finite()));
+    // Manipulability: zero when stretched, L1 L2 |sin theta_2| for a two-link.
+    let a = TwoLink::brief(0.0);
+    assert!(manipulability(&a.jacobian(&[0.3, 0.0])) < 1e-7);
+    assert!((manipulability(&a.jacobian(&[0.3, 1.0])) - 0.16 * 1f64.sin()).abs() < 1e-12);
 }
