@@ -16,6 +16,24 @@
 //! nominal parameters; [`Controller::with_plant_defaults`] builds a controller on the brief's
 //! two arms.
 //!
+//! ```
+//! # #[cfg(feature = "plant")] {
+//! use hydroarm_control::*;
+//! let mut params = ControllerParams::default(); // engineering defaults, Mode::Hybrid
+//! params.mode = Mode::Conventional;
+//! let mut ctrl = Controller::with_plant_defaults(params).unwrap();
+//! let (ql, qr, qd) = ([4.3, -1.2], [0.97, 1.2], [0.0, 0.0]);
+//! let out = ctrl.sample(0.0, 1e-3, &Inputs {
+//!     left: ArmInputs { q: &ql, qd: &qd, force_normal: 0.0, force_tangential: 0.0 },
+//!     right: ArmInputs { q: &qr, qd: &qd, force_normal: 0.0, force_tangential: 0.0 },
+//!     current: None,
+//! });
+//! assert!(out.left.tau.iter().all(|t| t.is_finite()));
+//! let saved = ctrl.snapshot().to_vec();
+//! ctrl.restore(&ControllerState::from_vec(&saved).unwrap());
+//! # }
+//! ```
+//!
 //! Torque composition (everything is logged separately in [`ArmOutputs`]):
 //!
 //! ```text
