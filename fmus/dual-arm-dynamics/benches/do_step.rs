@@ -1,0 +1,58 @@
+//! Cost of one `fmi2DoStep` of 1 ms of the default model (2 links per arm, passive
+//! foundation, Table 2 parameters) through the exported C entry point, with the tips
+//! pressing on the moving surface under constant torques.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use hydroarm_fmi2_export::FmuModel;
+use hydroarm_fmi2_import::Instance;
+use DualArmDynamics::Model;
+
+fn library() -> std::path::PathBuf {
+    // `cargo test`/`cargo bench` leave the cdylib in target/<profile>/deps beside this
+    // binary; `cargo build` also copies it to target/<profile>/.
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let here = deps.join("libDualArmDynamics.so");
+    if here.exists() {
+        here
+    } else {
+        deps.parent().unwrap().join("libDualArmDynamics.so")
+    }
+}
+
+fn vr(name: &str) -> u32 {
+    Model::interface().table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).0 .0
+}
+
+fn bench(c: &mut Criterion) {
+    let lib = hydroarm_fmi2_import::Library::load(&library(), "").unwrap();
+    let guid = &Model::interface().guid;
+    let inst = Instance::new(&lib.api, "bench", guid, None, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    // surface raised so that both tips touch it early (as in the plant's own bench)
+    inst.set_real(&[vr("surface.offset")], &[-0.72]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let torques = [vr("arm_left.tau[1]"), vr("arm_left.tau[2]"), vr("arm_right.tau[1]"), vr("arm_right.tau[2]")];
+    inst.set_real(&torques, &[-0.5, -0.5, 0.5, 0.5]).unwrap();
+    let h = 1e-3;
+    let mut k = 0u64;
+    while k < 500 {
+        inst.do_step(k as f64 * h, h).unwrap();
+        k += 1;
+    }
+    let state = inst.get_fmu_state().unwrap();
+    c.bench_function("DualArmDynamics fmi2DoStep 1 ms (default model, in contact)", |b| {
+        b.iter(|| {
+            if k == 2500 {
+                inst.set_fmu_state(state).unwrap();
+                k = 500;
+            }
+            inst.do_step(k as f64 * h, h).unwrap();
+            k += 1;
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

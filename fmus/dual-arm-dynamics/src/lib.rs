@@ -1,0 +1,744 @@
+//! `DualArmDynamics.fmu`: the planar dual-arm underwater manipulator plant
+//! ([`hydroarm_plant::Plant`]) behind the FMI 2.0 Co-Simulation export layer.
+//!
+//! # Links per arm
+//! FMI 2.0 has no structural parameters, so the number of links per arm is the compile-time
+//! constant [`LINKS`] (2, the Table 2 scenario). Every per-link and per-joint variable is
+//! generated in a loop over `1..=LINKS`, so a variant with another number of links is the
+//! one-line change of that constant (and a new `[lib] name` / modelIdentifier if both
+//! variants must coexist; the GUID changes with the variable table anyway).
+//!
+//! # Variable naming (stable: other tools depend on these names)
+//! * per arm `A` in `arm_left`, `arm_right`, joint/link index `i` in `1..=LINKS` (shoulder
+//!   first):
+//!   * parameters `A.r`, `A.beta`, `A.q_start[i]`, `A.qd_start[i]`, link geometry and
+//!     coefficients `A.link[i].L`, `.D`, `.m`, `.com`, `.cob`, `.I`, `.C_a`, `.C_d`, `.C_f`,
+//!     joint friction `A.joint[i].friction.viscous`, `.coulomb`, `.coulomb_eps`;
+//!   * inputs `A.tau[i]`, `A.link[i].wrench.F_y`, `.F_z`, `.M_x`;
+//!   * outputs `A.q[i]`, `A.qd[i]`, `A.tip.y`, `.z`, `.v_y`, `.v_z`, `.F_n`, `.F_t`,
+//!     `.contact`, `.penetration`, `.slip`, `A.sensor.F_n`, `.F_t`.
+//! * water/environment: `g`, `water.*`, `wave.*`, `gust.*`, `surface.*`, `contact.*`,
+//!   `sensor.*`; inputs `water.current.v_y`, `water.current.v_z`.
+//! * base: `base.mode` (enumeration `BaseMode`: fixed / passive_foundation / floating),
+//!   `base.y_start`, `base.z_start`, `base.psi_start`, `base.foundation.*`,
+//!   `base.floating.*`; outputs `base.y`, `base.z`, `base.psi`, `base.v_y`, `base.v_z`,
+//!   `base.omega`.
+//! * energy account: `energy.*`, `work.*` (one per plant work term), `energy.balance_residual`.
+//! * integrator: `solver.rtol`, `solver.atol`, `solver.h_max`, `solver.h_min`, `solver.max_steps`.
+//!
+//! Parameters whose plant value may be infinite or absent use 0 for that case, because FMI
+//! values must be finite: `sensor.bandwidth = 0` is an ideal (unfiltered) sensor,
+//! `wave.depth = 0` deep water, `base.floating.volume = 0` a neutrally trimmed vehicle.
+//!
+//! The gust parameters are tunable (they only shape the water velocity of future steps);
+//! everything else is fixed at initialization. No output depends directly on an input: all
+//! outputs are functions of the state at the communication point.
+#![allow(non_snake_case)]
+
+use hydroarm_fmi2_export::schema::{DefaultExperiment, EnumerationItem, EnumerationType, SimpleType};
+use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
+use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
+use hydroarm_fmi2_export::{Experiment, FmuModel, Interface, StepFailure, TableBuilder, ValueStore};
+use hydroarm_plant::{BaseMode, Plant, PlantParams, PlantSnapshot, Work, NWORK};
+use std::sync::OnceLock;
+
+/// Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
+pub const LINKS: usize = 2;
+/// Number of arms of the plant (left, right).
+pub const ARMS: usize = 2;
+/// Name prefixes of the arms, in the plant's arm order.
+pub const ARM_NAMES: [&str; ARMS] = ["arm_left", "arm_right"];
+/// Items of the `BaseMode` enumeration of `base.mode`.
+pub const BASE_FIXED: i32 = 1;
+pub const BASE_PASSIVE_FOUNDATION: i32 = 2;
+pub const BASE_FLOATING: i32 = 3;
+
+/// Output names of the cumulative works, indexed like [`hydroarm_plant::Work`].
+const WORK_NAMES: [(&str, &str); NWORK] = [
+    ("work.actuators", "Cumulative work of the joint actuator torques"),
+    ("work.joint_friction", "Cumulative work of the joint viscous and Coulomb friction (<= 0)"),
+    ("work.drag", "Cumulative work of the Morison normal drag and tangential skin friction on the links, relative to the water"),
+    ("work.froude_krylov", "Cumulative work of the Froude-Krylov and flow-acceleration added-mass forces on the links"),
+    ("work.contact_damping", "Cumulative work of the Hunt-Crossley contact damping (<= 0)"),
+    ("work.contact_friction", "Cumulative work of the contact friction against the slip (<= 0)"),
+    ("work.surface", "Cumulative work of the moving surface (contact forces times the surface velocity)"),
+    ("work.external", "Cumulative work of the external link wrench inputs"),
+    ("work.foundation_damping", "Cumulative work of the passive-foundation dampers (<= 0)"),
+    ("work.base_hydro", "Cumulative work of the floating base's hydrodynamic drag and Froude-Krylov forces"),
+];
+
+/// Parameter handles of one link and the joint at its inner end.
+pub struct LinkVars {
+    length: Real,
+    diameter: Real,
+    mass: Real,
+    com: Real,
+    cob: Real,
+    inertia: Real,
+    c_a: Real,
+    c_d: Real,
+    c_f: Real,
+    viscous: Real,
+    coulomb: Real,
+    coulomb_eps: Real,
+}
+
+/// Handles of one arm's variables.
+pub struct ArmVars {
+    r: Real,
+    beta: Real,
+    links: Vec<LinkVars>,
+    q0: Vec<Real>,
+    qd0: Vec<Real>,
+    tau: Vec<Real>,
+    /// (F_y, F_z, M_x) per link.
+    wrench: Vec<[Real; 3]>,
+    q: Vec<Real>,
+    qd: Vec<Real>,
+    tip_y: Real,
+    tip_z: Real,
+    tip_vy: Real,
+    tip_vz: Real,
+    f_n: Real,
+    f_t: Real,
+    contact: Boolean,
+    penetration: Real,
+    slip: Real,
+    sensor_f_n: Real,
+    sensor_f_t: Real,
+}
+
+/// Handles of every variable.
+pub struct Vars {
+    arms: Vec<ArmVars>,
+    rho: Real,
+    g: Real,
+    water_on: Boolean,
+    quadrature: Integer,
+    wave_height: Real,
+    wave_period: Real,
+    wave_direction: Real,
+    wave_depth: Real,
+    wave_surface_z: Real,
+    wave_phase: Real,
+    gust_onset: Real,
+    gust_duration: Real,
+    gust_speed: Real,
+    gust_direction: Real,
+    gust_ramp: Real,
+    contact_on: Boolean,
+    surface_tilt: Real,
+    surface_offset: Real,
+    surface_vn: Real,
+    surface_vt: Real,
+    k_e: Real,
+    hc_damping: Real,
+    mu: Real,
+    friction_eps: Real,
+    sensor_bandwidth: Real,
+    sensor_bias_n: Real,
+    sensor_bias_t: Real,
+    sensor_noise: Real,
+    sensor_seed: Integer,
+    base_mode: Integer,
+    base_y0: Real,
+    base_z0: Real,
+    base_psi0: Real,
+    fd_mass: Real,
+    fd_inertia: Real,
+    fd_k: [Real; 3],
+    fd_r: [Real; 3],
+    fl_mass: Real,
+    fl_inertia: Real,
+    fl_added: [Real; 3],
+    fl_volume: Real,
+    fl_cob: Real,
+    fl_lin: [Real; 3],
+    fl_quad: [Real; 3],
+    rtol: Real,
+    atol: Real,
+    h_max: Real,
+    h_min: Real,
+    max_steps: Integer,
+    current_vy: Real,
+    current_vz: Real,
+    base_y: Real,
+    base_z: Real,
+    base_psi: Real,
+    base_vy: Real,
+    base_vz: Real,
+    base_omega: Real,
+    e_kin: Real,
+    e_pot: Real,
+    e_contact: Real,
+    e_foundation: Real,
+    e_total: Real,
+    e_initial: Real,
+    works: Vec<Real>,
+    work_total: Real,
+    residual: Real,
+}
+
+const SIDE: [&str; ARMS] = ["left", "right"];
+const AXES: [&str; 3] = ["y", "z", "psi"];
+
+fn build() -> (Interface, Vars) {
+    let d = PlantParams::with_links(LINKS);
+    let mut t = TableBuilder::new();
+    let nonneg = |t: &mut TableBuilder| {
+        t.range(Some(0.0), None);
+    };
+
+    // ---- parameters: arms
+    let mut arm_params = Vec::new();
+    for (a, arm_name) in ARM_NAMES.iter().enumerate() {
+        let side = SIDE[a];
+        let da = &d.arms[a];
+        let r = t.parameter(&format!("{arm_name}.r"), da.r, "m", &format!("Distance of the {side} shoulder from the base centre (Eq. 11-12)"));
+        let beta = t.parameter(
+            &format!("{arm_name}.beta"),
+            da.beta,
+            "rad",
+            &format!("Base angle of the {side} shoulder, measured from +Z towards +Y (Eq. 11-12)"),
+        );
+        let mut links = Vec::new();
+        for (k, l) in da.links.iter().enumerate() {
+            let p = format!("{arm_name}.link[{}]", k + 1);
+            let j = format!("{arm_name}.joint[{}]", k + 1);
+            let which = format!("link {} of the {side} arm", k + 1);
+            let length = t.parameter(&format!("{p}.L"), l.length, "m", &format!("Length of {which}"));
+            let diameter = t.parameter(&format!("{p}.D"), l.diameter, "m", &format!("Diameter of {which} (circular cylinder)"));
+            let mass = t.parameter(&format!("{p}.m"), l.mass, "kg", &format!("Mass of {which}"));
+            let com = t.parameter(&format!("{p}.com"), l.com, "m", &format!("Centre of mass of {which}, distance from its joint along the link"));
+            let cob = t.parameter(&format!("{p}.cob"), l.cob, "m", &format!("Centre of buoyancy of {which}, distance from its joint along the link"));
+            let inertia = t.parameter(&format!("{p}.I"), l.inertia, "kg.m2", &format!("Rotational inertia of {which} about its centre of mass"));
+            let c_a = t.parameter(&format!("{p}.C_a"), l.c_a, "1", &format!("Added-mass coefficient normal to the axis of {which}"));
+            nonneg(&mut t);
+            let c_d = t.parameter(&format!("{p}.C_d"), l.c_d, "1", &format!("Normal drag coefficient of {which} (Morison, incl. finite-length factor)"));
+            nonneg(&mut t);
+            let c_f = t.parameter(&format!("{p}.C_f"), l.c_f, "1", &format!("Tangential skin-friction coefficient of {which}, on the wetted perimeter pi D"));
+            nonneg(&mut t);
+            let viscous = t.parameter(&format!("{j}.friction.viscous"), l.joint_viscous, "N.m.s/rad", &format!("Viscous friction of joint {} of the {side} arm", k + 1));
+            nonneg(&mut t);
+            let coulomb = t.parameter(&format!("{j}.friction.coulomb"), l.joint_coulomb, "N.m", &format!("Coulomb friction torque of joint {} of the {side} arm (smoothed with tanh)", k + 1));
+            nonneg(&mut t);
+            let coulomb_eps = t.parameter(
+                &format!("{j}.friction.coulomb_eps"),
+                l.joint_coulomb_eps,
+                "rad/s",
+                &format!("Smoothing rate of the Coulomb friction of joint {} of the {side} arm: tanh(qd / coulomb_eps)", k + 1),
+            );
+            links.push(LinkVars { length, diameter, mass, com, cob, inertia, c_a, c_d, c_f, viscous, coulomb, coulomb_eps });
+        }
+        let q0 = (0..LINKS)
+            .map(|k| {
+                t.parameter(
+                    &format!("{arm_name}.q_start[{}]", k + 1),
+                    d.q0[a][k],
+                    "rad",
+                    &format!("Initial angle of joint {} of the {side} arm (relative to the previous link; joint 1 relative to beta + psi)", k + 1),
+                )
+            })
+            .collect();
+        let qd0 = (0..LINKS)
+            .map(|k| t.parameter(&format!("{arm_name}.qd_start[{}]", k + 1), d.qd0[a][k], "rad/s", &format!("Initial rate of joint {} of the {side} arm", k + 1)))
+            .collect();
+        arm_params.push((r, beta, links, q0, qd0));
+    }
+
+    // ---- parameters: fluid, waves, gust
+    let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
+    let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (acts along -Z)");
+    let water_on = t.boolean_parameter("water.enabled", d.fluid.water, "Water on: added mass, buoyancy, drag and Froude-Krylov forces; off: the arms are in vacuum");
+    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link for the drag strip integral");
+    let wave_height = t.parameter("wave.height", d.wave.height, "m", "Airy wave height H, crest to trough (0 = no waves)");
+    nonneg(&mut t);
+    let wave_period = t.parameter("wave.period", d.wave.period, "s", "Airy wave period T");
+    let wave_direction = t.parameter("wave.direction", d.wave.direction, "1", "Wave propagation direction: +1 towards +Y, -1 towards -Y (sign only)");
+    t.range(Some(-1.0), Some(1.0));
+    let wave_depth = t.parameter("wave.depth", d.wave.depth, "m", "Mean water depth for the dispersion relation (0 = deep water)");
+    nonneg(&mut t);
+    let wave_surface_z = t.parameter("wave.surface_z", d.wave.surface_z, "m", "Z of the mean free surface in the world frame");
+    let wave_phase = t.parameter("wave.phase", d.wave.phase, "rad", "Phase offset of the wave");
+    let gust_onset = t.tunable("gust.onset", d.gust.onset, "s", "Current gust onset time (from the experiment start)");
+    let gust_duration = t.tunable("gust.duration", d.gust.duration, "s", "Current gust duration, onset to the end of the down-ramp");
+    nonneg(&mut t);
+    let gust_speed = t.tunable("gust.speed", d.gust.speed, "m/s", "Current gust peak speed (0 = no gust)");
+    let gust_direction = t.tunable("gust.direction", d.gust.direction, "rad", "Current gust direction in the Y-Z plane, from +Y towards +Z");
+    let gust_ramp = t.tunable("gust.ramp", d.gust.ramp, "s", "Raised-cosine ramp time of the gust (clamped to half the duration)");
+    nonneg(&mut t);
+
+    // ---- parameters: surface, contact, sensor
+    let s = &d.surface;
+    let contact_on = t.boolean_parameter("contact.enabled", s.enabled, "Contact between the tips and the surface on/off");
+    let surface_tilt = t.parameter("surface.tilt", s.tilt, "rad", "Surface tilt: tangent (cos tilt, sin tilt), normal (-sin tilt, cos tilt) into the water");
+    let surface_offset = t.parameter("surface.offset", s.offset, "m", "Z where the surface crosses Y = 0 at the experiment start");
+    let surface_vn = t.parameter("surface.v_n", s.velocity_normal, "m/s", "Surface velocity along its normal");
+    let surface_vt = t.parameter("surface.v_t", s.velocity_tangential, "m/s", "Surface velocity along its tangent");
+    let k_e = t.parameter("contact.K_e", s.stiffness, "N/m", "Contact stiffness K_e");
+    nonneg(&mut t);
+    let hc_damping = t.parameter("contact.lambda", s.hc_damping, "s/m", "Hunt-Crossley damping lambda: F_n = K_e delta (1 + lambda d delta/dt)");
+    nonneg(&mut t);
+    let mu = t.parameter("contact.mu", s.friction, "1", "Contact friction coefficient mu");
+    nonneg(&mut t);
+    let friction_eps = t.parameter("contact.v_eps", s.friction_eps, "m/s", "Friction smoothing velocity: F_t = -mu F_n tanh(v_slip / v_eps)");
+    let sn = &d.sensor;
+    let bw = if sn.bandwidth_hz.is_finite() { sn.bandwidth_hz } else { 0.0 };
+    let sensor_bandwidth = t.parameter("sensor.bandwidth", bw, "Hz", "Force-sensor first-order low-pass cut-off (0 = ideal, no filter)");
+    nonneg(&mut t);
+    let sensor_bias_n = t.parameter("sensor.bias_n", sn.bias_n, "N", "Force-sensor bias of the normal reading");
+    let sensor_bias_t = t.parameter("sensor.bias_t", sn.bias_t, "N", "Force-sensor bias of the tangential reading");
+    let sensor_noise = t.parameter("sensor.noise_std", sn.noise_std, "N", "Standard deviation of the force-sensor's Gaussian white noise (per output sample)");
+    nonneg(&mut t);
+    let sensor_seed = t.integer_parameter("sensor.seed", sn.seed as i32, 0, i32::MAX, "Seed of the force-sensor noise generator (SplitMix64)");
+
+    // ---- parameters: base
+    let base_items = [
+        (BASE_FIXED, "fixed", "Base clamped at its start pose"),
+        (BASE_PASSIVE_FOUNDATION, "passive_foundation", "Base on linear spring-dampers in Y, Z and rotation (paper Fig. 2)"),
+        (BASE_FLOATING, "floating", "Free planar vehicle with rigid-body and added mass, buoyancy and quadratic drag"),
+    ];
+    let mode_start = match d.base_mode {
+        BaseMode::Fixed => BASE_FIXED,
+        BaseMode::PassiveFoundation => BASE_PASSIVE_FOUNDATION,
+        BaseMode::Floating => BASE_FLOATING,
+    };
+    let base_mode = t.enumeration_parameter("base.mode", "BaseMode", mode_start, "Base model: fixed, passive_foundation or floating");
+    let base_y0 = t.parameter("base.y_start", d.base_pose.y, "m", "Initial (for a fixed base: permanent) base Y; the foundation springs rest here");
+    let base_z0 = t.parameter("base.z_start", d.base_pose.z, "m", "Initial (for a fixed base: permanent) base Z; the foundation springs rest here");
+    let base_psi0 = t.parameter("base.psi_start", d.base_pose.psi, "rad", "Initial (for a fixed base: permanent) base angle psi");
+    let f = &d.foundation;
+    let fd_mass = t.parameter("base.foundation.mass", f.mass, "kg", "Passive-foundation base mass");
+    let fd_inertia = t.parameter("base.foundation.inertia", f.inertia, "kg.m2", "Passive-foundation base rotational inertia about its centre");
+    let k_units = ["N/m", "N/m", "N.m/rad"];
+    let r_units = ["N.s/m", "N.s/m", "N.m.s/rad"];
+    let fd_k = [0, 1, 2].map(|i| {
+        let v = t.parameter(&format!("base.foundation.K_{}", AXES[i]), f.stiffness[i], k_units[i], &format!("Passive-foundation stiffness along {}", AXES[i]));
+        nonneg(&mut t);
+        v
+    });
+    let fd_r = [0, 1, 2].map(|i| {
+        let v = t.parameter(&format!("base.foundation.R_{}", AXES[i]), f.damping[i], r_units[i], &format!("Passive-foundation damping along {}", AXES[i]));
+        nonneg(&mut t);
+        v
+    });
+    let fl = &d.floating;
+    let fl_mass = t.parameter("base.floating.mass", fl.mass, "kg", "Floating vehicle mass");
+    let fl_inertia = t.parameter("base.floating.inertia", fl.inertia, "kg.m2", "Floating vehicle rotational inertia about its centre");
+    let added_units = ["kg", "kg", "kg.m2"];
+    let fl_added = [0, 1, 2].map(|i| {
+        t.parameter(&format!("base.floating.added_{}", AXES[i]), fl.added[i], added_units[i], &format!("Floating vehicle added mass along the vehicle axis {}'", AXES[i]))
+    });
+    let fl_volume = t.parameter("base.floating.volume", fl.volume.unwrap_or(0.0), "m3", "Floating vehicle displaced volume (0 = neutral trim of vehicle + arms)");
+    nonneg(&mut t);
+    let fl_cob = t.parameter("base.floating.cob_height", fl.cob_height, "m", "Centre of buoyancy above the vehicle's centre of mass (righting moment)");
+    let fl_lin = [0, 1, 2].map(|i| {
+        t.parameter(&format!("base.floating.drag_linear_{}", AXES[i]), fl.drag_linear[i], r_units[i], &format!("Floating vehicle linear drag along the vehicle axis {}'", AXES[i]))
+    });
+    let quad_units = ["N.s2/m2", "N.s2/m2", "N.m.s2/rad2"];
+    let fl_quad = [0, 1, 2].map(|i| {
+        t.parameter(&format!("base.floating.drag_quadratic_{}", AXES[i]), fl.drag_quadratic[i], quad_units[i], &format!("Floating vehicle quadratic drag along the vehicle axis {}'", AXES[i]))
+    });
+
+    // ---- parameters: integrator
+    let rtol = t.parameter("solver.rtol", d.rtol, "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator");
+    let atol = t.parameter("solver.atol", d.atol, "1", "Absolute tolerance of the internal integrator (mixed units of the state)");
+    let h_max = t.parameter("solver.h_max", d.h_max, "s", "Largest internal integration step");
+    let h_min = t.parameter("solver.h_min", d.h_min, "s", "Smallest internal integration step (the step is discarded below it)");
+    nonneg(&mut t);
+    let max_steps = t.integer_parameter("solver.max_steps", d.max_steps.min(i32::MAX as u64) as i32, 1, i32::MAX, "Largest number of internal steps per communication step");
+
+    // ---- inputs
+    let mut arm_inputs = Vec::new();
+    for (a, arm_name) in ARM_NAMES.iter().enumerate() {
+        let side = SIDE[a];
+        let tau: Vec<Real> = (0..LINKS)
+            .map(|k| t.input(&format!("{arm_name}.tau[{}]", k + 1), 0.0, "N.m", &format!("Actuator torque of joint {} of the {side} arm (positive increases the joint angle)", k + 1)).1)
+            .collect();
+        let wrench: Vec<[Real; 3]> = (0..LINKS)
+            .map(|k| {
+                let p = format!("{arm_name}.link[{}].wrench", k + 1);
+                let which = format!("link {} of the {side} arm, at mid-length", k + 1);
+                [
+                    t.input(&format!("{p}.F_y"), 0.0, "N", &format!("External force along world Y on {which}")).1,
+                    t.input(&format!("{p}.F_z"), 0.0, "N", &format!("External force along world Z on {which}")).1,
+                    t.input(&format!("{p}.M_x"), 0.0, "N.m", &format!("External moment about world +X on {which} (positive turns +Y towards +Z)")).1,
+                ]
+            })
+            .collect();
+        arm_inputs.push((tau, wrench));
+    }
+    let current_vy = t.input("water.current.v_y", 0.0, "m/s", "Uniform current velocity along Y (held over each step; adds to gust and waves)").1;
+    let current_vz = t.input("water.current.v_z", 0.0, "m/s", "Uniform current velocity along Z (held over each step; adds to gust and waves)").1;
+
+    // ---- outputs
+    let mut arms = Vec::new();
+    for (a, ((r, beta, links, q0, qd0), (tau, wrench))) in arm_params.into_iter().zip(arm_inputs).enumerate() {
+        let arm_name = ARM_NAMES[a];
+        let side = SIDE[a];
+        let q = (0..LINKS).map(|k| t.output(&format!("{arm_name}.q[{}]", k + 1), "rad", &format!("Angle of joint {} of the {side} arm", k + 1))).collect();
+        let qd = (0..LINKS).map(|k| t.output(&format!("{arm_name}.qd[{}]", k + 1), "rad/s", &format!("Rate of joint {} of the {side} arm", k + 1))).collect();
+        let tip_y = t.output(&format!("{arm_name}.tip.y"), "m", &format!("{side} tip position Y (world)"));
+        let tip_z = t.output(&format!("{arm_name}.tip.z"), "m", &format!("{side} tip position Z (world)"));
+        let tip_vy = t.output(&format!("{arm_name}.tip.v_y"), "m/s", &format!("{side} tip velocity Y (world)"));
+        let tip_vz = t.output(&format!("{arm_name}.tip.v_z"), "m/s", &format!("{side} tip velocity Z (world)"));
+        let f_n = t.output(&format!("{arm_name}.tip.F_n"), "N", &format!("True normal contact force on the {side} tip (>= 0)"));
+        let f_t = t.output(&format!("{arm_name}.tip.F_t"), "N", &format!("True tangential contact force on the {side} tip, along the surface tangent"));
+        let contact = t.boolean_output(&format!("{arm_name}.tip.contact"), &format!("True while the {side} tip penetrates the surface"));
+        let penetration = t.output(&format!("{arm_name}.tip.penetration"), "m", &format!("Penetration of the {side} tip into the surface (0 out of contact)"));
+        let slip = t.output(&format!("{arm_name}.tip.slip"), "m/s", &format!("Slip velocity of the {side} tip relative to the surface along its tangent (0 out of contact)"));
+        let sensor_f_n = t.output(&format!("{arm_name}.sensor.F_n"), "N", &format!("Force-sensor normal reading at the {side} tip (filter, bias, noise)"));
+        let sensor_f_t = t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
+        arms.push(ArmVars {
+            r, beta, links, q0, qd0, tau, wrench, q, qd, tip_y, tip_z, tip_vy, tip_vz, f_n, f_t, contact, penetration, slip,
+            sensor_f_n, sensor_f_t,
+        });
+    }
+    let base_y = t.output("base.y", "m", "Base centre Y");
+    let base_z = t.output("base.z", "m", "Base centre Z");
+    let base_psi = t.output("base.psi", "rad", "Base angle psi (same sense as the joint angles)");
+    let base_vy = t.output("base.v_y", "m/s", "Base centre velocity Y");
+    let base_vz = t.output("base.v_z", "m/s", "Base centre velocity Z");
+    let base_omega = t.output("base.omega", "rad/s", "Base angular rate d psi/dt");
+    let e_kin = t.output("energy.kinetic", "J", "Kinetic energy 1/2 qd^T M qd, rigid body + added mass");
+    let e_pot = t.output("energy.potential", "J", "Gravity minus buoyancy potential of links and base");
+    let e_contact = t.output("energy.spring_contact", "J", "Energy stored in the contact springs, 1/2 K_e delta^2");
+    let e_foundation = t.output("energy.spring_foundation", "J", "Energy stored in the foundation springs (incl. the preload balancing the initial weight)");
+    let e_total = t.output("energy.total", "J", "Stored energy: kinetic + potential + contact springs + foundation springs");
+    let e_initial = t.output("energy.initial", "J", "Stored energy at the experiment start");
+    let works = WORK_NAMES.iter().map(|(n, desc)| t.output(n, "J", desc)).collect();
+    let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
+    let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
+
+    let enumerations = vec![SimpleType {
+        name: "BaseMode".into(),
+        description: Some("Base model of the dual-arm plant".into()),
+        enumeration: EnumerationType {
+            items: base_items
+                .iter()
+                .map(|(v, n, desc)| EnumerationItem { name: n.to_string(), value: *v, description: Some(desc.to_string()) })
+                .collect(),
+        },
+    }];
+    let interface = Interface::new(
+        "DualArmDynamics",
+        "DualArmDynamics",
+        "Planar dual-arm underwater manipulator (two links per arm): added mass, drag relative to the water, buoyancy, currents, waves, gust, moving tilted contact surface, fixed / passive-foundation / floating base",
+        t.finish(),
+        enumerations,
+        DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: Some(d.rtol), step_size: Some(1e-3) },
+    );
+    let vars = Vars {
+        arms, rho, g, water_on, quadrature, wave_height, wave_period, wave_direction, wave_depth, wave_surface_z, wave_phase,
+        gust_onset, gust_duration, gust_speed, gust_direction, gust_ramp, contact_on, surface_tilt, surface_offset, surface_vn,
+        surface_vt, k_e, hc_damping, mu, friction_eps, sensor_bandwidth, sensor_bias_n, sensor_bias_t, sensor_noise, sensor_seed,
+        base_mode, base_y0, base_z0, base_psi0, fd_mass, fd_inertia, fd_k, fd_r, fl_mass, fl_inertia, fl_added, fl_volume, fl_cob,
+        fl_lin, fl_quad, rtol, atol, h_max, h_min, max_steps, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
+        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual,
+    };
+    (interface, vars)
+}
+
+fn table() -> &'static (Interface, Vars) {
+    static TABLE: OnceLock<(Interface, Vars)> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+fn vars() -> &'static Vars {
+    &table().1
+}
+
+/// The plant parameters described by the store (the gust is checked here; everything else
+/// by [`Plant::new`]).
+pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
+    let h = vars();
+    let mut p = PlantParams::with_links(LINKS);
+    for (a, av) in h.arms.iter().enumerate() {
+        let arm = &mut p.arms[a];
+        arm.r = v.real(av.r);
+        arm.beta = v.real(av.beta);
+        for (l, lv) in arm.links.iter_mut().zip(&av.links) {
+            l.length = v.real(lv.length);
+            l.diameter = v.real(lv.diameter);
+            l.mass = v.real(lv.mass);
+            l.com = v.real(lv.com);
+            l.cob = v.real(lv.cob);
+            l.inertia = v.real(lv.inertia);
+            l.c_a = v.real(lv.c_a);
+            l.c_d = v.real(lv.c_d);
+            l.c_f = v.real(lv.c_f);
+            l.joint_viscous = v.real(lv.viscous);
+            l.joint_coulomb = v.real(lv.coulomb);
+            l.joint_coulomb_eps = v.real(lv.coulomb_eps);
+        }
+        p.q0[a] = av.q0.iter().map(|&x| v.real(x)).collect();
+        p.qd0[a] = av.qd0.iter().map(|&x| v.real(x)).collect();
+    }
+    p.fluid.rho = v.real(h.rho);
+    p.fluid.g = v.real(h.g);
+    p.fluid.water = v.boolean(h.water_on);
+    p.fluid.quadrature_points = v.integer(h.quadrature) as usize;
+    p.wave.height = v.real(h.wave_height);
+    p.wave.period = v.real(h.wave_period);
+    p.wave.direction = v.real(h.wave_direction);
+    let depth = v.real(h.wave_depth);
+    p.wave.depth = if depth == 0.0 { f64::INFINITY } else { depth };
+    p.wave.surface_z = v.real(h.wave_surface_z);
+    p.wave.phase = v.real(h.wave_phase);
+    p.wave.g = p.fluid.g;
+    p.gust.onset = v.real(h.gust_onset);
+    p.gust.duration = v.real(h.gust_duration);
+    p.gust.speed = v.real(h.gust_speed);
+    p.gust.direction = v.real(h.gust_direction);
+    p.gust.ramp = v.real(h.gust_ramp);
+    if !(p.gust.duration >= 0.0 && p.gust.ramp >= 0.0) {
+        return Err("gust.duration and gust.ramp must be >= 0".into());
+    }
+    let s = &mut p.surface;
+    s.enabled = v.boolean(h.contact_on);
+    s.tilt = v.real(h.surface_tilt);
+    s.offset = v.real(h.surface_offset);
+    s.velocity_normal = v.real(h.surface_vn);
+    s.velocity_tangential = v.real(h.surface_vt);
+    s.stiffness = v.real(h.k_e);
+    s.hc_damping = v.real(h.hc_damping);
+    s.friction = v.real(h.mu);
+    s.friction_eps = v.real(h.friction_eps);
+    let bw = v.real(h.sensor_bandwidth);
+    p.sensor.bandwidth_hz = if bw == 0.0 { f64::INFINITY } else { bw };
+    p.sensor.bias_n = v.real(h.sensor_bias_n);
+    p.sensor.bias_t = v.real(h.sensor_bias_t);
+    p.sensor.noise_std = v.real(h.sensor_noise);
+    p.sensor.seed = v.integer(h.sensor_seed) as u64;
+    p.base_mode = match v.integer(h.base_mode) {
+        BASE_FIXED => BaseMode::Fixed,
+        BASE_PASSIVE_FOUNDATION => BaseMode::PassiveFoundation,
+        BASE_FLOATING => BaseMode::Floating,
+        m => return Err(format!("base.mode {m} is not an item of BaseMode")),
+    };
+    p.base_pose.y = v.real(h.base_y0);
+    p.base_pose.z = v.real(h.base_z0);
+    p.base_pose.psi = v.real(h.base_psi0);
+    p.foundation.mass = v.real(h.fd_mass);
+    p.foundation.inertia = v.real(h.fd_inertia);
+    for i in 0..3 {
+        p.foundation.stiffness[i] = v.real(h.fd_k[i]);
+        p.foundation.damping[i] = v.real(h.fd_r[i]);
+        p.floating.added[i] = v.real(h.fl_added[i]);
+        p.floating.drag_linear[i] = v.real(h.fl_lin[i]);
+        p.floating.drag_quadratic[i] = v.real(h.fl_quad[i]);
+    }
+    p.floating.mass = v.real(h.fl_mass);
+    p.floating.inertia = v.real(h.fl_inertia);
+    let vol = v.real(h.fl_volume);
+    p.floating.volume = (vol != 0.0).then_some(vol);
+    p.floating.cob_height = v.real(h.fl_cob);
+    p.rtol = v.real(h.rtol);
+    p.atol = v.real(h.atol);
+    p.h_max = v.real(h.h_max);
+    p.h_min = v.real(h.h_min);
+    p.max_steps = v.integer(h.max_steps) as u64;
+    Ok(p)
+}
+
+/// The FMU's model: the plant, whose time starts at 0 at the experiment's start time.
+#[derive(Clone, Debug)]
+pub struct Model {
+    plant: Plant,
+    start_time: f64,
+}
+
+impl Model {
+    /// The plant behind the FMU (for tests and tools built on the rlib).
+    pub fn plant(&self) -> &Plant {
+        &self.plant
+    }
+
+    fn read_inputs(&mut self, v: &ValueStore) {
+        let h = vars();
+        let inputs = self.plant.inputs_mut();
+        for (a, av) in h.arms.iter().enumerate() {
+            for k in 0..LINKS {
+                inputs.tau[a][k] = v.real(av.tau[k]);
+                let w = &mut inputs.wrench[a][k];
+                w.fy = v.real(av.wrench[k][0]);
+                w.fz = v.real(av.wrench[k][1]);
+                w.mx = v.real(av.wrench[k][2]);
+            }
+        }
+        inputs.current.x = v.real(h.current_vy);
+        inputs.current.y = v.real(h.current_vz);
+    }
+
+    /// Every Real output of the plant at the current time, for the finiteness check.
+    fn outputs_finite(&self) -> bool {
+        let o = self.plant.outputs();
+        let e = &o.energy;
+        let arms_ok = o.arms.iter().all(|a| {
+            a.q.iter().chain(&a.qd).all(|x| x.is_finite())
+                && [a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]
+                    .iter()
+                    .all(|x| x.is_finite())
+        });
+        arms_ok
+            && [o.base_pose.y, o.base_pose.z, o.base_pose.psi].iter().chain(&o.base_velocity).all(|x| x.is_finite())
+            && [e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.work_total, e.initial_total, e.residual]
+                .iter()
+                .chain(&e.works)
+                .all(|x| x.is_finite())
+    }
+}
+
+impl FmuModel for Model {
+    fn interface() -> &'static Interface {
+        &table().0
+    }
+
+    fn initialize(values: &ValueStore, experiment: &Experiment) -> Result<Self, String> {
+        let plant = Plant::new(plant_params(values)?).map_err(|e| e.to_string())?;
+        let mut m = Model { plant, start_time: experiment.start_time };
+        m.read_inputs(values);
+        Ok(m)
+    }
+
+    fn compute_outputs(&self, _time: f64, v: &mut ValueStore) {
+        let h = vars();
+        let o = self.plant.outputs();
+        for (av, ao) in h.arms.iter().zip(&o.arms) {
+            for k in 0..LINKS {
+                v.set_real(av.q[k], ao.q[k]);
+                v.set_real(av.qd[k], ao.qd[k]);
+            }
+            v.set_real(av.tip_y, ao.tip.x);
+            v.set_real(av.tip_z, ao.tip.y);
+            v.set_real(av.tip_vy, ao.tip_velocity.x);
+            v.set_real(av.tip_vz, ao.tip_velocity.y);
+            v.set_real(av.f_n, ao.contact.f_n);
+            v.set_real(av.f_t, ao.contact.f_t);
+            v.set_boolean(av.contact, ao.contact.in_contact);
+            v.set_real(av.penetration, ao.contact.penetration);
+            v.set_real(av.slip, ao.contact.slip);
+            v.set_real(av.sensor_f_n, ao.sensor_f_n);
+            v.set_real(av.sensor_f_t, ao.sensor_f_t);
+        }
+        v.set_real(h.base_y, o.base_pose.y);
+        v.set_real(h.base_z, o.base_pose.z);
+        v.set_real(h.base_psi, o.base_pose.psi);
+        v.set_real(h.base_vy, o.base_velocity[0]);
+        v.set_real(h.base_vz, o.base_velocity[1]);
+        v.set_real(h.base_omega, o.base_velocity[2]);
+        let e = &o.energy;
+        v.set_real(h.e_kin, e.kinetic);
+        v.set_real(h.e_pot, e.potential_gravity_buoyancy);
+        v.set_real(h.e_contact, e.spring_contact);
+        v.set_real(h.e_foundation, e.spring_foundation);
+        v.set_real(h.e_total, e.total);
+        v.set_real(h.e_initial, e.initial_total);
+        for (hw, w) in h.works.iter().zip(&e.works) {
+            v.set_real(*hw, *w);
+        }
+        v.set_real(h.work_total, e.work_total);
+        v.set_real(h.residual, e.residual);
+    }
+
+    fn do_step(&mut self, time: f64, step: f64, values: &ValueStore) -> Result<(), StepFailure> {
+        let before = self.plant.save();
+        self.read_inputs(values);
+        let t = time - self.start_time;
+        let result = self.plant.step(t, step).map_err(|e| e.to_string());
+        let result = result.and_then(|()| {
+            if self.outputs_finite() {
+                Ok(())
+            } else {
+                Err(format!("the state diverged: non-finite outputs at t = {}", time + step))
+            }
+        });
+        if let Err(e) = result {
+            // Leave the model exactly as it was (state and held inputs).
+            self.plant.restore(&before).map_err(|r| StepFailure::Error(format!("{e}; restoring the state failed: {r}")))?;
+            return Err(StepFailure::Discard(format!(
+                "{e} (step of {step} s; reduce the step, the torques or solver.h_max, or restore an FMU state)"
+            )));
+        }
+        Ok(())
+    }
+
+    fn parameters_changed(&mut self, values: &ValueStore) -> Result<(), String> {
+        // Only the gust is tunable: rebuild the plant with the new gust and move the state over.
+        let p = plant_params(values)?;
+        if p == *self.plant.params() {
+            return Ok(());
+        }
+        if !(p.gust.onset.is_finite() && p.gust.speed.is_finite() && p.gust.direction.is_finite()) {
+            return Err("gust parameters must be finite".into());
+        }
+        let mut plant = Plant::new(p).map_err(|e| e.to_string())?;
+        plant.restore(&self.plant.save()).map_err(|e| e.to_string())?;
+        self.plant = plant;
+        Ok(())
+    }
+
+    fn save_state(&self, w: &mut StateWriter) {
+        let s = self.plant.save();
+        w.f64(self.start_time);
+        w.f64(s.time);
+        w.f64s(&s.x);
+        w.f64(s.warm_start[0]);
+        w.f64(s.warm_start[1]);
+        w.u64(s.rng_state);
+        w.f64s(&s.noise);
+        w.f64(s.initial_energy);
+        for tau in &s.inputs.tau {
+            w.f64s(tau);
+        }
+        w.f64(s.inputs.current.x);
+        w.f64(s.inputs.current.y);
+        for ws in &s.inputs.wrench {
+            w.u64(ws.len() as u64);
+            for x in ws {
+                w.f64(x.fy);
+                w.f64(x.fz);
+                w.f64(x.mx);
+            }
+        }
+    }
+
+    fn load_state(values: &ValueStore, experiment: &Experiment, r: &mut StateReader) -> Result<Self, StateError> {
+        let mut m = Model::initialize(values, experiment).map_err(StateError)?;
+        let start_time = r.f64()?;
+        let time = r.f64()?;
+        let x = r.f64s()?;
+        let warm_start = [r.f64()?, r.f64()?];
+        let rng_state = r.u64()?;
+        let noise = r.f64s()?;
+        let initial_energy = r.f64()?;
+        let mut inputs = m.plant.inputs().clone();
+        for tau in inputs.tau.iter_mut() {
+            r.f64s_into(tau)?;
+        }
+        inputs.current.x = r.f64()?;
+        inputs.current.y = r.f64()?;
+        for ws in inputs.wrench.iter_mut() {
+            let n = r.u64()?;
+            if n != ws.len() as u64 {
+                return Err(StateError(format!("expected {} link wrenches, found {n}", ws.len())));
+            }
+            for x in ws.iter_mut() {
+                x.fy = r.f64()?;
+                x.fz = r.f64()?;
+                x.mx = r.f64()?;
+            }
+        }
+        let snap = PlantSnapshot { time, x, warm_start, rng_state, noise, initial_energy, inputs };
+        m.plant.restore(&snap).map_err(|e| StateError(e.to_string()))?;
+        m.start_time = start_time;
+        Ok(m)
+    }
+}
+
+/// Index of a work term in the `work.*` outputs (re-exported for tests).
+pub fn work_name(w: Work) -> &'static str {
+    WORK_NAMES[w as usize].0
+}
+
+hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamics");
