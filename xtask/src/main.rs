@@ -11,8 +11,48 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
-/// Every FMU of the workspace: (Cargo package, modelIdentifier).
-const FMUS: &[(&str, &str)] = &[("passive-foundation-fmu", "PassiveFoundation")];
+/// One FMU crate of the workspace: a folder under `fmus/` whose `[lib] name` is the
+/// modelIdentifier.
+struct FmuCrate {
+    dir: PathBuf,
+    package: String,
+    model_identifier: String,
+}
+
+/// Every FMU crate under `fmus/`, sorted by folder name. The manifest is read with a minimal
+/// line scan: `name = "..."` under `[package]` and under `[lib]`.
+fn fmu_crates() -> Result<Vec<FmuCrate>, String> {
+    let mut found = Vec::new();
+    let fmus = workspace_root().join("fmus");
+    let mut dirs: Vec<PathBuf> = fs::read_dir(&fmus)
+        .map_err(|e| format!("cannot list {}: {e}", fmus.display()))?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.join("Cargo.toml").is_file())
+        .collect();
+    dirs.sort();
+    for dir in dirs {
+        let manifest = fs::read_to_string(dir.join("Cargo.toml")).map_err(|e| e.to_string())?;
+        let mut section = String::new();
+        let (mut package, mut lib) = (None, None);
+        for line in manifest.lines().map(str::trim) {
+            if line.starts_with('[') {
+                section = line.to_string();
+            } else if let Some(value) = line.strip_prefix("name").map(str::trim).and_then(|r| r.strip_prefix('=')) {
+                let value = value.trim().trim_matches('"').to_string();
+                match section.as_str() {
+                    "[package]" => package = Some(value),
+                    "[lib]" => lib = Some(value),
+                    _ => {}
+                }
+            }
+        }
+        match (package, lib) {
+            (Some(package), Some(model_identifier)) => found.push(FmuCrate { dir, package, model_identifier }),
+            _ => return Err(format!("{}: an FMU crate needs [package] name and [lib] name", dir.display())),
+        }
+    }
+    Ok(found)
+}
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask lives in the workspace").to_path_buf()
@@ -62,14 +102,15 @@ fn run(cmd: &mut Command) -> Result<(), String> {
 }
 
 fn package_all(out: &Path) -> Result<(), String> {
+    let fmus = fmu_crates()?;
     let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
     cargo.current_dir(workspace_root()).args(["build", "--release", "--quiet"]);
-    for (pkg, _) in FMUS {
-        cargo.args(["-p", pkg]);
+    for fmu in &fmus {
+        cargo.args(["-p", &fmu.package]);
     }
     run(&mut cargo)?;
     fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    for (_, id) in FMUS {
+    for id in fmus.iter().map(|f| &f.model_identifier) {
         let library = target_dir().join("release").join(format!("lib{id}.so"));
         let fmu = out.join(format!("{id}.fmu"));
         package(id, &library, &fmu)?;
@@ -225,7 +266,7 @@ fn generate_headers(dir: &Path) -> Result<Vec<PathBuf>, String> {
     // rustc allows with RUSTC_BOOTSTRAP (as cargo-expand does); only for this child cargo.
     std::env::set_var("RUSTC_BOOTSTRAP", "1");
     std::env::set_var("CARGO_EXPAND_TARGET_DIR", target_dir().join("cbindgen-expand"));
-    for (pkg, id) in FMUS {
+    for FmuCrate { dir: crate_dir, package: pkg, model_identifier: id } in fmu_crates()? {
         let mut config = cbindgen_config();
         config.include_guard = Some(format!("{}_H", id.to_uppercase()));
         config.no_includes = true;
@@ -237,7 +278,6 @@ fn generate_headers(dir: &Path) -> Result<Vec<PathBuf>, String> {
         );
         config.export.exclude = TYPE_NAMES.iter().map(|s| s.to_string()).collect();
         config.parse.expand.crates = vec![pkg.to_string()];
-        let crate_dir = root.join("fmus").join(pkg.trim_end_matches("-fmu"));
         let header = dir.join(format!("{id}.h"));
         cbindgen::Builder::new()
             .with_config(config)

@@ -114,11 +114,12 @@ impl<M: FmuModel> Instance<M> {
         M::interface()
     }
 
-    /// Emit a message through the master's logger. Error and fatal messages are always
-    /// emitted; others only with logging on and their category enabled.
+    /// Emit a message through the master's logger. Discard, error and fatal messages are
+    /// always emitted (a failed call is never silent); others only with logging on and
+    /// their category enabled.
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
         let Some(logger) = self.logger else { return };
-        let always = status == fmi2Error || status == fmi2Fatal;
+        let always = matches!(status, fmi2Discard | fmi2Error | fmi2Fatal);
         let enabled = self.logging_on
             && Self::iface().log_category(category).is_some_and(|i| self.categories.get(i).copied().unwrap_or(false));
         if !(always || enabled) {

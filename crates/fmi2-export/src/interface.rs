@@ -7,7 +7,7 @@ use hydroarm_fmi2_schema::{Causality, Initial};
 /// Log categories every hydroarm FMU declares, with what each carries.
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logStatusWarning", "Messages of calls that return fmi2Warning"),
-    ("logStatusDiscard", "Messages of calls that return fmi2Discard"),
+    ("logStatusDiscard", "Messages of calls that return fmi2Discard (always emitted)"),
     ("logStatusError", "Messages of calls that return fmi2Error (always emitted)"),
     ("logStatusFatal", "Messages of calls that return fmi2Fatal (always emitted)"),
     ("logCalls", "Every FMI function call with its arguments"),

@@ -1,0 +1,38 @@
+"""PassiveFoundation through fmpy: an input signal, the physics, and the README snippet."""
+import re
+
+import fmpy
+import numpy as np
+
+from conftest import ROOT, FMU_DIR
+
+FMU = str(FMU_DIR / "PassiveFoundation.fmu")
+
+
+def test_simulate_with_an_input_signal_shifts_the_base():
+    """A constant push F on the free foundation (no actuator, no contact) settles at F/K_p."""
+    signal = np.array([(0.0, 100.0), (3.0, 100.0)], dtype=[("time", np.float64), ("base.F_dist", np.float64)])
+    params = {"impedance.K_d": 0.0, "impedance.B_d": 0.0, "reference.a": 0.0}
+    r = fmpy.simulate_fmu(FMU, stop_time=3.0, step_size=1e-3, input=signal, start_values=params,
+                          output=["base.z", "power.disturbance", "base.v", "energy.balance_residual"])
+    assert abs(r["base.z"][-1] - 100.0 / 2.0e4) < 1e-6
+    np.testing.assert_allclose(r["power.disturbance"], 100.0 * r["base.v"], rtol=0, atol=1e-12)
+    assert np.abs(r["energy.balance_residual"]).max() < 1e-8
+
+
+def test_contact_near_half_a_second_and_static_force():
+    r = fmpy.simulate_fmu(FMU, stop_time=2.9, output=["environment.contact", "environment.e_env"])
+    first = r["time"][np.argmax(r["environment.contact"])]
+    assert 0.45 < first < 0.55
+    # springs in series: (a - Z_w) / (1/K_e + 1/K_d + 1/K_p) with the defaults
+    expected = (0.05 - 0.035) / (1 / 1e4 + 1 / 2000 + 1 / 2e4)
+    assert abs(r["environment.e_env"][-1] / expected - 1) < 1e-6
+
+
+def test_readme_fmpy_snippet_runs():
+    readme = (ROOT / "README.md").read_text()
+    match = re.search(r"<!-- fmpy-snippet -->\s*```python\n(.*?)```", readme, re.S)
+    assert match, "README.md must contain the fmpy snippet after <!-- fmpy-snippet -->"
+    namespace = {}
+    exec(compile(match.group(1), "README.md", "exec"), namespace)
+    assert namespace["result"]["environment.e_env"].max() > 0
