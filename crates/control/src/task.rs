@@ -20,7 +20,7 @@
 pub struct SurfaceParams {
     /// Tilt angle (rad), default 10 deg (brief's Table 2 scenario).
     pub alpha: f64,
-    /// Z where the line crosses Y = 0 at t = 0 (m), default -0.80 (the plant's default).
+    /// Z where the line crosses Y = 0 at t = 0 (m), default -0.70 (the plant's default).
     pub offset: f64,
     /// Velocity of the line along its normal (m/s), default 0.
     pub normal_velocity: f64,
@@ -32,7 +32,7 @@ impl Default for SurfaceParams {
     fn default() -> Self {
         SurfaceParams {
             alpha: 10f64.to_radians(),
-            offset: -0.80,
+            offset: -0.70,
             normal_velocity: 0.0,
             tangential_velocity: -0.2,
         }

@@ -18,7 +18,8 @@ pub struct Surface {
     pub enabled: bool,
     /// Tilt angle, rad (brief: 10 deg).
     pub tilt: f64,
-    /// Z where the surface crosses Y = 0 at t = 0, m.
+    /// Z where the surface crosses Y = 0 at t = 0, m. The default -0.70 m puts both shoulders
+    /// (0.72 m and 0.66 m from the tilted line) within the 0.80 m reach of the arms.
     pub offset: f64,
     /// Surface velocity along its normal, m/s.
     pub velocity_normal: f64,
@@ -41,7 +42,7 @@ impl Default for Surface {
         Surface {
             enabled: true,
             tilt: 10f64.to_radians(),
-            offset: -0.80,
+            offset: -0.70,
             velocity_normal: 0.0,
             velocity_tangential: -0.2,
             stiffness: 1e4,

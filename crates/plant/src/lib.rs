@@ -35,4 +35,6 @@ pub use plant::{
     ArmOutputs, BaseMode, EnergyAccount, ExternalWrench, FloatingParams, FoundationParams, Plant, PlantError,
     PlantInputs, PlantOutputs, PlantParams, PlantSnapshot, Work, NWORK,
 };
+pub use plant::{bent_posture, default_q0, posture_at_gap, INITIAL_GAP,
+};
 pub use water::{AiryWave, Gust, StillWater, UniformCurrent, Water, WaterField};

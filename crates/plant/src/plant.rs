@@ -156,12 +156,13 @@ pub struct PlantParams {
     pub max_steps: u64,
 }
 
-/// Default initial joint angles for arm `a` (0 = left, beta < 0) with `n` links: first link
-/// 0.4 rad outwards from straight down, the remaining links bent back by 0.8 rad in total.
-pub fn default_q0(arm: &ArmModel, left: bool) -> Vec<f64> {
+/// Joint angles of the default posture with bend `b` (rad): the first link `b/2` outwards
+/// from straight down, the remaining links bent back by `b` in total, so that with equal
+/// links the tip hangs below the shoulder.
+pub fn bent_posture(arm: &ArmModel, left: bool, b: f64) -> Vec<f64> {
     let n = arm.n();
     let s = if left { 1.0 } else { -1.0 };
-    let phi1 = PI + s * 0.4;
+    let phi1 = PI + s * 0.5 * b;
     let mut th1 = phi1 - arm.beta;
     while th1 > PI {
         th1 -= 2.0 * PI;
@@ -171,10 +172,42 @@ pub fn default_q0(arm: &ArmModel, left: bool) -> Vec<f64> {
     }
     let mut q = vec![th1];
     for _ in 1..n {
-        q.push(-s * 0.8 / (n - 1) as f64);
+        q.push(-s * b / (n - 1) as f64);
     }
     q
 }
+
+/// Default initial joint angles for an arm (0 = left, beta < 0): the bent posture with
+/// `b = 0.8` rad.
+pub fn default_q0(arm: &ArmModel, left: bool) -> Vec<f64> {
+    bent_posture(arm, left, 0.8)
+}
+
+/// Joint angles of the bent posture whose tip is `gap` (m) above `surface` along its
+/// normal at t = 0 (bisection on the bend, which moves the tip monotonically). `None` if
+/// the arm cannot hold that gap (out of reach, or a one-link arm that cannot bend).
+pub fn posture_at_gap(arm: &ArmModel, left: bool, surface: &Surface, gap: f64) -> Option<Vec<f64>> {
+    let normal = Vector2::new(-surface.tilt.sin(), surface.tilt.cos());
+    let point = Vector2::new(0.0, surface.offset);
+    let gap_of = |b: f64| (crate::chain::tip_position(arm, &BasePose::default(), &bent_posture(arm, left, b)) - point).dot(&normal);
+    let (mut lo, mut hi) = (0.0, 0.5 * PI);
+    if arm.n() < 2 || !(gap_of(lo) <= gap && gap_of(hi) >= gap) {
+        return None;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if gap_of(mid) < gap {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(bent_posture(arm, left, 0.5 * (lo + hi)))
+}
+
+/// Initial tip clearance above the surface in the Table 2 scenario, m: with the controller's
+/// Eq. (20) approach (amplitude 0.07 m, period 4 s) contact comes near t = 0.5 s.
+pub const INITIAL_GAP: f64 = 0.05;
 
 impl Default for PlantParams {
     fn default() -> Self {
@@ -187,7 +220,11 @@ impl PlantParams {
     pub fn with_links(n: usize) -> Self {
         let left = ArmModel::uniform(0.15, -PI / 2.0, n, LinkParams::default());
         let right = ArmModel::uniform(0.15, PI / 2.0, n, LinkParams::default());
-        let q0 = vec![default_q0(&left, true), default_q0(&right, false)];
+        let surface = Surface::default();
+        let q0 = vec![
+            posture_at_gap(&left, true, &surface, INITIAL_GAP).unwrap_or_else(|| default_q0(&left, true)),
+            posture_at_gap(&right, false, &surface, INITIAL_GAP).unwrap_or_else(|| default_q0(&right, false)),
+        ];
         PlantParams {
             fluid: Fluid::default(),
             arms: vec![left, right],
@@ -197,7 +234,7 @@ impl PlantParams {
             floating: FloatingParams::default(),
             qd0: vec![vec![0.0; n]; 2],
             q0,
-            surface: Surface::default(),
+            surface,
             sensor: ForceSensor::default(),
             wave: AiryWave::default(),
             gust: Gust::default(),

@@ -250,8 +250,8 @@ fn energy_balance_with_everything_on() {
         p.base_mode = mode;
         p.gust.onset = 0.5; // gust during the run
         p.wave.height = 0.5; // and waves
-        p.surface.offset = -0.72; // tips start just above / near the surface
-        let q0 = p.q0.clone();
+        p.surface.offset += 0.04; // tips start 1 cm above the surface
+        let q0 = pressing_posture(&p);
         let mut plant = Plant::new(p).unwrap();
         let mut maxres: f64 = 0.0;
         let mut contact = false;
@@ -261,9 +261,9 @@ fn energy_balance_with_everything_on() {
             maxres = maxres.max(o.energy.residual.abs());
             maxw = maxw.max(o.energy.works.iter().map(|w| w.abs()).fold(0.0, f64::max));
             contact |= o.arms.iter().any(|a| a.contact.in_contact);
-            // joint PD towards a pose 5 cm lower, plus an external wrench and a current
+            // joint PD towards a pose 2 cm inside the surface, plus an external wrench and a current
             for a in 0..2 {
-                let tau: Vec<f64> = (0..2).map(|k| 30.0 * (q0[a][k] + if a == 0 { -0.1 } else { 0.1 } - o.arms[a].q[k]) - 3.0 * o.arms[a].qd[k]).collect();
+                let tau: Vec<f64> = (0..2).map(|k| 30.0 * (q0[a][k] - o.arms[a].q[k]) - 3.0 * o.arms[a].qd[k]).collect();
                 pl.set_torques(a, &tau).unwrap();
             }
             pl.inputs_mut().current = Vector2::new(0.1 * (3.0 * t).sin(), 0.05);
@@ -311,13 +311,18 @@ fn base_coupling() {
     }
 }
 
+/// Joint angles whose tips would sit 2 cm inside the surface: a joint PD towards them presses.
+fn pressing_posture(p: &PlantParams) -> Vec<Vec<f64>> {
+    (0..2).map(|a| posture_at_gap(&p.arms[a], a == 0, &p.surface, -0.02).unwrap()).collect()
+}
+
 fn scenario_run(h: f64, rtol: f64, t_end: f64) -> (Plant, bool) {
     let mut p = PlantParams::default();
     p.gust.onset = 0.3;
-    p.surface.offset = -0.72;
+    p.surface.offset += 0.04; // tips start 1 cm above the surface
     p.rtol = rtol;
     p.atol = rtol * 1e-2;
-    let q0 = p.q0.clone();
+    let q0 = pressing_posture(&p);
     let mut plant = Plant::new(p).unwrap();
     // joint PD towards a pose that presses the tips on the surface, sampled every 10 ms
     // (so the torque sequence does not depend on the communication step)
@@ -333,7 +338,7 @@ fn scenario_run(h: f64, rtol: f64, t_end: f64) -> (Plant, bool) {
         let o = pl.outputs().clone();
         for a in 0..2 {
             let tau: Vec<f64> = (0..2)
-                .map(|j| 30.0 * (q0[a][j] + if a == 0 { -0.1 } else { 0.1 } - o.arms[a].q[j]) - 3.0 * o.arms[a].qd[j])
+                .map(|j| 30.0 * (q0[a][j] - o.arms[a].q[j]) - 3.0 * o.arms[a].qd[j])
                 .collect();
             pl.set_torques(a, &tau).unwrap();
         }
@@ -430,4 +435,19 @@ fn bad_inputs_are_errors_and_leave_state_untouched() {
     let mut bad = PlantParams::default();
     bad.arms[0].links[0].length = -1.0;
     assert!(matches!(Plant::new(bad), Err(PlantError::InvalidParameter(_))));
+}
+
+#[test]
+fn default_postures_start_both_tips_at_the_initial_gap_within_reach() {
+    let p = PlantParams::default();
+    let n = Vector2::new(-p.surface.tilt.sin(), p.surface.tilt.cos());
+    for a in 0..2 {
+        let tip = chain::tip_position(&p.arms[a], &BasePose::default(), &p.q0[a]);
+        let gap = (tip - Vector2::new(0.0, p.surface.offset)).dot(&n);
+        assert!((gap - INITIAL_GAP).abs() < 1e-9, "arm {a}: gap {gap}");
+        let shoulder = Vector2::new(p.arms[a].r * p.arms[a].beta.sin(), p.arms[a].r * p.arms[a].beta.cos());
+        let reach: f64 = p.arms[a].links.iter().map(|l| l.length).sum();
+        let depth = (shoulder - Vector2::new(0.0, p.surface.offset)).dot(&n);
+        assert!(reach > depth + 0.05, "arm {a}: the surface ({depth} m) must be well within reach ({reach} m)");
+    }
 }
