@@ -29,7 +29,8 @@ def test_contact_near_half_a_second_and_static_force():
     assert abs(r["environment.e_env"][-1] / expected - 1) < 1e-6
 
 
-def test_readme_fmpy_snippet_runs():
+def test_readme_fmpy_snippet_runs(monkeypatch):
+    monkeypatch.chdir(ROOT)
     readme = (ROOT / "README.md").read_text()
     match = re.search(r"<!-- fmpy-snippet -->\s*```python\n(.*?)```", readme, re.S)
     assert match, "README.md must contain the fmpy snippet after <!-- fmpy-snippet -->"
