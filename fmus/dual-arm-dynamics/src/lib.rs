@@ -742,3 +742,15 @@ pub fn work_name(w: Work) -> &'static str {
 }
 
 hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamics");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_values_are_the_plant_defaults() {
+        let values = Model::interface().table.start_values();
+        let p = plant_params(&values).unwrap();
+        assert_eq!(p, PlantParams::with_links(LINKS));
+    }
+}
