@@ -1,11 +1,13 @@
 """Shared fixtures: the packaged FMUs in target/fmu (built by `cargo xtask package`)."""
+import os
 import pathlib
 import zipfile
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-FMU_DIR = ROOT / "target" / "fmu"
+# HYDROARM_FMU_DIR points the tests at another folder of packaged FMUs.
+FMU_DIR = pathlib.Path(os.environ.get("HYDROARM_FMU_DIR", ROOT / "target" / "fmu"))
 
 
 def fmu_paths():

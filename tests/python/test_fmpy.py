@@ -52,8 +52,8 @@ def test_fmu_state_round_trip_through_fmpy(fmu_path, tmp_path):
     h = 1e-3
     for k in range(200):
         fmu.doStep(k * h, h)
-    state = fmu.getFMUState()
-    data = fmu.serializeFMUState(state)
+    state = fmu.getFMUstate()
+    data = fmu.serializeFMUstate(state)
 
     def run_on():
         for k in range(200, 400):
@@ -61,13 +61,13 @@ def test_fmu_state_round_trip_through_fmpy(fmu_path, tmp_path):
         return np.array(fmu.getReal(outputs))
 
     first = run_on()
-    fmu.setFMUState(state)
+    fmu.setFMUstate(state)
     second = run_on()
-    restored = fmu.deSerializeFMUState(data)
-    fmu.setFMUState(restored)
+    restored = fmu.deSerializeFMUstate(data)
+    fmu.setFMUstate(restored)
     third = run_on()
-    fmu.freeFMUState(state)
-    fmu.freeFMUState(restored)
+    fmu.freeFMUstate(state)
+    fmu.freeFMUstate(restored)
     fmu.terminate()
     fmu.freeInstance()
     assert first.tobytes() == second.tobytes() == third.tobytes()
