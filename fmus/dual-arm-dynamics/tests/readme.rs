@@ -1,0 +1,139 @@
+//! README.md lists every parameter with its default, unit and source, and every input and
+//! output: the tables between the `<!-- ...:begin -->` / `<!-- ...:end -->` markers are
+//! generated from the variable table. Regenerate them with
+//! `UPDATE_README=1 cargo test --release -p dual-arm-dynamics-fmu --test readme`.
+
+use hydroarm_fmi2_export::variables::TypeSpec;
+use hydroarm_fmi2_export::FmuModel;
+use hydroarm_fmi2_schema::{Causality, Variability};
+use DualArmDynamics::Model;
+
+/// Where the default value of a parameter comes from (taken from hydroarm-plant's docs).
+fn source(name: &str) -> &'static str {
+    let leaf = name.rsplit('.').next().unwrap();
+    let has = |s: &str| name.contains(s);
+    if has(".link[") {
+        return match leaf {
+            "L" | "D" => "brief Table 2: a compact work-class arm (0.40 m x 0.08 m links)",
+            "m" => "brief Table 2: 2.0 kg per link; displaced water 2.06 kg, slightly buoyant as real arms are trimmed",
+            "com" | "cob" => "uniform link: mid-length",
+            "I" => "solid cylinder about a transverse axis, m (3 R^2 + L^2) / 12",
+            "C_a" => "potential flow around a circular cylinder, DNV-RP-C205 Table A-1",
+            "C_d" => "1.2 (DNV-RP-C205 Fig. 6-6, smooth cylinder, subcritical Re = 1.6e4) x 0.62 finite-length factor for L/D = 5 (DNV-RP-C205 Table 6-2, Hoerner, Fluid-Dynamic Drag Ch. 3)",
+            "C_f" => "laminar flat-plate skin friction 1.328/sqrt(Re_L) at Re_L = 8e4 (Blasius)",
+            _ => "",
+        };
+    }
+    if has(".joint[") {
+        return "order of magnitude of a sealed geared joint (our choice)";
+    }
+    if has(".q_start[") {
+        return "hydroarm-plant posture_at_gap: the bent posture whose tip is INITIAL_GAP = 0.05 m above the default surface, so that the Eq. (20) approach makes contact near t = 0.5 s (recompute if you move the surface)";
+    }
+    if has(".qd_start[") {
+        return "at rest";
+    }
+    if name.starts_with("arm_") {
+        return match leaf {
+            "r" => "brief: shoulders +-0.15 m from the base centre, two arms side by side",
+            "beta" => "shoulders on the base's horizontal axis (left -pi/2, right +pi/2), paper Eq. (11)-(12)",
+            _ => "",
+        };
+    }
+    match name {
+        "water.rho" | "g" => "brief: sea water, 1025 kg/m^3 and 9.81 m/s^2",
+        "water.enabled" => "underwater arm",
+        "water.quadrature_points" => "8-point Gauss-Legendre strip integral of the quadratic drag (converged for the default links)",
+        n if n.starts_with("wave.") => "waves off by default; when enabled T = 6 s, 50 m depth, mean surface 10 m above the base (our choice); linear Airy theory (Dean & Dalrymple, Water Wave Mechanics Ch. 3-4; DNV-RP-C205 Sec. 3.2)",
+        n if n.starts_with("gust.") => "brief: current gust of 0.5 m/s for 0.5 s from t = 3 s, horizontal (+Y), 50 ms raised-cosine ramps",
+        "contact.enabled" => "Table 2 scenario: contact on",
+        "surface.tilt" => "brief / paper Sec. 4.2 and 5: a tilted surface, 10 deg",
+        "surface.offset" => "puts both shoulders (0.72 m and 0.66 m from the tilted line) within the 0.80 m reach of the arms",
+        "surface.v_n" => "surface moves along itself only",
+        "surface.v_t" => "brief / paper Sec. 5: planar surface moving at -0.2 m/s",
+        "contact.K_e" => "brief: 1e4 N/m, a fouled steel surface with compliance",
+        "contact.lambda" => "Hunt & Crossley (1975); 3 s/m gives about 10 % of critical damping at the 10 N static load (our choice, 'small damping')",
+        "contact.mu" => "brief: friction 0.3",
+        "contact.v_eps" => "smoothing of the Coulomb friction (our choice)",
+        n if n.starts_with("sensor.") => "ideal sensor by default (no filter, bias or noise); seed for reproducible noise",
+        "base.mode" => "brief: passive foundation, couples the arms as in the paper's Fig. 2",
+        "base.y_start" | "base.z_start" | "base.psi_start" => "base at the world origin",
+        "base.foundation.mass" | "base.foundation.K_y" | "base.foundation.K_z" | "base.foundation.R_y" | "base.foundation.R_z" => {
+            "brief: passive foundation 30 kg, 2e4 N/m, 500 N s/m"
+        }
+        "base.foundation.inertia" => "a 30 kg, 0.4 m x 0.4 m block, m (a^2 + b^2) / 12 (our choice)",
+        "base.foundation.K_psi" => "about 2 k r^2 at the shoulders (our choice)",
+        "base.foundation.R_psi" => "a damping ratio similar to the translations, about 0.3 (our choice)",
+        "base.floating.added_y" | "base.floating.added_z" | "base.floating.added_psi" => {
+            "about 0.5 and 1.0 of the displaced mass for a box-like frame, DNV-RP-C205 Table A-2 order of magnitude"
+        }
+        "base.floating.drag_quadratic_y" | "base.floating.drag_quadratic_z" => "0.5 rho C_d A with C_d = 1, A = 0.16 m^2",
+        n if n.starts_with("base.floating.volume") => "neutral trim of vehicle + arms",
+        n if n.starts_with("base.floating.") => "plausible 30 kg mini-ROV frame (our choice)",
+        n if n.starts_with("solver.") => "hydroarm-plant defaults: tight enough for the 1e-3 energy-balance and step-halving checks",
+        _ => "",
+    }
+}
+
+fn fmt_f64(x: f64) -> String {
+    format!("{x}")
+}
+
+fn tables() -> (String, String) {
+    let iface = Model::interface();
+    let mut params = String::from("| name | default | unit | description | source of the default |\n| --- | --- | --- | --- | --- |\n");
+    let mut io = String::from("| name | causality | type | unit | description |\n| --- | --- | --- | --- | --- |\n");
+    for v in &iface.table.vars {
+        let (ty, default, unit) = match &v.ty {
+            TypeSpec::Real { start, unit, .. } => ("Real", start.map(fmt_f64).unwrap_or_default(), unit.unwrap_or("")),
+            TypeSpec::Integer { start, .. } => ("Integer", start.map(|s| s.to_string()).unwrap_or_default(), ""),
+            TypeSpec::Enumeration { start, declared_type } => {
+                let item = iface
+                    .enumerations
+                    .iter()
+                    .find(|t| t.name == *declared_type)
+                    .and_then(|t| t.enumeration.items.iter().find(|i| Some(i.value) == *start))
+                    .map(|i| format!("{} ({})", i.value, i.name))
+                    .unwrap_or_default();
+                ("Enumeration", item, "")
+            }
+            TypeSpec::Boolean { start } => ("Boolean", start.map(|s| s.to_string()).unwrap_or_default(), ""),
+            TypeSpec::String { start } => ("String", start.clone().unwrap_or_default(), ""),
+        };
+        match v.causality {
+            Causality::Parameter => {
+                let src = source(&v.name);
+                assert!(!src.is_empty(), "no source for {}", v.name);
+                let tunable = if v.variability == Variability::Tunable { " (tunable)" } else { "" };
+                params.push_str(&format!("| `{}` | {default} | {unit} | {}{tunable} | {src} |\n", v.name, v.description));
+            }
+            Causality::Input | Causality::Output => {
+                let c = if v.causality == Causality::Input { "input" } else { "output" };
+                io.push_str(&format!("| `{}` | {c} | {ty} | {unit} | {} |\n", v.name, v.description));
+            }
+            _ => {}
+        }
+    }
+    (params, io)
+}
+
+fn splice(text: &str, marker: &str, table: &str) -> String {
+    let begin = format!("<!-- {marker}:begin -->\n");
+    let end = format!("<!-- {marker}:end -->");
+    let i = text.find(&begin).unwrap_or_else(|| panic!("README has no {begin:?}")) + begin.len();
+    let j = text.find(&end).unwrap_or_else(|| panic!("README has no {end:?}"));
+    format!("{}{}{}", &text[..i], table, &text[j..])
+}
+
+#[test]
+fn readme_tables_match_the_variable_table() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let (params, io) = tables();
+    let fresh = splice(&splice(&text, "parameters", &params), "variables", &io);
+    if std::env::var_os("UPDATE_README").is_some() {
+        std::fs::write(&path, &fresh).unwrap();
+    } else {
+        assert!(fresh == text, "README.md tables are stale: rerun with UPDATE_README=1");
+    }
+}
