@@ -48,6 +48,14 @@ impl Fmu {
     }
 }
 
+/// The FMU library `lib<model_identifier>.so` that cargo built for the running test or
+/// benchmark: test binaries live in `target/<profile>/deps/`, the cdylib in `target/<profile>/`.
+pub fn built_library(model_identifier: &str) -> PathBuf {
+    let exe = std::env::current_exe().expect("the path of the running executable");
+    let profile_dir = exe.parent().and_then(Path::parent).expect("target/<profile>/deps/<binary>");
+    profile_dir.join(format!("lib{model_identifier}.so"))
+}
+
 /// A `file:///` URI for a local absolute path, percent-encoding everything but unreserved
 /// characters and `/`.
 pub fn file_uri(path: &Path) -> String {

@@ -7,8 +7,7 @@ use hydroarm_fmi2_import::Instance;
 use PassiveFoundation::Model;
 
 fn library() -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    exe.parent().unwrap().parent().unwrap().join("libPassiveFoundation.so")
+    hydroarm_fmi2_import::built_library("PassiveFoundation")
 }
 
 fn bench(c: &mut Criterion) {

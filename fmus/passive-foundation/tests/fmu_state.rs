@@ -6,8 +6,7 @@ use hydroarm_fmi2_import::{Instance, Library};
 use PassiveFoundation::Model;
 
 fn library() -> Library {
-    let exe = std::env::current_exe().unwrap();
-    Library::load(&exe.parent().unwrap().parent().unwrap().join("libPassiveFoundation.so"), "").unwrap()
+    Library::load(&hydroarm_fmi2_import::built_library("PassiveFoundation"), "").unwrap()
 }
 
 fn vrs(names: &[&str]) -> Vec<u32> {

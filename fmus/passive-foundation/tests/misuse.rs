@@ -3,10 +3,8 @@
 use hydroarm_fmi2_export::FmuModel;
 use PassiveFoundation::Model;
 
-/// The cdylib cargo built beside this test binary (target/<profile>/).
 fn library() -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    exe.parent().unwrap().parent().unwrap().join("libPassiveFoundation.so")
+    hydroarm_fmi2_import::built_library("PassiveFoundation")
 }
 
 #[test]
