@@ -9,25 +9,6 @@
 #include "hydroarm_fmi2_types.h"
 #endif
 
-/**
- * Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
- */
-#define LINKS 2
-
-/**
- * Number of arms of the plant (left, right).
- */
-#define ARMS 2
-
-/**
- * Items of the `BaseMode` enumeration of `base.mode`.
- */
-#define BASE_FIXED 1
-
-#define BASE_PASSIVE_FOUNDATION 2
-
-#define BASE_FLOATING 3
-
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus

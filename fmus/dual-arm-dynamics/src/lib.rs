@@ -43,14 +43,23 @@ use hydroarm_plant::{BaseMode, Plant, PlantParams, PlantSnapshot, Work, NWORK};
 use std::sync::OnceLock;
 
 /// Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
+///
+/// cbindgen:ignore
 pub const LINKS: usize = 2;
 /// Number of arms of the plant (left, right).
+///
+/// cbindgen:ignore
 pub const ARMS: usize = 2;
 /// Name prefixes of the arms, in the plant's arm order.
 pub const ARM_NAMES: [&str; ARMS] = ["arm_left", "arm_right"];
-/// Items of the `BaseMode` enumeration of `base.mode`.
+/// Items of the `BaseMode` enumeration of `base.mode` (the C header leaves these Rust-side
+/// names out; C code reads the items from `modelDescription.xml`).
+///
+/// cbindgen:ignore
 pub const BASE_FIXED: i32 = 1;
+/// cbindgen:ignore
 pub const BASE_PASSIVE_FOUNDATION: i32 = 2;
+/// cbindgen:ignore
 pub const BASE_FLOATING: i32 = 3;
 
 /// Output names of the cumulative works, indexed like [`hydroarm_plant::Work`].
