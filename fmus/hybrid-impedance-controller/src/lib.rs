@@ -1,0 +1,911 @@
+//! `HybridImpedanceController.fmu`: the dual-arm conventional / hybrid impedance controller
+//! ([`hydroarm_control::Controller`] over [`hydroarm_control::PlantNominal`]) behind the
+//! FMI 2.0 Co-Simulation export layer. One FMU holds both controllers; the Enumeration
+//! parameter `mode` (`ControllerMode`: `conventional` = 1, `hybrid` = 2) selects one.
+//!
+//! # Links per arm
+//! FMI 2.0 has no structural parameters, so the number of joints per arm is the compile-time
+//! constant [`LINKS`] (2, matching `DualArmDynamics`). Every per-joint and per-link variable
+//! is generated in a loop over `1..=LINKS`; to build a controller for N-link arms change
+//! [`LINKS`] here (and the plant's `LINKS` to the same value). The nominal model then has N
+//! identical default links; the GUID changes with the variable table automatically. If two
+//! variants must coexist, also give the copy another `[lib] name` / modelIdentifier.
+//!
+//! # Variable naming (stable: masters couple the two FMUs by these names)
+//! * inputs, named exactly like `DualArmDynamics`' outputs: per arm `A` in `arm_left`,
+//!   `arm_right` and joint `i` in `1..=LINKS`: `A.q[i]`, `A.qd[i]`, `A.sensor.F_n`,
+//!   `A.sensor.F_t`; the measured current `water.current.v_y`, `water.current.v_z` (used only
+//!   when the Boolean parameter `water.current.measured` is true);
+//! * the command `A.tau[i]`, named exactly like the plant's torque inputs;
+//! * log outputs per arm: torque terms `A.tau_IC[i]`, `A.tau_PID[i]`, `A.tau_H[i]`,
+//!   `A.tau_boundary[i]` and their parts `A.tau_IC_impedance[i]`, `A.tau_IC_force_ff[i]`,
+//!   `A.tau_IC_damping[i]`, `A.tau_IC_gravity[i]`, `A.tau_PID_force[i]`,
+//!   `A.tau_PID_tangential[i]`, `A.tau_H_added_mass[i]`, `A.tau_H_coriolis[i]`,
+//!   `A.tau_H_drag[i]`, `A.tau_H_friction[i]`; the tip as the nominal model sees it
+//!   `A.tip_nominal.{y,z,v_y,v_z}`; references `A.x_ref.{y,z}`, `A.v_ref.{y,z}`,
+//!   `A.a_ref.{y,z}`, compliance-shaped references `A.x_r.{y,z}`, `A.v_r.{y,z}`, desired
+//!   force `A.F_ref.{n,y,z}`; task-space errors `A.error.{x_n,s,v_n,v_t,F_n}`; task
+//!   coordinates `A.task.{x_n,s}`; PID terms and states `A.pid_force.{P,I,D,output,integrator}`,
+//!   `A.pid_tangential.{...}`; `A.compliance.{xi_n,xi_t}`; `A.boundary.{distance,F_y,F_z}`;
+//!   `A.manipulability`, `A.saturation_scale`, `A.t_contact`; Booleans `A.contact`,
+//!   `A.contact_latched`, `A.input_fault`; Enumeration `A.phase` (`ReferencePhase`);
+//!   global `tip_distance`, `current_fault`;
+//! * parameters: `mode`, `surface.*` (same names as the plant's), `impedance.*`,
+//!   `hybrid.force_pid.*`, `hybrid.tangential_pid.*`, `hybrid.tau_H.*`, `hybrid.friction.*`,
+//!   per arm `A.reference.*`, `boundary.*` with [`HALF_PLANES`] half-plane slots
+//!   `boundary.plane[k].{enabled,n_y,n_z,offset}`, `torque_limit`, `dls_damping`,
+//!   `water.current.{measured,default_v_y,default_v_z}`, and the controller's own nominal
+//!   model `nominal.A.{r,beta}`, `nominal.A.link[i].{L,D,m,com,cob,I,C_a,C_d,C_f}`,
+//!   `nominal.water.{rho,enabled,quadrature_points}`, `nominal.g`, `nominal.base.{y,z,psi}`
+//!   (separate from the plant's, to study plant-model mismatch).
+//!
+//! # Timing: sampled data, zero-order hold
+//! `fmi2DoStep(t, h)` samples the inputs as they are at the start of the step (time `t`),
+//! runs one controller sample `Controller::sample(t - t_start, h, ...)` and holds the result:
+//! the outputs at the communication point `t + h` are the command computed from the inputs
+//! at `t`, to be applied by the plant over its next step (Gauss-Seidel: controller first).
+//! Setting inputs between steps never changes an output; so no output has direct
+//! feedthrough (`dependencies=""`). Before the first `fmi2DoStep` the outputs are a preview:
+//! the command computed from the current inputs at the start time on a copy of the
+//! controller (its state is not changed); the first `fmi2DoStep` with the same inputs holds
+//! exactly this command. The InitialUnknowns therefore depend on all knowns (no
+//! `dependencies` attribute). Controller time is relative to the experiment start, like the
+//! plant's.
+//!
+//! Gains (`impedance.K_*`, PID `K_P`/`K_I`/`K_D`), `A.reference.F_d` and `torque_limit` are
+//! tunable (applied from the next sample, via `Controller::set_params`); everything else is
+//! fixed at initialization.
+#![allow(non_snake_case)]
+
+use hydroarm_control::{
+    ArmInputs, ArmOutputs, Controller, ControllerParams, ControllerState, Gating, HalfPlane, Inputs, Mode, Outputs, Phase,
+    PlantNominal, RampShape,
+};
+use hydroarm_fmi2_export::schema::{Causality, DefaultExperiment, EnumerationItem, EnumerationType, SimpleType, Variability};
+use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
+use hydroarm_fmi2_export::variables::{Boolean, Integer, Real, TypeSpec};
+use hydroarm_fmi2_export::{Dependencies, Experiment, FmuModel, Interface, StepFailure, TableBuilder, ValueStore};
+use hydroarm_plant::{ArmModel, BasePose, Fluid, LinkParams, PlantParams};
+use std::sync::OnceLock;
+
+/// Joints (= links) per arm, fixed at compile time; must equal `DualArmDynamics`' `LINKS`.
+pub const LINKS: usize = 2;
+/// Number of arms (left, right).
+pub const ARMS: usize = 2;
+/// Name prefixes of the arms (controller index 0 = left, 1 = right).
+pub const ARM_NAMES: [&str; ARMS] = ["arm_left", "arm_right"];
+/// Number of virtual-boundary half-plane slots `boundary.plane[1..=HALF_PLANES]`.
+pub const HALF_PLANES: usize = 6;
+
+/// Items of the `ControllerMode` enumeration of `mode`.
+pub const MODE_CONVENTIONAL: i32 = 1;
+pub const MODE_HYBRID: i32 = 2;
+/// Items of the `PidGating` enumeration.
+pub const GATING_RUN: i32 = 1;
+pub const GATING_FREEZE: i32 = 2;
+pub const GATING_RESET: i32 = 3;
+/// Items of the `RampShape` enumeration.
+pub const RAMP_QUINTIC: i32 = 1;
+pub const RAMP_RAISED_COSINE: i32 = 2;
+/// Items of the `ReferencePhase` enumeration of the `A.phase` outputs.
+pub const PHASE_IDLE: i32 = 1;
+pub const PHASE_APPROACH: i32 = 2;
+pub const PHASE_CONTACT: i32 = 3;
+
+const SIDE: [&str; ARMS] = ["left", "right"];
+
+/// A per-joint log signal: name suffix, unit, description, accessor.
+type VecSignal = (&'static str, &'static str, &'static str, fn(&ArmOutputs) -> &[f64]);
+/// A scalar log signal: name suffix, unit, description, accessor.
+type ScalarSignal = (&'static str, &'static str, &'static str, fn(&ArmOutputs) -> f64);
+
+/// Per-joint outputs; the first one is the command itself.
+const VEC_SIGNALS: &[VecSignal] = &[
+    ("tau", "N.m", "Commanded joint torque (held over the step; couple to the plant's input of the same name)", |o| &o.tau),
+    ("tau_IC", "N.m", "Conventional impedance part tau_IC = impedance + force feed-forward + joint damping + gravity (Eq. 9-10)", |o| &o.tau_ic),
+    ("tau_PID", "N.m", "PID part tau_PID = force PID + tangential PID (Eq. 6; zero in conventional mode)", |o| &o.tau_pid),
+    ("tau_H", "N.m", "Hydrodynamic compensation tau_H = added mass + Coriolis + drag + friction (Eq. 5; zero in conventional mode)", |o| &o.tau_h),
+    ("tau_boundary", "N.m", "Virtual-boundary term: barrier force plus command filtering, mapped by J^T", |o| &o.tau_boundary),
+    ("tau_IC_impedance", "N.m", "J^T [K_p (x_r - x) + K_v (v_r - v)] (Eq. 9)", |o| &o.tau_impedance),
+    ("tau_IC_force_ff", "N.m", "tau_E: desired-force feed-forward J^T (-F_d n)", |o| &o.tau_force_ff),
+    ("tau_IC_damping", "N.m", "tau_v: joint damping -b qd", |o| &o.tau_joint_damping),
+    ("tau_IC_gravity", "N.m", "tau_g: nominal gravity minus buoyancy compensation G(q)", |o| &o.tau_gravity),
+    ("tau_PID_force", "N.m", "Normal-force PID mapped by J^T", |o| &o.tau_pid_force),
+    ("tau_PID_tangential", "N.m", "Tangential-position PID mapped by J^T", |o| &o.tau_pid_tangential),
+    ("tau_H_added_mass", "N.m", "Added-mass feed-forward M_A J^# (a_ref - J' qd)", |o| &o.tau_h_added_mass),
+    ("tau_H_coriolis", "N.m", "Nominal Coriolis/centrifugal compensation C(q, qd) qd", |o| &o.tau_h_coriolis),
+    ("tau_H_drag", "N.m", "Nominal drag compensation D(qd, v_current)", |o| &o.tau_h_drag),
+    ("tau_H_friction", "N.m", "Contact-friction feed-forward from the measured normal force", |o| &o.tau_h_friction),
+];
+
+const SCALAR_SIGNALS: &[ScalarSignal] = &[
+    ("tip_nominal.y", "m", "Tip position Y from the measured joint angles and the nominal kinematics", |o| o.tip[0]),
+    ("tip_nominal.z", "m", "Tip position Z from the nominal kinematics", |o| o.tip[1]),
+    ("tip_nominal.v_y", "m/s", "Tip velocity Y from the nominal kinematics", |o| o.tip_velocity[0]),
+    ("tip_nominal.v_z", "m/s", "Tip velocity Z from the nominal kinematics", |o| o.tip_velocity[1]),
+    ("x_ref.y", "m", "Reference tip position Y (before force shaping)", |o| o.ref_position[0]),
+    ("x_ref.z", "m", "Reference tip position Z (before force shaping)", |o| o.ref_position[1]),
+    ("v_ref.y", "m/s", "Reference tip velocity Y", |o| o.ref_velocity[0]),
+    ("v_ref.z", "m/s", "Reference tip velocity Z", |o| o.ref_velocity[1]),
+    ("a_ref.y", "m/s2", "Reference tip acceleration Y", |o| o.ref_acceleration[0]),
+    ("a_ref.z", "m/s2", "Reference tip acceleration Z", |o| o.ref_acceleration[1]),
+    ("x_r.y", "m", "Compliance-shaped position reference x_r, Y", |o| o.shaped_position[0]),
+    ("x_r.z", "m", "Compliance-shaped position reference x_r, Z", |o| o.shaped_position[1]),
+    ("v_r.y", "m/s", "Compliance-shaped velocity reference v_r, Y", |o| o.shaped_velocity[0]),
+    ("v_r.z", "m/s", "Compliance-shaped velocity reference v_r, Z", |o| o.shaped_velocity[1]),
+    ("F_ref.n", "N", "Desired normal contact force (ramped F_d; 0 before contact)", |o| o.ref_force_normal),
+    ("F_ref.y", "N", "Desired contact force on the tip, Y component (F_ref.n times the surface normal)", |o| o.ref_force[0]),
+    ("F_ref.z", "N", "Desired contact force on the tip, Z component", |o| o.ref_force[1]),
+    ("error.x_n", "m", "Normal position error: reference minus measured distance to the surface", |o| o.err_normal),
+    ("error.s", "m", "Tangential position error s_ref - s", |o| o.err_tangential),
+    ("error.v_n", "m/s", "Normal velocity error", |o| o.err_normal_velocity),
+    ("error.v_t", "m/s", "Tangential velocity error", |o| o.err_tangential_velocity),
+    ("error.F_n", "N", "Normal force error F_ref.n - F_n (measured)", |o| o.err_force),
+    ("task.x_n", "m", "Measured tip distance to the surface along its normal (> 0 on the free side)", |o| o.surface_distance),
+    ("task.s", "m", "Measured tip position along the surface tangent", |o| o.tangential_position),
+    ("pid_force.P", "N", "Normal-force PID: proportional term", |o| o.pid_force.p),
+    ("pid_force.I", "N", "Normal-force PID: integral term used in this sample", |o| o.pid_force.i),
+    ("pid_force.D", "N", "Normal-force PID: filtered derivative term", |o| o.pid_force.d),
+    ("pid_force.output", "N", "Normal-force PID: saturated output (task force into the surface)", |o| o.pid_force.output),
+    ("pid_force.integrator", "N", "Normal-force PID: integrator state after this sample", |o| o.pid_force_integrator),
+    ("pid_tangential.P", "N", "Tangential PID: proportional term", |o| o.pid_tangential.p),
+    ("pid_tangential.I", "N", "Tangential PID: integral term used in this sample", |o| o.pid_tangential.i),
+    ("pid_tangential.D", "N", "Tangential PID: filtered derivative term", |o| o.pid_tangential.d),
+    ("pid_tangential.output", "N", "Tangential PID: saturated output (task force along the tangent)", |o| o.pid_tangential.output),
+    ("pid_tangential.integrator", "N", "Tangential PID: integrator state after this sample", |o| o.pid_tangential_integrator),
+    ("compliance.xi_n", "m", "Compliance integral xi, normal component (position-reference shift)", |o| o.compliance_offset[0]),
+    ("compliance.xi_t", "m", "Compliance integral xi, tangential component", |o| o.compliance_offset[1]),
+    ("boundary.distance", "m", "Distance to the nearest virtual boundary (half-planes and the other tip minus the minimum tip distance); negative if violated", |o| o.boundary_distance),
+    ("boundary.F_y", "N", "Virtual-boundary barrier force on the tip, Y", |o| o.boundary_force[0]),
+    ("boundary.F_z", "N", "Virtual-boundary barrier force on the tip, Z", |o| o.boundary_force[1]),
+    ("manipulability", "m2", "Manipulability sqrt(det(J J^T)) of the nominal Jacobian", |o| o.manipulability),
+    ("saturation_scale", "1", "Uniform scale applied by the torque saturation (1 = not saturated)", |o| o.saturation_scale),
+    ("t_contact", "s", "Time of the first contact detection (valid while contact_latched; 0 before)", |o| o.t_contact.unwrap_or(0.0)),
+];
+
+/// Parameter handles of one nominal link.
+pub struct NominalLinkVars {
+    length: Real,
+    diameter: Real,
+    mass: Real,
+    com: Real,
+    cob: Real,
+    inertia: Real,
+    c_a: Real,
+    c_d: Real,
+    c_f: Real,
+}
+
+/// Handles of one arm's own variables.
+pub struct ArmVars {
+    q: Vec<Real>,
+    qd: Vec<Real>,
+    f_n: Real,
+    f_t: Real,
+    amplitude: Real,
+    period: Real,
+    start_time: Real,
+    force_desired: Real,
+    force_ramp_duration: Real,
+    ramp_shape: Integer,
+    tangential_travel: Real,
+    tangential_delay: Real,
+    tangential_duration: Real,
+    contact_on_force: Real,
+    contact_off_force: Real,
+    contact_release_time: Real,
+    nominal_r: Real,
+    nominal_beta: Real,
+    nominal_links: Vec<NominalLinkVars>,
+}
+
+/// Handles of one PID's parameters.
+pub struct PidVars {
+    enabled: Boolean,
+    kp: Real,
+    ki: Real,
+    kd: Real,
+    tf: Real,
+    integrator_limit: Real,
+    output_limit: Real,
+    gating: Integer,
+}
+
+/// Handles of one half-plane slot.
+pub struct PlaneVars {
+    enabled: Boolean,
+    n_y: Real,
+    n_z: Real,
+    offset: Real,
+}
+
+/// Handles of every variable.
+pub struct Vars {
+    mode: Integer,
+    surface_tilt: Real,
+    surface_offset: Real,
+    surface_vn: Real,
+    surface_vt: Real,
+    kp: [Real; 2],
+    kv: [Real; 2],
+    k_fq: [Real; 2],
+    k_ft: [Real; 2],
+    position_shift_limit: Real,
+    velocity_shift_limit: Real,
+    force_feedforward: Boolean,
+    joint_damping: Real,
+    gravity_compensation: Boolean,
+    force_pid: PidVars,
+    tangential_pid: PidVars,
+    added_mass: Boolean,
+    coriolis: Boolean,
+    drag: Boolean,
+    friction: Boolean,
+    friction_mu: Real,
+    friction_v_eps: Real,
+    boundary_enabled: Boolean,
+    min_tip_distance: Real,
+    safety_distance: Real,
+    boundary_stiffness: Real,
+    boundary_damping: Real,
+    boundary_max_force: Real,
+    planes: Vec<PlaneVars>,
+    torque_limit: Real,
+    dls_damping: Real,
+    current_measured: Boolean,
+    default_vy: Real,
+    default_vz: Real,
+    nominal_rho: Real,
+    nominal_g: Real,
+    nominal_water: Boolean,
+    nominal_quadrature: Integer,
+    nominal_base: [Real; 3],
+    current_vy: Real,
+    current_vz: Real,
+    arms: Vec<ArmVars>,
+    /// Output handles in the order of [`Held`].
+    out_reals: Vec<Real>,
+    out_bools: Vec<Boolean>,
+    out_ints: Vec<Integer>,
+}
+
+fn enumeration(name: &str, description: &str, items: &[(i32, &str, &str)]) -> SimpleType {
+    SimpleType {
+        name: name.into(),
+        description: Some(description.into()),
+        enumeration: EnumerationType {
+            items: items
+                .iter()
+                .map(|(v, n, d)| EnumerationItem { name: n.to_string(), value: *v, description: Some(d.to_string()) })
+                .collect(),
+        },
+    }
+}
+
+fn gating_code(g: Gating) -> i32 {
+    match g {
+        Gating::Run => GATING_RUN,
+        Gating::Freeze => GATING_FREEZE,
+        Gating::Reset => GATING_RESET,
+    }
+}
+
+fn build() -> (Interface, Vars) {
+    let d = ControllerParams::default();
+    let plant = PlantParams::with_links(LINKS);
+    let mut t = TableBuilder::new();
+    let nonneg = |t: &mut TableBuilder| {
+        t.range(Some(0.0), None);
+    };
+
+    // ---- mode, surface
+    let mode = t.enumeration_parameter(
+        "mode",
+        "ControllerMode",
+        if d.mode == Mode::Hybrid { MODE_HYBRID } else { MODE_CONVENTIONAL },
+        "Controller: conventional impedance (Eq. 9-10) or hybrid impedance + PID + hydrodynamic compensation (Eq. 5)",
+    );
+    let s = &d.surface;
+    let surface_tilt = t.parameter("surface.tilt", s.alpha, "rad", "Surface tilt as the controller knows it: tangent (cos, sin), normal (-sin, cos) towards the arms");
+    let surface_offset = t.parameter("surface.offset", s.offset, "m", "Z where the surface line crosses Y = 0 at the experiment start");
+    let surface_vn = t.parameter("surface.v_n", s.normal_velocity, "m/s", "Velocity of the surface line along its normal");
+    let surface_vt = t.parameter("surface.v_t", s.tangential_velocity, "m/s", "Sliding velocity of the surface material along its tangent (friction direction)");
+
+    // ---- impedance (Eq. 9-10, 15-16 mapped onto the normal n and tangent t)
+    let im = &d.impedance;
+    let axes = [("n", "normal"), ("t", "tangential")];
+    let gain = |t: &mut TableBuilder, sym: &str, vals: [f64; 2], unit: &'static str, what: &str| -> [Real; 2] {
+        [0, 1].map(|k| {
+            let r = t.tunable(&format!("impedance.{sym}.{}", axes[k].0), vals[k], unit, &format!("{what}, {} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)", axes[k].1));
+            nonneg(t);
+            r
+        })
+    };
+    let kp = gain(&mut t, "K_p", [im.kp.normal, im.kp.tangential], "N/m", "Task stiffness K_p");
+    let kv = gain(&mut t, "K_v", [im.kv.normal, im.kv.tangential], "N.s/m", "Task damping K_v");
+    let k_fq = gain(&mut t, "K_Fq", [im.k_fq.normal, im.k_fq.tangential], "m/N", "Force-to-position compliance K_Fq: x_r = x_d + K_Fq e_F + xi");
+    let k_ft = gain(&mut t, "K_Ft", [im.k_ft.normal, im.k_ft.tangential], "m/N.s", "Force-to-velocity compliance K_Ft: v_r = v_d + K_Ft e_F, xi' = K_Ft e_F");
+    let position_shift_limit = t.parameter("impedance.position_shift_limit", im.position_shift_limit, "m", "Bound on the position-reference shift |K_Fq e_F + xi| per axis (anti-windup of xi)");
+    nonneg(&mut t);
+    let velocity_shift_limit = t.parameter("impedance.velocity_shift_limit", im.velocity_shift_limit, "m/s", "Bound on the velocity-reference shift |K_Ft e_F| per axis");
+    nonneg(&mut t);
+    let force_feedforward = t.boolean_parameter("impedance.force_feedforward", im.force_feedforward, "tau_E: feed-forward of the desired normal force J^T (-F_d n)");
+    let joint_damping = t.parameter("impedance.joint_damping", im.joint_damping, "N.m.s/rad", "tau_v: joint damping b, tau_v = -b qd");
+    nonneg(&mut t);
+    let gravity_compensation = t.boolean_parameter("impedance.gravity_compensation", im.gravity_compensation, "tau_g: nominal gravity/buoyancy compensation G(q)");
+
+    // ---- hybrid: PIDs, tau_H switches
+    let h = &d.hybrid;
+    let pid = |t: &mut TableBuilder, name: &str, p: &hydroarm_control::PidParams, units: [&'static str; 3], out_unit: &'static str, what: &str| -> PidVars {
+        let enabled = t.boolean_parameter(&format!("hybrid.{name}.enabled"), p.enabled, &format!("{what}: on/off (hybrid mode only)"));
+        let kp = t.tunable(&format!("hybrid.{name}.K_P"), p.kp, units[0], &format!("{what}: proportional gain"));
+        let ki = t.tunable(&format!("hybrid.{name}.K_I"), p.ki, units[1], &format!("{what}: integral gain"));
+        let kd = t.tunable(&format!("hybrid.{name}.K_D"), p.kd, units[2], &format!("{what}: derivative gain (first-order filtered)"));
+        let tf = t.parameter(&format!("hybrid.{name}.T_f"), p.tf, "s", &format!("{what}: derivative filter time constant (> 0)"));
+        t.range(Some(0.0), None);
+        let integrator_limit = t.parameter(&format!("hybrid.{name}.integrator_limit"), p.integrator_limit, out_unit, &format!("{what}: clamp of the integral term"));
+        nonneg(t);
+        let output_limit = t.parameter(&format!("hybrid.{name}.output_limit"), p.output_limit, out_unit, &format!("{what}: saturation of the output (conditional integration beyond it)"));
+        nonneg(t);
+        let gating = t.enumeration_parameter(&format!("hybrid.{name}.gating"), "PidGating", gating_code(p.gating), &format!("{what}: behaviour out of contact"));
+        PidVars { enabled, kp, ki, kd, tf, integrator_limit, output_limit, gating }
+    };
+    let force_pid = pid(&mut t, "force_pid", &h.force_pid, ["1", "1/s", "s"], "N", "Normal-force PID on F_d,ref - F_n (N -> N)");
+    let tangential_pid = pid(&mut t, "tangential_pid", &h.tangential_pid, ["N/m", "N/m.s", "N.s/m"], "N", "Tangential-position PID on s_ref - s (m -> N)");
+    let added_mass = t.boolean_parameter("hybrid.tau_H.added_mass", h.added_mass, "tau_H part: added-mass feed-forward M_A J^# (a_ref - J' qd)");
+    let coriolis = t.boolean_parameter("hybrid.tau_H.coriolis", h.coriolis, "tau_H part: nominal Coriolis/centrifugal compensation");
+    let drag = t.boolean_parameter("hybrid.tau_H.drag", h.drag, "tau_H part: nominal drag compensation relative to the (measured or default) current");
+    let friction = t.boolean_parameter("hybrid.tau_H.friction", h.friction, "tau_H part: contact-friction feed-forward -mu F_n tanh((v_surface - v_t)/v_eps) t");
+    let friction_mu = t.parameter("hybrid.friction.mu", h.friction_coefficient, "1", "Nominal contact friction coefficient of the friction feed-forward");
+    nonneg(&mut t);
+    let friction_v_eps = t.parameter("hybrid.friction.v_eps", h.friction_velocity_scale, "m/s", "Velocity scale of the smooth sign of the friction feed-forward (> 0)");
+    t.range(Some(0.0), None);
+
+    // ---- boundaries
+    let b = &d.boundaries;
+    let boundary_enabled = t.boolean_parameter("boundary.enabled", b.enabled, "Virtual boundaries on/off (distances are reported either way)");
+    let min_tip_distance = t.parameter("boundary.min_tip_distance", b.min_tip_distance, "m", "Minimum allowed distance between the two tips");
+    nonneg(&mut t);
+    let safety_distance = t.parameter("boundary.safety_distance", b.safety_distance, "m", "Width of the safety band in which barrier and command filter act (> 0)");
+    t.range(Some(0.0), None);
+    let boundary_stiffness = t.parameter("boundary.stiffness", b.stiffness, "N/m", "Barrier stiffness k: force k (d_s - d)^2 / d_s");
+    nonneg(&mut t);
+    let boundary_damping = t.parameter("boundary.damping", b.damping, "N.s/m", "Barrier damping on the approach velocity");
+    nonneg(&mut t);
+    let boundary_max_force = t.parameter("boundary.max_force", b.max_force, "N", "Bound on the barrier force");
+    nonneg(&mut t);
+    let planes = (0..HALF_PLANES)
+        .map(|k| {
+            let (on, hp) = match b.half_planes.get(k) {
+                Some(hp) => (true, hp.clone()),
+                None => (false, HalfPlane::floor(-1.2)),
+            };
+            let p = format!("boundary.plane[{}]", k + 1);
+            let enabled = t.boolean_parameter(&format!("{p}.enabled"), on, &format!("Half-plane boundary {} on/off", k + 1));
+            let n_y = t.parameter(&format!("{p}.n_y"), hp.normal[0], "1", &format!("Half-plane {}: normal Y (allowed side n.p >= offset |n|, n need not be unit)", k + 1));
+            let n_z = t.parameter(&format!("{p}.n_z"), hp.normal[1], "1", &format!("Half-plane {}: normal Z", k + 1));
+            let offset = t.parameter(&format!("{p}.offset"), hp.offset, "m", &format!("Half-plane {}: offset (allowed side n_y y + n_z z >= offset)", k + 1));
+            PlaneVars { enabled, n_y, n_z, offset }
+        })
+        .collect();
+    let torque_limit = t.tunable("torque_limit", d.torque_limit, "N.m", "Per-joint torque limit (direction-preserving uniform scaling)");
+    nonneg(&mut t);
+    let dls_damping = t.parameter("dls_damping", d.dls_damping, "m", "Damping lambda of the damped-least-squares inverse J^T (J J^T + lambda^2 I)^-1 (> 0)");
+    t.range(Some(0.0), None);
+    let current_measured = t.boolean_parameter("water.current.measured", false, "Use the inputs water.current.v_y/v_z as the measured current; otherwise use the defaults below");
+    let default_vy = t.parameter("water.current.default_v_y", d.default_current[0], "m/s", "Current Y assumed when it is not measured");
+    let default_vz = t.parameter("water.current.default_v_z", d.default_current[1], "m/s", "Current Z assumed when it is not measured");
+
+    // ---- per arm: reference generator and nominal arm
+    let mut arm_params = Vec::new();
+    for (a, arm) in ARM_NAMES.iter().enumerate() {
+        let side = SIDE[a];
+        let r = &d.reference[a];
+        let p = format!("{arm}.reference");
+        let amplitude = t.parameter(&format!("{p}.a"), r.amplitude, "m", &format!("Eq. 20 amplitude a of the {side} approach (normal distance of one half-cycle)"));
+        nonneg(&mut t);
+        let period = t.parameter(&format!("{p}.T"), r.period, "s", "Eq. 20 period T (the paper's omega = pi/2 is T = 4 s)");
+        t.range(Some(0.0), None);
+        let start_time = t.parameter(&format!("{p}.t_start"), r.start_time, "s", "Start of the approach (from the experiment start)");
+        let force_desired = t.tunable(&format!("{p}.F_d"), r.force_desired, "N", &format!("Desired normal contact force F_d of the {side} arm"));
+        nonneg(&mut t);
+        let force_ramp_duration = t.parameter(&format!("{p}.force_ramp_duration"), r.force_ramp_duration, "s", "Duration of the force ramp 0 -> F_d after contact detection");
+        nonneg(&mut t);
+        let ramp_shape = t.enumeration_parameter(
+            &format!("{p}.ramp_shape"),
+            "RampShape",
+            if r.ramp_shape == RampShape::Quintic { RAMP_QUINTIC } else { RAMP_RAISED_COSINE },
+            "Shape of the force ramp, the normal blend and the tangential path",
+        );
+        let tangential_travel = t.parameter(&format!("{p}.tangential_travel"), r.tangential_travel, "m", "Tangential travel along the surface after contact (may be negative)");
+        let tangential_delay = t.parameter(&format!("{p}.tangential_delay"), r.tangential_delay, "s", "Delay of the tangential motion after contact detection");
+        nonneg(&mut t);
+        let tangential_duration = t.parameter(&format!("{p}.tangential_duration"), r.tangential_duration, "s", "Duration of the tangential motion");
+        nonneg(&mut t);
+        let contact_on_force = t.parameter(&format!("{p}.contact_on_force"), r.contact_on_force, "N", "Contact is detected when the measured normal force reaches this (> contact_off_force)");
+        let contact_off_force = t.parameter(&format!("{p}.contact_off_force"), r.contact_off_force, "N", "Contact is lost when the force stays below this for contact_release_time");
+        let contact_release_time = t.parameter(&format!("{p}.contact_release_time"), r.contact_release_time, "s", "Release time of the contact flag");
+        nonneg(&mut t);
+        let na = if a == 0 { ArmModel::uniform(0.15, -std::f64::consts::FRAC_PI_2, LINKS, LinkParams::default()) } else { ArmModel::uniform(0.15, std::f64::consts::FRAC_PI_2, LINKS, LinkParams::default()) };
+        let np = format!("nominal.{arm}");
+        let nominal_r = t.parameter(&format!("{np}.r"), na.r, "m", &format!("Nominal distance of the {side} shoulder from the base centre"));
+        let nominal_beta = t.parameter(&format!("{np}.beta"), na.beta, "rad", &format!("Nominal base angle of the {side} shoulder (from +Z towards +Y)"));
+        let nominal_links = na
+            .links
+            .iter()
+            .enumerate()
+            .map(|(k, l)| {
+                let lp = format!("{np}.link[{}]", k + 1);
+                let which = format!("nominal link {} of the {side} arm", k + 1);
+                let length = t.parameter(&format!("{lp}.L"), l.length, "m", &format!("Length of {which}"));
+                let diameter = t.parameter(&format!("{lp}.D"), l.diameter, "m", &format!("Diameter of {which}"));
+                let mass = t.parameter(&format!("{lp}.m"), l.mass, "kg", &format!("Mass of {which}"));
+                let com = t.parameter(&format!("{lp}.com"), l.com, "m", &format!("Centre of mass of {which} from its joint"));
+                let cob = t.parameter(&format!("{lp}.cob"), l.cob, "m", &format!("Centre of buoyancy of {which} from its joint"));
+                let inertia = t.parameter(&format!("{lp}.I"), l.inertia, "kg.m2", &format!("Rotational inertia of {which} about its centre of mass"));
+                let c_a = t.parameter(&format!("{lp}.C_a"), l.c_a, "1", &format!("Added-mass coefficient of {which}"));
+                nonneg(&mut t);
+                let c_d = t.parameter(&format!("{lp}.C_d"), l.c_d, "1", &format!("Normal drag coefficient of {which}"));
+                nonneg(&mut t);
+                let c_f = t.parameter(&format!("{lp}.C_f"), l.c_f, "1", &format!("Tangential skin-friction coefficient of {which}"));
+                nonneg(&mut t);
+                NominalLinkVars { length, diameter, mass, com, cob, inertia, c_a, c_d, c_f }
+            })
+            .collect();
+        arm_params.push((amplitude, period, start_time, force_desired, force_ramp_duration, ramp_shape, tangential_travel, tangential_delay, tangential_duration, contact_on_force, contact_off_force, contact_release_time, nominal_r, nominal_beta, nominal_links));
+    }
+    let fl = Fluid::default();
+    let nominal_rho = t.parameter("nominal.water.rho", fl.rho, "kg/m3", "Nominal water density");
+    let nominal_g = t.parameter("nominal.g", fl.g, "m/s2", "Nominal gravitational acceleration");
+    let nominal_water = t.boolean_parameter("nominal.water.enabled", fl.water, "Nominal model in water (added mass, buoyancy, drag) or in vacuum");
+    let nominal_quadrature = t.integer_parameter("nominal.water.quadrature_points", fl.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link of the nominal drag strip integral");
+    let nominal_base = [("y", "m", "Y"), ("z", "m", "Z"), ("psi", "rad", "angle psi")]
+        .map(|(n, u, w)| t.parameter(&format!("nominal.base.{n}"), 0.0, u, &format!("Nominal (fixed) base pose: {w}; the controller does not measure base motion")));
+
+    // ---- inputs
+    let mut arm_inputs = Vec::new();
+    for (a, arm) in ARM_NAMES.iter().enumerate() {
+        let side = SIDE[a];
+        let q: Vec<Real> = (0..LINKS)
+            .map(|k| t.input(&format!("{arm}.q[{}]", k + 1), plant.q0[a][k], "rad", &format!("Measured angle of joint {} of the {side} arm (plant output of the same name)", k + 1)).1)
+            .collect();
+        let qd: Vec<Real> = (0..LINKS)
+            .map(|k| t.input(&format!("{arm}.qd[{}]", k + 1), plant.qd0[a][k], "rad/s", &format!("Measured rate of joint {} of the {side} arm", k + 1)).1)
+            .collect();
+        let f_n = t.input(&format!("{arm}.sensor.F_n"), 0.0, "N", &format!("Measured normal contact force on the {side} tip (compressive >= 0; plant output of the same name)")).1;
+        let f_t = t.input(&format!("{arm}.sensor.F_t"), 0.0, "N", &format!("Measured tangential contact force on the {side} tip, along the surface tangent")).1;
+        arm_inputs.push((q, qd, f_n, f_t));
+    }
+    let current_vy = t.input("water.current.v_y", 0.0, "m/s", "Measured current Y (used when water.current.measured)").1;
+    let current_vz = t.input("water.current.v_z", 0.0, "m/s", "Measured current Z (used when water.current.measured)").1;
+
+    // ---- outputs (no direct feedthrough: zero-order hold)
+    let mut out_reals = Vec::new();
+    let mut out_bools = Vec::new();
+    let mut out_ints = Vec::new();
+    for (a, arm) in ARM_NAMES.iter().enumerate() {
+        let side = SIDE[a];
+        for (name, unit, desc, _) in VEC_SIGNALS {
+            for k in 0..LINKS {
+                out_reals.push(t.output(&format!("{arm}.{name}[{}]", k + 1), unit, &format!("{desc} (joint {} of the {side} arm)", k + 1)));
+            }
+        }
+        for (name, unit, desc, _) in SCALAR_SIGNALS {
+            out_reals.push(t.output(&format!("{arm}.{name}"), unit, &format!("{desc} ({side} arm)")));
+        }
+        out_bools.push(t.boolean_output(&format!("{arm}.contact"), &format!("Debounced contact flag of the {side} arm (on at contact_on_force, off after the release time)")));
+        out_bools.push(t.boolean_output(&format!("{arm}.contact_latched"), &format!("Contact has been detected once on the {side} arm (reference in its contact phase)")));
+        out_bools.push(t.boolean_output(&format!("{arm}.input_fault"), &format!("The {side} arm's inputs were unusable in the last sample (fallback command)")));
+        let ty = TypeSpec::Enumeration { start: None, declared_type: "ReferencePhase" };
+        let (_, slot) = t.add(
+            format!("{arm}.phase"),
+            format!("Phase of the {side} arm's reference generator"),
+            Causality::Output,
+            Variability::Discrete,
+            None,
+            ty,
+            Dependencies::default(),
+        );
+        out_ints.push(Integer(slot));
+    }
+    out_reals.push(t.output("tip_distance", "m", "Distance between the two tips (nominal kinematics)"));
+    out_bools.push(t.boolean_output("current_fault", "The measured current was unusable and the default was used"));
+
+    let enumerations = vec![
+        enumeration("ControllerMode", "Which controller runs", &[
+            (MODE_CONVENTIONAL, "conventional", "Conventional impedance control, Eq. 9-10: tau = tau_IC (+ boundaries)"),
+            (MODE_HYBRID, "hybrid", "Hybrid impedance control, Eq. 5: tau = tau_IC + tau_PID + tau_H (+ boundaries)"),
+        ]),
+        enumeration("PidGating", "PID behaviour relative to the arm's contact state", &[
+            (GATING_RUN, "run", "Always active"),
+            (GATING_FREEZE, "freeze", "Out of contact the integrator holds; the output is still applied"),
+            (GATING_RESET, "reset", "Out of contact output zero, integrator and derivative filter reset"),
+        ]),
+        enumeration("RampShape", "Shape of the smooth reference transitions", &[
+            (RAMP_QUINTIC, "quintic", "10 s^3 - 15 s^4 + 6 s^5 (C2)"),
+            (RAMP_RAISED_COSINE, "raised_cosine", "(1 - cos(pi s)) / 2 (C1)"),
+        ]),
+        enumeration("ReferencePhase", "Phase of an arm's reference generator", &[
+            (PHASE_IDLE, "idle", "Before the first sample"),
+            (PHASE_APPROACH, "approach", "Free-space approach with the Eq. 20 velocity profile"),
+            (PHASE_CONTACT, "contact", "Contact detected once: force ramp, normal blend, tangential path"),
+        ]),
+    ];
+    let interface = Interface::new(
+        "HybridImpedanceController",
+        "HybridImpedanceController",
+        "Sampled-data dual-arm impedance controller: conventional (Eq. 9-10) or hybrid impedance + PID + hydrodynamic compensation (Eq. 5), with the Eq. 20 reference, force ramp and virtual boundaries; zero-order hold",
+        t.finish(),
+        enumerations,
+        DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: None, step_size: Some(1e-3) },
+    );
+    let arms = arm_params
+        .into_iter()
+        .zip(arm_inputs)
+        .map(|(p, (q, qd, f_n, f_t))| ArmVars {
+            q,
+            qd,
+            f_n,
+            f_t,
+            amplitude: p.0,
+            period: p.1,
+            start_time: p.2,
+            force_desired: p.3,
+            force_ramp_duration: p.4,
+            ramp_shape: p.5,
+            tangential_travel: p.6,
+            tangential_delay: p.7,
+            tangential_duration: p.8,
+            contact_on_force: p.9,
+            contact_off_force: p.10,
+            contact_release_time: p.11,
+            nominal_r: p.12,
+            nominal_beta: p.13,
+            nominal_links: p.14,
+        })
+        .collect();
+    let vars = Vars {
+        mode, surface_tilt, surface_offset, surface_vn, surface_vt, kp, kv, k_fq, k_ft, position_shift_limit,
+        velocity_shift_limit, force_feedforward, joint_damping, gravity_compensation, force_pid, tangential_pid, added_mass,
+        coriolis, drag, friction, friction_mu, friction_v_eps, boundary_enabled, min_tip_distance, safety_distance,
+        boundary_stiffness, boundary_damping, boundary_max_force, planes, torque_limit, dls_damping, current_measured,
+        default_vy, default_vz, nominal_rho, nominal_g, nominal_water, nominal_quadrature, nominal_base, current_vy,
+        current_vz, arms, out_reals, out_bools, out_ints,
+    };
+    (interface, vars)
+}
+
+fn table() -> &'static (Interface, Vars) {
+    static TABLE: OnceLock<(Interface, Vars)> = OnceLock::new();
+    TABLE.get_or_init(build)
+}
+
+fn vars() -> &'static Vars {
+    &table().1
+}
+
+fn gating(code: i32) -> Result<Gating, String> {
+    match code {
+        GATING_RUN => Ok(Gating::Run),
+        GATING_FREEZE => Ok(Gating::Freeze),
+        GATING_RESET => Ok(Gating::Reset),
+        c => Err(format!("{c} is not an item of PidGating")),
+    }
+}
+
+fn pid_params(v: &ValueStore, h: &PidVars) -> Result<hydroarm_control::PidParams, String> {
+    Ok(hydroarm_control::PidParams {
+        enabled: v.boolean(h.enabled),
+        kp: v.real(h.kp),
+        ki: v.real(h.ki),
+        kd: v.real(h.kd),
+        tf: v.real(h.tf),
+        integrator_limit: v.real(h.integrator_limit),
+        output_limit: v.real(h.output_limit),
+        gating: gating(v.integer(h.gating))?,
+    })
+}
+
+/// The controller parameters described by the store (validated by the controller).
+pub fn controller_params(v: &ValueStore) -> Result<ControllerParams, String> {
+    let h = vars();
+    let mut p = ControllerParams::default();
+    p.mode = match v.integer(h.mode) {
+        MODE_CONVENTIONAL => Mode::Conventional,
+        MODE_HYBRID => Mode::Hybrid,
+        m => return Err(format!("mode {m} is not an item of ControllerMode")),
+    };
+    p.surface.alpha = v.real(h.surface_tilt);
+    p.surface.offset = v.real(h.surface_offset);
+    p.surface.normal_velocity = v.real(h.surface_vn);
+    p.surface.tangential_velocity = v.real(h.surface_vt);
+    let im = &mut p.impedance;
+    im.kp = hydroarm_control::Axes::new(v.real(h.kp[0]), v.real(h.kp[1]));
+    im.kv = hydroarm_control::Axes::new(v.real(h.kv[0]), v.real(h.kv[1]));
+    im.k_fq = hydroarm_control::Axes::new(v.real(h.k_fq[0]), v.real(h.k_fq[1]));
+    im.k_ft = hydroarm_control::Axes::new(v.real(h.k_ft[0]), v.real(h.k_ft[1]));
+    im.position_shift_limit = v.real(h.position_shift_limit);
+    im.velocity_shift_limit = v.real(h.velocity_shift_limit);
+    im.force_feedforward = v.boolean(h.force_feedforward);
+    im.joint_damping = v.real(h.joint_damping);
+    im.gravity_compensation = v.boolean(h.gravity_compensation);
+    let hy = &mut p.hybrid;
+    hy.force_pid = pid_params(v, &h.force_pid)?;
+    hy.tangential_pid = pid_params(v, &h.tangential_pid)?;
+    hy.added_mass = v.boolean(h.added_mass);
+    hy.coriolis = v.boolean(h.coriolis);
+    hy.drag = v.boolean(h.drag);
+    hy.friction = v.boolean(h.friction);
+    hy.friction_coefficient = v.real(h.friction_mu);
+    hy.friction_velocity_scale = v.real(h.friction_v_eps);
+    let b = &mut p.boundaries;
+    b.enabled = v.boolean(h.boundary_enabled);
+    b.min_tip_distance = v.real(h.min_tip_distance);
+    b.safety_distance = v.real(h.safety_distance);
+    b.stiffness = v.real(h.boundary_stiffness);
+    b.damping = v.real(h.boundary_damping);
+    b.max_force = v.real(h.boundary_max_force);
+    b.half_planes = h
+        .planes
+        .iter()
+        .filter(|pl| v.boolean(pl.enabled))
+        .map(|pl| HalfPlane { normal: [v.real(pl.n_y), v.real(pl.n_z)], offset: v.real(pl.offset) })
+        .collect();
+    p.torque_limit = v.real(h.torque_limit);
+    p.dls_damping = v.real(h.dls_damping);
+    p.default_current = [v.real(h.default_vy), v.real(h.default_vz)];
+    for (r, av) in p.reference.iter_mut().zip(&h.arms) {
+        r.amplitude = v.real(av.amplitude);
+        r.period = v.real(av.period);
+        r.start_time = v.real(av.start_time);
+        r.force_desired = v.real(av.force_desired);
+        r.force_ramp_duration = v.real(av.force_ramp_duration);
+        r.ramp_shape = match v.integer(av.ramp_shape) {
+            RAMP_QUINTIC => RampShape::Quintic,
+            RAMP_RAISED_COSINE => RampShape::RaisedCosine,
+            c => return Err(format!("{c} is not an item of RampShape")),
+        };
+        r.tangential_travel = v.real(av.tangential_travel);
+        r.tangential_delay = v.real(av.tangential_delay);
+        r.tangential_duration = v.real(av.tangential_duration);
+        r.contact_on_force = v.real(av.contact_on_force);
+        r.contact_off_force = v.real(av.contact_off_force);
+        r.contact_release_time = v.real(av.contact_release_time);
+    }
+    p.validate().map_err(|e| e.to_string())?;
+    Ok(p)
+}
+
+/// The nominal models (left, right) described by the store.
+pub fn nominal_models(v: &ValueStore) -> Result<[PlantNominal; 2], String> {
+    let h = vars();
+    let fluid = Fluid {
+        rho: v.real(h.nominal_rho),
+        g: v.real(h.nominal_g),
+        water: v.boolean(h.nominal_water),
+        quadrature_points: v.integer(h.nominal_quadrature) as usize,
+    };
+    let base = BasePose { y: v.real(h.nominal_base[0]), z: v.real(h.nominal_base[1]), psi: v.real(h.nominal_base[2]) };
+    let arm = |av: &ArmVars| -> Result<ArmModel, String> {
+        let links: Vec<LinkParams> = av
+            .nominal_links
+            .iter()
+            .map(|lv| LinkParams {
+                length: v.real(lv.length),
+                diameter: v.real(lv.diameter),
+                mass: v.real(lv.mass),
+                com: v.real(lv.com),
+                cob: v.real(lv.cob),
+                inertia: v.real(lv.inertia),
+                c_a: v.real(lv.c_a),
+                c_d: v.real(lv.c_d),
+                c_f: v.real(lv.c_f),
+                ..LinkParams::default()
+            })
+            .collect();
+        for (k, l) in links.iter().enumerate() {
+            if !(l.length > 0.0 && l.diameter >= 0.0 && l.mass >= 0.0 && l.inertia >= 0.0) {
+                return Err(format!("nominal link {}: length must be > 0, diameter, mass and inertia >= 0", k + 1));
+            }
+        }
+        Ok(ArmModel { r: v.real(av.nominal_r), beta: v.real(av.nominal_beta), links })
+    };
+    if !(fluid.rho >= 0.0) {
+        return Err("nominal.water.rho must be >= 0".into());
+    }
+    Ok([PlantNominal::new(arm(&h.arms[0])?, fluid, base), PlantNominal::new(arm(&h.arms[1])?, fluid, base)])
+}
+
+/// The held output values, in the order of [`Vars`]' output handles.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Held {
+    pub reals: Vec<f64>,
+    pub bools: Vec<bool>,
+    pub ints: Vec<i32>,
+}
+
+fn phase_code(p: Option<Phase>) -> i32 {
+    match p {
+        None | Some(Phase::Idle) => PHASE_IDLE,
+        Some(Phase::Approach) => PHASE_APPROACH,
+        Some(Phase::Contact) => PHASE_CONTACT,
+    }
+}
+
+/// Flatten one controller sample into the output order.
+fn encode(out: &Outputs) -> Held {
+    let mut reals = Vec::with_capacity(vars().out_reals.len());
+    let mut bools = Vec::with_capacity(vars().out_bools.len());
+    let mut ints = Vec::with_capacity(ARMS);
+    for o in [&out.left, &out.right] {
+        for (_, _, _, get) in VEC_SIGNALS {
+            let x = get(o);
+            reals.extend((0..LINKS).map(|k| x.get(k).copied().unwrap_or(0.0)));
+        }
+        reals.extend(SCALAR_SIGNALS.iter().map(|(_, _, _, get)| get(o)));
+        bools.extend([o.in_contact, o.contact_latched, o.fault.is_some()]);
+        ints.push(phase_code(o.phase));
+    }
+    reals.push(out.tip_distance);
+    bools.push(out.current_fault);
+    // Defence in depth: the controller promises finite outputs; never hand out a NaN.
+    for x in reals.iter_mut() {
+        if !x.is_finite() {
+            *x = 0.0;
+        }
+    }
+    Held { reals, bools, ints }
+}
+
+/// The FMU's model: the controller, the time origin, and the held outputs of the last sample.
+#[derive(Clone, Debug)]
+pub struct Model {
+    ctrl: Controller<PlantNominal>,
+    start_time: f64,
+    /// `None` until the first `fmi2DoStep` (the outputs are then a preview).
+    held: Option<Held>,
+}
+
+impl Model {
+    /// The controller behind the FMU (for tests and tools built on the rlib).
+    pub fn controller(&self) -> &Controller<PlantNominal> {
+        &self.ctrl
+    }
+
+    /// One controller sample at FMU time `time` with the inputs in `v`.
+    fn sample(ctrl: &mut Controller<PlantNominal>, t: f64, dt: f64, v: &ValueStore) -> Outputs {
+        let h = vars();
+        let mut q = [[0.0; LINKS]; ARMS];
+        let mut qd = [[0.0; LINKS]; ARMS];
+        for (a, av) in h.arms.iter().enumerate() {
+            for k in 0..LINKS {
+                q[a][k] = v.real(av.q[k]);
+                qd[a][k] = v.real(av.qd[k]);
+            }
+        }
+        let arm = |a: usize| ArmInputs {
+            q: &q[a],
+            qd: &qd[a],
+            force_normal: v.real(h.arms[a].f_n),
+            force_tangential: v.real(h.arms[a].f_t),
+        };
+        let inputs = Inputs {
+            left: arm(0),
+            right: arm(1),
+            current: v.boolean(h.current_measured).then(|| [v.real(h.current_vy), v.real(h.current_vz)]),
+        };
+        ctrl.sample(t, dt, &inputs)
+    }
+
+    fn write(held: &Held, v: &mut ValueStore) {
+        let h = vars();
+        for (slot, x) in h.out_reals.iter().zip(&held.reals) {
+            v.set_real(*slot, *x);
+        }
+        for (slot, x) in h.out_bools.iter().zip(&held.bools) {
+            v.set_boolean(*slot, *x);
+        }
+        for (slot, x) in h.out_ints.iter().zip(&held.ints) {
+            v.set_integer(*slot, *x);
+        }
+    }
+}
+
+impl FmuModel for Model {
+    fn interface() -> &'static Interface {
+        &table().0
+    }
+
+    fn initialize(values: &ValueStore, experiment: &Experiment) -> Result<Self, String> {
+        let params = controller_params(values)?;
+        let [left, right] = nominal_models(values)?;
+        let ctrl = Controller::new(params, left, right).map_err(|e| e.to_string())?;
+        Ok(Model { ctrl, start_time: experiment.start_time, held: None })
+    }
+
+    fn compute_outputs(&self, time: f64, v: &mut ValueStore) {
+        match &self.held {
+            Some(held) => Self::write(held, v),
+            None => {
+                // Preview on a copy: the command the first step would hold for these inputs.
+                let mut ctrl = self.ctrl.clone();
+                let out = Self::sample(&mut ctrl, time - self.start_time, 0.0, v);
+                Self::write(&encode(&out), v);
+            }
+        }
+    }
+
+    fn do_step(&mut self, time: f64, step: f64, values: &ValueStore) -> Result<(), StepFailure> {
+        // Cannot fail: inputs are finite (checked by the export layer) and the controller
+        // returns finite outputs for any finite input.
+        let out = Self::sample(&mut self.ctrl, time - self.start_time, step, values);
+        self.held = Some(encode(&out));
+        Ok(())
+    }
+
+    fn parameters_changed(&mut self, values: &ValueStore) -> Result<(), String> {
+        let p = controller_params(values)?;
+        self.ctrl.set_params(p).map_err(|e| e.to_string())
+    }
+
+    fn save_state(&self, w: &mut StateWriter) {
+        w.f64(self.start_time);
+        w.f64s(&self.ctrl.snapshot().to_vec());
+        w.bool(self.held.is_some());
+        if let Some(held) = &self.held {
+            w.f64s(&held.reals);
+            w.u64(held.bools.len() as u64);
+            held.bools.iter().for_each(|b| w.bool(*b));
+            w.u64(held.ints.len() as u64);
+            held.ints.iter().for_each(|i| w.i32(*i));
+        }
+    }
+
+    fn load_state(values: &ValueStore, experiment: &Experiment, r: &mut StateReader) -> Result<Self, StateError> {
+        let mut m = Model::initialize(values, experiment).map_err(StateError)?;
+        m.start_time = r.f64()?;
+        let state = ControllerState::from_vec(&r.f64s()?).ok_or_else(|| StateError("invalid controller state".into()))?;
+        m.ctrl.restore(&state);
+        if r.bool()? {
+            let h = vars();
+            let reals = r.f64s()?;
+            let nb = r.u64()?;
+            let bools = (0..nb).map(|_| r.bool()).collect::<Result<Vec<_>, _>>()?;
+            let ni = r.u64()?;
+            let ints = (0..ni).map(|_| r.i32()).collect::<Result<Vec<_>, _>>()?;
+            if reals.len() != h.out_reals.len() || bools.len() != h.out_bools.len() || ints.len() != h.out_ints.len() {
+                return Err(StateError("held outputs have the wrong length".into()));
+            }
+            if reals.iter().any(|x| !x.is_finite()) {
+                return Err(StateError("held outputs must be finite".into()));
+            }
+            m.held = Some(Held { reals, bools, ints });
+        }
+        Ok(m)
+    }
+}
+
+hydroarm_fmi2_export::export_fmu!(Model, "HybridImpedanceController");
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_values_are_the_controller_defaults() {
+        let values = Model::interface().table.start_values();
+        assert_eq!(controller_params(&values).unwrap(), ControllerParams::default());
+        let [l, r] = nominal_models(&values).unwrap();
+        assert_eq!(l, PlantNominal::default_left());
+        assert_eq!(r, PlantNominal::default_right());
+    }
+
+    #[test]
+    fn output_handles_match_the_encoding() {
+        let h = vars();
+        let held = encode(&Outputs::default());
+        assert_eq!(held.reals.len(), h.out_reals.len());
+        assert_eq!(held.bools.len(), h.out_bools.len());
+        assert_eq!(held.ints.len(), h.out_ints.len());
+    }
+}

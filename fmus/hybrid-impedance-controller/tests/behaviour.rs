@@ -1,0 +1,326 @@
+//! Behaviour of `libHybridImpedanceController.so` through its C ABI (hydroarm-fmi2-import):
+//! mode switch, zero-order hold, preview before the first step, FMU states, tunable gains.
+//! Measured numbers are printed (`--nocapture`).
+
+use hydroarm_fmi2_export::FmuModel;
+use hydroarm_fmi2_import::{Instance, Library};
+use hydroarm_fmi2_schema::{Causality, VariableKind};
+use HybridImpedanceController::{Model, LINKS, MODE_CONVENTIONAL, MODE_HYBRID};
+
+const H: f64 = 1e-3;
+
+fn library() -> Library {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let here = deps.join("libHybridImpedanceController.so");
+    let path = if here.exists() { here } else { deps.parent().unwrap().join("libHybridImpedanceController.so") };
+    Library::load(&path, "").unwrap()
+}
+
+fn vr(name: &str) -> u32 {
+    Model::interface().table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).0 .0
+}
+
+/// (value reference, name) of every Real output, in table order.
+fn real_outputs() -> Vec<(u32, String)> {
+    let md = Model::interface().model_description().unwrap();
+    md.model_variables
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output && matches!(v.kind, VariableKind::Real(_)))
+        .map(|v| (v.value_reference, v.name.clone()))
+        .collect()
+}
+
+fn non_real_outputs() -> (Vec<u32>, Vec<u32>) {
+    let md = Model::interface().model_description().unwrap();
+    let outs = md.model_variables.variables.iter().filter(|v| v.causality == Causality::Output);
+    let bools = outs.clone().filter(|v| matches!(v.kind, VariableKind::Boolean(_))).map(|v| v.value_reference).collect();
+    let ints = outs.filter(|v| matches!(v.kind, VariableKind::Enumeration(_))).map(|v| v.value_reference).collect();
+    (bools, ints)
+}
+
+fn start<'a>(lib: &'a Library, mode: i32, bools: &[(&str, bool)], reals: &[(&str, f64)]) -> Instance<'a> {
+    let inst = Instance::new(&lib.api, "test", &Model::interface().guid, None, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_integer(&[vr("mode")], &[mode]).unwrap();
+    for (n, b) in bools {
+        inst.set_boolean(&[vr(n)], &[*b]).unwrap();
+    }
+    for (n, x) in reals {
+        inst.set_real(&[vr(n)], &[*x]).unwrap();
+    }
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+/// Synthetic measurements at time t: the plant's initial posture plus a slow swing, no force
+/// until 0.3 s, then a force rising to 14 N (above F_d = 10 N) with friction along -t.
+fn inputs_at(t: f64) -> (Vec<u32>, Vec<f64>) {
+    let values = Model::interface().table.start_values();
+    let mut vrs = Vec::new();
+    let mut xs = Vec::new();
+    for (a, arm) in ["arm_left", "arm_right"].iter().enumerate() {
+        let s = if a == 0 { 1.0 } else { -1.0 };
+        for k in 0..LINKS {
+            let name = format!("{arm}.q[{}]", k + 1);
+            let (_, spec) = Model::interface().table.by_name(&name).unwrap();
+            let q0 = values.reals[spec.slot];
+            let w = 2.0 + k as f64;
+            vrs.push(vr(&name));
+            xs.push(q0 + s * 0.05 * (w * t).sin());
+            vrs.push(vr(&format!("{arm}.qd[{}]", k + 1)));
+            xs.push(s * 0.05 * w * (w * t).cos());
+        }
+        let f = if t < 0.3 { 0.0 } else { (14.0 * (t - 0.3) / 0.2).min(14.0) + 0.5 * (30.0 * t).sin() };
+        vrs.push(vr(&format!("{arm}.sensor.F_n")));
+        xs.push(f);
+        vrs.push(vr(&format!("{arm}.sensor.F_t")));
+        xs.push(-0.3 * f);
+    }
+    (vrs, xs)
+}
+
+fn set_inputs(inst: &Instance, t: f64) {
+    let (vrs, xs) = inputs_at(t);
+    inst.set_real(&vrs, &xs).unwrap();
+}
+
+fn outputs(inst: &Instance) -> Vec<f64> {
+    let vrs: Vec<u32> = real_outputs().iter().map(|(v, _)| *v).collect();
+    inst.get_real(&vrs).unwrap()
+}
+
+/// Run `n` steps from step index `k0` with the synthetic inputs; the Real outputs after each step.
+fn run(inst: &Instance, k0: usize, n: usize) -> Vec<Vec<f64>> {
+    (k0..k0 + n)
+        .map(|k| {
+            let t = k as f64 * H;
+            set_inputs(inst, t);
+            inst.do_step(t, H).unwrap();
+            outputs(inst)
+        })
+        .collect()
+}
+
+fn bits(x: &[Vec<f64>]) -> Vec<Vec<u64>> {
+    x.iter().map(|r| r.iter().map(|v| v.to_bits()).collect()).collect()
+}
+
+fn col(name: &str) -> usize {
+    real_outputs().iter().position(|(_, n)| n == name).unwrap_or_else(|| panic!("no output {name}"))
+}
+
+const HYBRID_OFF: &[(&str, bool)] = &[
+    ("hybrid.force_pid.enabled", false),
+    ("hybrid.tangential_pid.enabled", false),
+    ("hybrid.tau_H.added_mass", false),
+    ("hybrid.tau_H.coriolis", false),
+    ("hybrid.tau_H.drag", false),
+    ("hybrid.tau_H.friction", false),
+];
+
+#[test]
+fn conventional_equals_hybrid_with_pid_and_tau_h_off() {
+    let lib = library();
+    let conv = start(&lib, MODE_CONVENTIONAL, &[], &[]);
+    let off = start(&lib, MODE_HYBRID, HYBRID_OFF, &[]);
+    let a = run(&conv, 0, 1000);
+    let b = run(&off, 0, 1000);
+    assert_eq!(bits(&a), bits(&b), "conventional and hybrid-with-everything-off differ");
+    // and the run did reach contact (so the comparison covered the contact phase)
+    let (bools, _) = non_real_outputs();
+    let latched = conv.get_boolean(&bools).unwrap();
+    assert!(latched.iter().any(|x| *x), "contact was never detected");
+    println!("conventional == hybrid(off) bit for bit over {} steps x {} Real outputs", a.len(), a[0].len());
+}
+
+#[test]
+fn mode_switch_changes_only_pid_and_tau_h() {
+    let lib = library();
+    let conv = start(&lib, MODE_CONVENTIONAL, &[], &[]);
+    let hyb = start(&lib, MODE_HYBRID, &[], &[]);
+    let a = run(&conv, 0, 1000);
+    let b = run(&hyb, 0, 1000);
+    // Same inputs (open loop): the conventional part, references and errors are identical.
+    let same = ["tau_IC", "tau_IC_impedance", "tau_IC_force_ff", "tau_IC_damping", "tau_IC_gravity"];
+    let zero_in_conv = ["tau_PID", "tau_H", "tau_PID_force", "tau_PID_tangential", "tau_H_added_mass", "tau_H_coriolis", "tau_H_drag", "tau_H_friction"];
+    let mut max_hybrid = [0.0f64; 8];
+    for arm in ["arm_left", "arm_right"] {
+        for j in 1..=LINKS {
+            for s in same {
+                let c = col(&format!("{arm}.{s}[{j}]"));
+                for k in 0..a.len() {
+                    assert_eq!(a[k][c].to_bits(), b[k][c].to_bits(), "{arm}.{s}[{j}] differs at step {k}");
+                }
+            }
+            for (i, s) in zero_in_conv.iter().enumerate() {
+                let c = col(&format!("{arm}.{s}[{j}]"));
+                assert!(a.iter().all(|r| r[c] == 0.0), "{arm}.{s}[{j}] is not zero in conventional mode");
+                max_hybrid[i] = max_hybrid[i].max(b.iter().map(|r| r[c].abs()).fold(0.0, f64::max));
+            }
+            // tau is the sum of its terms when not saturated
+            let (ct, cic, cpid, ch, cb, cs) = (
+                col(&format!("{arm}.tau[{j}]")),
+                col(&format!("{arm}.tau_IC[{j}]")),
+                col(&format!("{arm}.tau_PID[{j}]")),
+                col(&format!("{arm}.tau_H[{j}]")),
+                col(&format!("{arm}.tau_boundary[{j}]")),
+                col(&format!("{arm}.saturation_scale")),
+            );
+            for r in a.iter().chain(&b) {
+                if r[cs] == 1.0 {
+                    let sum = r[cic] + r[cpid] + r[ch] + r[cb];
+                    assert!((r[ct] - sum).abs() <= 1e-12 * (1.0 + sum.abs()), "{arm}.tau[{j}] = {} but the terms sum to {sum}", r[ct]);
+                }
+            }
+        }
+        for s in ["x_ref.y", "x_ref.z", "v_ref.y", "F_ref.n", "error.x_n", "error.s", "error.F_n", "task.x_n", "compliance.xi_n"] {
+            let c = col(&format!("{arm}.{s}"));
+            for k in 0..a.len() {
+                assert_eq!(a[k][c].to_bits(), b[k][c].to_bits(), "{arm}.{s} differs at step {k}");
+            }
+        }
+        let c = col(&format!("{arm}.pid_force.integrator"));
+        assert!(a.iter().all(|r| r[c] == 0.0));
+        assert!(b.iter().any(|r| r[c] != 0.0), "the force PID never integrated in hybrid mode");
+    }
+    println!("hybrid max |term| over the run: {:?}", zero_in_conv.iter().zip(max_hybrid).collect::<Vec<_>>());
+    for (i, m) in max_hybrid.iter().enumerate() {
+        assert!(*m > 1e-6, "{} never acted in hybrid mode", zero_in_conv[i]);
+    }
+    // the commands differ
+    let c = col("arm_left.tau[1]");
+    let diff = a.iter().zip(&b).map(|(x, y)| (x[c] - y[c]).abs()).fold(0.0, f64::max);
+    println!("max |tau_hybrid - tau_conventional| (arm_left.tau[1]) = {diff:.4} N m");
+    assert!(diff > 1e-3);
+}
+
+#[test]
+fn zero_order_hold_outputs_change_only_at_do_step() {
+    let lib = library();
+    let inst = start(&lib, MODE_HYBRID, &[], &[]);
+    let (bvr, ivr) = non_real_outputs();
+    run(&inst, 0, 400); // into contact
+    let before = outputs(&inst);
+    let bools = inst.get_boolean(&bvr).unwrap();
+    let ints = inst.get_integer(&ivr).unwrap();
+    // very different inputs between steps: nothing changes until the next DoStep
+    let (vrs, mut xs) = inputs_at(0.4);
+    for x in xs.iter_mut() {
+        *x = *x * 1.3 + 0.2;
+    }
+    inst.set_real(&vrs, &xs).unwrap();
+    inst.set_real(&[vr("water.current.v_y")], &[0.5]).unwrap();
+    assert_eq!(bits(&[outputs(&inst)]), bits(&[before.clone()]), "an output changed when inputs were set between steps");
+    assert_eq!(inst.get_boolean(&bvr).unwrap(), bools);
+    assert_eq!(inst.get_integer(&ivr).unwrap(), ints);
+    inst.do_step(0.4, H).unwrap();
+    let after = outputs(&inst);
+    let c = col("arm_left.tau[1]");
+    println!("arm_left.tau[1]: held {:.6} -> after DoStep with new inputs {:.6}", before[c], after[c]);
+    assert_ne!(before[c], after[c], "the command did not change after DoStep");
+}
+
+#[test]
+fn preview_before_the_first_step_is_what_the_first_step_holds() {
+    let lib = library();
+    let a = start(&lib, MODE_HYBRID, &[], &[]);
+    set_inputs(&a, 0.0);
+    let preview = outputs(&a);
+    // getting repeatedly must not advance anything
+    for _ in 0..5 {
+        assert_eq!(bits(&[outputs(&a)]), bits(&[preview.clone()]));
+    }
+    let c = col("arm_left.tau[1]");
+    assert!(preview[c] != 0.0, "preview torque is zero (gravity compensation expected)");
+    a.do_step(0.0, H).unwrap();
+    assert_eq!(bits(&[outputs(&a)]), bits(&[preview]), "first DoStep holds a different command than the preview");
+    // and the previewed instance continues exactly like a fresh one
+    let fresh = start(&lib, MODE_HYBRID, &[], &[]);
+    set_inputs(&fresh, 0.0);
+    fresh.do_step(0.0, H).unwrap();
+    assert_eq!(bits(&run(&a, 1, 300)), bits(&run(&fresh, 1, 300)));
+}
+
+#[test]
+fn fmu_state_get_set_and_serialize_continue_bit_identically() {
+    let lib = library();
+    let inst = start(&lib, MODE_HYBRID, &[], &[]);
+    run(&inst, 0, 450);
+    let state = inst.get_fmu_state().unwrap();
+    let bytes = inst.serialize_fmu_state(state).unwrap();
+    let held = outputs(&inst);
+    let reference = run(&inst, 450, 400);
+    // set the state back into the same instance
+    inst.set_fmu_state(state).unwrap();
+    assert_eq!(bits(&[outputs(&inst)]), bits(&[held.clone()]), "held outputs not restored");
+    assert_eq!(bits(&run(&inst, 450, 400)), bits(&reference), "restored run differs");
+    inst.free_fmu_state(state).unwrap();
+    // deserialize into a fresh instance
+    let other = start(&lib, MODE_HYBRID, &[], &[]);
+    let s2 = other.deserialize_fmu_state(&bytes).unwrap();
+    other.set_fmu_state(s2).unwrap();
+    assert_eq!(bits(&[outputs(&other)]), bits(&[held]), "deserialized held outputs differ");
+    assert_eq!(bits(&run(&other, 450, 400)), bits(&reference), "deserialized run differs");
+    other.free_fmu_state(s2).unwrap();
+    println!("state of {} bytes restores and deserializes bit-identically over 400 steps", bytes.len());
+}
+
+#[test]
+fn tunable_gain_applies_from_the_next_step() {
+    let lib = library();
+    let a = start(&lib, MODE_HYBRID, &[], &[]);
+    let b = start(&lib, MODE_HYBRID, &[], &[]);
+    run(&a, 0, 500);
+    run(&b, 0, 500);
+    let held = outputs(&b);
+    b.set_real(&[vr("impedance.K_p.t")], &[3000.0]).unwrap();
+    assert_eq!(bits(&[outputs(&b)]), bits(&[held]), "a parameter change altered the held outputs");
+    let ra = run(&a, 500, 1);
+    let rb = run(&b, 500, 1);
+    let c = col("arm_left.tau_IC_impedance[1]");
+    println!("arm_left.tau_IC_impedance[1] with K_p.t 1500 vs 3000: {:.5} vs {:.5}", ra[0][c], rb[0][c]);
+    assert_ne!(ra[0][c], rb[0][c]);
+    // an invalid value is rejected and changes nothing
+    assert!(b.set_real(&[vr("impedance.K_p.t")], &[-1.0]).is_err());
+}
+
+#[test]
+fn invalid_parameters_are_rejected_at_initialization() {
+    let lib = library();
+    let inst = Instance::new(&lib.api, "bad", &Model::interface().guid, None, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    // contact_off_force above contact_on_force breaks the hysteresis
+    inst.set_real(&[vr("arm_left.reference.contact_off_force")], &[5.0]).unwrap();
+    assert!(inst.exit_initialization_mode().is_err());
+}
+
+#[test]
+fn outputs_stay_finite_at_a_singular_posture() {
+    let lib = library();
+    let inst = start(&lib, MODE_HYBRID, &[], &[]);
+    // stretched arms (q2 = 0), pushing force, huge rates
+    let mut vrs = Vec::new();
+    let mut xs = Vec::new();
+    for arm in ["arm_left", "arm_right"] {
+        for k in 1..=LINKS {
+            vrs.push(vr(&format!("{arm}.q[{k}]")));
+            xs.push(if k == 1 { 3.1 } else { 0.0 });
+            vrs.push(vr(&format!("{arm}.qd[{k}]")));
+            xs.push(50.0);
+        }
+        vrs.push(vr(&format!("{arm}.sensor.F_n")));
+        xs.push(1e4);
+    }
+    inst.set_real(&vrs, &xs).unwrap();
+    for k in 0..50 {
+        inst.do_step(k as f64 * H, H).unwrap();
+        let out = outputs(&inst);
+        assert!(out.iter().all(|x| x.is_finite()));
+        let c = col("arm_left.tau[1]");
+        assert!(out[c].abs() <= 50.0 + 1e-9);
+    }
+}

@@ -1,0 +1,27 @@
+//! The misuse suite against the built `libHybridImpedanceController.so`, through its C ABI.
+
+use hydroarm_fmi2_export::FmuModel;
+use HybridImpedanceController::Model;
+
+/// The cdylib cargo built beside this test binary (target/<profile>/deps or target/<profile>/).
+fn library() -> std::path::PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap();
+    let here = deps.join("libHybridImpedanceController.so");
+    if here.exists() {
+        here
+    } else {
+        deps.parent().unwrap().join("libHybridImpedanceController.so")
+    }
+}
+
+#[test]
+fn misuse_suite_passes() {
+    let md = Model::interface().model_description().unwrap();
+    let problems = hydroarm_fmi2_schema::check(&md);
+    assert!(problems.is_empty(), "modelDescription problems: {problems:?}");
+    let report = hydroarm_fmi2_conformance::run(&library(), &md);
+    println!("{} checks passed", report.passed.len());
+    assert!(report.failed.is_empty(), "failed checks:\n{}", report.failed.join("\n"));
+    assert!(report.passed.len() > 60, "only {} checks ran", report.passed.len());
+}
