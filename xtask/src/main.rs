@@ -277,6 +277,8 @@ fn generate_headers(dir: &Path) -> Result<Vec<PathBuf>, String> {
                 .into(),
         );
         config.export.exclude = TYPE_NAMES.iter().map(|s| s.to_string()).collect();
+        // Only the entry points: constants of an FMU crate would become unprefixed macros.
+        config.export.item_types = vec![cbindgen::ItemType::Functions];
         config.parse.expand.crates = vec![pkg.to_string()];
         let header = dir.join(format!("{id}.h"));
         cbindgen::Builder::new()

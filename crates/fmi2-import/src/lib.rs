@@ -49,11 +49,19 @@ impl Fmu {
 }
 
 /// The FMU library `lib<model_identifier>.so` that cargo built for the running test or
-/// benchmark: test binaries live in `target/<profile>/deps/`, the cdylib in `target/<profile>/`.
+/// benchmark. Test binaries live in `target/<profile>/deps/`; `cargo test` leaves the cdylib
+/// there too, and `cargo build` copies it up to `target/<profile>/`. The one in `deps/` is
+/// the one built with the test, so it is preferred.
 pub fn built_library(model_identifier: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("the path of the running executable");
-    let profile_dir = exe.parent().and_then(Path::parent).expect("target/<profile>/deps/<binary>");
-    profile_dir.join(format!("lib{model_identifier}.so"))
+    let deps = exe.parent().expect("target/<profile>/deps/<binary>");
+    let name = format!("lib{model_identifier}.so");
+    let beside = deps.join(&name);
+    if beside.is_file() {
+        beside
+    } else {
+        deps.parent().unwrap_or(deps).join(name)
+    }
 }
 
 /// A `file:///` URI for a local absolute path, percent-encoding everything but unreserved
