@@ -67,10 +67,10 @@ def couple(plant, ctrl):
     return meas, cmd
 
 
-def run(mode, t_end=5.0, ctrl_reals=None, ctrl_bools=None):
+def run(mode, t_end=5.0, ctrl_reals=None, ctrl_bools=None, plant_ints=None):
     plant, ctrl = Slave(PLANT, "plant"), Slave(CTRL, "controller")
     modes = {i.name: int(i.value) for t in ctrl.md.typeDefinitions if t.name == "ControllerMode" for i in t.items}
-    plant.start()
+    plant.start(ints=plant_ints)
     ctrl.start(reals=ctrl_reals, ints={"mode": modes[mode]}, bools=ctrl_bools)
     meas, cmd = couple(plant, ctrl)
     assert len(meas) == 2 * (2 + 2 + 2) and len(cmd) == 4, (meas, cmd)
@@ -151,24 +151,52 @@ def test_both_arms_reach_contact_and_settle_on_the_force_target(mode):
         assert np.all(np.isfinite(f)) and f.max() < 5 * F_D, f"{mode} {arm}: peak force {f.max():.1f} N"
 
 
-@pytest.mark.parametrize("mode", ["conventional", "hybrid"])
-def test_a_virtual_boundary_across_the_approach_keeps_the_tips_out(mode):
-    """A half-plane parallel to the surface, 1.5 cm above it, is placed across the Eq. 20
-    approach (which drives the reference 21 cm towards and past the surface by 5 s): the
-    true tips never cross it and never touch the surface."""
+def boundary_distances(mode, base_mode):
+    """A half-plane parallel to the surface, 1.5 cm above it, placed across the Eq. 20
+    approach (which drives the reference 7 cm towards the surface by 1 s and 14 cm further
+    from 3 s, when the gust also starts). Barrier stiffness 5000 N/m (default 1000 N/m: the
+    gust plus the restart of Eq. 20 at full speed at t = 3 s pushed the left tip 3.5 mm
+    through it, fixed base, hybrid)."""
     alpha = math.radians(10.0)
     n = (-math.sin(alpha), math.cos(alpha))
     offset = -0.70 * math.cos(alpha) + 0.015
     params = {"boundary.plane[5].n_y": n[0], "boundary.plane[5].n_z": n[1], "boundary.plane[5].offset": offset,
-              "boundary.safety_distance": 0.02}
-    r = run(mode, t_end=5.0, ctrl_reals=params, ctrl_bools={"boundary.plane[5].enabled": True})
+              "boundary.safety_distance": 0.02, "boundary.stiffness": 5000.0}
+    modes = {i.name: int(i.value) for t in read_model_description(str(PLANT)).typeDefinitions
+             if t.name == "BaseMode" for i in t.items}
+    r = run(mode, t_end=5.0, ctrl_reals=params, ctrl_bools={"boundary.plane[5].enabled": True},
+            plant_ints={"base.mode": modes[base_mode]})
+    out = {}
     for arm in ARMS:
-        d = n[0] * r[f"{arm}.tip.y"] + n[1] * r[f"{arm}.tip.z"] - offset
-        f = r[f"{arm}.tip.F_n"]
-        dc = r[f"ctrl.{arm}.boundary.distance"]
-        print(f"\n{mode} {arm}: start {1e3 * d[0]:.1f} mm from the boundary, closest {1e3 * d.min():.2f} mm "
-              f"at t = {r['time'][np.argmin(d)]:.3f} s, final {1e3 * d[-1]:.2f} mm; controller's nearest-boundary "
-              f"distance min {1e3 * dc.min():.2f} mm; max F_n {f.max():.3f} N")
-        assert d.min() >= 0.0, f"{mode} {arm}: tip crossed the boundary by {-1e3 * d.min():.2f} mm"
-        assert d[0] - d.min() > 0.01, f"{mode} {arm}: the tip never approached the boundary (closest {1e3 * d.min():.1f} mm)"
+        d = n[0] * r[f"{arm}.tip.y"] + n[1] * r[f"{arm}.tip.z"] - offset  # true tip, plant output
+        out[arm] = (r["time"], d, r[f"ctrl.{arm}.boundary.distance"], r[f"{arm}.tip.F_n"])
+    return out
+
+
+@pytest.mark.parametrize("mode", ["conventional", "hybrid"])
+def test_a_virtual_boundary_across_the_approach_keeps_the_tips_out(mode):
+    """Fixed plant base (the controller's nominal base is fixed, so its kinematics are exact):
+    over the whole 5 s, gust included, the true tips never cross the boundary and never touch
+    the surface behind it."""
+    for arm, (t, d, dc, f) in boundary_distances(mode, "fixed").items():
+        print(f"\n{mode} fixed base {arm}: start {1e3 * d[0]:.1f} mm from the boundary, closest {1e3 * d.min():.2f} mm "
+              f"at t = {t[np.argmin(d)]:.3f} s; max F_n {f.max():.3f} N")
+        assert d.min() >= 0.0, f"{mode} {arm}: tip crossed the boundary by {-1e3 * d.min():.2f} mm at t = {t[np.argmin(d)]:.3f} s"
+        assert d[0] - d.min() > 0.02, f"{mode} {arm}: the tip never approached the boundary (closest {1e3 * d.min():.1f} mm)"
         assert f.max() == 0.0, f"{mode} {arm}: touched the surface behind the boundary (F_n up to {f.max():.2f} N)"
+
+
+@pytest.mark.parametrize("mode", ["conventional", "hybrid"])
+def test_virtual_boundary_on_the_passive_foundation(mode):
+    """Default plant (passive foundation). The controller does not measure the base motion, so
+    it enforces the boundary on its fixed-base nominal kinematics: its own distance never goes
+    negative, and the true tips stay out until the gust; during the gust the unmeasured base
+    motion moves the true tips relative to the nominal ones (printed, bounded here by 5 mm)."""
+    for arm, (t, d, dc, f) in boundary_distances(mode, "passive_foundation").items():
+        pre = t < T_DIST
+        print(f"\n{mode} passive foundation {arm}: closest true {1e3 * d.min():.2f} mm at t = {t[np.argmin(d)]:.3f} s, "
+              f"before the gust {1e3 * d[pre].min():.2f} mm; controller's nearest-boundary distance min {1e3 * dc.min():.2f} mm")
+        assert dc.min() >= 0.0, f"{mode} {arm}: controller-frame boundary distance {1e3 * dc.min():.2f} mm < 0"
+        assert d[pre].min() >= 0.0, f"{mode} {arm}: true tip crossed the boundary by {-1e3 * d[pre].min():.2f} mm before the gust"
+        assert d.min() > -0.005, f"{mode} {arm}: true tip {-1e3 * d.min():.2f} mm beyond the boundary during the gust"
+        assert f.max() == 0.0
