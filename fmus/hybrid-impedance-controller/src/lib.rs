@@ -56,6 +56,8 @@
 //! tunable (applied from the next sample, via `Controller::set_params`); everything else is
 //! fixed at initialization.
 #![allow(non_snake_case)]
+// `!(x >= 0.0)` is used on purpose: it is also true for NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 use hydroarm_control::{
     ArmInputs, ArmOutputs, Controller, ControllerParams, ControllerState, Gating, HalfPlane, Inputs, Mode, Outputs, Phase,
@@ -609,12 +611,12 @@ fn pid_params(v: &ValueStore, h: &PidVars) -> Result<hydroarm_control::PidParams
 /// The controller parameters described by the store (validated by the controller).
 pub fn controller_params(v: &ValueStore) -> Result<ControllerParams, String> {
     let h = vars();
-    let mut p = ControllerParams::default();
-    p.mode = match v.integer(h.mode) {
+    let mode = match v.integer(h.mode) {
         MODE_CONVENTIONAL => Mode::Conventional,
         MODE_HYBRID => Mode::Hybrid,
         m => return Err(format!("mode {m} is not an item of ControllerMode")),
     };
+    let mut p = ControllerParams { mode, ..ControllerParams::default() };
     p.surface.alpha = v.real(h.surface_tilt);
     p.surface.offset = v.real(h.surface_offset);
     p.surface.normal_velocity = v.real(h.surface_vn);
