@@ -386,7 +386,7 @@ fn fmu_states(api: &Api, guid: &str, p: &Picks, report: &mut Report) {
         inst.do_step(k as f64 * 1e-3, 1e-3).unwrap();
     }
     let state = inst.get_fmu_state().unwrap();
-    let bytes = inst.serialize_fmu_state(state).unwrap();
+    let bytes = inst.serialize_fmu_state(&state).unwrap();
 
     expect_error(report, "SetFMUstate(NULL)", &inst, unsafe { (api.fmi2SetFMUstate)(c, null_mut()) });
     let mut local = 0u64;
@@ -394,14 +394,14 @@ fn fmu_states(api: &Api, guid: &str, p: &Picks, report: &mut Report) {
     expect_error(report, "SetFMUstate of a pointer the FMU never made", &inst, unsafe { (api.fmi2SetFMUstate)(c, foreign) });
     let mut f = foreign;
     expect_error(report, "FreeFMUstate of a pointer the FMU never made", &inst, unsafe { (api.fmi2FreeFMUstate)(c, &mut f) });
-    let r = other.set_fmu_state(state);
+    let r = other.set_fmu_state(&state);
     report.expect("SetFMUstate of another instance's state is refused", r.as_ref().is_err_and(|e| e.status == fmi2Error && !e.messages.is_empty()), || format!("{r:?}"));
     let mut size = 0usize;
-    let s = unsafe { (api.fmi2SerializedFMUstateSize)(c, state, &mut size) };
+    let s = unsafe { (api.fmi2SerializedFMUstateSize)(c, state.as_raw(), &mut size) };
     report.expect("SerializedFMUstateSize matches the bytes", s == fmi2OK && size == bytes.len(), || format!("{s} {size}"));
     let mut small = vec![0u8; bytes.len() - 1];
     expect_error(report, "SerializeFMUstate into a too small buffer", &inst, unsafe {
-        (api.fmi2SerializeFMUstate)(c, state, small.as_mut_ptr().cast(), small.len())
+        (api.fmi2SerializeFMUstate)(c, state.as_raw(), small.as_mut_ptr().cast(), small.len())
     });
 
     let mut rejected = |name: &str, data: &[u8]| {
@@ -429,8 +429,9 @@ fn fmu_states(api: &Api, guid: &str, p: &Picks, report: &mut Report) {
     if let Ok(s2) = restored {
         let _ = inst.free_fmu_state(s2);
     }
+    let raw = state.as_raw();
     let freed = inst.free_fmu_state(state);
     report.expect("FreeFMUstate of a valid state", freed.is_ok(), || format!("{freed:?}"));
-    expect_error(report, "SetFMUstate of a freed state", &inst, unsafe { (api.fmi2SetFMUstate)(c, state) });
+    expect_error(report, "SetFMUstate of a freed state", &inst, unsafe { (api.fmi2SetFMUstate)(c, raw) });
     let _ = p;
 }

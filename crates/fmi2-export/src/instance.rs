@@ -2,6 +2,10 @@
 //! argument checks, logging and FMU states. Every `pub unsafe fn` here is the body of one
 //! exported C function; [`crate::export_fmu`] generates the `extern "C"` wrappers.
 #![allow(non_upper_case_globals)]
+// Safety contract of every `pub unsafe fn`: the FMI 2.0 standard's, for the C function of the
+// same name (pointers valid for the stated lengths); pointers to instances and states are
+// additionally checked against the registries before use.
+#![allow(clippy::missing_safety_doc)]
 
 use crate::interface::{Interface, LOG_CATEGORIES};
 use crate::model::{Experiment, FmuModel, StepFailure};

@@ -87,6 +87,18 @@ pub struct Instance<'a> {
     _callbacks: Box<fmi2CallbackFunctions>,
 }
 
+/// An FMU state handed out by one instance. Not `Copy`: freeing consumes it, so the wrapper
+/// cannot pass a freed state back to the FMU.
+#[derive(Debug)]
+pub struct FmuState(fmi2FMUstate);
+
+impl FmuState {
+    /// The raw pointer, for calls outside this wrapper.
+    pub fn as_raw(&self) -> fmi2FMUstate {
+        self.0
+    }
+}
+
 /// A status that is not `fmi2OK`, with the messages logged during the call.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CallError {
@@ -216,31 +228,32 @@ impl<'a> Instance<'a> {
         self.check("fmi2GetString", s)?;
         Ok(out.into_iter().map(|p| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()).collect())
     }
-    pub fn get_fmu_state(&self) -> Result<fmi2FMUstate, CallError> {
+    pub fn get_fmu_state(&self) -> Result<FmuState, CallError> {
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         let s = unsafe { (self.api.fmi2GetFMUstate)(self.component, &mut state) };
-        self.check("fmi2GetFMUstate", s).map(|_| state)
+        self.check("fmi2GetFMUstate", s).map(|_| FmuState(state))
     }
-    pub fn set_fmu_state(&self, state: fmi2FMUstate) -> Result<fmi2Status, CallError> {
-        let s = unsafe { (self.api.fmi2SetFMUstate)(self.component, state) };
+    pub fn set_fmu_state(&self, state: &FmuState) -> Result<fmi2Status, CallError> {
+        let s = unsafe { (self.api.fmi2SetFMUstate)(self.component, state.0) };
         self.check("fmi2SetFMUstate", s)
     }
-    pub fn free_fmu_state(&self, mut state: fmi2FMUstate) -> Result<fmi2Status, CallError> {
-        let s = unsafe { (self.api.fmi2FreeFMUstate)(self.component, &mut state) };
+    pub fn free_fmu_state(&self, state: FmuState) -> Result<fmi2Status, CallError> {
+        let mut raw = state.0;
+        let s = unsafe { (self.api.fmi2FreeFMUstate)(self.component, &mut raw) };
         self.check("fmi2FreeFMUstate", s)
     }
-    pub fn serialize_fmu_state(&self, state: fmi2FMUstate) -> Result<Vec<u8>, CallError> {
+    pub fn serialize_fmu_state(&self, state: &FmuState) -> Result<Vec<u8>, CallError> {
         let mut size = 0usize;
-        let s = unsafe { (self.api.fmi2SerializedFMUstateSize)(self.component, state, &mut size) };
+        let s = unsafe { (self.api.fmi2SerializedFMUstateSize)(self.component, state.0, &mut size) };
         self.check("fmi2SerializedFMUstateSize", s)?;
         let mut bytes = vec![0u8; size];
-        let s = unsafe { (self.api.fmi2SerializeFMUstate)(self.component, state, bytes.as_mut_ptr().cast(), size) };
+        let s = unsafe { (self.api.fmi2SerializeFMUstate)(self.component, state.0, bytes.as_mut_ptr().cast(), size) };
         self.check("fmi2SerializeFMUstate", s).map(|_| bytes)
     }
-    pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<fmi2FMUstate, CallError> {
+    pub fn deserialize_fmu_state(&self, bytes: &[u8]) -> Result<FmuState, CallError> {
         let mut state: fmi2FMUstate = std::ptr::null_mut();
         let s = unsafe { (self.api.fmi2DeSerializeFMUstate)(self.component, bytes.as_ptr().cast(), bytes.len(), &mut state) };
-        self.check("fmi2DeSerializeFMUstate", s).map(|_| state)
+        self.check("fmi2DeSerializeFMUstate", s).map(|_| FmuState(state))
     }
     pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> Result<fmi2Status, CallError> {
         let owned: Vec<CString> = categories.iter().map(|c| CString::new(*c).unwrap()).collect();

@@ -27,9 +27,12 @@ impl Logbook {
         // The FMU calls the logger with exactly five arguments and no varargs; a
         // non-variadic C function has the same calling convention for such calls on the
         // platforms hydroarm supports, and stable Rust cannot define a variadic function.
-        let logger: unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String) = record;
+        type LoggerWithoutVarargs = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String);
+        type LoggerWithVarargs =
+            unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+        let logger: LoggerWithoutVarargs = record;
         fmi2CallbackFunctions {
-            logger: Some(unsafe { std::mem::transmute(logger) }),
+            logger: Some(unsafe { std::mem::transmute::<LoggerWithoutVarargs, LoggerWithVarargs>(logger) }),
             allocateMemory: Some(calloc),
             freeMemory: Some(free),
             stepFinished: None,

@@ -125,7 +125,7 @@ pub fn check(md: &ModelDescription) -> Vec<Problem> {
     }
     if let Some(de) = &md.default_experiment {
         if let (Some(a), Some(b)) = (de.start_time, de.stop_time) {
-            if !(a < b) {
+            if a.partial_cmp(&b) != Some(std::cmp::Ordering::Less) {
                 report("DefaultExperiment".into(), "startTime must be less than stopTime".into());
             }
         }
@@ -157,7 +157,7 @@ pub fn check(md: &ModelDescription) -> Vec<Problem> {
         if !value_refs.insert((vr_class, v.value_reference)) {
             report(at.clone(), format!("valueReference {} is used twice for {vr_class}", v.value_reference));
         }
-        if v.description.as_deref().map_or(true, str::is_empty) {
+        if v.description.as_deref().is_none_or(str::is_empty) {
             report(at.clone(), "has no description".into());
         }
         let (c, var) = (v.causality, v.variability);

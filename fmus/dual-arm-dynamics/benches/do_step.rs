@@ -44,7 +44,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("DualArmDynamics fmi2DoStep 1 ms (default model, in contact)", |b| {
         b.iter(|| {
             if k == 2500 {
-                inst.set_fmu_state(state).unwrap();
+                inst.set_fmu_state(&state).unwrap();
                 k = 500;
             }
             inst.do_step(k as f64 * h, h).unwrap();

@@ -182,21 +182,21 @@ fn fmu_states_continue_bit_identically() {
     let t = run(&inst, 0.0, 0.3, 1e-3);
     set(&inst, &[("water.current.v_y", 0.25), ("arm_left.link[2].wrench.F_z", 1.5)]);
     let state = inst.get_fmu_state().unwrap();
-    let bytes = inst.serialize_fmu_state(state).unwrap();
+    let bytes = inst.serialize_fmu_state(&state).unwrap();
     let on = |inst: &Instance| {
         run(inst, t, t + 0.3, 1e-3);
         inst.get_real(&outs).unwrap()
     };
     let first = on(&inst);
-    inst.set_fmu_state(state).unwrap();
+    inst.set_fmu_state(&state).unwrap();
     let second = on(&inst);
     let restored = inst.deserialize_fmu_state(&bytes).unwrap();
-    inst.set_fmu_state(restored).unwrap();
+    inst.set_fmu_state(&restored).unwrap();
     let third = on(&inst);
     // a fresh instance continues from the serialized bytes too
     let other = start(&lib, &params, &[]);
     let foreign = other.deserialize_fmu_state(&bytes).unwrap();
-    other.set_fmu_state(foreign).unwrap();
+    other.set_fmu_state(&foreign).unwrap();
     let fourth = on(&other);
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&first), bits(&second));
@@ -292,7 +292,7 @@ fn stiff_contact_beyond_the_step_budget_is_discarded_and_a_smaller_step_recovers
                 let after = inst.get_real(&outs).unwrap();
                 assert!(before.iter().zip(&after).all(|(x, y)| x.to_bits() == y.to_bits()));
                 discarded += 1;
-                inst.set_fmu_state(state).unwrap();
+                inst.set_fmu_state(&state).unwrap();
                 h *= 0.25;
                 assert!(h > 1e-9, "smaller steps never recovered");
             }

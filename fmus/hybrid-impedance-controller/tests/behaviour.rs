@@ -250,18 +250,18 @@ fn fmu_state_get_set_and_serialize_continue_bit_identically() {
     let inst = start(&lib, MODE_HYBRID, &[], &[]);
     run(&inst, 0, 450);
     let state = inst.get_fmu_state().unwrap();
-    let bytes = inst.serialize_fmu_state(state).unwrap();
+    let bytes = inst.serialize_fmu_state(&state).unwrap();
     let held = outputs(&inst);
     let reference = run(&inst, 450, 400);
     // set the state back into the same instance
-    inst.set_fmu_state(state).unwrap();
+    inst.set_fmu_state(&state).unwrap();
     assert_eq!(bits(&[outputs(&inst)]), bits(&[held.clone()]), "held outputs not restored");
     assert_eq!(bits(&run(&inst, 450, 400)), bits(&reference), "restored run differs");
     inst.free_fmu_state(state).unwrap();
     // deserialize into a fresh instance
     let other = start(&lib, MODE_HYBRID, &[], &[]);
     let s2 = other.deserialize_fmu_state(&bytes).unwrap();
-    other.set_fmu_state(s2).unwrap();
+    other.set_fmu_state(&s2).unwrap();
     assert_eq!(bits(&[outputs(&other)]), bits(&[held]), "deserialized held outputs differ");
     assert_eq!(bits(&run(&other, 450, 400)), bits(&reference), "deserialized run differs");
     other.free_fmu_state(s2).unwrap();

@@ -25,7 +25,7 @@ fn bench(c: &mut Criterion) {
     c.bench_function("PassiveFoundation fmi2DoStep 1 ms (in contact)", |b| {
         b.iter(|| {
             if k % 1000 == 0 {
-                inst.set_fmu_state(state).unwrap();
+                inst.set_fmu_state(&state).unwrap();
                 k = 1000;
             }
             inst.do_step(k as f64 * h, h).unwrap();

@@ -36,11 +36,11 @@ fn get_set_and_serialized_states_continue_bit_identically() {
     a.initialize(0.0, None).unwrap();
     steps(&a, 0, 900, 1e-3);
     let saved = a.get_fmu_state().unwrap();
-    let bytes = a.serialize_fmu_state(saved).unwrap();
+    let bytes = a.serialize_fmu_state(&saved).unwrap();
     steps(&a, 900, 2000, 1e-3);
     let reference = outputs(&a);
 
-    a.set_fmu_state(saved).unwrap();
+    a.set_fmu_state(&saved).unwrap();
     steps(&a, 900, 2000, 1e-3);
     assert_eq!(outputs(&a), reference, "SetFMUstate");
 
@@ -48,10 +48,10 @@ fn get_set_and_serialized_states_continue_bit_identically() {
     let b = Instance::new(&lib.api, "b", guid, None, false).unwrap();
     b.initialize(0.0, None).unwrap();
     let restored = b.deserialize_fmu_state(&bytes).unwrap();
-    b.set_fmu_state(restored).unwrap();
+    b.set_fmu_state(&restored).unwrap();
     steps(&b, 900, 2000, 1e-3);
     assert_eq!(outputs(&b), reference, "DeSerializeFMUstate into another instance");
-    assert_eq!(b.serialize_fmu_state(restored).unwrap(), bytes, "serialization is canonical");
+    assert_eq!(b.serialize_fmu_state(&restored).unwrap(), bytes, "serialization is canonical");
     b.free_fmu_state(restored).unwrap();
     a.free_fmu_state(saved).unwrap();
 }
