@@ -1,18 +1,27 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use hydroarm_plant::{Plant, PlantParams};
+use hydroarm_plant::{posture_at_gap, Plant, PlantParams};
 
+/// Both tips pressing on the surface: 0.5 s of a joint PD towards a posture 1 cm inside it,
+/// then the last torques are held, so the benchmark sees loaded, nearly static contact.
 fn pressing(n: usize) -> Plant {
     let mut p = PlantParams::with_links(n);
-    p.surface.offset = -0.72;
+    p.surface.offset += 0.04; // tips start 1 cm above the surface
+    let target: Vec<Vec<f64>> = (0..2)
+        .map(|a| posture_at_gap(&p.arms[a], a == 0, &p.surface, -0.01).unwrap_or_else(|| p.q0[a].clone()))
+        .collect();
     let mut plant = Plant::new(p).unwrap();
-    // a constant torque and 0.5 s of warm-up so the benchmark sees a moving, loaded arm
-    plant.set_torques(0, &vec![-0.5; n]).unwrap();
-    plant.set_torques(1, &vec![0.5; n]).unwrap();
     let mut t = 0.0;
     for _ in 0..500 {
+        for (a, q_target) in target.iter().enumerate() {
+            let o = &plant.outputs().arms[a];
+            let tau: Vec<f64> = (0..n).map(|j| 30.0 * (q_target[j] - o.q[j]) - 3.0 * o.qd[j]).collect();
+            plant.set_torques(a, &tau).unwrap();
+        }
         plant.step(t, 1e-3).unwrap();
         t += 1e-3;
     }
+    // (a one-link arm cannot reach the default surface: it is benchmarked in free motion)
+    assert!(n < 2 || plant.outputs().arms.iter().all(|a| a.contact.in_contact), "the benchmark needs both tips in contact");
     plant
 }
 

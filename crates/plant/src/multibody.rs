@@ -463,8 +463,7 @@ impl Multibody {
                     let wl = 0.5 * l.length * w;
                     let p = p0 + ax * sl;
                     let vp = point_velocity(&v, p);
-                    let u = water.velocity(t, p);
-                    let du = water.acceleration(t, p);
+                    let (u, du) = water.kinematics(t, p);
                     let vr = vp - u;
                     let vn = nm.dot(&vr);
                     let vt = ax.dot(&vr);

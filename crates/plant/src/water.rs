@@ -23,6 +23,10 @@ pub trait WaterField {
     fn acceleration(&self, _t: f64, _p: Vector2<f64>) -> Vector2<f64> {
         Vector2::zeros()
     }
+    /// Velocity and acceleration together (one evaluation of the shared terms).
+    fn kinematics(&self, t: f64, p: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+        (self.velocity(t, p), self.acceleration(t, p))
+    }
 }
 
 /// Still water.
@@ -193,6 +197,9 @@ impl Gust {
     /// Gust velocity and acceleration at time t (uniform in space).
     pub fn kinematics(&self, t: f64) -> (Vector2<f64>, Vector2<f64>) {
         let (w, dw) = self.shape(t);
+        if w == 0.0 && dw == 0.0 {
+            return (Vector2::zeros(), Vector2::zeros());
+        }
         let e = Vector2::new(self.direction.cos(), self.direction.sin());
         (e * (self.speed * w), e * (self.speed * dw))
     }
@@ -212,5 +219,10 @@ impl WaterField for Water {
     }
     fn acceleration(&self, t: f64, p: Vector2<f64>) -> Vector2<f64> {
         self.gust.kinematics(t).1 + self.wave.kinematics(t, p).1
+    }
+    fn kinematics(&self, t: f64, p: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
+        let (gu, ga) = self.gust.kinematics(t);
+        let (wu, wa) = self.wave.kinematics(t, p);
+        (self.current + gu + wu, ga + wa)
     }
 }
