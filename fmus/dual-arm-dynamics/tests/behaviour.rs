@@ -8,11 +8,7 @@ use hydroarm_fmi2_schema::{Causality, VariableKind};
 use DualArmDynamics::Model;
 
 fn library() -> Library {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let here = deps.join("libDualArmDynamics.so");
-    let path = if here.exists() { here } else { deps.parent().unwrap().join("libDualArmDynamics.so") };
-    Library::load(&path, "").unwrap()
+    Library::load(&hydroarm_fmi2_import::built_library("DualArmDynamics"), "").unwrap()
 }
 
 fn vr(name: &str) -> u32 {

@@ -3,18 +3,8 @@
 use hydroarm_fmi2_export::FmuModel;
 use DualArmDynamics::Model;
 
-/// The cdylib cargo built beside this test binary (target/<profile>/).
 fn library() -> std::path::PathBuf {
-    // `cargo test`/`cargo bench` leave the cdylib in target/<profile>/deps beside this
-    // binary; `cargo build` also copies it to target/<profile>/.
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let here = deps.join("libDualArmDynamics.so");
-    if here.exists() {
-        here
-    } else {
-        deps.parent().unwrap().join("libDualArmDynamics.so")
-    }
+    hydroarm_fmi2_import::built_library("DualArmDynamics")
 }
 
 #[test]

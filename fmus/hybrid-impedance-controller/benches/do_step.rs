@@ -8,14 +8,7 @@ use hydroarm_fmi2_import::Instance;
 use HybridImpedanceController::{Model, MODE_HYBRID};
 
 fn library() -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let here = deps.join("libHybridImpedanceController.so");
-    if here.exists() {
-        here
-    } else {
-        deps.parent().unwrap().join("libHybridImpedanceController.so")
-    }
+    hydroarm_fmi2_import::built_library("HybridImpedanceController")
 }
 
 fn vr(name: &str) -> u32 {

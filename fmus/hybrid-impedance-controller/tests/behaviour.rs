@@ -10,11 +10,7 @@ use HybridImpedanceController::{Model, LINKS, MODE_CONVENTIONAL, MODE_HYBRID};
 const H: f64 = 1e-3;
 
 fn library() -> Library {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let here = deps.join("libHybridImpedanceController.so");
-    let path = if here.exists() { here } else { deps.parent().unwrap().join("libHybridImpedanceController.so") };
-    Library::load(&path, "").unwrap()
+    Library::load(&hydroarm_fmi2_import::built_library("HybridImpedanceController"), "").unwrap()
 }
 
 fn vr(name: &str) -> u32 {

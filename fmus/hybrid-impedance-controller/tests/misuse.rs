@@ -3,16 +3,8 @@
 use hydroarm_fmi2_export::FmuModel;
 use HybridImpedanceController::Model;
 
-/// The cdylib cargo built beside this test binary (target/<profile>/deps or target/<profile>/).
 fn library() -> std::path::PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap();
-    let here = deps.join("libHybridImpedanceController.so");
-    if here.exists() {
-        here
-    } else {
-        deps.parent().unwrap().join("libHybridImpedanceController.so")
-    }
+    hydroarm_fmi2_import::built_library("HybridImpedanceController")
 }
 
 #[test]
