@@ -499,7 +499,10 @@ pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
         let mut live = registry(&LIVE_INSTANCES);
         let Some(pos) = live.iter().position(|&a| a == (address, TypeId::of::<M>())) else {
             drop(live);
-            stderr_note("fmi2FreeInstance", "called with a NULL or unknown fmi2Component");
+            // The standard: a NULL component is ignored. Anything else unknown is reported.
+            if !c.is_null() {
+                stderr_note("fmi2FreeInstance", "called with an unknown fmi2Component (ignored)");
+            }
             return;
         };
         live.swap_remove(pos);
@@ -928,6 +931,9 @@ fn deserialize_snapshot<M: FmuModel>(resource_dir: Option<PathBuf>, bytes: &[u8]
         None
     };
     r.finish()?;
+    if model.is_none() && !matches!(phase, Instantiated | InitializationMode) {
+        return Err(StateError(format!("a state in phase {phase:?} must carry the model state")));
+    }
     Ok(Snapshot { phase, time, experiment, values, model, parameters_dirty })
 }
 
@@ -1035,7 +1041,9 @@ pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _
                 return error(format!("{F}: step to {t_end} goes past stopTime {stop}"));
             }
         }
-        let model = inst.model.as_mut().expect("a model exists after initialization");
+        let Some(model) = inst.model.as_mut() else {
+            return error(format!("{F}: no model state (the FMU state set last had none)"));
+        };
         match model.do_step(t, h, &inst.values) {
             Ok(()) => {
                 inst.time = t_end;
