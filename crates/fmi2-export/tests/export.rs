@@ -198,3 +198,38 @@ fn logging_honours_categories_and_escapes_percent_signs() {
     assert!(log.take().iter().any(|r| r.status == fmi2Error && r.category == "logStatusError"));
     unsafe { fmi::free_instance::<Decay>(c) };
 }
+
+#[test]
+fn every_single_byte_corruption_and_every_truncation_of_a_state_is_rejected() {
+    let log = Logbook::default();
+    let callbacks = log.callbacks();
+    let c = instance(&log, &callbacks);
+    assert_eq!(unsafe { fmi::do_step::<Decay>(c, 0.0, 0.1, 1) }, fmi2OK);
+    let mut state: fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi::get_fmu_state::<Decay>(c, &mut state) }, fmi2OK);
+    let mut size = 0usize;
+    assert_eq!(unsafe { fmi::serialized_fmu_state_size::<Decay>(c, state, &mut size) }, fmi2OK);
+    let mut bytes = vec![0u8; size];
+    assert_eq!(unsafe { fmi::serialize_fmu_state::<Decay>(c, state, bytes.as_mut_ptr().cast(), size) }, fmi2OK);
+    let deserialize = |data: &[u8]| {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        let status = unsafe { fmi::deserialize_fmu_state::<Decay>(c, data.as_ptr().cast(), data.len(), &mut s) };
+        if status == fmi2OK {
+            unsafe { fmi::free_fmu_state::<Decay>(c, &mut s) };
+        }
+        status
+    };
+    assert_eq!(deserialize(&bytes), fmi2OK);
+    for k in 0..bytes.len() {
+        for bit in [0x01u8, 0x80] {
+            let mut bad = bytes.clone();
+            bad[k] ^= bit;
+            assert_eq!(deserialize(&bad), fmi2Error, "flipping bit {bit:#x} of byte {k} went unnoticed");
+        }
+    }
+    for n in 0..bytes.len() {
+        assert_eq!(deserialize(&bytes[..n]), fmi2Error, "truncation to {n} bytes went unnoticed");
+    }
+    assert!(log.take().iter().all(|r| r.status == fmi2Error && r.message.starts_with("fmi2DeSerializeFMUstate")));
+    unsafe { fmi::free_instance::<Decay>(c) };
+}
