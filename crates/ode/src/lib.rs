@@ -382,15 +382,20 @@ impl Dopri5 {
             let hs = if last { t1 - t } else { h };
 
             // Stages 2..7.
-            let ok = self.stages(sys, t, hs, x, &mut stats)?;
-            if !ok {
-                // Non-finite stage derivative: treat as a failed step and shrink.
+            let outcome = self.stages(sys, t, hs, x, &mut stats);
+            if outcome != StageOutcome::Complete {
+                // A trial state the system cannot evaluate (non-finite derivative, or the
+                // right-hand side refused it, e.g. a mass matrix that lost definiteness far
+                // from the solution): a failed step, retried ten times shorter.
                 stats.rejected += 1;
                 last_rejected = true;
                 h = hs * 0.1;
                 if h < tol.h_min {
                     self.warm = WarmStart { h: tol.h_min.max(f64::MIN_POSITIVE), err_old };
-                    return Err(OdeError::NonFiniteDerivative { t });
+                    return Err(match outcome {
+                        StageOutcome::RhsFailed(error) => OdeError::Rhs { t, error },
+                        _ => OdeError::NonFiniteDerivative { t },
+                    });
                 }
                 continue;
             }
@@ -446,22 +451,17 @@ impl Dopri5 {
     }
 
     /// Evaluate stages 2..7 and the 5th-order solution into `xn`, using `k1 = f(t, x)`.
-    /// Returns `Ok(false)` if a stage derivative was non-finite.
-    fn stages<S: OdeSystem + ?Sized>(
-        &mut self,
-        sys: &mut S,
-        t: f64,
-        h: f64,
-        x: &[f64],
-        stats: &mut Stats,
-    ) -> Result<bool, OdeError> {
+    fn stages<S: OdeSystem + ?Sized>(&mut self, sys: &mut S, t: f64, h: f64, x: &[f64], stats: &mut Stats) -> StageOutcome {
         let n = self.dim;
         macro_rules! eval {
             ($tt:expr, $k:ident) => {{
-                sys.rhs($tt, &self.xs, &mut self.$k).map_err(|error| OdeError::Rhs { t, error })?;
+                let result = sys.rhs($tt, &self.xs, &mut self.$k);
                 stats.rhs_evals += 1;
+                if let Err(error) = result {
+                    return StageOutcome::RhsFailed(error);
+                }
                 if !all_finite(&self.$k) {
-                    return Ok(false);
+                    return StageOutcome::NonFinite;
                 }
             }};
         }
@@ -500,16 +500,29 @@ impl Dopri5 {
                     + A76 * self.k6[i]);
         }
         if !all_finite(&self.xn) {
-            return Ok(false);
+            return StageOutcome::NonFinite;
         }
         // Stage 7 at the new point (FSAL: becomes k1 of the next step).
-        sys.rhs(t + h, &self.xn, &mut self.k7).map_err(|error| OdeError::Rhs { t, error })?;
+        let result = sys.rhs(t + h, &self.xn, &mut self.k7);
         stats.rhs_evals += 1;
-        if !all_finite(&self.k7) {
-            return Ok(false);
+        if let Err(error) = result {
+            return StageOutcome::RhsFailed(error);
         }
-        Ok(true)
+        if !all_finite(&self.k7) {
+            return StageOutcome::NonFinite;
+        }
+        StageOutcome::Complete
     }
+}
+
+/// How the trial stages of one step ended.
+#[derive(Debug, PartialEq)]
+enum StageOutcome {
+    Complete,
+    /// A stage derivative or the new state was NaN or infinite.
+    NonFinite,
+    /// The right-hand side refused a trial state.
+    RhsFailed(RhsError),
 }
 
 /// Classic fixed-step fourth-order Runge-Kutta (HNW I, Table 1.2), allocation-free.

@@ -218,3 +218,28 @@ fn per_component_atol() {
     ig.integrate(&mut sys, 0.0, 1.0, &mut x).unwrap();
     assert!((x[0] - 1.0f64.cos()).abs() < 1e-3);
 }
+
+#[test]
+fn a_refused_trial_state_shrinks_the_step_instead_of_failing() {
+    // x' = -50 x from x = 1, with a right-hand side that refuses x < 0 (like a penetration
+    // the model cannot evaluate). A first step of 1 s makes the explicit stages overshoot
+    // below zero; the integrator must retry shorter and still land on the solution.
+    let f = |_t: f64, x: &[f64], d: &mut [f64]| {
+        if x[0] < 0.0 {
+            return Err(RhsError::new("negative state"));
+        }
+        d[0] = -50.0 * x[0];
+        Ok(())
+    };
+    let mut sys = FnSystem { dim: 1, f };
+    let mut ig = Dopri5::new(1, Tolerances { rtol: 1e-8, atol: 1e-12, ..Tolerances::default() });
+    ig.set_warm_start(WarmStart { h: 1.0, err_old: 1e-4 });
+    let mut x = [1.0];
+    let stats = ig.integrate(&mut sys, 0.0, 0.2, &mut x).unwrap();
+    assert!(stats.rejected > 0, "the first trial step must have been refused");
+    assert!((x[0] / (-10.0f64).exp() - 1.0).abs() < 1e-5, "x(0.2) = {} vs {}", x[0], (-10.0f64).exp());
+    // A state that is refused however short the step is still an error.
+    let mut sys = FnSystem { dim: 1, f: |t: f64, _x: &[f64], d: &mut [f64]| if t > 0.5 { Err(RhsError::new("t > 0.5")) } else { d[0] = 1.0; Ok(()) } };
+    let e = Dopri5::new(1, Tolerances::default()).integrate(&mut sys, 0.0, 1.0, &mut [0.0]).unwrap_err();
+    assert!(matches!(e, OdeError::Rhs { .. }), "{e:?}");
+}

@@ -261,14 +261,16 @@ fn stiff_contact_beyond_the_step_budget_is_discarded_and_a_smaller_step_recovers
     let lib = library();
     let outs = real_outputs();
     // K_e = 1e14 N/m with h_max = 10 s: a contact frequency near 1e7 rad/s, far beyond
-    // what the explicit integrator can take in 1 ms with solver.max_steps = 500.
-    let inst = start(&lib, &[("contact.K_e", 1e14), ("solver.h_max", 10.0)], &[("solver.max_steps", 500)]);
+    // what the explicit integrator can take in 1 ms with solver.max_steps = 20.
+    let inst = start(&lib, &[("contact.K_e", 1e14), ("solver.h_max", 10.0)], &[("solver.max_steps", 20)]);
     set(&inst, &TORQUES);
     // and the tips held down onto the surface
     set(&inst, &[("arm_left.link[2].wrench.F_z", -20.0), ("arm_right.link[2].wrench.F_z", -20.0)]);
+    // A master with step-size control: quarter the step after a discard (restoring the
+    // saved state), double it again after 10 good steps.
     let (mut t, mut h) = (0.0, 1e-3);
-    let (mut discarded, mut recovered) = (0, 0);
-    while t < 0.8 - 1e-12 {
+    let (mut discarded, mut recovered, mut good_in_a_row) = (0, 0, 0);
+    while t < 0.2 - 1e-12 {
         let state = inst.get_fmu_state().unwrap();
         let before = inst.get_real(&outs).unwrap();
         match inst.do_step(t, h) {
@@ -278,6 +280,11 @@ fn stiff_contact_beyond_the_step_budget_is_discarded_and_a_smaller_step_recovers
                     recovered += 1;
                 }
                 t += h;
+                good_in_a_row += 1;
+                if good_in_a_row == 10 {
+                    h = (2.0 * h).min(1e-3).min(0.2 - t).max(1e-12);
+                    good_in_a_row = 0;
+                }
             }
             Err(e) => {
                 assert_eq!(e.status, hydroarm_fmi2_export::abi::fmi2Discard, "{e}");
@@ -290,6 +297,7 @@ fn stiff_contact_beyond_the_step_budget_is_discarded_and_a_smaller_step_recovers
                 discarded += 1;
                 inst.set_fmu_state(&state).unwrap();
                 h *= 0.25;
+                good_in_a_row = 0;
                 assert!(h > 1e-9, "smaller steps never recovered");
             }
         }
