@@ -90,6 +90,8 @@ pub struct Instance<M: FmuModel> {
     logger: fmi2CallbackLogger,
     logging_on: bool,
     categories: Vec<bool>,
+    /// `loggingOn` of `fmi2Instantiate`, restored by `fmi2Reset`.
+    logging_on_at_instantiation: bool,
     phase: Phase,
     time: f64,
     experiment: Experiment,
@@ -478,6 +480,7 @@ pub unsafe fn instantiate<M: FmuModel>(
             logger: callbacks.logger,
             logging_on: on,
             categories: vec![on; LOG_CATEGORIES.len()],
+            logging_on_at_instantiation: on,
             phase: Instantiated,
             time: 0.0,
             experiment: Experiment { resource_dir, ..Experiment::default() },
@@ -593,6 +596,9 @@ pub unsafe fn terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
 pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2Reset", allowed::RESET, |inst| {
         inst.log_call(|| "fmi2Reset()".into());
+        // "The FMU goes into the same state as if fmi2Instantiate would have been called."
+        inst.logging_on = inst.logging_on_at_instantiation;
+        inst.categories.iter_mut().for_each(|c| *c = inst.logging_on_at_instantiation);
         inst.phase = Instantiated;
         inst.time = 0.0;
         inst.experiment = Experiment { resource_dir: inst.experiment.resource_dir.take(), ..Experiment::default() };

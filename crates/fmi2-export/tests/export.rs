@@ -233,3 +233,25 @@ fn every_single_byte_corruption_and_every_truncation_of_a_state_is_rejected() {
     assert!(log.take().iter().all(|r| r.status == fmi2Error && r.message.starts_with("fmi2DeSerializeFMUstate")));
     unsafe { fmi::free_instance::<Decay>(c) };
 }
+
+#[test]
+fn reset_returns_to_the_instantiated_state_with_start_values_and_logging() {
+    let log = Logbook::default();
+    let callbacks = log.callbacks();
+    let c = instance(&log, &callbacks);
+    let cats = [c"logCalls".as_ptr()];
+    assert_eq!(unsafe { fmi::set_debug_logging::<Decay>(c, 1, 1, cats.as_ptr()) }, fmi2OK);
+    assert_eq!(set(c, vr("k"), 5.0), fmi2OK);
+    assert_eq!(unsafe { fmi::do_step::<Decay>(c, 0.0, 0.5, 1) }, fmi2OK);
+    assert_eq!(unsafe { fmi::reset::<Decay>(c) }, fmi2OK);
+    log.take();
+    unsafe {
+        assert_eq!(fmi::setup_experiment::<Decay>(c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi::enter_initialization_mode::<Decay>(c), fmi2OK);
+        assert_eq!(fmi::exit_initialization_mode::<Decay>(c), fmi2OK);
+    }
+    assert_eq!(get(c, vr("k")), (fmi2OK, 1.0), "start value again");
+    assert_eq!(get(c, vr("x")), (fmi2OK, 1.0), "state rebuilt from the start values");
+    assert!(log.take().is_empty(), "logging is off again, as at instantiation");
+    unsafe { fmi::free_instance::<Decay>(c) };
+}
