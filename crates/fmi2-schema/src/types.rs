@@ -123,6 +123,22 @@ pub struct SimpleType {
     pub enumeration: EnumerationType,
 }
 
+impl SimpleType {
+    /// An enumeration type from `(value, name, description)` items.
+    pub fn enumeration(name: &str, description: &str, items: &[(i32, &str, &str)]) -> SimpleType {
+        SimpleType {
+            name: name.into(),
+            description: Some(description.into()),
+            enumeration: EnumerationType {
+                items: items
+                    .iter()
+                    .map(|&(value, n, d)| EnumerationItem { name: n.into(), value, description: Some(d.into()) })
+                    .collect(),
+            },
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct EnumerationType {
     #[serde(rename = "Item", default)]

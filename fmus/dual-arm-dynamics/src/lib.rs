@@ -35,7 +35,7 @@
 //! outputs are functions of the state at the communication point.
 #![allow(non_snake_case)]
 
-use hydroarm_fmi2_export::schema::{DefaultExperiment, EnumerationItem, EnumerationType, SimpleType};
+use hydroarm_fmi2_export::schema::{DefaultExperiment, SimpleType};
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
 use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, Interface, StepFailure, TableBuilder, ValueStore};
@@ -419,16 +419,7 @@ fn build() -> (Interface, Vars) {
     let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
     let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
 
-    let enumerations = vec![SimpleType {
-        name: "BaseMode".into(),
-        description: Some("Base model of the dual-arm plant".into()),
-        enumeration: EnumerationType {
-            items: base_items
-                .iter()
-                .map(|(v, n, desc)| EnumerationItem { name: n.to_string(), value: *v, description: Some(desc.to_string()) })
-                .collect(),
-        },
-    }];
+    let enumerations = vec![SimpleType::enumeration("BaseMode", "Base model of the dual-arm plant", &base_items)];
     let interface = Interface::new(
         "DualArmDynamics",
         "DualArmDynamics",

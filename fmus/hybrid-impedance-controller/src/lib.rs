@@ -63,7 +63,7 @@ use hydroarm_control::{
     ArmInputs, ArmOutputs, Controller, ControllerParams, ControllerState, Gating, HalfPlane, Inputs, Mode, Outputs, Phase,
     PlantNominal, RampShape,
 };
-use hydroarm_fmi2_export::schema::{Causality, DefaultExperiment, EnumerationItem, EnumerationType, SimpleType, Variability};
+use hydroarm_fmi2_export::schema::{Causality, DefaultExperiment, SimpleType, Variability};
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
 use hydroarm_fmi2_export::variables::{Boolean, Integer, Real, TypeSpec};
 use hydroarm_fmi2_export::{Dependencies, Experiment, FmuModel, Interface, StepFailure, TableBuilder, ValueStore};
@@ -269,19 +269,6 @@ pub struct Vars {
     out_reals: Vec<Real>,
     out_bools: Vec<Boolean>,
     out_ints: Vec<Integer>,
-}
-
-fn enumeration(name: &str, description: &str, items: &[(i32, &str, &str)]) -> SimpleType {
-    SimpleType {
-        name: name.into(),
-        description: Some(description.into()),
-        enumeration: EnumerationType {
-            items: items
-                .iter()
-                .map(|(v, n, d)| EnumerationItem { name: n.to_string(), value: *v, description: Some(d.to_string()) })
-                .collect(),
-        },
-    }
 }
 
 fn gating_code(g: Gating) -> i32 {
@@ -514,20 +501,20 @@ fn build() -> (Interface, Vars) {
     out_bools.push(t.boolean_output("current_fault", "The measured current was unusable and the default was used"));
 
     let enumerations = vec![
-        enumeration("ControllerMode", "Which controller runs", &[
+        SimpleType::enumeration("ControllerMode", "Which controller runs", &[
             (MODE_CONVENTIONAL, "conventional", "Conventional impedance control, Eq. 9-10: tau = tau_IC (+ boundaries)"),
             (MODE_HYBRID, "hybrid", "Hybrid impedance control, Eq. 5: tau = tau_IC + tau_PID + tau_H (+ boundaries)"),
         ]),
-        enumeration("PidGating", "PID behaviour relative to the arm's contact state", &[
+        SimpleType::enumeration("PidGating", "PID behaviour relative to the arm's contact state", &[
             (GATING_RUN, "run", "Always active"),
             (GATING_FREEZE, "freeze", "Out of contact the integrator holds; the output is still applied"),
             (GATING_RESET, "reset", "Out of contact output zero, integrator and derivative filter reset"),
         ]),
-        enumeration("RampShape", "Shape of the smooth reference transitions", &[
+        SimpleType::enumeration("RampShape", "Shape of the smooth reference transitions", &[
             (RAMP_QUINTIC, "quintic", "10 s^3 - 15 s^4 + 6 s^5 (C2)"),
             (RAMP_RAISED_COSINE, "raised_cosine", "(1 - cos(pi s)) / 2 (C1)"),
         ]),
-        enumeration("ReferencePhase", "Phase of an arm's reference generator", &[
+        SimpleType::enumeration("ReferencePhase", "Phase of an arm's reference generator", &[
             (PHASE_IDLE, "idle", "Before the first sample"),
             (PHASE_APPROACH, "approach", "Free-space approach with the Eq. 20 velocity profile"),
             (PHASE_CONTACT, "contact", "Contact detected once: force ramp, normal blend, tangential path"),
