@@ -6,26 +6,49 @@
 //! compliant or floating foundation; that is part of the mismatch).
 
 use crate::model::NominalModel;
-use hydroarm_plant::chain;
+use hydroarm_plant::chain::{self, ArmDynamics};
 use hydroarm_plant::water::UniformCurrent;
 use hydroarm_plant::{ArmModel, BasePose, Fluid};
+use std::cell::RefCell;
 
 /// The controller's nominal model of one arm, computed by the plant crate's algorithms.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// Its parameters are fixed at construction (build a new model to change them), because it
+/// keeps the multibody workspaces of the wet arm and of the dry arm (for `M_A = M_wet - M_dry`)
+/// between samples.
+#[derive(Debug, Clone)]
 pub struct PlantNominal {
     /// Nominal arm geometry, masses and hydrodynamic coefficients.
-    pub arm: ArmModel,
+    arm: ArmModel,
     /// Nominal fluid (density, gravity, water on/off).
-    pub fluid: Fluid,
+    fluid: Fluid,
     /// Nominal base pose (fixed).
-    pub base: BasePose,
-    /// `fluid` with the water switched off, used to split `M = M_RB + M_A`.
-    dry: Fluid,
+    base: BasePose,
+    wet: RefCell<ArmDynamics>,
+    dry: RefCell<ArmDynamics>,
+}
+
+impl PartialEq for PlantNominal {
+    fn eq(&self, other: &Self) -> bool {
+        self.arm == other.arm && self.fluid == other.fluid && self.base == other.base
+    }
 }
 
 impl PlantNominal {
     pub fn new(arm: ArmModel, fluid: Fluid, base: BasePose) -> Self {
-        PlantNominal { arm, fluid, base, dry: Fluid { water: false, ..fluid } }
+        let dry = Fluid { water: false, ..fluid };
+        let wet = RefCell::new(ArmDynamics::new(&arm, &fluid, &base));
+        let dry = RefCell::new(ArmDynamics::new(&arm, &dry, &base));
+        PlantNominal { arm, fluid, base, wet, dry }
+    }
+    pub fn arm(&self) -> &ArmModel {
+        &self.arm
+    }
+    pub fn fluid(&self) -> &Fluid {
+        &self.fluid
+    }
+    pub fn base(&self) -> &BasePose {
+        &self.base
     }
     /// The brief's left arm (r = 0.15 m, beta = -pi/2, two 0.4 m / 2 kg links) in sea water.
     pub fn default_left() -> Self {
@@ -62,8 +85,8 @@ impl NominalModel for PlantNominal {
         a
     }
     fn added_mass_matrix(&self, q: &[f64]) -> Vec<f64> {
-        let wet = chain::mass_matrix(&self.arm, &self.fluid, &self.base, q);
-        let dry = chain::mass_matrix(&self.arm, &self.dry, &self.base, q);
+        let wet = self.wet.borrow_mut().mass_matrix(q);
+        let dry = self.dry.borrow_mut().mass_matrix(q);
         let n = self.arm.n();
         let mut out = vec![0.0; n * n];
         for r in 0..n {
@@ -74,13 +97,13 @@ impl NominalModel for PlantNominal {
         out
     }
     fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64> {
-        chain::bias_torques(&self.arm, &self.fluid, &self.base, q, qd).iter().copied().collect()
+        self.wet.borrow_mut().bias_torques(q, qd).iter().copied().collect()
     }
     fn gravity_buoyancy(&self, q: &[f64]) -> Vec<f64> {
-        chain::gravity_buoyancy_torques(&self.arm, &self.fluid, &self.base, q).iter().copied().collect()
+        self.wet.borrow_mut().gravity_buoyancy_torques(q).iter().copied().collect()
     }
     fn drag(&self, q: &[f64], qd: &[f64], current: [f64; 2]) -> Vec<f64> {
         let water = UniformCurrent(nalgebra::Vector2::new(current[0], current[1]));
-        chain::drag_torques(&self.arm, &self.fluid, &self.base, q, qd, 0.0, &water).iter().copied().collect()
+        self.wet.borrow_mut().drag_torques(q, qd, 0.0, &water).iter().copied().collect()
     }
 }

@@ -114,7 +114,7 @@ fn gravity_term_holds_the_plant_arm_exactly() {
             });
             for (model, tau) in [(&l, &o.left.tau), (&r, &o.right.tau)] {
                 assert!(tau.iter().any(|x| x.abs() > 0.5));
-                let qdd = chain::forward_dynamics(&model.arm, &model.fluid, &model.base, &q, &qd, tau, 0.0, &UniformCurrent::default())
+                let qdd = chain::forward_dynamics(model.arm(), model.fluid(), model.base(), &q, &qd, tau, 0.0, &UniformCurrent::default())
                     .unwrap();
                 worst = worst.max(qdd.amax());
             }
@@ -167,7 +167,7 @@ fn closed_loop(mode: Mode, plant: [PlantNominal; 2], nominal: [PlantNominal; 2],
                 forces[i] = (fn_, ft);
                 let fw = world.surface.vec_to_world(fn_, ft);
                 let tt: Vec<f64> = (0..2).map(|j| tau[i][j] + jac[j][0] * fw[0] + jac[j][1] * fw[1]).collect();
-                let qdd = chain::forward_dynamics(&m.arm, &m.fluid, &m.base, &q[i], &qd[i], &tt, ts, &water).unwrap();
+                let qdd = chain::forward_dynamics(m.arm(), m.fluid(), m.base(), &q[i], &qd[i], &tt, ts, &water).unwrap();
                 for j in 0..2 {
                     qd[i][j] += h * qdd[j];
                     q[i][j] += h * qd[i][j];
@@ -182,15 +182,16 @@ fn closed_loop(mode: Mode, plant: [PlantNominal; 2], nominal: [PlantNominal; 2],
 fn both_modes_settle_on_the_plant_crate_dynamics_with_a_mismatched_nominal() {
     let plant = [arm(-FRAC_PI_2, 2, 2.0), arm(FRAC_PI_2, 2, 2.0)];
     // Nominal errors: rigid mass +15 %, drag coefficient -40 %, added-mass coefficient -10 %.
-    let mut nominal = plant.clone();
-    for a in nominal.iter_mut() {
-        for l in a.arm.links.iter_mut() {
+    let nominal = plant.clone().map(|p| {
+        let mut arm = p.arm().clone();
+        for l in arm.links.iter_mut() {
             l.mass *= 1.15;
             l.inertia *= 1.15;
             l.c_d *= 0.6;
             l.c_a *= 0.9;
         }
-    }
+        PlantNominal::new(arm, *p.fluid(), *p.base())
+    });
     let mut rms_by_mode = vec![];
     for mode in [Mode::Conventional, Mode::Hybrid] {
         let (tr, outs) = closed_loop(mode, plant.clone(), nominal.clone(), 3.0);

@@ -197,10 +197,6 @@ fn check(arm: &ArmModel, q: &[f64]) {
     assert_eq!(q.len(), arm.links.len(), "q has {} entries for {} links", q.len(), arm.links.len());
 }
 
-fn single(arm: &ArmModel, fluid: &Fluid, base: &BasePose) -> Multibody {
-    Multibody::new(BaseDofs::Fixed(*base), vec![arm.clone()], *fluid)
-}
-
 /// Forward kinematics, paper Eq. (11)-(12) generalised to N links: shoulder
 /// `b + r (sin(beta+psi), cos(beta+psi))`, then `p_{i+1} = p_i + L_i (sin phi_i, cos phi_i)`.
 pub fn forward_kinematics(arm: &ArmModel, base: &BasePose, q: &[f64]) -> ArmKinematics {
@@ -248,44 +244,103 @@ pub fn tip_velocity(arm: &ArmModel, base: &BasePose, q: &[f64], qd: &[f64]) -> V
     tip_jacobian(arm, base, q) * DVector::from_column_slice(qd)
 }
 
-/// Joint-space inertia `M = M_RB + M_A` (paper Eq. 3) by the composite-rigid-body
-/// algorithm (Featherstone RBDA Table 6.2), with strip-theory added mass when water is on.
+/// A single arm on a fixed base with its multibody workspace, reusable across calls (a
+/// controller evaluates its nominal model every sample; building the tree each time would
+/// dominate the cost). Each method recomputes the kinematics for the `q`, `qd` it is given.
+#[derive(Debug, Clone)]
+pub struct ArmDynamics {
+    mb: Multibody,
+    n: usize,
+    zeros: Vec<f64>,
+}
+
+impl ArmDynamics {
+    pub fn new(arm: &ArmModel, fluid: &Fluid, base: &BasePose) -> Self {
+        assert!(!arm.links.is_empty(), "arm needs at least one link");
+        ArmDynamics { mb: Multibody::new(BaseDofs::Fixed(*base), vec![arm.clone()], *fluid), n: arm.n(), zeros: vec![0.0; arm.n()] }
+    }
+
+    fn check(&self, q: &[f64]) {
+        assert_eq!(q.len(), self.n, "q has {} entries for {} links", q.len(), self.n);
+    }
+
+    /// Joint-space inertia `M = M_RB + M_A` (paper Eq. 3) by the composite-rigid-body
+    /// algorithm (Featherstone RBDA Table 6.2), with strip-theory added mass when water is on.
+    pub fn mass_matrix(&mut self, q: &[f64]) -> DMatrix<f64> {
+        self.check(q);
+        self.mb.update(q, &self.zeros);
+        self.mb.crba();
+        DMatrix::from_row_slice(self.n, self.n, &self.mb.m)
+    }
+
+    /// Coriolis/centrifugal (and added-mass Munk) torques `C(q, qd) qd` by RNEA with qdd = 0
+    /// and no gravity (RBDA Table 5.1).
+    pub fn bias_torques(&mut self, q: &[f64], qd: &[f64]) -> DVector<f64> {
+        self.check(q);
+        self.mb.update(q, qd);
+        let mut out = vec![0.0; self.n];
+        self.mb.rnea(qd, None, &mut out);
+        DVector::from_vec(out)
+    }
+
+    /// `G(q)`: torques balancing gravity at the COMs and buoyancy `rho V g` at the COBs
+    /// (paper Eq. 2), i.e. minus their generalised forces (RNEA backward pass, RBDA Eq. 5.20).
+    pub fn gravity_buoyancy_torques(&mut self, q: &[f64]) -> DVector<f64> {
+        self.check(q);
+        self.mb.update(q, &self.zeros);
+        self.mb.clear_fext();
+        self.mb.apply_gravity_buoyancy();
+        let mut qg = vec![0.0; self.n];
+        self.mb.project_fext(&mut qg);
+        DVector::from_iterator(self.n, qg.into_iter().map(|x| -x))
+    }
+
+    /// `D(q, qd)`: torques balancing the Morison strip-theory drag, skin friction and
+    /// Froude-Krylov forces of water field `water` at time `t` (zero when water is off).
+    pub fn drag_torques<W: WaterField + ?Sized>(&mut self, q: &[f64], qd: &[f64], t: f64, water: &W) -> DVector<f64> {
+        self.check(q);
+        self.mb.update(q, qd);
+        self.mb.clear_fext();
+        self.mb.apply_hydrodynamics(t, water);
+        let mut qh = vec![0.0; self.n];
+        self.mb.project_fext(&mut qh);
+        DVector::from_iterator(self.n, qh.into_iter().map(|x| -x))
+    }
+
+    /// Inverse dynamics by RNEA (RBDA Table 5.1): `tau = M qdd + C qd + G`, no drag,
+    /// friction or contact.
+    pub fn inverse_dynamics(&mut self, q: &[f64], qd: &[f64], qdd: &[f64]) -> DVector<f64> {
+        self.check(q);
+        self.mb.update(q, qd);
+        let mut out = vec![0.0; self.n];
+        self.mb.rnea(qd, Some(qdd), &mut out);
+        self.mb.clear_fext();
+        self.mb.apply_gravity_buoyancy();
+        let mut qg = vec![0.0; self.n];
+        self.mb.project_fext(&mut qg);
+        DVector::from_iterator(self.n, out.iter().zip(&qg).map(|(a, b)| a - b))
+    }
+}
+
+/// [`ArmDynamics::mass_matrix`] on a fresh workspace.
 pub fn mass_matrix(arm: &ArmModel, fluid: &Fluid, base: &BasePose, q: &[f64]) -> DMatrix<f64> {
     check(arm, q);
-    let n = arm.n();
-    let mut mb = single(arm, fluid, base);
-    mb.update(q, &vec![0.0; n]);
-    mb.crba();
-    DMatrix::from_row_slice(n, n, &mb.m)
+    ArmDynamics::new(arm, fluid, base).mass_matrix(q)
 }
 
-/// Coriolis/centrifugal (and added-mass Munk) torques `C(q, qd) qd` by RNEA with qdd = 0
-/// and no gravity (RBDA Table 5.1).
+/// [`ArmDynamics::bias_torques`] on a fresh workspace.
 pub fn bias_torques(arm: &ArmModel, fluid: &Fluid, base: &BasePose, q: &[f64], qd: &[f64]) -> DVector<f64> {
     check(arm, q);
-    let mut mb = single(arm, fluid, base);
-    mb.update(q, qd);
-    let mut out = vec![0.0; arm.n()];
-    mb.rnea(qd, None, &mut out);
-    DVector::from_vec(out)
+    ArmDynamics::new(arm, fluid, base).bias_torques(q, qd)
 }
 
-/// `G(q)`: torques balancing gravity at the COMs and buoyancy `rho V g` at the COBs
-/// (paper Eq. 2), i.e. minus their generalised forces (RNEA backward pass, RBDA Eq. 5.20).
+/// [`ArmDynamics::gravity_buoyancy_torques`] on a fresh workspace.
 pub fn gravity_buoyancy_torques(arm: &ArmModel, fluid: &Fluid, base: &BasePose, q: &[f64]) -> DVector<f64> {
     check(arm, q);
-    let n = arm.n();
-    let mut mb = single(arm, fluid, base);
-    mb.update(q, &vec![0.0; n]);
-    mb.clear_fext();
-    mb.apply_gravity_buoyancy();
-    let mut qg = vec![0.0; n];
-    mb.project_fext(&mut qg);
-    DVector::from_iterator(n, qg.into_iter().map(|x| -x))
+    ArmDynamics::new(arm, fluid, base).gravity_buoyancy_torques(q)
 }
 
-/// `D(q, qd)`: torques balancing the Morison strip-theory drag, skin friction and
-/// Froude-Krylov forces of water field `water` at time `t` (zero when water is off).
+/// [`ArmDynamics::drag_torques`] on a fresh workspace.
 pub fn drag_torques<W: WaterField + ?Sized>(
     arm: &ArmModel,
     fluid: &Fluid,
@@ -296,14 +351,7 @@ pub fn drag_torques<W: WaterField + ?Sized>(
     water: &W,
 ) -> DVector<f64> {
     check(arm, q);
-    let n = arm.n();
-    let mut mb = single(arm, fluid, base);
-    mb.update(q, qd);
-    mb.clear_fext();
-    mb.apply_hydrodynamics(t, water);
-    let mut qh = vec![0.0; n];
-    mb.project_fext(&mut qh);
-    DVector::from_iterator(n, qh.into_iter().map(|x| -x))
+    ArmDynamics::new(arm, fluid, base).drag_torques(q, qd, t, water)
 }
 
 /// Joint friction torques (viscous + smoothed Coulomb), as an LHS term.
@@ -314,7 +362,7 @@ pub fn joint_friction_torques(arm: &ArmModel, qd: &[f64]) -> DVector<f64> {
     )
 }
 
-/// Inverse dynamics by RNEA (RBDA Table 5.1): `tau = M qdd + C qd + G`, no drag, friction or contact.
+/// [`ArmDynamics::inverse_dynamics`] on a fresh workspace.
 pub fn inverse_dynamics(
     arm: &ArmModel,
     fluid: &Fluid,
@@ -324,16 +372,7 @@ pub fn inverse_dynamics(
     qdd: &[f64],
 ) -> DVector<f64> {
     check(arm, q);
-    let n = arm.n();
-    let mut mb = single(arm, fluid, base);
-    mb.update(q, qd);
-    let mut out = vec![0.0; n];
-    mb.rnea(qd, Some(qdd), &mut out);
-    mb.clear_fext();
-    mb.apply_gravity_buoyancy();
-    let mut qg = vec![0.0; n];
-    mb.project_fext(&mut qg);
-    DVector::from_iterator(n, out.iter().zip(&qg).map(|(a, b)| a - b))
+    ArmDynamics::new(arm, fluid, base).inverse_dynamics(q, qd, qdd)
 }
 
 /// Forward dynamics (fixed base, no contact): `qdd = M^-1 (tau - C qd - G - D - friction)`;
@@ -349,11 +388,13 @@ pub fn forward_dynamics<W: WaterField + ?Sized>(
     t: f64,
     water: &W,
 ) -> Option<DVector<f64>> {
-    let m = mass_matrix(arm, fluid, base, q);
+    check(arm, q);
+    let mut d = ArmDynamics::new(arm, fluid, base);
+    let m = d.mass_matrix(q);
     let rhs = DVector::from_column_slice(tau)
-        - bias_torques(arm, fluid, base, q, qd)
-        - gravity_buoyancy_torques(arm, fluid, base, q)
-        - drag_torques(arm, fluid, base, q, qd, t, water)
+        - d.bias_torques(q, qd)
+        - d.gravity_buoyancy_torques(q)
+        - d.drag_torques(q, qd, t, water)
         - joint_friction_torques(arm, qd);
     m.cholesky().map(|c| c.solve(&rhs))
 }
