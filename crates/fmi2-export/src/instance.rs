@@ -101,6 +101,9 @@ pub struct Instance<M: FmuModel> {
     parameters_dirty: bool,
     /// Owned strings handed out by `fmi2GetString`, valid until the next call.
     string_buffer: Vec<CString>,
+    /// The outputs in `values` belong to the current state and inputs (cleared by every
+    /// set, step, restore and reset), so repeated gets do not recompute them.
+    outputs_current: bool,
 }
 
 type Result<T> = std::result::Result<T, Failure>;
@@ -170,9 +173,12 @@ impl<M: FmuModel> Instance<M> {
     fn refresh_outputs(&mut self) -> Result<()> {
         if self.phase == InitializationMode {
             self.build_model()?;
+        } else if self.outputs_current {
+            return Ok(());
         }
         if let Some(model) = &self.model {
             model.compute_outputs(self.time, &mut self.values);
+            self.outputs_current = true;
         }
         Ok(())
     }
@@ -221,6 +227,7 @@ impl<M: FmuModel> Instance<M> {
         self.values = s.values.clone();
         self.model = s.model.clone();
         self.parameters_dirty = s.parameters_dirty;
+        self.outputs_current = false;
     }
 }
 
@@ -488,6 +495,7 @@ pub unsafe fn instantiate<M: FmuModel>(
             model: None,
             parameters_dirty: false,
             string_buffer: Vec::new(),
+            outputs_current: false,
         });
         inst.log_call(|| format!("fmi2Instantiate(instanceName={name:?}, loggingOn={logging_on})"));
         let ptr = Box::into_raw(inst);
@@ -605,6 +613,7 @@ pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
         inst.values = Instance::<M>::iface().table.start_values();
         inst.model = None;
         inst.parameters_dirty = false;
+        inst.outputs_current = false;
         Ok(fmi2OK)
     })
 }
@@ -712,6 +721,7 @@ fn set_checked<M: FmuModel>(
         targets.push((k, v));
     }
     let before = inst.values.clone();
+    inst.outputs_current = false;
     let mut parameter_changed = false;
     for &(k, v) in &targets {
         write(&mut inst.values, k, v.slot);
@@ -1053,6 +1063,7 @@ pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: fmi2Real, h: fmi2Real, _
         match model.do_step(t, h, &inst.values) {
             Ok(()) => {
                 inst.time = t_end;
+                inst.outputs_current = false;
                 inst.refresh_outputs()?;
                 Ok(fmi2OK)
             }

@@ -301,13 +301,15 @@ impl PassiveFoundation {
         Ok(sys)
     }
 
-    fn dynamics(&self) -> Dynamics<'_> {
-        Dynamics { p: &self.params, disturbance: self.disturbance }
-    }
-
     /// Port flows at time `t` for the current state.
     pub fn ports(&self, t: f64) -> Ports {
-        self.dynamics().ports(t, &self.x)
+        self.ports_with_disturbance(t, self.disturbance)
+    }
+
+    /// Port flows at time `t` for the current state with external force `disturbance` on
+    /// the base (the state does not depend on it; only the disturbance port does).
+    pub fn ports_with_disturbance(&self, t: f64, disturbance: f64) -> Ports {
+        Dynamics { p: &self.params, disturbance }.ports(t, &self.x)
     }
 
     pub fn energy(&self) -> Energy {

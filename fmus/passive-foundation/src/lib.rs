@@ -171,10 +171,9 @@ impl FmuModel for Model {
     fn compute_outputs(&self, time: f64, v: &mut ValueStore) {
         use hydroarm_passive_foundation::ix;
         let h = vars();
-        let mut sys = self.sys.clone();
-        sys.disturbance = v.real(h.f_dist);
+        let sys = &self.sys;
         let x = &sys.x;
-        let ports = sys.ports(time - self.start_time);
+        let ports = sys.ports_with_disturbance(time - self.start_time, v.real(h.f_dist));
         let energy = sys.energy();
         v.set_real(h.z_b, x[ix::Z_B]);
         v.set_real(h.v_b, x[ix::V_B]);
