@@ -78,7 +78,7 @@ pub fn run(library: &Path, md: &ModelDescription) -> Report {
     stepping(api, guid, &picks, &mut report);
     logging(api, guid, md, &mut report);
     unsupported_functions(api, guid, &mut report);
-    fmu_states(api, guid, &picks, &mut report);
+    fmu_states(api, guid, &mut report);
     report
 }
 
@@ -376,7 +376,7 @@ fn unsupported_functions(api: &Api, guid: &str, report: &mut Report) {
     report.expect("GetBooleanStatus(fmi2Terminated) is fmi2OK and false", status == fmi2OK && i == fmi2False, || format!("{status} {i}"));
 }
 
-fn fmu_states(api: &Api, guid: &str, p: &Picks, report: &mut Report) {
+fn fmu_states(api: &Api, guid: &str, report: &mut Report) {
     let inst = Instance::new(api, "states", guid, None, false).unwrap();
     let other = Instance::new(api, "other", guid, None, false).unwrap();
     let c = inst.component;
@@ -433,5 +433,4 @@ fn fmu_states(api: &Api, guid: &str, p: &Picks, report: &mut Report) {
     let freed = inst.free_fmu_state(state);
     report.expect("FreeFMUstate of a valid state", freed.is_ok(), || format!("{freed:?}"));
     expect_error(report, "SetFMUstate of a freed state", &inst, unsafe { (api.fmi2SetFMUstate)(c, raw) });
-    let _ = p;
 }
