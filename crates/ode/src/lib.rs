@@ -8,6 +8,9 @@
 //!   *Solving Ordinary Differential Equations I*, 2nd ed., Sec. II.4-II.5 (Table 5.2 for the
 //!   coefficients, Eq. (4.11) for the error norm, Sec. IV.2 / Gustafsson for the PI control).
 //! * [`Rk4`]: the classic fixed-step fourth-order Runge-Kutta method (HNW I, Table 1.2).
+//! * [`Rosenbrock23`]: the linearly implicit Rosenbrock-W pair 2(3) of Shampine and
+//!   Reichelt (MATLAB's `ode23s`) for stiff systems that factorise their own `I - gamma J`
+//!   ([`LinearlyImplicit`]); [`DenseJacobian`] supplies a finite-difference one.
 //!
 //! All work buffers are allocated once in the constructor: `integrate` and `step` do not
 //! allocate. Every failure (non-finite state or derivative, step-size underflow, too many
@@ -18,6 +21,9 @@
 //! inputs, tolerances and [`WarmStart`] give bit-identical results.
 
 use std::fmt;
+
+pub mod rosenbrock;
+pub use rosenbrock::{DenseJacobian, LinearlyImplicit, Rosenbrock23};
 
 /// Error reported by a right-hand side.
 #[derive(Debug, Clone, PartialEq)]

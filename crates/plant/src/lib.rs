@@ -15,13 +15,16 @@
 //!
 //! No FFI and no FMI knowledge: the FMU wrapper is built on top.
 //!
-//! Not yet modelled: flexible links (the paper's Euler-beam segments). They can be added as
-//! extra tree bodies (a link split into segments joined by revolute joints with torsional
-//! springs) without changing the public API; the current links are rigid. The added-mass velocity terms use the velocity relative
+//! * [`beam`]: flexible links, Euler-Bernoulli beams cut into rigid bodies joined by
+//!   passive torsional springs and dampers (the paper's Euler-beam segments); links are
+//!   rigid unless [`PlantParams::beams`] says otherwise.
+//!
+//! The added-mass velocity terms use the velocity relative
 //! to the water at each body's reference point (exact for a uniform current or gust; for
 //! waves the flow at mid-link). Neglected: the Froude-Krylov force of the *input* current,
 //! which the master holds constant over a step (du/dt = 0 inside it).
 
+pub mod beam;
 pub mod chain;
 pub mod contact;
 pub mod multibody;
@@ -29,10 +32,11 @@ pub mod plant;
 pub mod quadrature;
 pub mod water;
 
+pub use beam::{clamped_free_frequency, BeamParams, DEFAULT_SEGMENTS};
 pub use chain::{ArmModel, BasePose, Fluid, LinkParams};
 pub use contact::{ContactState, ForceSensor, Surface};
 pub use plant::{
-    ArmOutputs, BaseMode, EnergyAccount, ExternalWrench, FloatingParams, FoundationParams, Plant, PlantError,
+    ArmOutputs, BaseMode, EnergyAccount, ExternalWrench, FloatingParams, FoundationParams, Integrator, Plant, PlantError,
     PlantInputs, PlantOutputs, PlantParams, PlantSnapshot, Work, NWORK,
 };
 pub use plant::{bent_posture, default_q0, posture_at_gap, INITIAL_GAP,

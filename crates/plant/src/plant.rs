@@ -12,11 +12,12 @@
 //! | `2nq .. 2nq + 2na` | force-sensor filter states, per arm (F_n, F_t) |
 //! | `2nq + 2na .. + NWORK` | cumulative works, see [`Work`] |
 
+use crate::beam::{cholesky, cholesky_solve, segment_arm, BeamParams, JointKind};
 use crate::chain::{ArmModel, BasePose, Fluid, LinkParams};
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_velocity, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
-use hydroarm_ode::{Dopri5, OdeError, OdeSystem, RhsError, Tolerances, WarmStart};
+use hydroarm_ode::{Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 use std::fmt;
@@ -156,6 +157,24 @@ pub struct PlantParams {
     pub h_min: f64,
     /// Step limit per `step` call.
     pub max_steps: u64,
+    /// Flexible links, per arm and link: `Some` = an RFEM beam ([`crate::beam`]), `None`
+    /// or missing = rigid (default: empty, every link rigid).
+    pub beams: Vec<Vec<Option<BeamParams>>>,
+    /// Integrator ([`Integrator::Auto`]: Dopri5 for rigid arms, Rosenbrock-W with flexible links).
+    pub integrator: Integrator,
+}
+
+/// Choice of the plant's integrator.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// [`Integrator::Dopri5`] when every link is rigid, [`Integrator::Rosenbrock`] otherwise.
+    #[default]
+    Auto,
+    /// Explicit Dormand-Prince 5(4) ([`hydroarm_ode::Dopri5`]).
+    Dopri5,
+    /// Linearly implicit Rosenbrock-W 2(3) ([`hydroarm_ode::Rosenbrock23`]) with `W` built
+    /// from the mass matrix and the linear springs and dampers (see [`Plant`]'s `prepare_w`).
+    Rosenbrock,
 }
 
 /// Joint angles of the default posture with bend `b` (rad): the first link `b/2` outwards
@@ -245,6 +264,8 @@ impl PlantParams {
             h_max: 2e-3,
             h_min: 1e-12,
             max_steps: 200_000,
+            beams: vec![],
+            integrator: Integrator::Auto,
         }
     }
 
@@ -293,6 +314,9 @@ pub struct ArmOutputs {
     pub sensor_f_n: f64,
     /// Force-sensor tangential reading, N.
     pub sensor_f_t: f64,
+    /// Segment joint angles of the flexible links, link by link from the shoulder, rad
+    /// (empty for rigid arms).
+    pub segment_angles: Vec<f64>,
 }
 
 /// Energy account, J. `residual = total - initial_total - work_total` is zero up to the
@@ -307,11 +331,15 @@ pub struct EnergyAccount {
     pub spring_contact: f64,
     /// Foundation springs (incl. the preload that balances the initial weight).
     pub spring_foundation: f64,
-    /// Sum of the four above.
+    /// Segment springs of the flexible links, `sum 1/2 k theta^2` (0 for rigid arms).
+    pub spring_segments: f64,
+    /// Sum of the five above.
     pub total: f64,
     /// Cumulative works, indexed by [`Work`].
     pub works: [f64; NWORK],
-    /// Sum of the works.
+    /// Work of the segment dampers of the flexible links (<= 0; not in `works`).
+    pub work_segment_damping: f64,
+    /// Sum of the works (with the segment dampers').
     pub work_total: f64,
     /// Total energy at t = 0.
     pub initial_total: f64,
@@ -398,6 +426,32 @@ struct PlantSystem {
     contact: Vec<ContactState>,
     dim: usize,
     cache: EvalCache,
+    /// Per arm and link: the generalised coordinate of its actuated joint.
+    actuated: Vec<Vec<usize>>,
+    /// Per arm and link: the body and offset where its external wrench acts.
+    mid: Vec<Vec<(usize, f64)>>,
+    /// Passive segment joints: (coordinate, spring N m/rad, damper N m s/rad).
+    passive: Vec<(usize, f64, f64)>,
+    /// Linearly implicit step data.
+    w: WMatrix,
+}
+
+/// `W = I - gamma J` of the Rosenbrock step in the reduced form of
+/// [`LinearlyImplicit::prepare_w`] for [`PlantSystem`].
+#[derive(Debug, Clone, Default)]
+struct WMatrix {
+    gamma: f64,
+    /// M at the step start (row-major).
+    m: Vec<f64>,
+    /// Cholesky factor of `M + gamma C + gamma^2 K`.
+    e: Vec<f64>,
+    /// Diagonal linear stiffness K and damping C of the generalised coordinates.
+    k: Vec<f64>,
+    c: Vec<f64>,
+    /// Diagonal rates of the sensor filters (`-J_ii`).
+    sensor: f64,
+    b: Vec<f64>,
+    scratch: Vec<f64>,
 }
 
 /// What one right-hand-side evaluation leaves for the next one at the same `(t, x)`: the
@@ -516,13 +570,13 @@ impl PlantSystem {
 
         // External wrenches at mid-link.
         for a in 0..na {
-            for k in 0..self.mb.arms[a].n() {
+            for (k, &(kb, s)) in self.mid[a].iter().enumerate() {
                 let w = self.inputs.wrench[a][k];
                 if w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0 {
                     continue;
                 }
-                let i = self.mb.body(a, k);
-                let pm = self.mb.p0[i] + self.mb.ax[i] * (0.5 * self.mb.arms[a].links[k].length);
+                let i = self.mb.body(a, kb);
+                let pm = self.mb.p0[i] + self.mb.ax[i] * s;
                 let f = V2::new(w.fy, w.fz);
                 let m_phi = -w.mx;
                 pw[Work::External as usize] += self.mb.apply_point_force(i, pm, f);
@@ -632,13 +686,17 @@ impl PlantSystem {
         dq.copy_from_slice(qd);
         qdd.copy_from_slice(&self.cache.generalised);
         for a in 0..na {
-            let off = self.mb.arm_offset(a);
-            for k in 0..self.mb.arms[a].n() {
-                let i = off + k;
+            for (k, &i) in self.actuated[a].iter().enumerate() {
                 let tau = self.inputs.tau[a][k];
                 qdd[i] += tau + self.cache.friction[i];
                 pw[Work::Actuators as usize] += tau * qd[i];
             }
+        }
+        let mut p_segment_damping = 0.0;
+        for &(i, k, c) in &self.passive {
+            let fd = -c * qd[i];
+            qdd[i] += fd - k * q[i];
+            p_segment_damping += fd * qd[i];
         }
         if self.mode == BaseMode::PassiveFoundation {
             for i in 0..3 {
@@ -665,7 +723,10 @@ impl PlantSystem {
                 sens[2 * a + 1] = 0.0;
             }
         }
-        works.copy_from_slice(&pw);
+        works[..NWORK].copy_from_slice(&pw);
+        if !self.passive.is_empty() {
+            works[NWORK] = p_segment_damping;
+        }
         if dx.iter().any(|v| !v.is_finite()) {
             return Err(RhsError::new("non-finite derivative"));
         }
@@ -679,6 +740,84 @@ impl OdeSystem for PlantSystem {
     }
     fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError> {
         self.eval(t, x, dxdt)
+    }
+}
+
+/// `J` keeps the exact linear springs and dampers on the generalised coordinates (segment
+/// springs `K`, segment and joint viscous dampers and foundation springs and dampers `C`, all
+/// diagonal) and the sensor filters; the rest of `df/dx` is left to the W-method's explicit
+/// part. On the `(q, qd)` block `J = [[0, I], [-M^-1 K, -M^-1 C]]`, so `W z = r` reduces to
+/// `(M + gamma C + gamma^2 K) z_qd = M r_qd - gamma K r_q`, `z_q = r_q + gamma z_qd`: one
+/// Cholesky factorisation of an `nq x nq` matrix per step, whose cost does not depend on `K`.
+impl LinearlyImplicit for PlantSystem {
+    fn prepare_w(&mut self, t: f64, x: &[f64], gamma: f64) -> Result<(), RhsError> {
+        if !self.cached(t, x) {
+            let mut d = std::mem::take(&mut self.w.scratch);
+            let r = self.eval(t, x, &mut d);
+            self.w.scratch = d;
+            r?;
+        }
+        let n = self.nq();
+        let w = &mut self.w;
+        w.m.copy_from_slice(&self.mb.m);
+        w.e.copy_from_slice(&self.mb.m);
+        for i in 0..n {
+            w.e[i * n + i] += gamma * w.c[i] + gamma * gamma * w.k[i];
+        }
+        cholesky(&mut w.e, n).map_err(RhsError::new)?;
+        w.gamma = gamma;
+        Ok(())
+    }
+
+    fn solve_w(&mut self, r: &mut [f64]) {
+        let n = self.nq();
+        let w = &mut self.w;
+        let (rq, rest) = r.split_at_mut(n);
+        let (rqd, rest) = rest.split_at_mut(n);
+        for i in 0..n {
+            let mut s = -w.gamma * w.k[i] * rq[i];
+            for j in 0..n {
+                s += w.m[i * n + j] * rqd[j];
+            }
+            w.b[i] = s;
+        }
+        cholesky_solve(&w.e, n, &mut w.b);
+        for i in 0..n {
+            rqd[i] = w.b[i];
+            rq[i] += w.gamma * w.b[i];
+        }
+        let ns = 2 * self.mb.arms.len();
+        for v in &mut rest[..ns] {
+            *v /= 1.0 + w.gamma * w.sensor;
+        }
+    }
+}
+
+/// The plant's integrator.
+#[derive(Debug, Clone)]
+enum Ode {
+    Explicit(Dopri5),
+    Implicit(Rosenbrock23),
+}
+
+impl Ode {
+    fn warm_start(&self) -> WarmStart {
+        match self {
+            Ode::Explicit(o) => o.warm_start(),
+            Ode::Implicit(o) => o.warm_start(),
+        }
+    }
+    fn set_warm_start(&mut self, w: WarmStart) {
+        match self {
+            Ode::Explicit(o) => o.set_warm_start(w),
+            Ode::Implicit(o) => o.set_warm_start(w),
+        }
+    }
+    fn integrate(&mut self, sys: &mut PlantSystem, t0: f64, t1: f64, x: &mut [f64]) -> Result<hydroarm_ode::Stats, OdeError> {
+        match self {
+            Ode::Explicit(o) => o.integrate(sys, t0, t1, x),
+            Ode::Implicit(o) => o.integrate(sys, t0, t1, x),
+        }
     }
 }
 
@@ -726,7 +865,7 @@ impl PlantSnapshot {
 pub struct Plant {
     params: PlantParams,
     sys: PlantSystem,
-    ode: Dopri5,
+    ode: Ode,
     x: Vec<f64>,
     x_backup: Vec<f64>,
     scratch: Vec<f64>,
@@ -814,6 +953,19 @@ fn validate(p: &PlantParams) -> Result<(), PlantError> {
             }
             positive(l.joint_coulomb_eps, "joint Coulomb eps")?;
         }
+        if let Some(beams) = p.beams.get(a) {
+            if beams.len() > arm.n() {
+                return Err(PlantError::InvalidParameter(format!("arm {a}: more beams than links")));
+            }
+            for (l, b) in arm.links.iter().zip(beams) {
+                if let Some(b) = b {
+                    b.validate(l).map_err(|e| PlantError::InvalidParameter(format!("arm {a}: {e}")))?;
+                }
+            }
+        }
+    }
+    if p.beams.len() > p.arms.len() {
+        return Err(PlantError::InvalidParameter("beams for more arms than there are".into()));
     }
     let s = &p.surface;
     for (v, n) in [
@@ -886,10 +1038,36 @@ impl Plant {
                 added: if p.fluid.water { p.floating.added } else { [0.0; 3] },
             }),
         };
-        let mb = Multibody::new(base, p.arms.clone(), p.fluid);
+        let segmented: Vec<_> =
+            p.arms.iter().enumerate().map(|(a, arm)| segment_arm(arm, p.beams.get(a).map_or(&[][..], |b| &b[..]))).collect();
+        let mb = Multibody::new(base, segmented.iter().map(|s| s.arm.clone()).collect(), p.fluid);
         let nq = mb.nq();
         let na = p.arms.len();
-        let dim = 2 * nq + 2 * na + NWORK;
+        let mut actuated = vec![];
+        let mut mid = vec![];
+        let mut passive = vec![];
+        let mut w_k = vec![0.0; nq];
+        let mut w_c = vec![0.0; nq];
+        for (a, sa) in segmented.iter().enumerate() {
+            let off = mb.arm_offset(a);
+            actuated.push(sa.actuated.iter().map(|k| off + k).collect::<Vec<_>>());
+            mid.push(sa.mid.clone());
+            for (k, (j, l)) in sa.joints.iter().zip(&sa.arm.links).enumerate() {
+                match *j {
+                    JointKind::Passive { k: kk, c } => {
+                        passive.push((off + k, kk, c));
+                        w_k[off + k] = kk;
+                        w_c[off + k] = c;
+                    }
+                    JointKind::Actuated(_) => w_c[off + k] = l.joint_viscous,
+                }
+            }
+        }
+        if p.base_mode == BaseMode::PassiveFoundation {
+            w_k[..3].copy_from_slice(&p.foundation.stiffness);
+            w_c[..3].copy_from_slice(&p.foundation.damping);
+        }
+        let dim = 2 * nq + 2 * na + NWORK + usize::from(!passive.is_empty());
         let link_mass: f64 = p.arms.iter().flat_map(|a| a.links.iter()).map(|l| l.mass).sum();
         let link_vol: f64 = p.arms.iter().flat_map(|a| a.links.iter()).map(|l| l.volume()).sum();
         let floating_volume = p.floating.volume.unwrap_or((p.floating.mass + link_mass) / p.fluid.rho - link_vol);
@@ -925,6 +1103,19 @@ impl Plant {
                 friction: vec![0.0; nq],
                 works: [0.0; NWORK],
             },
+            actuated,
+            mid,
+            passive,
+            w: WMatrix {
+                gamma: 0.0,
+                m: vec![0.0; nq * nq],
+                e: vec![0.0; nq * nq],
+                k: w_k,
+                c: w_c,
+                sensor: p.sensor.omega(),
+                b: vec![0.0; nq],
+                scratch: vec![0.0; dim],
+            },
         };
         sys.wave.g = p.fluid.g;
         let mut x = vec![0.0; dim];
@@ -936,10 +1127,9 @@ impl Plant {
             sys.rest = [p.base_pose.y, p.base_pose.z, p.base_pose.psi];
         }
         for a in 0..na {
-            let off = sys.mb.arm_offset(a);
-            for k in 0..p.arms[a].n() {
-                x[off + k] = p.q0[a][k];
-                x[nq + off + k] = p.qd0[a][k];
+            for (k, &i) in sys.actuated[a].iter().enumerate() {
+                x[i] = p.q0[a][k];
+                x[nq + i] = p.qd0[a][k];
             }
         }
         // Foundation preload: the springs carry the initial weight (minus buoyancy) so that
@@ -956,7 +1146,12 @@ impl Plant {
             sys.preload = [-qg[0], -qg[1], -qg[2]];
         }
         let tol = Tolerances { rtol: p.rtol, atol: p.atol, h_max: p.h_max, h_min: p.h_min, max_steps: p.max_steps };
-        let ode = Dopri5::new(dim, tol);
+        let stiff = match p.integrator {
+            Integrator::Auto => !sys.passive.is_empty(),
+            Integrator::Dopri5 => false,
+            Integrator::Rosenbrock => true,
+        };
+        let ode = if stiff { Ode::Implicit(Rosenbrock23::new(dim, tol)) } else { Ode::Explicit(Dopri5::new(dim, tol)) };
         let mut plant = Plant {
             sys,
             ode,
@@ -1147,13 +1342,16 @@ impl Plant {
         let ideal = self.params.sensor.is_ideal_filter();
         let sp = &self.params.sensor;
         for a in 0..na {
-            let off = self.sys.mb.arm_offset(a);
-            let n = self.params.arms[a].n();
             let ao = &mut out.arms[a];
+            let act = &self.sys.actuated[a];
             ao.q.clear();
-            ao.q.extend_from_slice(&q[off..off + n]);
+            ao.q.extend(act.iter().map(|&i| q[i]));
             ao.qd.clear();
-            ao.qd.extend_from_slice(&qd[off..off + n]);
+            ao.qd.extend(act.iter().map(|&i| qd[i]));
+            ao.segment_angles.clear();
+            let off = self.sys.mb.arm_offset(a);
+            let end = off + self.sys.mb.arms[a].n();
+            ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
             ao.tip = self.sys.mb.tip(a);
             ao.tip_velocity = self.sys.mb.tip_velocity(a);
             ao.contact = self.sys.contact[a];
@@ -1169,8 +1367,14 @@ impl Plant {
         e.spring_contact = self.sys.contact_energy();
         e.spring_foundation = self.sys.foundation_energy(q);
         e.total = e.kinetic + e.potential_gravity_buoyancy + e.spring_contact + e.spring_foundation;
-        e.works.copy_from_slice(works);
-        e.work_total = works.iter().sum();
+        e.works.copy_from_slice(&works[..NWORK]);
+        e.work_total = works[..NWORK].iter().sum();
+        if !self.sys.passive.is_empty() {
+            e.spring_segments = self.sys.passive.iter().map(|&(i, k, _)| 0.5 * k * q[i] * q[i]).sum();
+            e.total += e.spring_segments;
+            e.work_segment_damping = works[NWORK];
+            e.work_total += e.work_segment_damping;
+        }
         e.initial_total = self.e0;
         e.residual = e.total - self.e0 - e.work_total;
         Ok(())

@@ -1,0 +1,229 @@
+//! Flexible links against Euler-Bernoulli beam theory: static tip deflection under a tip
+//! load, first clamped-free natural frequency in vacuum and in water (added mass), their
+//! convergence in the segment count, and the energy balance with the segment springs and
+//! dampers in the account.
+use hydroarm_plant::chain::{ArmModel, Fluid, LinkParams};
+use hydroarm_plant::*;
+use nalgebra::Vector2;
+use std::f64::consts::PI;
+
+const L: f64 = 0.4;
+const MASS: f64 = 2.0;
+/// A deliberately flexible beam: first clamped-free mode near 11 Hz in vacuum.
+const EI: f64 = 50.0;
+/// Root brake, N m s/rad: the actuated joint is clamped on the time scale of the bending
+/// modes (the root turns by ~1e-5 rad under the test loads; the deflection is measured
+/// from the root's tangent anyway). Its rate `c / I_root` (up to 3e11 1/s at n = 16) is
+/// resolved by a few steps below 1e-12 s when a load first reaches the root, hence `h_min = 0`.
+const BRAKE: f64 = 1e6;
+
+/// One horizontal flexible link (+Y) on a fixed base at the origin, no gravity, its root
+/// joint braked; a slender uniform beam (inertia m L^2 / 12, no rotary inertia, as in
+/// Euler-Bernoulli theory); no drag or skin friction.
+fn cantilever(n: usize, zeta: f64, water: bool) -> PlantParams {
+    let mut p = PlantParams::default().calm();
+    p.fluid = Fluid { g: 0.0, water, ..Fluid::default() };
+    p.base_mode = BaseMode::Fixed;
+    let link = LinkParams {
+        inertia: MASS * L * L / 12.0,
+        c_d: 0.0,
+        c_f: 0.0,
+        joint_viscous: BRAKE,
+        joint_coulomb: 0.0,
+        ..LinkParams::default()
+    };
+    p.arms = vec![ArmModel::uniform(0.0, PI / 2.0, 1, link)];
+    p.q0 = vec![vec![0.0]];
+    p.qd0 = vec![vec![0.0]];
+    p.beams = vec![vec![Some(BeamParams { ei: EI, segments: n, damping_ratio: zeta })]];
+    p.rtol = 1e-8;
+    p.atol = 1e-11;
+    p.h_min = 0.0;
+    p
+}
+
+/// Tip displacement normal to the root's tangent line (positive towards +Z for the
+/// horizontal beam).
+fn deflection(p: &Plant) -> f64 {
+    let a = &p.outputs().arms[0];
+    let phi = PI / 2.0 + a.q[0];
+    let ax = Vector2::new(phi.sin(), phi.cos());
+    let d = a.tip - ax * L;
+    d.dot(&Vector2::new(-ax.y, ax.x))
+}
+
+/// Static tip deflection under the tip load of a frictionless horizontal surface 2 mm above
+/// the unloaded tip (the load is the measured contact force): (deflection, load).
+fn static_deflection(n: usize) -> (f64, f64) {
+    let mut p = cantilever(n, 0.5, false);
+    p.surface = Surface {
+        enabled: true,
+        tilt: 0.0,
+        offset: 0.002,
+        velocity_normal: 0.0,
+        velocity_tangential: 0.0,
+        friction: 0.0,
+        ..Surface::default()
+    };
+    let mut plant = Plant::new(p).unwrap();
+    let mut t = 0.0;
+    for _ in 0..1500 {
+        plant.step(t, 1e-3).unwrap();
+        t += 1e-3;
+    }
+    let c = plant.outputs().arms[0].contact;
+    // static but for the root's creep through the brake, P L / c rad/s
+    assert!(c.in_contact && c.penetration_rate.abs() < 2.0 * c.f_n * L * L / BRAKE, "not static: {c:?}");
+    (deflection(&plant), c.f_n)
+}
+
+#[test]
+fn static_tip_deflection_matches_p_l3_over_3ei_and_converges_in_n() {
+    let mut errors = vec![];
+    for n in [1usize, 2, 4, 5, 8, 16] {
+        let (w, f) = static_deflection(n);
+        let theory = f * L.powi(3) / (3.0 * EI);
+        let err = w / theory - 1.0;
+        println!("n = {n:2}: tip load {f:.4} N, deflection {w:.6e} m, P L^3/(3 EI) = {theory:.6e} m, error {:+.3} % (RFEM midpoint rule: {:+.3} %)", 100.0 * err, -25.0 / (n * n) as f64);
+        // the discretisation's own error, -1/(4 n^2) (module docs of `beam`)
+        assert!((err + 0.25 / (n * n) as f64).abs() < 2e-4, "n = {n}: {err} vs RFEM {}", -0.25 / (n * n) as f64);
+        errors.push((n, err));
+    }
+    let at = |n| errors.iter().find(|e| e.0 == n).unwrap().1;
+    assert!(at(DEFAULT_SEGMENTS).abs() < 0.02, "default n = {DEFAULT_SEGMENTS}: {:.3} %", 100.0 * at(DEFAULT_SEGMENTS));
+    for w in errors.windows(2) {
+        assert!(w[1].1.abs() < w[0].1.abs(), "no convergence from n = {} to n = {}: {errors:?}", w[0].0, w[1].0);
+    }
+    assert!(at(16).abs() < 0.002, "n = 16: {:.3} %", 100.0 * at(16));
+}
+
+/// Frequency of the free bending vibration from a statically bent shape (the tip-load
+/// shape, segment angles `theta_j = P (L - x_j) l / EI` with 1 mm tip deflection), Hz, from
+/// the upward zero crossings of the tip deflection over `cycles` periods.
+fn free_frequency(n: usize, water: bool, cycles: usize) -> f64 {
+    let p = cantilever(n, 0.001, water);
+    let mut plant = Plant::new(p).unwrap();
+    let mut s = plant.save();
+    let le = L / n as f64;
+    let load = 1e-3 * 3.0 * EI / L.powi(3);
+    // q layout: the root joint, then the n segment joints
+    for j in 1..=n {
+        let x = (j as f64 - 0.5) * le;
+        s.x[j] = load * (L - x) * le / EI;
+    }
+    plant.restore(&s).unwrap();
+    let h = 1e-4;
+    let mut t = 0.0;
+    let mut prev = deflection(&plant);
+    let mut crossings = vec![];
+    while crossings.len() <= cycles {
+        plant.step(t, h).unwrap();
+        t += h;
+        let cur = deflection(&plant);
+        if prev < 0.0 && cur >= 0.0 {
+            crossings.push(t - h * cur / (cur - prev));
+        }
+        prev = cur;
+        assert!(t < 20.0, "no oscillation");
+    }
+    cycles as f64 / (crossings[cycles] - crossings[0])
+}
+
+#[test]
+fn first_clamped_free_frequency_matches_euler_bernoulli_and_converges_in_n() {
+    let mu = MASS / L;
+    let theory = clamped_free_frequency(EI, mu, L);
+    let mut errors = vec![];
+    for n in [1usize, 2, 4, 5, 8, 16] {
+        let f = free_frequency(n, false, 6);
+        let err = f / theory - 1.0;
+        println!("n = {n:2}: f1 = {f:.4} Hz, 1.875^2 sqrt(EI/(mu L^4))/(2 pi) = {theory:.4} Hz, error {:+.3} %", 100.0 * err);
+        errors.push((n, err));
+    }
+    let at = |n| errors.iter().find(|e| e.0 == n).unwrap().1;
+    assert!(at(DEFAULT_SEGMENTS).abs() < 0.02, "default n: {:.3} %", 100.0 * at(DEFAULT_SEGMENTS));
+    for w in errors.windows(2) {
+        assert!(w[1].1.abs() < w[0].1.abs(), "no convergence from n = {} to n = {}: {errors:?}", w[0].0, w[1].0);
+    }
+    assert!(at(16).abs() < 0.003, "n = 16: {:.3} %", 100.0 * at(16));
+}
+
+/// In water the beam carries the strip added mass `mu_a = C_a rho pi D^2 / 4` per length
+/// (no drag here), so `f_water / f_vacuum = sqrt(mu / (mu + mu_a))`.
+#[test]
+fn in_water_the_frequency_drops_by_the_added_mass() {
+    let link = LinkParams::default();
+    let mu = MASS / L;
+    let mu_a = link.c_a * 1025.0 * link.area();
+    let n = DEFAULT_SEGMENTS;
+    let f_vac = free_frequency(n, false, 6);
+    let f_wat = free_frequency(n, true, 6);
+    let ratio = f_wat / f_vac;
+    let theory = (mu / (mu + mu_a)).sqrt();
+    let f_theory = clamped_free_frequency(EI, mu + mu_a, L);
+    println!(
+        "mu = {mu:.3} kg/m, mu_a = {mu_a:.3} kg/m: f vacuum {f_vac:.4} Hz, water {f_wat:.4} Hz (theory {f_theory:.4} Hz, error {:+.3} %), ratio {ratio:.5} vs sqrt(mu/(mu+mu_a)) = {theory:.5} ({:+.4} %)",
+        100.0 * (f_wat / f_theory - 1.0),
+        100.0 * (ratio / theory - 1.0)
+    );
+    assert!((ratio / theory - 1.0).abs() < 5e-4, "ratio {ratio} vs {theory}");
+    assert!((f_wat / f_theory - 1.0).abs() < 0.02);
+}
+
+/// The Table 2 plant (passive foundation, contact, gust, drag, buoyancy) with both links of
+/// both arms flexible and joint torques driving them: the stored energy (with the segment
+/// springs) changes by the work done (with the segment dampers').
+#[test]
+fn energy_balance_closes_with_segment_springs_and_dampers() {
+    let mut p = PlantParams::default();
+    p.gust.onset = 0.3;
+    p.gust.ramp = 0.2;
+    let beam = BeamParams { ei: 200.0, segments: 4, damping_ratio: 0.05 };
+    p.beams = vec![vec![Some(beam); 2]; 2];
+    p.rtol = 1e-9;
+    p.atol = 1e-12;
+    let mut plant = Plant::new(p).unwrap();
+    let mut t: f64 = 0.0;
+    let (mut e_spring_max, mut worst) = (0.0f64, 0.0f64);
+    for k in 0..1500 {
+        let s = (t * 7.0).sin();
+        plant.set_torques(0, &[3.0 * s, 1.0 + s]).unwrap();
+        plant.set_torques(1, &[-3.0 * s, -1.0 - s]).unwrap();
+        plant.step(t, 1e-3).unwrap();
+        t += 1e-3;
+        let e = plant.outputs().energy;
+        e_spring_max = e_spring_max.max(e.spring_segments);
+        worst = worst.max(e.residual.abs());
+        if k == 1499 {
+            println!(
+                "t = {t:.2} s: kinetic {:.4} J, segment springs {:.3e} J (max {e_spring_max:.3e}), segment damper work {:.4e} J, actuators {:.4} J, drag {:.4} J, residual {:.3e} J (worst {worst:.3e})",
+                e.kinetic, e.spring_segments, e.work_segment_damping, e.works[Work::Actuators as usize], e.works[Work::HydroDrag as usize], e.residual
+            );
+            assert!(e.work_segment_damping < 0.0);
+            assert!(plant.outputs().arms.iter().all(|a| a.contact.in_contact || a.segment_angles.len() == 2 * 4));
+            // both terms matter: each is far above the residual
+            assert!(e_spring_max > 1e3 * worst && -e.work_segment_damping > 1e3 * worst);
+        }
+    }
+    assert!(worst < 2e-8, "energy residual {worst:e} J");
+}
+
+/// Rigid links stay the default: an explicit `beams` of `None`s builds the same plant
+/// (same state size, same integrator, same outputs bit for bit) as no `beams` at all.
+#[test]
+fn rigid_links_are_unchanged_by_an_all_rigid_beam_list() {
+    let base = PlantParams::default();
+    let with = PlantParams { beams: vec![vec![None, None], vec![None, None]], ..base.clone() };
+    let (mut a, mut b) = (Plant::new(base).unwrap(), Plant::new(with).unwrap());
+    let mut t = 0.0;
+    for _ in 0..300 {
+        a.set_torques(0, &[1.0, 0.5]).unwrap();
+        b.set_torques(0, &[1.0, 0.5]).unwrap();
+        a.step(t, 1e-3).unwrap();
+        b.step(t, 1e-3).unwrap();
+        t += 1e-3;
+    }
+    assert_eq!(a.state().len(), b.state().len());
+    assert!(a.state().iter().zip(b.state()).all(|(x, y)| x.to_bits() == y.to_bits()));
+    assert!(a.outputs().arms.iter().all(|o| o.segment_angles.is_empty()));
+}
