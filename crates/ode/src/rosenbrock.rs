@@ -52,6 +52,7 @@ fn all_finite(v: &[f64]) -> bool {
 pub struct Rosenbrock23 {
     dim: usize,
     tol: Tolerances,
+    atol: Vec<f64>,
     f0: Vec<f64>,
     f1: Vec<f64>,
     f2: Vec<f64>,
@@ -70,6 +71,7 @@ impl Rosenbrock23 {
         Rosenbrock23 {
             dim,
             tol,
+            atol: vec![tol.atol; dim],
             f0: z(),
             f1: z(),
             f2: z(),
@@ -87,6 +89,19 @@ impl Rosenbrock23 {
         self.dim
     }
 
+    /// Per-component absolute tolerances (length must equal `dim`), as
+    /// [`crate::Dopri5::set_atol_components`].
+    pub fn set_atol_components(&mut self, atol: &[f64]) -> Result<(), OdeError> {
+        if atol.len() != self.dim {
+            return Err(OdeError::DimensionMismatch { expected: self.dim, got: atol.len() });
+        }
+        if atol.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
+            return Err(OdeError::InvalidArgument("atol must be finite and >= 0"));
+        }
+        self.atol.copy_from_slice(atol);
+        Ok(())
+    }
+
     /// Warm-start state (the next step size to try).
     pub fn warm_start(&self) -> WarmStart {
         self.warm
@@ -100,7 +115,7 @@ impl Rosenbrock23 {
     fn norm(&self, v: &[f64], a: &[f64], b: &[f64]) -> f64 {
         let mut s = 0.0;
         for i in 0..self.dim {
-            let sc = self.tol.atol + self.tol.rtol * a[i].abs().max(b[i].abs());
+            let sc = self.atol[i] + self.tol.rtol * a[i].abs().max(b[i].abs());
             let r = v[i] / sc;
             s += r * r;
         }

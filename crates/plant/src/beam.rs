@@ -41,13 +41,24 @@ pub struct BeamParams {
     pub segments: usize,
     /// Damping ratio of the first clamped-free bending mode in vacuum (-).
     pub damping_ratio: f64,
+    /// Rotational inertia of the hub that the actuated joint turns (the joint's output flange
+    /// and the rotor's inertia reflected through the gear), kg m^2, added to the first body.
+    /// Without it the actuated joint drives only the root half element, whose inertia
+    /// vanishes as n grows (an artefact of the discretisation that a sampled joint-rate
+    /// feedback cannot stabilise).
+    pub hub_inertia: f64,
 }
+
+/// Hub inertia of [`BeamParams::new`], kg m^2: 5 % of the Table 2 link's own inertia about
+/// its joint (m L^2 / 3 = 0.107 kg m^2), the order of the reflected rotor inertia of a small
+/// geared joint (our choice).
+pub const DEFAULT_HUB_INERTIA: f64 = 0.005;
 
 impl BeamParams {
     /// `ei` with [`DEFAULT_SEGMENTS`] elements and 2 % damping (the order of the
     /// structural damping of a bolted aluminium arm).
     pub fn new(ei: f64) -> Self {
-        BeamParams { ei, segments: DEFAULT_SEGMENTS, damping_ratio: 0.02 }
+        BeamParams { ei, segments: DEFAULT_SEGMENTS, damping_ratio: 0.02, hub_inertia: DEFAULT_HUB_INERTIA }
     }
 
     /// Segment spring stiffness `k = EI n / L`, N m/rad.
@@ -72,6 +83,9 @@ impl BeamParams {
         }
         if !(self.damping_ratio.is_finite() && self.damping_ratio >= 0.0) {
             return Err("beam damping ratio must be finite and >= 0".into());
+        }
+        if !(self.hub_inertia.is_finite() && self.hub_inertia >= 0.0) {
+            return Err("beam hub inertia must be finite and >= 0".into());
         }
         let tol = 1e-12 * link.length;
         if (link.com - 0.5 * link.length).abs() > tol || (link.cob - 0.5 * link.length).abs() > tol {
@@ -148,7 +162,7 @@ pub fn segment_arm(arm: &ArmModel, beams: &[Option<BeamParams>]) -> SegmentedArm
                         mass: mu * ls,
                         com: 0.5 * ls,
                         cob: 0.5 * ls,
-                        inertia: mu * ls * ls * ls / 12.0 + rotary * ls,
+                        inertia: mu * ls * ls * ls / 12.0 + rotary * ls + if j == 0 { b.hub_inertia } else { 0.0 },
                         joint_viscous: if j == 0 { l.joint_viscous } else { 0.0 },
                         joint_coulomb: if j == 0 { l.joint_coulomb } else { 0.0 },
                         ..*l

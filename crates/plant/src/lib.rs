@@ -32,7 +32,7 @@ pub mod plant;
 pub mod quadrature;
 pub mod water;
 
-pub use beam::{clamped_free_frequency, BeamParams, DEFAULT_SEGMENTS};
+pub use beam::{clamped_free_frequency, BeamParams, DEFAULT_HUB_INERTIA, DEFAULT_SEGMENTS};
 pub use chain::{ArmModel, BasePose, Fluid, LinkParams};
 pub use contact::{ContactState, ForceSensor, Surface};
 pub use plant::{

@@ -162,6 +162,9 @@ pub struct PlantParams {
     pub beams: Vec<Vec<Option<BeamParams>>>,
     /// Integrator ([`Integrator::Auto`]: Dopri5 for rigid arms, Rosenbrock-W with flexible links).
     pub integrator: Integrator,
+    /// Relative tolerance of the Rosenbrock-W integrator (order 2; `rtol` is Dopri5's):
+    /// 1e-5 by default (its accuracy against Dopri5's at `rtol` is in `tests/stiff.rs`).
+    pub stiff_rtol: f64,
 }
 
 /// Choice of the plant's integrator.
@@ -266,6 +269,7 @@ impl PlantParams {
             max_steps: 200_000,
             beams: vec![],
             integrator: Integrator::Auto,
+            stiff_rtol: 1e-5,
         }
     }
 
@@ -445,9 +449,13 @@ struct WMatrix {
     m: Vec<f64>,
     /// Cholesky factor of `M + gamma C + gamma^2 K`.
     e: Vec<f64>,
-    /// Diagonal linear stiffness K and damping C of the generalised coordinates.
+    /// Diagonal linear stiffness K and damping C of the generalised coordinates (C at the
+    /// step start: `c0` plus the smoothed Coulomb friction's slope).
     k: Vec<f64>,
     c: Vec<f64>,
+    c0: Vec<f64>,
+    /// Actuated joints with Coulomb friction: (coordinate, friction torque, smoothing rate).
+    coulomb: Vec<(usize, f64, f64)>,
     /// Diagonal rates of the sensor filters (`-J_ii`).
     sensor: f64,
     b: Vec<f64>,
@@ -743,9 +751,10 @@ impl OdeSystem for PlantSystem {
     }
 }
 
-/// `J` keeps the exact linear springs and dampers on the generalised coordinates (segment
-/// springs `K`, segment and joint viscous dampers and foundation springs and dampers `C`, all
-/// diagonal) and the sensor filters; the rest of `df/dx` is left to the W-method's explicit
+/// `J` keeps the springs and dampers on the generalised coordinates (segment springs `K`,
+/// segment dampers, joint viscous friction and the slope `F_c / eps sech^2(qd / eps)` of the
+/// smoothed Coulomb friction, foundation springs and dampers `C`, all diagonal) and the
+/// sensor filters; the rest of `df/dx` is left to the W-method's explicit
 /// part. On the `(q, qd)` block `J = [[0, I], [-M^-1 K, -M^-1 C]]`, so `W z = r` reduces to
 /// `(M + gamma C + gamma^2 K) z_qd = M r_qd - gamma K r_q`, `z_q = r_q + gamma z_qd`: one
 /// Cholesky factorisation of an `nq x nq` matrix per step, whose cost does not depend on `K`.
@@ -759,6 +768,11 @@ impl LinearlyImplicit for PlantSystem {
         }
         let n = self.nq();
         let w = &mut self.w;
+        w.c.copy_from_slice(&w.c0);
+        for &(i, f, eps) in &w.coulomb {
+            let th = (x[n + i] / eps).tanh();
+            w.c[i] += f / eps * (1.0 - th * th);
+        }
         w.m.copy_from_slice(&self.mb.m);
         w.e.copy_from_slice(&self.mb.m);
         for i in 0..n {
@@ -987,6 +1001,7 @@ fn validate(p: &PlantParams) -> Result<(), PlantError> {
     }
     p.gust.validate().map_err(PlantError::InvalidParameter)?;
     positive(p.rtol, "rtol")?;
+    positive(p.stiff_rtol, "stiff_rtol")?;
     positive(p.atol, "atol")?;
     positive(p.h_max, "h_max")?;
     if !(p.h_min >= 0.0 && p.h_min < p.h_max) {
@@ -1048,6 +1063,14 @@ impl Plant {
         let mut passive = vec![];
         let mut w_k = vec![0.0; nq];
         let mut w_c = vec![0.0; nq];
+        let mut coulomb = vec![];
+        // Absolute tolerances (Rosenbrock-W only): `atol` on everything but the segment
+        // joint rates and the rates of the actuated joints of flexible links, which get
+        // `atol omega_j` with `omega_j = sqrt(k_j / I_j)` the rate of the body (a segment:
+        // inertia with added mass about its joint `I_j = (mu + mu_a) l^3 / 3`; a hub: its
+        // inertia and the root half element's) on its spring, so that angle and rate errors
+        // weigh alike in its energy (`k dtheta^2` against `I dtheta'^2`), whatever EI.
+        let mut atol = vec![p.atol; 2 * nq + 2 * na + NWORK + 1];
         for (a, sa) in segmented.iter().enumerate() {
             let off = mb.arm_offset(a);
             actuated.push(sa.actuated.iter().map(|k| off + k).collect::<Vec<_>>());
@@ -1056,10 +1079,24 @@ impl Plant {
                 match *j {
                     JointKind::Passive { k: kk, c } => {
                         passive.push((off + k, kk, c));
+                        let mu = l.mass / l.length + if p.fluid.water { l.c_a * p.fluid.rho * l.area() } else { 0.0 };
+                        let le = sa.arm.links[k - 1].length.max(l.length);
+                        atol[nq + off + k] = p.atol * (kk / (mu * le.powi(3) / 3.0)).sqrt();
+                        if let JointKind::Actuated(_) = sa.joints[k - 1] {
+                            // the hub on the first segment spring, likewise
+                            let root = &sa.arm.links[k - 1];
+                            let hub = root.inertia + mu * root.length.powi(3) / 3.0;
+                            atol[nq + off + k - 1] = p.atol * (kk / hub).sqrt();
+                        }
                         w_k[off + k] = kk;
                         w_c[off + k] = c;
                     }
-                    JointKind::Actuated(_) => w_c[off + k] = l.joint_viscous,
+                    JointKind::Actuated(_) => {
+                        w_c[off + k] = l.joint_viscous;
+                        if l.joint_coulomb != 0.0 {
+                            coulomb.push((off + k, l.joint_coulomb, l.joint_coulomb_eps));
+                        }
+                    }
                 }
             }
         }
@@ -1068,6 +1105,7 @@ impl Plant {
             w_c[..3].copy_from_slice(&p.foundation.damping);
         }
         let dim = 2 * nq + 2 * na + NWORK + usize::from(!passive.is_empty());
+        atol.truncate(dim);
         let link_mass: f64 = p.arms.iter().flat_map(|a| a.links.iter()).map(|l| l.mass).sum();
         let link_vol: f64 = p.arms.iter().flat_map(|a| a.links.iter()).map(|l| l.volume()).sum();
         let floating_volume = p.floating.volume.unwrap_or((p.floating.mass + link_mass) / p.fluid.rho - link_vol);
@@ -1111,7 +1149,9 @@ impl Plant {
                 m: vec![0.0; nq * nq],
                 e: vec![0.0; nq * nq],
                 k: w_k,
-                c: w_c,
+                c: vec![0.0; nq],
+                c0: w_c,
+                coulomb,
                 sensor: p.sensor.omega(),
                 b: vec![0.0; nq],
                 scratch: vec![0.0; dim],
@@ -1151,7 +1191,13 @@ impl Plant {
             Integrator::Dopri5 => false,
             Integrator::Rosenbrock => true,
         };
-        let ode = if stiff { Ode::Implicit(Rosenbrock23::new(dim, tol)) } else { Ode::Explicit(Dopri5::new(dim, tol)) };
+        let ode = if stiff {
+            let mut o = Rosenbrock23::new(dim, Tolerances { rtol: p.stiff_rtol, ..tol });
+            o.set_atol_components(&atol).map_err(|e| PlantError::InvalidParameter(e.to_string()))?;
+            Ode::Implicit(o)
+        } else {
+            Ode::Explicit(Dopri5::new(dim, tol))
+        };
         let mut plant = Plant {
             sys,
             ode,

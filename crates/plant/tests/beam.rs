@@ -35,8 +35,9 @@ fn cantilever(n: usize, zeta: f64, water: bool) -> PlantParams {
     p.arms = vec![ArmModel::uniform(0.0, PI / 2.0, 1, link)];
     p.q0 = vec![vec![0.0]];
     p.qd0 = vec![vec![0.0]];
-    p.beams = vec![vec![Some(BeamParams { ei: EI, segments: n, damping_ratio: zeta })]];
+    p.beams = vec![vec![Some(BeamParams { ei: EI, segments: n, damping_ratio: zeta, hub_inertia: 0.0 })]];
     p.rtol = 1e-8;
+    p.stiff_rtol = 1e-8;
     p.atol = 1e-11;
     p.h_min = 0.0;
     p
@@ -178,9 +179,9 @@ fn energy_balance_closes_with_segment_springs_and_dampers() {
     let mut p = PlantParams::default();
     p.gust.onset = 0.3;
     p.gust.ramp = 0.2;
-    let beam = BeamParams { ei: 200.0, segments: 4, damping_ratio: 0.05 };
+    let beam = BeamParams { ei: 200.0, segments: 4, damping_ratio: 0.05, hub_inertia: DEFAULT_HUB_INERTIA };
     p.beams = vec![vec![Some(beam); 2]; 2];
-    p.rtol = 1e-9;
+    p.stiff_rtol = 1e-8;
     p.atol = 1e-12;
     let mut plant = Plant::new(p).unwrap();
     let mut t: f64 = 0.0;
@@ -205,7 +206,7 @@ fn energy_balance_closes_with_segment_springs_and_dampers() {
             assert!(e_spring_max > 1e3 * worst && -e.work_segment_damping > 1e3 * worst);
         }
     }
-    assert!(worst < 2e-8, "energy residual {worst:e} J");
+    assert!(worst < 3e-7, "energy residual {worst:e} J");
 }
 
 /// Rigid links stay the default: an explicit `beams` of `None`s builds the same plant

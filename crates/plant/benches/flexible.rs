@@ -1,0 +1,65 @@
+//! Cost of a 1 ms plant step with flexible links (both links of both arms RFEM beams, the
+//! Table 2 plant in calm water, free motion under a joint PD): against the segment count n
+//! at the aluminium-tube EI, and against EI at the default n, with the Rosenbrock-W
+//! integrator (the default for flexible links) and, where it finishes, Dopri5.
+use criterion::{black_box, criterion_group, criterion_main, Criterion};
+use hydroarm_plant::{BeamParams, Integrator, Plant, PlantParams, DEFAULT_HUB_INERTIA, DEFAULT_SEGMENTS};
+
+/// EI of the Table 2 link as an aluminium tube (E = 70 GPa, 80 mm outside, 63.6 mm inside:
+/// 2 kg over 0.4 m at 2700 kg/m^3), N m^2.
+const EI_ALUMINIUM: f64 = 8.46e4;
+
+fn plant(n: usize, ei: f64, integrator: Integrator) -> (Plant, Vec<Vec<f64>>) {
+    let mut p = PlantParams::default().calm();
+    p.beams = vec![vec![Some(BeamParams { ei, segments: n, damping_ratio: 0.02, hub_inertia: DEFAULT_HUB_INERTIA }); 2]; 2];
+    p.integrator = integrator;
+    let target: Vec<Vec<f64>> = p.q0.iter().map(|q| q.iter().map(|x| x + 0.2).collect()).collect();
+    (Plant::new(p).unwrap(), target)
+}
+
+fn run(c: &mut Criterion, name: &str, n: usize, ei: f64, integrator: Integrator) {
+    c.bench_function(name, |b| {
+        let (base, target) = plant(n, ei, integrator);
+        let mut plant = base.clone();
+        let mut t = plant.time();
+        let mut i = 0;
+        let mut tau = vec![0.0; 2];
+        b.iter(|| {
+            if i == 1000 {
+                plant = base.clone();
+                t = plant.time();
+                i = 0;
+            }
+            for (a, q_target) in target.iter().enumerate() {
+                let o = &plant.outputs().arms[a];
+                for j in 0..2 {
+                    tau[j] = 5.0 * (q_target[j] - o.q[j]) - 1.0 * o.qd[j];
+                }
+                plant.set_torques(a, &tau).unwrap();
+            }
+            plant.step(t, 1e-3).unwrap();
+            t += 1e-3;
+            i += 1;
+            black_box(plant.outputs().arms[0].tip)
+        })
+    });
+}
+
+fn bench(c: &mut Criterion) {
+    for n in [1usize, 2, 4, 8, 16] {
+        run(c, &format!("flexible plant step 1 ms, aluminium EI, {n} segments/link, Rosenbrock-W"), n, EI_ALUMINIUM, Integrator::Auto);
+    }
+    for ei in [50.0, 500.0, 5e3, EI_ALUMINIUM, 10.0 * EI_ALUMINIUM] {
+        run(c, &format!("flexible plant step 1 ms, EI {ei:.3e} N m^2, {DEFAULT_SEGMENTS} segments/link, Rosenbrock-W"), DEFAULT_SEGMENTS, ei, Integrator::Auto);
+    }
+    for ei in [50.0, 500.0, 5e3] {
+        run(c, &format!("flexible plant step 1 ms, EI {ei:.3e} N m^2, {DEFAULT_SEGMENTS} segments/link, Dopri5"), DEFAULT_SEGMENTS, ei, Integrator::Dopri5);
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10).measurement_time(std::time::Duration::from_secs(2)).warm_up_time(std::time::Duration::from_millis(500));
+    targets = bench
+}
+criterion_main!(benches);
