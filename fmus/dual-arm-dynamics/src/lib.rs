@@ -8,6 +8,11 @@
 //! one-line change of that constant (and a new `[lib] name` / modelIdentifier if both
 //! variants must coexist; the GUID changes with the variable table anyway).
 //!
+//! Variants from this one source: `fmus/dual-arm-dynamics-3` (`DualArmDynamics3`, three
+//! links per arm) and `fmus/dual-arm-dynamics-flexible` (`DualArmDynamicsFlexible`, two
+//! flexible links per arm, see `flexible.rs`) include this file as a module with their
+//! cargo feature `three-links` or `flexible` on; this crate never enables them.
+//!
 //! # Variable naming (stable: other tools depend on these names)
 //! * per arm `A` in `arm_left`, `arm_right`, joint/link index `i` in `1..=LINKS` (shoulder
 //!   first):
@@ -46,7 +51,29 @@ use std::sync::OnceLock;
 /// Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
 ///
 /// cbindgen:ignore
+#[cfg(not(feature = "three-links"))]
 pub const LINKS: usize = 2;
+/// Links (= joints) per arm of the `DualArmDynamics3` variant.
+///
+/// cbindgen:ignore
+#[cfg(feature = "three-links")]
+pub const LINKS: usize = 3;
+/// Model identifier (= `[lib] name` of the crate that builds it).
+#[cfg(not(any(feature = "three-links", feature = "flexible")))]
+pub const MODEL_IDENTIFIER: &str = "DualArmDynamics";
+#[cfg(feature = "three-links")]
+pub const MODEL_IDENTIFIER: &str = "DualArmDynamics3";
+#[cfg(feature = "flexible")]
+pub const MODEL_IDENTIFIER: &str = "DualArmDynamicsFlexible";
+#[cfg(feature = "flexible")]
+#[path = "flexible.rs"]
+mod flexible;
+#[cfg(not(any(feature = "three-links", feature = "flexible")))]
+const DESCRIPTION: &str = "Planar dual-arm underwater manipulator (two links per arm): added mass, drag relative to the water, buoyancy, currents, waves, gust, moving tilted contact surface, fixed / passive-foundation / floating base";
+#[cfg(feature = "three-links")]
+const DESCRIPTION: &str = "Planar dual-arm underwater manipulator (three links per arm): added mass, drag relative to the water, buoyancy, currents, waves, gust, moving tilted contact surface, fixed / passive-foundation / floating base";
+#[cfg(feature = "flexible")]
+const DESCRIPTION: &str = "Planar dual-arm underwater manipulator with two flexible links per arm (Euler-Bernoulli beams, rigid finite elements with passive segment springs and dampers): added mass, drag relative to the water, buoyancy, currents, waves, gust, moving tilted contact surface, fixed / passive-foundation / floating base";
 /// Number of arms of the plant (left, right).
 ///
 /// cbindgen:ignore
@@ -187,13 +214,15 @@ pub struct Vars {
     works: Vec<Real>,
     work_total: Real,
     residual: Real,
+    #[cfg(feature = "flexible")]
+    flex: flexible::FlexVars,
 }
 
 const SIDE: [&str; ARMS] = ["left", "right"];
 const AXES: [&str; 3] = ["y", "z", "psi"];
 
 fn build() -> (Interface, Vars) {
-    let d = PlantParams::with_links(LINKS);
+    let d = default_params();
     let mut t = TableBuilder::new();
     let nonneg = |t: &mut TableBuilder| {
         t.range(Some(0.0), None);
@@ -425,14 +454,16 @@ fn build() -> (Interface, Vars) {
     let works = WORK_NAMES.iter().map(|(n, desc)| t.output(n, "J", desc)).collect();
     let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
     let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
+    #[cfg(feature = "flexible")]
+    let flex = flexible::build(&mut t, &d);
 
     // No input reaches an output in initialization mode: the torques, disturbances and
     // sensor inputs act only through fmi2DoStep (tested by the misuse suite's perturbation).
     t.initial_dependencies(|_| InitialDependencies::ParametersAnd(Vec::new()));
     let interface = Interface::new(
-        "DualArmDynamics",
-        "DualArmDynamics",
-        "Planar dual-arm underwater manipulator (two links per arm): added mass, drag relative to the water, buoyancy, currents, waves, gust, moving tilted contact surface, fixed / passive-foundation / floating base",
+        MODEL_IDENTIFIER,
+        MODEL_IDENTIFIER,
+        DESCRIPTION,
         t.finish(),
         Vec::new(),
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: Some(d.rtol), step_size: Some(1e-3) },
@@ -444,6 +475,8 @@ fn build() -> (Interface, Vars) {
         base_mode, base_y0, base_z0, base_psi0, fd_mass, fd_inertia, fd_k, fd_r, fl_mass, fl_inertia, fl_added, fl_volume, fl_cob,
         fl_lin, fl_quad, rtol, atol, h_max, h_min, max_steps, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
         base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual,
+        #[cfg(feature = "flexible")]
+        flex,
     };
     (interface, vars)
 }
@@ -457,11 +490,20 @@ fn vars() -> &'static Vars {
     &table().1
 }
 
+/// The plant parameters of the start values.
+pub fn default_params() -> PlantParams {
+    #[allow(unused_mut)]
+    let mut p = PlantParams::with_links(LINKS);
+    #[cfg(feature = "flexible")]
+    flexible::defaults(&mut p);
+    p
+}
+
 /// The plant parameters described by the store (the gust is checked here; everything else
 /// by [`Plant::new`]).
 pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
     let h = vars();
-    let mut p = PlantParams::with_links(LINKS);
+    let mut p = default_params();
     for (a, av) in h.arms.iter().enumerate() {
         let arm = &mut p.arms[a];
         arm.r = v.real(av.r);
@@ -545,6 +587,8 @@ pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
     p.h_max = v.real(h.h_max);
     p.h_min = v.real(h.h_min);
     p.max_steps = v.integer(h.max_steps) as u64;
+    #[cfg(feature = "flexible")]
+    flexible::params(&h.flex, v, &mut p);
     Ok(p)
 }
 
@@ -649,6 +693,8 @@ impl FmuModel for Model {
         }
         v.set_real(h.work_total, e.work_total);
         v.set_real(h.residual, e.residual);
+        #[cfg(feature = "flexible")]
+        flexible::outputs(&h.flex, o, v);
     }
 
     fn do_step(&mut self, time: f64, step: f64, values: &ValueStore) -> Result<(), StepFailure> {
@@ -776,7 +822,12 @@ pub fn work_name(w: Work) -> &'static str {
     WORK_NAMES[w as usize].0
 }
 
+#[cfg(not(any(feature = "three-links", feature = "flexible")))]
 hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamics");
+#[cfg(feature = "three-links")]
+hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamics3");
+#[cfg(feature = "flexible")]
+hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamicsFlexible");
 
 #[cfg(test)]
 mod tests {
@@ -786,6 +837,6 @@ mod tests {
     fn start_values_are_the_plant_defaults() {
         let values = Model::interface().table.start_values();
         let p = plant_params(&values).unwrap();
-        assert_eq!(p, PlantParams::with_links(LINKS));
+        assert_eq!(p, default_params());
     }
 }

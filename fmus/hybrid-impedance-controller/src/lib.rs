@@ -10,6 +10,8 @@
 //! [`LINKS`] here (and the plant's `LINKS` to the same value). The nominal model then has N
 //! identical default links; the GUID changes with the variable table automatically. If two
 //! variants must coexist, also give the copy another `[lib] name` / modelIdentifier.
+//! `fmus/hybrid-impedance-controller-3` (`HybridImpedanceController3`, three joints per arm)
+//! is such a variant: it includes this file as a module with its `three-links` feature on.
 //!
 //! # Variable naming (stable: masters couple the two FMUs by these names)
 //! * inputs, named exactly like `DualArmDynamics`' outputs: per arm `A` in `arm_left`,
@@ -72,7 +74,16 @@ use hydroarm_plant::{ArmModel, BasePose, Fluid, LinkParams, PlantParams};
 use std::sync::OnceLock;
 
 /// Joints (= links) per arm, fixed at compile time; must equal `DualArmDynamics`' `LINKS`.
+#[cfg(not(feature = "three-links"))]
 pub const LINKS: usize = 2;
+/// Joints per arm of the `HybridImpedanceController3` variant.
+#[cfg(feature = "three-links")]
+pub const LINKS: usize = 3;
+/// Model identifier (= `[lib] name` of the crate that builds it).
+#[cfg(not(feature = "three-links"))]
+pub const MODEL_IDENTIFIER: &str = "HybridImpedanceController";
+#[cfg(feature = "three-links")]
+pub const MODEL_IDENTIFIER: &str = "HybridImpedanceController3";
 /// Number of arms (left, right).
 pub const ARMS: usize = 2;
 /// Name prefixes of the arms (controller index 0 = left, 1 = right).
@@ -520,8 +531,8 @@ fn build() -> (Interface, Vars) {
     let inputs = t.inputs();
     t.initial_dependencies(|_| InitialDependencies::ParametersAnd(inputs.clone()));
     let interface = Interface::new(
-        "HybridImpedanceController",
-        "HybridImpedanceController",
+        MODEL_IDENTIFIER,
+        MODEL_IDENTIFIER,
         "Sampled-data dual-arm impedance controller: conventional (Eq. 9-10) or hybrid impedance + PID + hydrodynamic compensation (Eq. 5), with the Eq. 20 reference, force ramp and virtual boundaries; zero-order hold",
         t.finish(),
         Vec::new(),
@@ -909,7 +920,10 @@ impl FmuModel for Model {
     }
 }
 
+#[cfg(not(feature = "three-links"))]
 hydroarm_fmi2_export::export_fmu!(Model, "HybridImpedanceController");
+#[cfg(feature = "three-links")]
+hydroarm_fmi2_export::export_fmu!(Model, "HybridImpedanceController3");
 
 #[cfg(test)]
 mod tests {
@@ -920,8 +934,12 @@ mod tests {
         let values = Model::interface().table.start_values();
         assert_eq!(controller_params(&values).unwrap(), ControllerParams::default());
         let [l, r] = nominal_models(&values).unwrap();
-        assert_eq!(l, PlantNominal::default_left());
-        assert_eq!(r, PlantNominal::default_right());
+        let nominal = |beta| PlantNominal::new(ArmModel::uniform(0.15, beta, LINKS, LinkParams::default()), Fluid::default(), BasePose::default());
+        assert_eq!(l, nominal(-std::f64::consts::FRAC_PI_2));
+        assert_eq!(r, nominal(std::f64::consts::FRAC_PI_2));
+        if LINKS == 2 {
+            assert_eq!((l, r), (PlantNominal::default_left(), PlantNominal::default_right()));
+        }
     }
 
     #[test]

@@ -1,0 +1,99 @@
+//! The flexible-link variables of `DualArmDynamicsFlexible` (this file is compiled only with
+//! the `flexible` feature of the crate that builds that model identifier).
+//!
+//! Every link is an Euler-Bernoulli beam cut into [`SEGMENTS`] rigid finite elements
+//! (`hydroarm_plant::beam`); FMI 2.0 has no structural parameters, so the segment count is
+//! a compile-time constant. Per arm `A` and link `i`:
+//! * parameters `A.link[i].EI` (bending stiffness), `A.link[i].damping_ratio` (first mode,
+//!   Kelvin-Voigt), `A.link[i].hub_inertia` (the actuated joint's hub);
+//! * outputs `A.link[i].theta[j]`, `j` in `1..=SEGMENTS`: the segment joint angles (the
+//!   bending, shoulder side first);
+//!
+//! and `energy.spring_segments`, `work.segment_damping`, `solver.stiff_rtol` (the plant's
+//! Rosenbrock-W integrator). `energy.total` then includes the segment springs and
+//! `work.total` the segment dampers.
+
+use super::{ARM_NAMES, LINKS};
+use hydroarm_fmi2_export::variables::Real;
+use hydroarm_fmi2_export::{TableBuilder, ValueStore};
+use hydroarm_plant::{BeamParams, PlantOutputs, PlantParams, DEFAULT_HUB_INERTIA, DEFAULT_SEGMENTS};
+
+/// Rigid finite elements per link (compile-time constant).
+///
+/// cbindgen:ignore
+pub const SEGMENTS: usize = DEFAULT_SEGMENTS;
+
+/// Default EI of every link, N m^2: the Table 2 link (2 kg over 0.4 m, 80 mm outside) as an
+/// aluminium tube, E = 70 GPa, 63.6 mm inside (2700 kg/m^3), I = pi (D^4 - d^4) / 64 =
+/// 1.209e-6 m^4; first clamped-free mode 455 Hz in vacuum, 322 Hz in water.
+///
+/// cbindgen:ignore
+pub const EI_ALUMINIUM: f64 = 8.46e4;
+
+/// Handles of the flexible-link variables.
+pub struct FlexVars {
+    /// Per arm and link: (EI, damping ratio, hub inertia).
+    beams: Vec<Vec<[Real; 3]>>,
+    /// Per arm and link: the segment angles.
+    theta: Vec<Vec<Vec<Real>>>,
+    e_segments: Real,
+    w_segments: Real,
+    stiff_rtol: Real,
+}
+
+/// Every link flexible, aluminium, 2 % damping, the default hub.
+pub fn defaults(p: &mut PlantParams) {
+    let beam = BeamParams { ei: EI_ALUMINIUM, segments: SEGMENTS, damping_ratio: 0.02, hub_inertia: DEFAULT_HUB_INERTIA };
+    p.beams = vec![vec![Some(beam); LINKS]; ARM_NAMES.len()];
+}
+
+pub fn build(t: &mut TableBuilder, d: &PlantParams) -> FlexVars {
+    let mut beams = vec![];
+    let mut theta = vec![];
+    for (a, arm) in ARM_NAMES.iter().enumerate() {
+        let mut bs = vec![];
+        let mut th = vec![];
+        for k in 0..LINKS {
+            let b = d.beams[a][k].expect("every link of this variant is flexible");
+            let p = format!("{arm}.link[{}]", k + 1);
+            let which = format!("link {} of {arm}", k + 1);
+            let ei = t.parameter(&format!("{p}.EI"), b.ei, "N.m2", &format!("Bending stiffness EI of {which} (Euler-Bernoulli beam, {SEGMENTS} rigid finite elements)"));
+            t.range(Some(0.0), None);
+            let zeta = t.parameter(&format!("{p}.damping_ratio"), b.damping_ratio, "1", &format!("Damping ratio of the first clamped-free bending mode of {which} in vacuum (Kelvin-Voigt: segment dampers proportional to the springs)"));
+            t.range(Some(0.0), None);
+            let hub = t.parameter(&format!("{p}.hub_inertia"), b.hub_inertia, "kg.m2", &format!("Inertia of the hub turned by joint {} of {arm} (flange and reflected rotor)", k + 1));
+            t.range(Some(0.0), None);
+            bs.push([ei, zeta, hub]);
+            th.push(
+                (0..SEGMENTS)
+                    .map(|j| t.output(&format!("{p}.theta[{}]", j + 1), "rad", &format!("Bending angle of segment joint {} of {which} (from the joint outwards)", j + 1)))
+                    .collect(),
+            );
+        }
+        beams.push(bs);
+        theta.push(th);
+    }
+    let e_segments = t.output("energy.spring_segments", "J", "Energy stored in the segment springs of the flexible links, sum 1/2 k theta^2 (in energy.total)");
+    let w_segments = t.output("work.segment_damping", "J", "Cumulative work of the segment dampers of the flexible links (<= 0; in work.total)");
+    let stiff_rtol = t.parameter("solver.stiff_rtol", d.stiff_rtol, "1", "Relative tolerance of the internal Rosenbrock-W 2(3) integrator used with flexible links");
+    FlexVars { beams, theta, e_segments, w_segments, stiff_rtol }
+}
+
+pub fn params(h: &FlexVars, v: &ValueStore, p: &mut PlantParams) {
+    for (a, bs) in h.beams.iter().enumerate() {
+        for (k, [ei, zeta, hub]) in bs.iter().enumerate() {
+            p.beams[a][k] = Some(BeamParams { ei: v.real(*ei), segments: SEGMENTS, damping_ratio: v.real(*zeta), hub_inertia: v.real(*hub) });
+        }
+    }
+    p.stiff_rtol = v.real(h.stiff_rtol);
+}
+
+pub fn outputs(h: &FlexVars, o: &PlantOutputs, v: &mut ValueStore) {
+    for (th, ao) in h.theta.iter().zip(&o.arms) {
+        for (vr, x) in th.iter().flatten().zip(&ao.segment_angles) {
+            v.set_real(*vr, *x);
+        }
+    }
+    v.set_real(h.e_segments, o.energy.spring_segments);
+    v.set_real(h.w_segments, o.energy.work_segment_damping);
+}

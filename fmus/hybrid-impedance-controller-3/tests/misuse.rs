@@ -1,0 +1,15 @@
+//! The misuse suite against the built `libHybridImpedanceController3.so`, through its C ABI.
+
+use hydroarm_fmi2_export::FmuModel;
+use HybridImpedanceController3::Model;
+
+#[test]
+fn misuse_suite_passes() {
+    let md = Model::interface().model_description().unwrap();
+    let problems = hydroarm_fmi2_schema::check(&md);
+    assert!(problems.is_empty(), "modelDescription problems: {problems:?}");
+    let report = hydroarm_fmi2_conformance::run(&hydroarm_fmi2_import::built_library("HybridImpedanceController3"), &md);
+    println!("{} checks passed", report.passed.len());
+    assert!(report.failed.is_empty(), "failed checks:\n{}", report.failed.join("\n"));
+    assert!(report.passed.len() > 60, "only {} checks ran", report.passed.len());
+}
