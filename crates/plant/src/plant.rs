@@ -214,7 +214,9 @@ pub fn posture_at_gap(arm: &ArmModel, left: bool, surface: &Surface, gap: f64) -
     let normal = Vector2::new(-surface.tilt.sin(), surface.tilt.cos());
     let point = Vector2::new(0.0, surface.offset);
     let gap_of = |b: f64| (crate::chain::tip_position(arm, &BasePose::default(), &bent_posture(arm, left, b)) - point).dot(&normal);
-    let (mut lo, mut hi) = (0.0, 0.5 * PI);
+    // bends up to 90 deg (two links); three or more links fold back within their reach and
+    // need up to 162 deg (the tip still moves monotonically)
+    let (mut lo, mut hi) = (0.0, if arm.n() <= 2 { 0.5 * PI } else { 0.9 * PI });
     if arm.n() < 2 || !(gap_of(lo) <= gap && gap_of(hi) >= gap) {
         return None;
     }
