@@ -17,6 +17,9 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("floating_base", include_str!("../../../scenarios/floating_base.toml")),
     ("no_gust", include_str!("../../../scenarios/no_gust.toml")),
     ("stiff_surface", include_str!("../../../scenarios/stiff_surface.toml")),
+    ("three_links", include_str!("../../../scenarios/three_links.toml")),
+    ("flexible_aluminium", include_str!("../../../scenarios/flexible_aluminium.toml")),
+    ("flexible_soft", include_str!("../../../scenarios/flexible_soft.toml")),
 ];
 
 /// A start value with the reason it was chosen.
