@@ -893,6 +893,8 @@ pub struct Plant {
     breaks: Vec<f64>,
     /// The gust schedule before the step in progress (a buffer reused by every step).
     gust_backup: GustSchedule,
+    /// Internal integrator steps (accepted + rejected) since construction.
+    steps: u64,
 }
 
 /// `*to = from.clone()` reusing `to`'s buffers.
@@ -1213,6 +1215,7 @@ impl Plant {
             out: PlantOutputs::default(),
             breaks: Vec::with_capacity(16),
             gust_backup: GustSchedule::new(p.gust),
+            steps: 0,
             params,
         };
         // Initial contact and sensor state.
@@ -1283,6 +1286,12 @@ impl Plant {
         self.sys.mb.nq()
     }
 
+    /// Internal integrator steps (accepted + rejected) since the plant was built: a
+    /// deterministic measure of the integration cost (not part of the saved state).
+    pub fn integrator_steps(&self) -> u64 {
+        self.steps
+    }
+
     /// Integrator statistics-free warm start (the next internal step size).
     pub fn warm_start(&self) -> WarmStart {
         self.ode.warm_start()
@@ -1330,9 +1339,12 @@ impl Plant {
         let mut result = Ok(());
         for &tb in &self.breaks {
             if tb > ta {
-                if let Err(e) = self.ode.integrate(&mut self.sys, ta, tb, &mut self.x) {
-                    result = Err(e);
-                    break;
+                match self.ode.integrate(&mut self.sys, ta, tb, &mut self.x) {
+                    Ok(s) => self.steps += s.accepted + s.rejected,
+                    Err(e) => {
+                        result = Err(e);
+                        break;
+                    }
                 }
                 ta = tb;
             }

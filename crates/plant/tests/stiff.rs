@@ -82,3 +82,34 @@ fn rosenbrock_w_on_the_rigid_plant_follows_dopri5() {
     println!("rigid plant, 0.8 s: Dopri5 tips {a:?}, Rosenbrock-W (stiff_rtol 1e-8) differs by {d:.2e} m");
     assert!(d < 1e-6, "{d}");
 }
+
+/// Internal steps (a deterministic count, not a time) of 0.2 s of the Table 2 plant with all
+/// four links flexible, free motion under a joint PD in calm water: bounded as EI grows
+/// from 500 to ten times aluminium with the Rosenbrock-W, growing with Dopri5 (its
+/// stability limit follows the fastest segment mode).
+#[test]
+fn internal_steps_stay_bounded_as_ei_grows() {
+    let steps = |ei: f64, integrator| {
+        let mut p = PlantParams::default().calm();
+        p.beams = vec![vec![Some(BeamParams::new(ei)); 2]; 2];
+        p.integrator = integrator;
+        let target: Vec<Vec<f64>> = p.q0.iter().map(|q| q.iter().map(|x| x + 0.2).collect()).collect();
+        let mut plant = Plant::new(p).unwrap();
+        let mut t = 0.0;
+        for _ in 0..200 {
+            for (a, q_target) in target.iter().enumerate() {
+                let o = &plant.outputs().arms[a];
+                let tau: Vec<f64> = (0..2).map(|j| 5.0 * (q_target[j] - o.q[j]) - 1.0 * o.qd[j]).collect();
+                plant.set_torques(a, &tau).unwrap();
+            }
+            plant.step(t, 1e-3).unwrap();
+            t += 1e-3;
+        }
+        plant.integrator_steps()
+    };
+    let ros: Vec<u64> = [500.0, 8.46e4, 8.46e5].iter().map(|&ei| steps(ei, Integrator::Rosenbrock)).collect();
+    let dopri: Vec<u64> = [500.0, 8.46e4].iter().map(|&ei| steps(ei, Integrator::Dopri5)).collect();
+    println!("internal steps in 0.2 s: Rosenbrock-W at EI 500, 8.46e4, 8.46e5 N m^2: {ros:?}; Dopri5 at EI 500, 8.46e4: {dopri:?}");
+    assert!(ros[1] <= 2 * ros[0] && ros[2] <= 2 * ros[0], "Rosenbrock-W steps grow with EI: {ros:?}");
+    assert!(dopri[1] > 2 * dopri[0], "Dopri5 should be stability-bound: {dopri:?}");
+}
