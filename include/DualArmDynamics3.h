@@ -23,7 +23,7 @@
  * names at run time with DualArmDynamics3_hydroarmValueReference().
  * The item values DualArmDynamics3_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics3_GUID "{f9d183ed-3a81-5a9a-9dc3-8916d803d9d2}"
+#define DualArmDynamics3_GUID "{5a5af1a9-5cf0-5ce3-a30e-91cd693c19ec}"
 #define DualArmDynamics3_NUMBER_OF_VARIABLES 231u
 
 /** arm_left.r (Parameter Fixed Real, m) */

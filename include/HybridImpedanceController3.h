@@ -23,7 +23,7 @@
  * names at run time with HybridImpedanceController3_hydroarmValueReference().
  * The item values HybridImpedanceController3_ITEM_* of the Integer selection variables are stable.
  */
-#define HybridImpedanceController3_GUID "{70b25041-988f-5a71-82d6-3c9c841f1122}"
+#define HybridImpedanceController3_GUID "{0864f055-13f0-5c93-a222-5073b717fc27}"
 #define HybridImpedanceController3_NUMBER_OF_VARIABLES 374u
 
 /** mode (Parameter Fixed Integer) */
