@@ -3,7 +3,8 @@
 //! Couples FMI 2.0 Co-Simulation FMUs by a scenario file ([`scenario`]), steps them with a
 //! fixed-step master ([`master`]), computes the paper's Table 2 metrics ([`metrics`]) for
 //! both controllers, prints them beside the paper's ([`report`]), checks them against a
-//! committed baseline, and tunes gains by ITAE ([`tune`]).
+//! committed baseline, tunes gains by ITAE ([`tune`]) and runs Monte Carlo sweeps
+//! ([`sweep`], figures in [`sweep_plots`]).
 
 pub mod error;
 pub mod geometry;
@@ -12,6 +13,8 @@ pub mod metrics;
 pub mod outputs;
 pub mod report;
 pub mod scenario;
+pub mod sweep;
+pub mod sweep_plots;
 pub mod tune;
 
 use error::HarnessError;

@@ -73,6 +73,47 @@ enum Command {
         #[arg(long)]
         write: bool,
     },
+    /// Monte Carlo sweep of the scenario's [sweep] table: both controllers on every draw, the
+    /// distributions, win fractions and worst draws (JSON, PNG); sharded and resumable.
+    Sweep {
+        #[command(flatten)]
+        common: Common,
+        /// Number of draws (default: the scenario's sweep.draws).
+        #[arg(long)]
+        draws: Option<u64>,
+        /// Seed (default: the scenario's sweep.seed).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Worker threads (0: one per core); the results do not depend on it.
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        /// Run shard j of k (the draws i with i mod k = j) and write a shard file for sweep-merge.
+        #[arg(long, value_parser = hydroarm::sweep::parse_shard)]
+        shard: Option<(u64, u64)>,
+        /// Output file (default target/hydroarm/sweep/<scenario>.json, or .shard-j-of-k.json); <out>.partial is the checkpoint.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Directory of the figures (default target/hydroarm/sweep/<scenario>/).
+        #[arg(long)]
+        plots: Option<PathBuf>,
+        /// No figures.
+        #[arg(long)]
+        no_plots: bool,
+        /// Rerun one draw and print its parameters and metrics.
+        #[arg(long)]
+        draw: Option<u64>,
+    },
+    /// Merge the shard files of one sweep into its result (the same bytes as an unsharded run).
+    SweepMerge {
+        /// Shard files written by `hydroarm sweep --shard j/k`.
+        #[arg(required = true)]
+        shards: Vec<PathBuf>,
+        #[arg(long, default_value = "target/hydroarm/sweep/merged.json")]
+        out: PathBuf,
+        /// Directory of the figures (none if not given).
+        #[arg(long)]
+        plots: Option<PathBuf>,
+    },
     /// Write the coupled scenario as an SSP 1.0 archive (SystemStructure.ssd, FMUs under resources/).
     ExportSsp {
         #[command(flatten)]
@@ -254,6 +295,12 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             }
             Ok(())
         }
+        Command::Sweep { common, draws, seed, threads, shard, out, plots, no_plots, draw } => {
+            let s = scenario(&common.scenario)?;
+            let fmus = Fmus::open(&s, &common.fmu_dir)?;
+            hydroarm::sweep::command(&s, &fmus, &hydroarm::sweep::Options { draws, seed, threads, shard, out, plots, no_plots, draw })
+        }
+        Command::SweepMerge { shards, out, plots } => hydroarm::sweep::merge_command(&shards, &out, plots.as_deref()),
         Command::ExportSsp { common, preset, comparison, controller, out } => {
             let mut s = scenario(&common.scenario)?;
             let fmus = Fmus::open(&s, &common.fmu_dir)?;

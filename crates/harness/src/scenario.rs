@@ -238,6 +238,9 @@ pub struct Scenario {
     pub comparisons: Vec<Comparison>,
     pub metrics: Metrics,
     pub tuning: Option<Tuning>,
+    /// Monte Carlo sweep of `hydroarm sweep` (laws of the uncertain parameters).
+    #[serde(default)]
+    pub sweep: Option<crate::sweep::SweepSpec>,
 }
 
 impl Scenario {

@@ -69,7 +69,7 @@ pub struct TextBitmap<'a> {
 }
 
 impl<'a> TextBitmap<'a> {
-    fn new(path: &'a Path, size: (u32, u32)) -> Result<Self, String> {
+    pub fn new(path: &'a Path, size: (u32, u32)) -> Result<Self, String> {
         let font = ab_glyph::FontRef::try_from_slice(epaint_default_fonts::HACK_REGULAR)
             .map_err(|e| format!("the bundled Hack font: {e}"))?;
         Ok(TextBitmap { inner: BitMapBackend::new(path, size), font })
