@@ -26,7 +26,7 @@ fn bench(c: &mut Criterion) {
         g.bench_function(format!("table2_{DRAWS}draws/threads={threads}"), |b| {
             b.iter(|| {
                 let _ = std::fs::remove_file(&checkpoint);
-                let r = pool.install(|| sweep.run_shard((0, 1), &checkpoint, false)).unwrap();
+                let (r, _) = pool.install(|| sweep.run_shard((0, 1), &checkpoint, false)).unwrap();
                 assert_eq!(r.len() as u64, DRAWS);
                 r
             })

@@ -301,17 +301,18 @@ impl<'a> Sweep<'a> {
 
     /// Runs the draws of shard `shard` (`(j, k)`: the draws `i mod k = j`) on the current
     /// rayon pool, resuming from and appending to `checkpoint`; returns the shard's
-    /// results sorted by draw.
-    pub fn run_shard(&self, shard: (u64, u64), checkpoint: &Path, progress: bool) -> Result<Vec<Json>, HarnessError> {
+    /// results sorted by draw and how many of them came from the checkpoint.
+    pub fn run_shard(&self, shard: (u64, u64), checkpoint: &Path, progress: bool) -> Result<(Vec<Json>, usize), HarnessError> {
         use rayon::prelude::*;
         let header = json!({"header": self.header(), "shard": [shard.0, shard.1]});
         let mut done: BTreeMap<u64, Json> = BTreeMap::new();
+        let io = |e: std::io::Error| HarnessError::io(format!("checkpoint {}: {e}", checkpoint.display()));
         if let Ok(text) = std::fs::read_to_string(checkpoint) {
             let mut lines = text.lines();
             let first: Option<Json> = lines.next().and_then(|l| serde_json::from_str(l).ok());
             if first.as_ref() != Some(&header) {
                 return Err(HarnessError::io(format!(
-                    "{} is the checkpoint of another sweep (scenario, seed, draws, parameters or shard differ): remove it to start afresh",
+                    "{} is the checkpoint of another sweep (scenario, FMUs, seed, draws, parameters or shard differ): remove it to start afresh",
                     checkpoint.display()
                 )));
             }
@@ -323,12 +324,16 @@ impl<'a> Sweep<'a> {
                     }
                 }
             }
-        } else {
-            if let Some(dir) = checkpoint.parent() {
-                std::fs::create_dir_all(dir).map_err(|e| HarnessError::io(format!("cannot create {}: {e}", dir.display())))?;
-            }
-            std::fs::write(checkpoint, format!("{header}\n")).map_err(|e| HarnessError::io(format!("cannot write {}: {e}", checkpoint.display())))?;
         }
+        // (Re)written with the header and the complete lines only, so appends start on a new line.
+        if let Some(dir) = checkpoint.parent() {
+            std::fs::create_dir_all(dir).map_err(io)?;
+        }
+        let mut text = format!("{header}\n");
+        for v in done.values() {
+            text += &format!("{v}\n");
+        }
+        std::fs::write(checkpoint, text).map_err(io)?;
         let mine: Vec<u64> = (0..self.spec.draws).filter(|i| i % shard.1 == shard.0).collect();
         done.retain(|i, _| mine.contains(i));
         let todo: Vec<u64> = mine.iter().copied().filter(|i| !done.contains_key(i)).collect();
@@ -342,6 +347,7 @@ impl<'a> Sweep<'a> {
         );
         bar.set_prefix(format!("{} shard {}/{}", self.scenario.name, shard.0, shard.1));
         bar.set_position(done.len() as u64);
+        let resumed = done.len();
         bar.reset_eta();
         let fresh: Vec<Json> = todo
             .par_iter()
@@ -359,7 +365,7 @@ impl<'a> Sweep<'a> {
         for r in fresh {
             done.insert(r["index"].as_u64().expect("an index"), r);
         }
-        Ok(done.into_values().collect())
+        Ok((done.into_values().collect(), resumed))
     }
 }
 
@@ -633,12 +639,13 @@ pub fn command(scenario: &Scenario, fmus: &Fmus, o: &Options) -> Result<(), Harn
     });
     let checkpoint = std::path::PathBuf::from(format!("{}.partial", out.display()));
     let wall = std::time::Instant::now();
-    let results = pool.install(|| sweep.run_shard(shard, &checkpoint, true))?;
-    let runs = results.len() * sweep.presets.len();
+    let (results, resumed) = pool.install(|| sweep.run_shard(shard, &checkpoint, true))?;
+    let ran = results.len() - resumed;
     let secs = wall.elapsed().as_secs_f64();
     if o.shard.is_some() {
+        let n = results.len();
         write_file(&out, &serde_json::to_string(&shard_document(&sweep.header(), shard, results)).expect("JSON"))?;
-        println!("shard {}/{}: {runs} runs, file {}", shard.0, shard.1, out.display());
+        println!("shard {}/{}: {n} draws, file {}", shard.0, shard.1, out.display());
     } else {
         let doc = summarize(&sweep.header(), results);
         let plots = (!o.no_plots).then(|| o.plots.clone().unwrap_or_else(|| dir.join(&scenario.name)));
@@ -646,7 +653,11 @@ pub fn command(scenario: &Scenario, fmus: &Fmus, o: &Options) -> Result<(), Harn
     }
     let _ = std::fs::remove_file(&checkpoint);
     // Wall time on stdout only: the files do not depend on it.
-    println!("wall time {secs:.2} s on {} threads ({runs} runs in this invocation and the checkpoint)", pool.current_num_threads());
+    println!(
+        "ran {ran} draws ({} coupled runs), {resumed} resumed from the checkpoint; wall time {secs:.2} s on {} threads",
+        ran * sweep.presets.len(),
+        pool.current_num_threads()
+    );
     Ok(())
 }
 

@@ -1,0 +1,236 @@
+//! `hydroarm sweep` and `sweep-merge` through the binary on the packaged FMUs: a seed
+//! reproduces a sweep bit for bit whatever the thread count, shards merge into the same
+//! bytes as the unsharded run, a killed and resumed sweep equals an uninterrupted one, and a
+//! draw whose FMU refuses a parameter or whose step fails is reported with its parameters.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// A 2 s version of the Table 2 scenario (gust from 1.3 s, so every metric has its window)
+/// with a few laws: a draw costs about 0.1 s per preset.
+const SMALL: &str = r#"extends = "table2"
+[experiment]
+stop = 2.0
+[components.plant.parameters]
+"gust.onset" = { value = 1.3, why = "test: the gust inside the short run" }
+[sweep]
+seed = 7
+draws = 6
+comparisons = ["paper protocol"]
+bootstrap = 200
+why = "test"
+[[sweep.parameters]]
+name = "C_d factor"
+targets = ["plant.arm_left.link[1].C_d", "plant.arm_left.link[2].C_d", "plant.arm_right.link[1].C_d", "plant.arm_right.link[2].C_d"]
+law = { type = "lognormal", median = 1.0, sigma = 0.3 }
+relative = true
+why = "test"
+[[sweep.parameters]]
+name = "friction"
+targets = ["plant.contact.mu"]
+law = { type = "uniform", min = 0.1, max = 0.5 }
+why = "test"
+[[sweep.parameters]]
+name = "nominal mass"
+targets = ["controller.nominal.arm_left.link[2].m"]
+law = { type = "normal", mean = 2.0, std = 0.2 }
+why = "test"
+"#;
+
+fn hydroarm(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hydroarm")).args(args).env("HYDROARM_FMU_DIR", common::fmu_dir()).output().unwrap();
+    let (o, e) = (String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned());
+    println!("hydroarm {args:?} -> {:?}\n{o}{e}", out.status.code());
+    (out.status.code().unwrap_or(-1), o, e)
+}
+
+fn scenario(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn sweep(s: &Path, out: &Path, extra: &[&str]) -> String {
+    let mut args = vec!["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots"];
+    args.extend_from_slice(extra);
+    let (code, stdout, _) = hydroarm(&args);
+    assert_eq!(code, 0);
+    stdout
+}
+
+fn json(p: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+}
+
+#[test]
+fn seed_threads_and_shards_give_the_same_bytes() {
+    let dir = common::scratch("sweep-same");
+    let s = scenario(&dir, "small.toml", SMALL);
+    let one = dir.join("t1.json");
+    let two = dir.join("t2.json");
+    sweep(&s, &one, &["--threads", "1"]);
+    sweep(&s, &two, &["--threads", "2"]);
+    let (a, b) = (std::fs::read(&one).unwrap(), std::fs::read(&two).unwrap());
+    assert!(a == b, "1 and 2 threads differ");
+    let doc = json(&one);
+    assert_eq!(doc["summary"]["ok"], 6, "{:#}", doc["failed"]);
+    // Each draw's parameters are its own: the plant's drag and the controller's model differ
+    // between draws, and every ok draw has the metrics of both presets.
+    let results = doc["results"].as_array().unwrap();
+    let cd: Vec<f64> = results.iter().map(|r| r["parameters"]["C_d factor"].as_f64().unwrap()).collect();
+    println!("C_d factors {cd:?}");
+    assert!(cd.windows(2).all(|w| w[0] != w[1]));
+    for r in results {
+        for p in ["conventional", "hybrid_itae"] {
+            assert!(r["presets"][p]["metrics"]["force_error"].as_f64().unwrap() > 0.0, "{r}");
+        }
+    }
+    // The drawn values reach the runs: draws with different parameters give different metrics.
+    let fe: Vec<f64> = results.iter().map(|r| r["presets"]["conventional"]["metrics"]["force_error"].as_f64().unwrap()).collect();
+    println!("conventional force errors {fe:?}");
+    assert!(fe.windows(2).all(|w| w[0] != w[1]));
+    // Another seed, other draws.
+    let other = dir.join("seed8.json");
+    sweep(&s, &other, &["--seed", "8"]);
+    assert_ne!(json(&other)["results"][0]["parameters"], doc["results"][0]["parameters"]);
+    // Three shards (1 and 2 threads mixed) merged: the same bytes as the unsharded run.
+    let mut shards = Vec::new();
+    for j in 0..3 {
+        let f = dir.join(format!("shard{j}.json"));
+        sweep(&s, &f, &["--shard", &format!("{j}/3"), "--threads", if j == 1 { "2" } else { "1" }]);
+        let d = json(&f);
+        let idx: Vec<u64> = d["results"].as_array().unwrap().iter().map(|r| r["index"].as_u64().unwrap()).collect();
+        assert_eq!(idx, vec![j, j + 3], "shard {j}/3 runs the draws i mod 3 = {j}");
+        shards.push(f);
+    }
+    let merged = dir.join("merged.json");
+    let mut args = vec!["sweep-merge", "--out", merged.to_str().unwrap()];
+    args.extend(shards.iter().map(|p| p.to_str().unwrap()));
+    assert_eq!(hydroarm(&args).0, 0);
+    assert!(std::fs::read(&merged).unwrap() == a, "merged shards differ from the unsharded run");
+    // A missing shard is an error naming the missing draws; so is a shard of another sweep.
+    let (code, _, err) = hydroarm(&["sweep-merge", "--out", merged.to_str().unwrap(), shards[0].to_str().unwrap(), shards[1].to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("2 of 6 draws are missing (first: 2, 5)"), "{err}");
+    let foreign = dir.join("foreign.json");
+    sweep(&s, &foreign, &["--shard", "2/3", "--seed", "8"]);
+    let (code, _, err) = hydroarm(&["sweep-merge", "--out", merged.to_str().unwrap(), shards[0].to_str().unwrap(), shards[1].to_str().unwrap(), foreign.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("belongs to another sweep"), "{err}");
+    // Rerunning one draw gives the same metrics as in the sweep.
+    let (code, out, _) = hydroarm(&["sweep", "-s", s.to_str().unwrap(), "--draw", "4"]);
+    assert_eq!(code, 0);
+    let again: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(again, doc["results"][4]);
+}
+
+#[test]
+fn a_killed_sweep_resumes_to_the_uninterrupted_result() {
+    let dir = common::scratch("sweep-resume");
+    let text = SMALL.replace("draws = 6", "draws = 10");
+    let s = scenario(&dir, "small.toml", &text);
+    let whole = dir.join("whole.json");
+    sweep(&s, &whole, &["--threads", "2"]);
+    let out = dir.join("resumed.json");
+    let checkpoint = dir.join("resumed.json.partial");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hydroarm"))
+        .args(["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots", "--threads", "1"])
+        .env("HYDROARM_FMU_DIR", common::fmu_dir())
+        .spawn()
+        .unwrap();
+    // Kill it (SIGKILL) once three draws are in the checkpoint (header + 3 lines).
+    loop {
+        let lines = std::fs::read_to_string(&checkpoint).map(|t| t.lines().count()).unwrap_or(0);
+        if lines >= 4 {
+            break;
+        }
+        assert!(child.try_wait().unwrap().is_none(), "the sweep ended before it could be killed");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(!out.exists(), "a killed sweep writes no result");
+    // A line cut short by the kill is dropped on resume.
+    let mut f = std::fs::OpenOptions::new().append(true).open(&checkpoint).unwrap();
+    std::io::Write::write_all(&mut f, b"{\"index\": 9, \"parame").unwrap();
+    drop(f);
+    let done = std::fs::read_to_string(&checkpoint).unwrap().lines().count() - 2;
+    println!("{done} draws in the checkpoint when killed");
+    let stdout = sweep(&s, &out, &["--threads", "2"]);
+    assert!(stdout.contains(&format!("ran {} draws", 10 - done)) && stdout.contains(&format!("{done} resumed from the checkpoint")), "{stdout}");
+    assert!(std::fs::read(&out).unwrap() == std::fs::read(&whole).unwrap(), "the resumed sweep differs from the uninterrupted one");
+    assert!(!checkpoint.exists(), "the checkpoint is removed once the result is written");
+    // A checkpoint of another sweep is refused rather than mixed in.
+    std::fs::write(&checkpoint, "{\"header\": 1}\n").unwrap();
+    let (code, _, err) = hydroarm(&["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("checkpoint of another sweep"), "{err}");
+}
+
+#[test]
+fn failed_draws_are_reported_with_their_parameters_and_the_sweep_goes_on() {
+    // solver.max_steps drawn in 0..=4: the plant refuses 0 (its minimum is 1); with 1
+    // internal step per communication step its first step (from a 1 us initial step) is
+    // discarded even in 16 sub-steps; from 3 on the master's retries succeed; 2 is
+    // borderline (either, but a failure is then that discard).
+    let text = SMALL.replace("draws = 6", "draws = 12")
+        + "[[sweep.parameters]]\nname = \"max steps\"\ntargets = [\"plant.solver.max_steps\"]\nlaw = { type = \"integer_uniform\", min = 0, max = 4 }\nwhy = \"test\"\n";
+    let dir = common::scratch("sweep-failed");
+    let s = scenario(&dir, "failing.toml", &text);
+    let out = dir.join("failing.json");
+    let stdout = sweep(&s, &out, &[]);
+    let doc = json(&out);
+    let mut seen = [0usize; 3];
+    for r in doc["results"].as_array().unwrap() {
+        let n = r["parameters"]["max steps"].as_i64().unwrap();
+        let msg = r["message"].as_str().unwrap_or("");
+        match n {
+            0 => {
+                seen[0] += 1;
+                assert_eq!(r["status"], "failed", "{r}");
+                assert!(msg.contains("solver.max_steps = 0 rejected") && msg.contains("DualArmDynamics.fmu"), "{r}");
+            }
+            1 | 2 if r["status"] != "ok" || n == 1 => {
+                seen[1] += 1;
+                assert_eq!(r["status"], "failed", "{r}");
+                assert!(msg.contains(&format!("too many steps ({n})")) && msg.contains("still discarded with 16 sub-steps"), "{r}");
+                assert_eq!(r["exit_code"], 3);
+            }
+            _ => {
+                seen[2] += 1;
+                assert_eq!(r["status"], "ok", "{r}");
+                assert!(r["presets"]["conventional"]["retried_steps"].as_u64().unwrap() > 0, "{r}");
+            }
+        }
+        // Every failed draw keeps the parameters to rerun it with.
+        assert!(r["parameters"]["C_d factor"].as_f64().is_some() && r["parameters"]["friction"].as_f64().is_some());
+    }
+    println!("refused / discarded / ok: {seen:?}");
+    assert!(seen.iter().all(|&k| k > 0), "the seed must draw every case: {seen:?}");
+    assert_eq!(doc["summary"]["failed"].as_u64().unwrap() as usize, seen[0] + seen[1]);
+    assert_eq!(doc["failed"].as_array().unwrap().len(), seen[0] + seen[1]);
+    let m = &doc["summary"]["comparisons"][0]["metrics"][1];
+    assert_eq!(m["compared"].as_u64().unwrap() as usize, seen[2], "the statistics are over the ok draws");
+    assert!(stdout.contains("failed draw"), "{stdout}");
+}
+
+#[test]
+fn bad_sweep_tables_are_scenario_errors() {
+    let dir = common::scratch("sweep-bad");
+    for (from, to, expect) in [
+        ("targets = [\"plant.contact.mu\"]", "targets = [\"plant.contact.nope\"]", "contact.nope"),
+        ("min = 0.1, max = 0.5", "min = 0.5, max = 0.1", "invalid law"),
+        ("why = \"test\"\n[[sweep.parameters]]\nname = \"friction\"", "why = \"test\"\n[[sweep.parameters]]\nname = \"C_d factor\"", "the name is used twice"),
+    ] {
+        assert!(SMALL.contains(from), "{from}");
+        let s = scenario(&dir, "bad.toml", &SMALL.replacen(from, to, 1));
+        let (code, _, err) = hydroarm(&["sweep", "-s", s.to_str().unwrap(), "--no-plots", "--out", dir.join("x.json").to_str().unwrap()]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains(expect), "{err}");
+    }
+    let (code, _, err) = hydroarm(&["sweep", "-s", "table2", "--shard", "3/3"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("need 0 <= j < k"), "{err}");
+}
