@@ -271,7 +271,16 @@ impl<'a> Sweep<'a> {
         });
         match result {
             Ok(()) => json!({"index": index, "parameters": parameters, "status": "ok", "presets": presets}),
-            Err((preset, e)) => json!({"index": index, "parameters": parameters, "status": "failed", "preset": preset, "message": e.message, "exit_code": e.kind.exit_code()}),
+            Err((preset, e)) => {
+                // The FMUs by file name, so the message does not depend on where a worker keeps them.
+                let mut message = e.message.clone();
+                for f in self.fmus.by_name.values() {
+                    if let Some(name) = f.path.file_name() {
+                        message = message.replace(&f.path.display().to_string(), &name.to_string_lossy());
+                    }
+                }
+                json!({"index": index, "parameters": parameters, "status": "failed", "preset": preset, "message": message, "exit_code": e.kind.exit_code()})
+            }
         }
     }
 

@@ -8,36 +8,8 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-/// A 2 s version of the Table 2 scenario (gust from 1.3 s, so every metric has its window)
-/// with a few laws: a draw costs about 0.1 s per preset.
-const SMALL: &str = r#"extends = "table2"
-[experiment]
-stop = 2.0
-[components.plant.parameters]
-"gust.onset" = { value = 1.3, why = "test: the gust inside the short run" }
-[sweep]
-seed = 7
-draws = 6
-comparisons = ["paper protocol"]
-bootstrap = 200
-why = "test"
-[[sweep.parameters]]
-name = "C_d factor"
-targets = ["plant.arm_left.link[1].C_d", "plant.arm_left.link[2].C_d", "plant.arm_right.link[1].C_d", "plant.arm_right.link[2].C_d"]
-law = { type = "lognormal", median = 1.0, sigma = 0.3 }
-relative = true
-why = "test"
-[[sweep.parameters]]
-name = "friction"
-targets = ["plant.contact.mu"]
-law = { type = "uniform", min = 0.1, max = 0.5 }
-why = "test"
-[[sweep.parameters]]
-name = "nominal mass"
-targets = ["controller.nominal.arm_left.link[2].m"]
-law = { type = "normal", mean = 2.0, std = 0.2 }
-why = "test"
-"#;
+/// A short scenario with a few laws (see the file).
+const SMALL: &str = include_str!("sweep_small.toml");
 
 fn hydroarm(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_hydroarm")).args(args).env("HYDROARM_FMU_DIR", common::fmu_dir()).output().unwrap();
