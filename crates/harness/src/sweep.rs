@@ -293,12 +293,17 @@ impl<'a> Sweep<'a> {
             .map(|p| json!({"name": p.name, "targets": p.targets, "law": p.law, "relative": p.relative, "why": p.why}))
             .collect();
         let comparisons: Vec<Json> = self.comparisons.iter().map(|(n, c, h)| json!({"name": n, "conventional": c, "hybrid": h})).collect();
-        let fmus: BTreeMap<&String, &String> = self.fmus.by_name.iter().map(|(n, f)| (n, &f.model_description.guid)).collect();
+        let fmus: BTreeMap<&String, Json> = self
+            .fmus
+            .by_name
+            .iter()
+            .map(|(n, f)| (n, json!({"guid": f.model_description.guid, "fnv1a64": std::fs::read(&f.path).map_or(Json::Null, |b| json!(fnv1a(&b)))})))
+            .collect();
         json!({
             "format": FORMAT,
             "scenario": self.scenario.name,
             "scenario_fingerprint": fingerprint(self.scenario),
-            "fmu_guids": fmus,
+            "fmus": fmus,
             "seed": self.spec.seed,
             "draws": self.spec.draws,
             "bootstrap": self.spec.bootstrap,
@@ -384,16 +389,20 @@ pub const FORMAT: &str = "hydroarm-sweep/1";
 /// The metrics recorded per preset and draw (mean over the arms).
 pub const METRICS: [&str; 8] = ["first_contact", "settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force", "itae_position"];
 
-/// FNV-1a (64 bit) of the scenario's debug form (every value, in a fixed order): shards of
-/// different scenario files do not merge.
-fn fingerprint(s: &Scenario) -> String {
-    let text = format!("{s:?}");
+/// FNV-1a (64 bit), hex: identifies the scenario (its debug form: every value, in a fixed
+/// order) and the FMU files, so that shards and checkpoints of another scenario or another
+/// build do not merge.
+fn fnv1a(bytes: &[u8]) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in text.bytes() {
+    for &b in bytes {
         h ^= b as u64;
         h = h.wrapping_mul(0x0000_0100_0000_01b3);
     }
     format!("{h:016x}")
+}
+
+fn fingerprint(s: &Scenario) -> String {
+    fnv1a(format!("{s:?}").as_bytes())
 }
 
 /// A shard file: the header, the shard and its results.

@@ -1,0 +1,99 @@
+#!/usr/bin/env python3
+"""The README's robustness tables: a `hydroarm sweep` of a scenario's [sweep] table (500
+draws of scenarios/table2.toml by default) beside the paper's Table 2 and our nominal run.
+
+  scripts/sweep_table.py            # package the FMUs, build, sweep, print the block
+  scripts/sweep_table.py --write    # ... and replace the block between the
+                                    # <!-- sweep-<scenario>:begin/end --> markers of README.md,
+                                    # copying the figures to docs/figures/sweep_<scenario>_*.png
+  scripts/sweep_table.py --no-run   # format the last result (target/hydroarm/sweep/<scenario>.json)
+
+Options: -s/--scenario (default table2), --draws (default: the file's sweep.draws),
+--threads (default: every core). The sweep is resumable: an interrupted run continues from
+its checkpoint when the script is started again with the same arguments.
+Only the standard library is needed.
+"""
+import argparse
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+BIN = ROOT / "target" / "release" / "hydroarm"
+
+
+def pct(x):
+    return "n/a" if x is None else f"{100 * x:.1f} %"
+
+
+def block(doc, report, command):
+    h, s = doc["header"], doc["summary"]
+    lines = [f"{s['draws']} draws of `{h['scenario']}` (seed {h['seed']}, {len(h['parameters'])} drawn parameters), "
+             f"{s['ok']} ran, {s['failed']} failed; command: `{command}`.", ""]
+    nominal = {c["name"]: c for c in report["comparisons"]} if report else {}
+    for c in s["comparisons"]:
+        lines += [f"**{c['name']}** ({c['conventional']} against {c['hybrid']}):", "",
+                  "| metric | paper conv. / hybrid | paper impr. | ours, nominal run | sweep: median impr. [5 %, 95 %] | mean impr. [95 % CI] | hybrid wins |",
+                  "| --- | --- | --- | --- | --- | --- | --- |"]
+        rows = {r["metric"]: r for r in nominal.get(c["name"], {}).get("table", [])}
+        for m in c["metrics"]:
+            i = m["improvement"]
+            nom = rows.get(m["metric"], {}).get("improvement", {}).get("value")
+            med = "n/a" if i is None else f"{pct(i['median'])} [{pct(i['p5'])}, {pct(i['p95'])}]"
+            mean = "n/a" if i is None else f"{pct(i['mean'])} [{pct(i['mean_ci95'][0])}, {pct(i['mean_ci95'][1])}]"
+            wins = "n/a" if m["win_fraction"] is None else f"{pct(m['win_fraction'])} ({m['hybrid_wins']} of {m['compared']})"
+            p = m["paper"]
+            lines.append(f"| {m['name']} | {p['conventional']:g} / {p['hybrid']:g} {m['unit']} | {pct(p['improvement'])} | "
+                         f"{pct(nom)} | {med} | {mean} | {wins} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main():
+    p = argparse.ArgumentParser()
+    p.add_argument("-s", "--scenario", default="table2")
+    p.add_argument("--draws", type=int)
+    p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--write", action="store_true")
+    p.add_argument("--no-run", action="store_true")
+    a = p.parse_args()
+    name = pathlib.Path(a.scenario).stem
+    out = ROOT / "target" / "hydroarm" / "sweep" / f"{name}.json"
+    plots = ROOT / "target" / "hydroarm" / "sweep" / name
+    report = ROOT / "target" / "hydroarm" / "sweep" / f"{name}.nominal.json"
+    command = f"hydroarm sweep -s {a.scenario}" + (f" --draws {a.draws}" if a.draws else "")
+    if not a.no_run:
+        subprocess.run(["cargo", "xtask", "package"], cwd=ROOT, check=True)
+        subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "hydroarm"], cwd=ROOT, check=True)
+        if out.exists():
+            out.unlink()
+        cmd = [str(BIN), "sweep", "-s", a.scenario, "--out", str(out), "--plots", str(plots), "--threads", str(a.threads)]
+        if a.draws:
+            cmd += ["--draws", str(a.draws)]
+        subprocess.run(cmd, cwd=ROOT, check=True)
+        subprocess.run([str(BIN), "compare", "-s", a.scenario, "--json", str(report), "--out", str(plots / "nominal")],
+                       cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
+    doc = json.loads(out.read_text())
+    nominal = json.loads(report.read_text()) if report.exists() else None
+    text = block(doc, nominal, command)
+    print(text)
+    if a.write:
+        readme = ROOT / "README.md"
+        src = readme.read_text()
+        begin, end = f"<!-- sweep-{name}:begin -->", f"<!-- sweep-{name}:end -->"
+        i, j = src.find(begin), src.find(end)
+        if i < 0 or j < i:
+            sys.exit(f"README.md has no {begin} ... {end} block")
+        readme.write_text(src[:i + len(begin)] + "\n" + text + src[j:])
+        figures = ROOT / "docs" / "figures"
+        shutil.copyfile(plots / "win_fraction.png", figures / f"sweep_{name}_win_fraction.png")
+        for c in doc["summary"]["comparisons"]:
+            slug = "".join(ch if ch.isalnum() or ch == "-" else "_" for ch in c["name"])
+            shutil.copyfile(plots / slug / "improvement.png", figures / f"sweep_{name}_{slug}_improvement.png")
+        print(f"written into {readme} and {figures}")
+
+
+if __name__ == "__main__":
+    main()
