@@ -38,6 +38,7 @@ def block(doc, report, command):
                   "| metric | paper conv. / hybrid | paper impr. | ours, nominal run | sweep: median impr. [5 %, 95 %] | mean impr. [95 % CI] | hybrid wins |",
                   "| --- | --- | --- | --- | --- | --- | --- |"]
         rows = {r["metric"]: r for r in nominal.get(c["name"], {}).get("table", [])}
+        outside, against = [], []
         for m in c["metrics"]:
             i = m["improvement"]
             nom = rows.get(m["metric"], {}).get("improvement", {}).get("value")
@@ -45,9 +46,21 @@ def block(doc, report, command):
             mean = "n/a" if i is None else f"{pct(i['mean'])} [{pct(i['mean_ci95'][0])}, {pct(i['mean_ci95'][1])}]"
             wins = "n/a" if m["win_fraction"] is None else f"{pct(m['win_fraction'])} ({m['hybrid_wins']} of {m['compared']})"
             p = m["paper"]
-            lines.append(f"| {m['name']} | {p['conventional']:g} / {p['hybrid']:g} {m['unit']} | {pct(p['improvement'])} | "
+            unit = "" if m["unit"] == "1" else f" {m['unit']}"
+            lines.append(f"| {m['name']} | {p['conventional']:g} / {p['hybrid']:g}{unit} | {pct(p['improvement'])} | "
                          f"{pct(nom)} | {med} | {mean} | {wins} |")
+            if i is not None and nom is not None and not (i["p5"] <= nom <= i["p95"]):
+                outside.append(f"{m['name']} ({pct(nom)})")
+            if i is not None and (p["improvement"] > 0) != (i["median"] > 0):
+                against.append(m["name"])
         lines.append("")
+        notes = []
+        if outside:
+            notes.append("the nominal run's improvement lies outside the sweep's 5-95 % range for " + ", ".join(outside))
+        if against:
+            notes.append("the sweep's median improvement has the opposite sign of the paper's for " + ", ".join(against))
+        if notes:
+            lines += ["In this comparison " + "; ".join(notes) + ".", ""]
     return "\n".join(lines)
 
 
