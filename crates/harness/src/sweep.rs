@@ -184,6 +184,10 @@ impl<'a> Sweep<'a> {
                 let (c, v) = crate::scenario::split_signal(t).map_err(bad)?;
                 let var = fmus.get(c).map_err(|e| bad(e.message))?.variable(v).map_err(bad)?;
                 let real = matches!(var.kind, hydroarm_fmi2_schema::VariableKind::Real(_));
+                use hydroarm_fmi2_schema::{Causality, Variability};
+                if !matches!(var.causality, Causality::Parameter | Causality::Input) || var.variability == Variability::Constant {
+                    return Err(bad(format!("{t} is not a parameter or input that takes a start value")));
+                }
                 if matches!(p.law, Law::IntegerUniform { .. }) {
                     if p.relative {
                         return Err(bad("an integer law cannot be relative".into()));

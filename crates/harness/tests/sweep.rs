@@ -194,6 +194,7 @@ fn bad_sweep_tables_are_scenario_errors() {
     for (from, to, expect) in [
         ("targets = [\"plant.contact.mu\"]", "targets = [\"plant.contact.nope\"]", "contact.nope"),
         ("min = 0.1, max = 0.5", "min = 0.5, max = 0.1", "invalid law"),
+        ("targets = [\"plant.contact.mu\"]", "targets = [\"plant.arm_left.tip.F_n\"]", "plant.arm_left.tip.F_n is not a parameter or input"),
         ("why = \"test\"\n[[sweep.parameters]]\nname = \"friction\"", "why = \"test\"\n[[sweep.parameters]]\nname = \"C_d factor\"", "the name is used twice"),
     ] {
         assert!(SMALL.contains(from), "{from}");
