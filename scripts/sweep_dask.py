@@ -24,6 +24,7 @@ import argparse
 import hashlib
 import os
 import pathlib
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -47,8 +48,13 @@ def materialize(bundle):
         try:
             staging.rename(base)
         except OSError:
-            # Another task of this worker got there first; its copy has the same content.
-            subprocess.run(["rm", "-rf", str(staging)], check=False)
+            if not done.exists():
+                # An incomplete copy left by a worker that died while writing it.
+                shutil.rmtree(base, ignore_errors=True)
+                staging.rename(base)
+            else:
+                # Another task of this worker got there first; its copy has the same content.
+                shutil.rmtree(staging, ignore_errors=True)
     return base
 
 
@@ -69,7 +75,7 @@ def run_shard(bundle, j, k, threads, draws, seed):
     if r.returncode != 0:
         raise RuntimeError(f"shard {j}/{k} on {os.uname().nodename}: exit {r.returncode}\n{r.stderr}")
     text = out.read_text()
-    subprocess.run(["rm", "-rf", str(work)], check=False)
+    shutil.rmtree(work, ignore_errors=True)
     return {"shard": j, "text": text, "seconds": time.perf_counter() - t0, "host": os.uname().nodename}
 
 
@@ -112,8 +118,10 @@ def main(argv=None):
         cores = sum(w["nthreads"] for w in client.scheduler_info()["workers"].values())
         k = args.shards or 2 * cores
         t1 = time.perf_counter()
-        bundle = client.scatter(bundle_of(args), broadcast=True)
-        futures = [client.submit(run_shard, bundle, j, k, args.threads, args.draws, args.seed, key=f"hydroarm-shard-{j}-of-{k}", pure=False)
+        files = bundle_of(args)
+        bundle = client.scatter(files, broadcast=True)
+        run = f"hydroarm-{files['digest'][:12]}-{os.getpid()}-{time.time_ns()}"
+        futures = [client.submit(run_shard, bundle, j, k, args.threads, args.draws, args.seed, key=f"{run}-shard-{j}-of-{k}", pure=False)
                    for j in range(k)]
         work = pathlib.Path(args.work)
         work.mkdir(parents=True, exist_ok=True)
