@@ -79,6 +79,7 @@ pub fn run(library: &Path, md: &ModelDescription) -> Report {
     logging(api, guid, md, &mut report);
     unsupported_functions(api, guid, &mut report);
     fmu_states(api, guid, &mut report);
+    overwritten_state(api, md, &mut report);
     declared_dependencies(api, md, &mut report);
     default_tolerance(md, &mut report);
     report
@@ -552,6 +553,34 @@ fn unsupported_functions(api: &Api, guid: &str, report: &mut Report) {
     expect_error(report, "GetRealStatus of a non-Real kind", &inst, unsafe { (api.fmi2GetRealStatus)(c, fmi2Terminated, x.as_mut_ptr()) });
     let status = unsafe { (api.fmi2GetBooleanStatus)(c, fmi2Terminated, &mut i) };
     report.expect("GetBooleanStatus(fmi2Terminated) is fmi2OK and false", status == fmi2OK && i == fmi2False, || format!("{status} {i}"));
+}
+
+/// `fmi2GetFMUstate` into an existing state overwrites it (standard 2.1.8), as a master does
+/// that saves a state at every communication point: restoring it then continues from the
+/// second save, bit for bit, and the pointer stays the same.
+fn overwritten_state(api: &Api, md: &ModelDescription, report: &mut Report) {
+    let outputs: Vec<u32> =
+        md.model_variables.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).map(|(i, _)| i as u32 + 1).collect();
+    let inst = Instance::new(api, "overwritten", &md.guid, None, false).unwrap();
+    inst.initialize(0.0, None).unwrap();
+    let mut state = None;
+    let steps = |from: usize, to: usize| (from..to).try_for_each(|k| inst.do_step(k as f64 * 1e-3, 1e-3).map(drop));
+    let saved = steps(0, 10).and_then(|()| inst.save_fmu_state(&mut state)).and_then(|()| steps(10, 20));
+    let first = state.as_ref().map(|s| s.as_raw());
+    let overwritten = saved.and_then(|()| inst.save_fmu_state(&mut state)).and_then(|()| steps(20, 30));
+    let reference = read_all(&inst, md, &outputs);
+    let same_pointer = first.is_some() && state.as_ref().map(|s| s.as_raw()) == first;
+    let replayed = overwritten
+        .and_then(|()| inst.set_fmu_state(state.as_ref().unwrap()).map(drop))
+        .and_then(|()| steps(20, 30))
+        .map(|()| read_all(&inst, md, &outputs));
+    let identical = replayed.as_ref().is_ok_and(|r| r.iter().zip(&reference).all(|(a, b)| a.to_bits() == b.to_bits()));
+    report.expect("GetFMUstate into an existing state overwrites it in place; restoring continues from the second save bit for bit", same_pointer && identical, || {
+        format!("same pointer {same_pointer}, replay {:?}", replayed.map(|r| r.iter().zip(&reference).filter(|(a, b)| a.to_bits() != b.to_bits()).count()))
+    });
+    if let Some(s) = state {
+        let _ = inst.free_fmu_state(s);
+    }
 }
 
 fn fmu_states(api: &Api, guid: &str, report: &mut Report) {

@@ -73,14 +73,20 @@ fn registry<T>(m: &'static Mutex<T>) -> std::sync::MutexGuard<'static, T> {
 }
 
 /// A saved FMU state (`fmi2FMUstate` points at one of these).
-#[derive(Clone)]
+///
+/// The model is kept as the bytes of [`FmuModel::save_state`], not as a clone: a master
+/// that saves a state at every communication point (to retry a discarded step) passes the
+/// same `fmi2FMUstate` back each time, and overwriting it then reuses every buffer instead
+/// of deep-copying the model. `fmi2SetFMUstate` rebuilds the model with
+/// [`FmuModel::load_state`], the path `fmi2DeSerializeFMUstate` has always taken.
 pub struct Snapshot<M> {
     phase: Phase,
     time: f64,
     experiment: Experiment,
     values: ValueStore,
-    model: Option<M>,
+    model_state: Option<Vec<u8>>,
     parameters_dirty: bool,
+    model: std::marker::PhantomData<fn() -> M>,
 }
 
 /// The data behind an `fmi2Component`.
@@ -213,25 +219,56 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn snapshot(&self) -> Snapshot<M> {
-        Snapshot {
-            phase: self.phase,
-            time: self.time,
-            experiment: self.experiment.clone(),
-            values: self.values.clone(),
-            model: self.model.clone(),
-            parameters_dirty: self.parameters_dirty,
-        }
+    /// Writes the current state into `s`, reusing its buffers.
+    fn snapshot_into(&self, s: &mut Snapshot<M>) {
+        s.phase = self.phase;
+        s.time = self.time;
+        s.experiment.clone_from(&self.experiment);
+        s.values.clone_from(&self.values);
+        s.parameters_dirty = self.parameters_dirty;
+        s.model_state = match (&self.model, s.model_state.take()) {
+            (None, _) => None,
+            (Some(m), buffer) => {
+                let mut w = StateWriter { bytes: buffer.unwrap_or_default() };
+                w.bytes.clear();
+                m.save_state(&mut w);
+                Some(w.bytes)
+            }
+        };
     }
 
-    fn restore(&mut self, s: &Snapshot<M>) {
+    fn snapshot(&self) -> Snapshot<M> {
+        let mut s = Snapshot {
+            phase: self.phase,
+            time: self.time,
+            experiment: Experiment::default(),
+            values: ValueStore::default(),
+            model_state: None,
+            parameters_dirty: self.parameters_dirty,
+            model: std::marker::PhantomData,
+        };
+        self.snapshot_into(&mut s);
+        s
+    }
+
+    /// Returns to `s`; if the model cannot be rebuilt from it, nothing changes.
+    fn restore(&mut self, s: &Snapshot<M>) -> Result<()> {
+        let model = match &s.model_state {
+            None => None,
+            Some(bytes) => {
+                let mut r = StateReader::new(bytes);
+                let m = M::load_state(&s.values, &s.experiment, &mut r).and_then(|m| r.finish().map(|()| m));
+                Some(m.map_err(|e| Failure { status: fmi2Error, message: format!("fmi2SetFMUstate: {e}") })?)
+            }
+        };
         self.phase = s.phase;
         self.time = s.time;
-        self.experiment = s.experiment.clone();
-        self.values = s.values.clone();
-        self.model = s.model.clone();
+        self.experiment.clone_from(&s.experiment);
+        self.values.clone_from(&s.values);
+        self.model = model;
         self.parameters_dirty = s.parameters_dirty;
         self.outputs_current = false;
+        Ok(())
     }
 }
 
@@ -932,8 +969,12 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
             return error("fmi2GetFMUstate: FMUstate is NULL");
         }
         inst.log_call(|| "fmi2GetFMUstate()".into());
-        let snap = inst.snapshot();
-        store_snapshot(&mut *state, c as usize, snap)?;
+        if (*state).is_null() {
+            store_snapshot(&mut *state, c as usize, inst.snapshot())?;
+        } else {
+            let existing = state_address::<M>("fmi2GetFMUstate", c as usize, *state)?;
+            inst.snapshot_into(&mut *existing);
+        }
         Ok(fmi2OK)
     })
 }
@@ -942,7 +983,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
     with_instance::<M>(c, "fmi2SetFMUstate", allowed::FMU_STATE, |inst| {
         inst.log_call(|| "fmi2SetFMUstate()".into());
         let snap = state_address::<M>("fmi2SetFMUstate", c as usize, state)?;
-        inst.restore(&*snap);
+        inst.restore(&*snap)?;
         Ok(fmi2OK)
     })
 }
@@ -979,11 +1020,9 @@ fn serialize_snapshot<M: FmuModel>(s: &Snapshot<M>) -> Vec<u8> {
     s.values.booleans.iter().for_each(|&x| w.bool(x));
     w.u64(s.values.strings.len() as u64);
     s.values.strings.iter().for_each(|x| w.str(x));
-    w.bool(s.model.is_some());
-    if let Some(m) = &s.model {
-        let mut mw = StateWriter::default();
-        m.save_state(&mut mw);
-        w.bytes(&mw.bytes);
+    w.bool(s.model_state.is_some());
+    if let Some(bytes) = &s.model_state {
+        w.bytes(bytes);
     }
     snapshot::frame(&M::interface().guid, &w.bytes)
 }
@@ -1017,19 +1056,21 @@ fn deserialize_snapshot<M: FmuModel>(resource_dir: Option<PathBuf>, bytes: &[u8]
     for x in values.strings.iter_mut() {
         *x = r.str()?.to_string();
     }
-    let model = if r.bool()? {
-        let mut mr = StateReader::new(r.bytes()?);
-        let m = M::load_state(&values, &experiment, &mut mr)?;
+    let model_state = if r.bool()? {
+        let bytes = r.bytes()?;
+        // Checked now, so that a state that deserializes is one fmi2SetFMUstate can restore.
+        let mut mr = StateReader::new(bytes);
+        M::load_state(&values, &experiment, &mut mr)?;
         mr.finish()?;
-        Some(m)
+        Some(bytes.to_vec())
     } else {
         None
     };
     r.finish()?;
-    if model.is_none() && !matches!(phase, Instantiated | InitializationMode) {
+    if model_state.is_none() && !matches!(phase, Instantiated | InitializationMode) {
         return Err(StateError(format!("a state in phase {phase:?} must carry the model state")));
     }
-    Ok(Snapshot { phase, time, experiment, values, model, parameters_dirty })
+    Ok(Snapshot { phase, time, experiment, values, model_state, parameters_dirty, model: std::marker::PhantomData })
 }
 
 pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {

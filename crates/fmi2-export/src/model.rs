@@ -7,7 +7,7 @@ use crate::variables::ValueStore;
 use std::path::PathBuf;
 
 /// Facts of the experiment known when a model is initialized.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Debug, Default, PartialEq)]
 pub struct Experiment {
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -15,6 +15,20 @@ pub struct Experiment {
     pub tolerance: Option<f64>,
     /// Local path of the unzipped `resources/` folder, if the master gave one.
     pub resource_dir: Option<PathBuf>,
+}
+
+impl Clone for Experiment {
+    fn clone(&self) -> Self {
+        Experiment { start_time: self.start_time, stop_time: self.stop_time, tolerance: self.tolerance, resource_dir: self.resource_dir.clone() }
+    }
+
+    /// Reuses the path buffer of `self`.
+    fn clone_from(&mut self, source: &Self) {
+        self.start_time = source.start_time;
+        self.stop_time = source.stop_time;
+        self.tolerance = source.tolerance;
+        self.resource_dir.clone_from(&source.resource_dir);
+    }
 }
 
 /// Why a communication step did not complete.

@@ -101,12 +101,26 @@ impl VariableSpec {
 }
 
 /// The current values of all variables, one array per base type, indexed by `slot`.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Debug, Default, PartialEq)]
 pub struct ValueStore {
     pub reals: Vec<f64>,
     pub integers: Vec<i32>,
     pub booleans: Vec<bool>,
     pub strings: Vec<String>,
+}
+
+impl Clone for ValueStore {
+    fn clone(&self) -> Self {
+        ValueStore { reals: self.reals.clone(), integers: self.integers.clone(), booleans: self.booleans.clone(), strings: self.strings.clone() }
+    }
+
+    /// Reuses the buffers of `self` (FMU states overwritten at every communication point).
+    fn clone_from(&mut self, source: &Self) {
+        self.reals.clone_from(&source.reals);
+        self.integers.clone_from(&source.integers);
+        self.booleans.clone_from(&source.booleans);
+        self.strings.clone_from(&source.strings);
+    }
 }
 
 /// A typed handle to a Real variable's slot, for fast access from model code.
