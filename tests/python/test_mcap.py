@@ -184,6 +184,85 @@ def test_scene_tip_is_the_plant_tip(produced):
     assert worst < 1e-12
 
 
+def scene_update_from_json(obj):
+    """The official `foxglove.SceneUpdate` (Foxglove's own message definition, from the
+    `foxglove-schemas-protobuf` package) built field by field from one of our JSON messages.
+    Foxglove's JSON encoding uses the definition's field names, `{sec, nsec}` objects for
+    times and durations and integers for enums: an unknown key, a wrong type or a badly
+    formed time raises, naming the path."""
+    from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
+
+    def fill(msg, value, path):
+        assert isinstance(value, dict), f"{path}: expected an object, got {value!r}"
+        full = msg.DESCRIPTOR.full_name
+        if full in ("google.protobuf.Timestamp", "google.protobuf.Duration"):
+            assert set(value) == {"sec", "nsec"}, f"{path}: a time is {{sec, nsec}}, got {sorted(value)}"
+            assert all(isinstance(value[k], int) and not isinstance(value[k], bool) for k in value), f"{path}: {value}"
+            assert 0 <= value["nsec"] <= 999_999_999 and (full == "google.protobuf.Duration" or value["sec"] >= 0), f"{path}: {value}"
+            msg.seconds, msg.nanos = value["sec"], value["nsec"]
+            return
+        for key, v in value.items():
+            fd = msg.DESCRIPTOR.fields_by_name.get(key)
+            assert fd is not None, f"{path}.{key}: not a field of {full}"
+            repeated = fd.is_repeated
+            items = v if repeated else [v]
+            if repeated:
+                assert isinstance(v, list), f"{path}.{key}: expected a list"
+            for i, item in enumerate(items):
+                where = f"{path}.{key}[{i}]" if repeated else f"{path}.{key}"
+                if fd.message_type is not None:
+                    target = getattr(msg, key).add() if repeated else getattr(msg, key)
+                    fill(target, item, where)
+                elif fd.enum_type is not None:
+                    assert isinstance(item, int) and item in fd.enum_type.values_by_number, f"{where}: {item!r} is no {fd.enum_type.full_name}"
+                    getattr(msg, key).append(item) if repeated else setattr(msg, key, item)
+                else:
+                    if fd.type in (fd.TYPE_DOUBLE, fd.TYPE_FLOAT):
+                        assert isinstance(item, (int, float)) and not isinstance(item, bool), f"{where}: {item!r} is not a number"
+                        item = float(item)
+                    getattr(msg, key).append(item) if repeated else setattr(msg, key, item)
+
+    out = SceneUpdate()
+    fill(out, obj, "SceneUpdate")
+    return out
+
+
+def test_scene_messages_are_foxglove_scene_updates(produced):
+    """Every scene message converts into Foxglove's own SceneUpdate definition with nothing
+    left over, and what Foxglove would draw is what we meant: a world frame, visible colours,
+    positive sizes, unit quaternions."""
+    path, _, _ = produced
+    _, msgs = read(path)
+    counted = 0
+    for topic in ("/conventional/scene", "/hybrid/scene"):
+        for _, _, upd in msgs[topic]:
+            m = scene_update_from_json(upd)
+            for e in m.entities:
+                assert e.frame_id == "world" and e.id
+                prims = list(e.cubes) + list(e.cylinders) + list(e.spheres)
+                assert prims, e.id
+                for p in prims:
+                    q = p.pose.orientation
+                    assert abs(q.x ** 2 + q.y ** 2 + q.z ** 2 + q.w ** 2 - 1.0) < 1e-12, e.id
+                    assert min(p.size.x, p.size.y, p.size.z) > 0.0 and p.color.a > 0.0, e.id
+            counted += len(m.entities)
+    print(f"{counted} scene entities checked against foxglove.SceneUpdate")
+    assert counted == 2 * 501 * 4
+
+
+def test_foxglove_definition_catches_a_wrong_field():
+    """The conversion above refuses what Foxglove would not read."""
+    good = {"entities": [{"id": "a", "frame_id": "world", "timestamp": {"sec": 1, "nsec": 5},
+                          "cubes": [{"size": {"x": 1.0, "y": 1.0, "z": 1.0}}]}]}
+    assert scene_update_from_json(good).entities[0].timestamp.nanos == 5
+    for bad in ({"entities": [{"id": "a", "frame": "world"}]},
+                {"entities": [{"id": "a", "timestamp": {"secs": 1, "nsec": 0}}]},
+                {"entities": [{"cubes": [{"size": {"x": "1"}}]}]},
+                {"deletions": [{"type": 7}]}):
+        with pytest.raises(AssertionError):
+            scene_update_from_json(bad)
+
+
 def test_figures_are_pngs_of_their_size(produced):
     _, _, figures = produced
     want = {"contact_state.png": (1200, 500), "normal_force.png": (1200, 500), "tip_position.png": (1200, 800),
