@@ -383,6 +383,12 @@ impl<'a> Instance<'a> {
         let s = unsafe { (self.api.fmi2GetInteger)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetInteger", s).map(|_| out)
     }
+    /// `fmi2GetInteger` into `out` (one value per reference), without allocating.
+    pub fn get_integer_into(&self, vrs: &[fmi2ValueReference], out: &mut [i32]) -> Result<fmi2Status, CallError> {
+        assert_eq!(vrs.len(), out.len());
+        let s = unsafe { (self.api.fmi2GetInteger)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetInteger", s)
+    }
     pub fn set_integer(&self, vrs: &[fmi2ValueReference], values: &[i32]) -> Result<fmi2Status, CallError> {
         assert_eq!(vrs.len(), values.len());
         let s = unsafe { (self.api.fmi2SetInteger)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
@@ -392,6 +398,18 @@ impl<'a> Instance<'a> {
         let mut out = vec![0; vrs.len()];
         let s = unsafe { (self.api.fmi2GetBoolean)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
         self.check("fmi2GetBoolean", s).map(|_| out.into_iter().map(|b| b != fmi2False).collect())
+    }
+    /// `fmi2GetBoolean` into `out` as the FMU's `fmi2Boolean` integers, without allocating.
+    pub fn get_boolean_into(&self, vrs: &[fmi2ValueReference], out: &mut [fmi2Boolean]) -> Result<fmi2Status, CallError> {
+        assert_eq!(vrs.len(), out.len());
+        let s = unsafe { (self.api.fmi2GetBoolean)(self.component, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) };
+        self.check("fmi2GetBoolean", s)
+    }
+    /// `fmi2SetBoolean` of `fmi2Boolean` integers, without allocating.
+    pub fn set_boolean_raw(&self, vrs: &[fmi2ValueReference], values: &[fmi2Boolean]) -> Result<fmi2Status, CallError> {
+        assert_eq!(vrs.len(), values.len());
+        let s = unsafe { (self.api.fmi2SetBoolean)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr()) };
+        self.check("fmi2SetBoolean", s)
     }
     pub fn set_boolean(&self, vrs: &[fmi2ValueReference], values: &[bool]) -> Result<fmi2Status, CallError> {
         let v: Vec<fmi2Boolean> = values.iter().map(|&b| b as fmi2Boolean).collect();

@@ -11,7 +11,7 @@
 
 use crate::error::HarnessError;
 use crate::scenario::{split_signal, Algorithm, ParamValue, Scenario};
-use hydroarm_fmi2_abi::{fmi2Discard, fmi2ValueReference};
+use hydroarm_fmi2_abi::{fmi2Boolean, fmi2Discard, fmi2False, fmi2ValueReference};
 use hydroarm_fmi2_import::{CallError, Fmu, FmuState, Instance, LogRecord};
 use hydroarm_fmi2_schema::{Causality, VariableKind};
 use hydroarm_trace::{Signal, Trace};
@@ -58,7 +58,8 @@ struct Node<'f> {
     fmu: &'f Fmu,
     real: Port<f64>,
     int: Port<i32>,
-    boolean: Port<bool>,
+    /// `fmi2Boolean` values as the FMUs exchange them (no conversion per step).
+    boolean: Port<fmi2Boolean>,
 }
 
 /// A step an FMU discarded and the master retried.
@@ -169,7 +170,7 @@ impl<'f> Plan<'f> {
             Kind::Boolean => {
                 nodes[to].boolean.in_vrs.push(vr);
                 nodes[to].boolean.in_from.push(from);
-                nodes[to].boolean.in_values.push(false);
+                nodes[to].boolean.in_values.push(fmi2False);
             }
         };
         fn add_output(nodes: &mut [Node], out_index: &mut BTreeMap<(usize, String), (Kind, usize)>, c: usize, name: &str, vr: fmi2ValueReference, kind: Kind) -> usize {
@@ -190,7 +191,7 @@ impl<'f> Plan<'f> {
                 }
                 Kind::Boolean => {
                     n.boolean.out_vrs.push(vr);
-                    n.boolean.out.push(false);
+                    n.boolean.out.push(fmi2False);
                     n.boolean.out.len() - 1
                 }
             };
@@ -539,7 +540,7 @@ impl<'f> Plan<'f> {
             inst.set_integer(&n.int.in_vrs, &n.int.in_values)?;
         }
         if !n.boolean.in_vrs.is_empty() {
-            inst.set_boolean(&n.boolean.in_vrs, &n.boolean.in_values)?;
+            inst.set_boolean_raw(&n.boolean.in_vrs, &n.boolean.in_values)?;
         }
         Ok(())
     }
@@ -561,10 +562,10 @@ impl<'f> Plan<'f> {
             inst.get_real_into(&n.real.out_vrs, &mut n.real.out)?;
         }
         if !n.int.out_vrs.is_empty() {
-            n.int.out = inst.get_integer(&n.int.out_vrs)?;
+            inst.get_integer_into(&n.int.out_vrs, &mut n.int.out)?;
         }
         if !n.boolean.out_vrs.is_empty() {
-            n.boolean.out = inst.get_boolean(&n.boolean.out_vrs)?;
+            inst.get_boolean_into(&n.boolean.out_vrs, &mut n.boolean.out)?;
         }
         Ok(())
     }
@@ -576,7 +577,7 @@ impl<'f> Plan<'f> {
             row.push(match kind {
                 Kind::Real => n.real.out[*i],
                 Kind::Integer => n.int.out[*i] as f64,
-                Kind::Boolean => n.boolean.out[*i] as u8 as f64,
+                Kind::Boolean => (n.boolean.out[*i] != fmi2False) as u8 as f64,
             });
         }
         for (_, s) in &self.source_signals {
