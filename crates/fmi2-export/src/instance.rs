@@ -783,13 +783,15 @@ unsafe fn get_values<M: FmuModel, T: Access>(
         let vrs = slice(T::GET, "vr", vr, n)?;
         let out = slice_mut(T::GET, "value", value, n)?;
         inst.log_call(|| format!("{}(vr={vrs:?})", T::GET));
-        let slots = vrs
-            .iter()
-            .map(|&r| inst.variable(T::GET, r, T::TYPE).map(|v| v.slot))
-            .collect::<Result<Vec<_>>>()?;
+        for &r in vrs {
+            inst.variable(T::GET, r, T::TYPE)?;
+        }
         inst.refresh_outputs()?;
-        for (o, s) in out.iter_mut().zip(slots) {
-            *o = T::read(&inst.values, s);
+        let table = &Instance::<M>::iface().table;
+        for (o, &r) in out.iter_mut().zip(vrs) {
+            // Every reference was validated above.
+            let slot = table.get(r).map_or(0, |v| v.slot);
+            *o = T::read(&inst.values, slot);
         }
         Ok(fmi2OK)
     })
@@ -829,19 +831,23 @@ fn set_checked<M: FmuModel>(
     check: &dyn Fn(usize, &VariableSpec) -> std::result::Result<(), String>,
     write: &mut dyn FnMut(&mut ValueStore, usize, usize),
 ) -> Result<fmi2Status> {
-    let mut targets = Vec::with_capacity(vrs.len());
+    let mut parameter_changed = false;
     for (k, &r) in vrs.iter().enumerate() {
         let v = inst.variable(function, r, ty)?;
         inst.check_settable(function, r, v)?;
         check(k, v).map_err(|m| Failure { status: fmi2Error, message: format!("{function}: {} (vr {r}): {m}", v.name) })?;
-        targets.push((k, v));
-    }
-    let before = inst.values.clone();
-    inst.outputs_current = false;
-    let mut parameter_changed = false;
-    for &(k, v) in &targets {
-        write(&mut inst.values, k, v.slot);
         parameter_changed |= v.causality != hydroarm_fmi2_schema::Causality::Input;
+    }
+    // Only a tunable parameter change during simulation can be rejected after writing; only
+    // then is the store copied (inputs, set every step, cost no copy).
+    let model_decides = parameter_changed && !matches!(inst.phase, Instantiated | InitializationMode) && inst.model.is_some();
+    let before = if model_decides { Some(inst.values.clone()) } else { None };
+    inst.outputs_current = false;
+    let table = &Instance::<M>::iface().table;
+    for (k, &r) in vrs.iter().enumerate() {
+        // Every reference was validated above.
+        let slot = table.get(r).map_or(0, |v| v.slot);
+        write(&mut inst.values, k, slot);
     }
     if parameter_changed {
         match inst.phase {
@@ -849,7 +855,9 @@ fn set_checked<M: FmuModel>(
             _ => {
                 if let Some(model) = inst.model.as_mut() {
                     if let Err(e) = model.parameters_changed(&inst.values) {
-                        inst.values = before;
+                        if let Some(before) = before {
+                            inst.values = before;
+                        }
                         return error(format!("{function}: rejected parameter change: {e}"));
                     }
                 }

@@ -22,7 +22,7 @@ fn vr(name: &str) -> u32 {
 }
 
 #[test]
-fn do_step_allocates_nothing_after_initialization() {
+fn a_coupled_step_allocates_nothing_after_initialization() {
     let api = api();
     let inst = Instance::new(&api, "no_alloc", &Model::interface().guid, None, false).unwrap();
     inst.initialize(0.0, None).unwrap();
@@ -31,6 +31,16 @@ fn do_step_allocates_nothing_after_initialization() {
     let contact = [vr("arm_left.tip.contact"), vr("arm_right.tip.contact")];
     let onset = inst.get_real(&[vr("gust.onset")]).unwrap()[0];
     let speed = inst.get_real(&[vr("gust.speed")]).unwrap()[0];
+    let outputs: Vec<u32> = Model::interface()
+        .table
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == hydroarm_fmi2_schema::Causality::Output && v.ty.base_type() == hydroarm_fmi2_export::variables::BaseType::Real)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let mut values = vec![0.0; outputs.len()];
+    let mut exchange = 0;
     let h = 1e-3;
     let (mut steps, mut contact_steps, mut gust_steps) = (0u64, 0u64, 0u64);
     let mut allocating_steps = vec![];
@@ -38,14 +48,15 @@ fn do_step_allocates_nothing_after_initialization() {
     assert_eq!(count_allocations(|| Vec::<u8>::with_capacity(8)).1, 1, "the counting allocator counts");
     for k in 0..4500u64 {
         let w = 0.05 * (k as f64 * 0.01).sin();
-        inst.set_real(&tau, &[0.5 + w, 0.5 - w, -0.5 - w, -0.5 + w]).unwrap();
-        inst.set_real(&push, &[if k >= 300 { -20.0 } else { 0.0 }; 2]).unwrap();
+        exchange += count_allocations(|| inst.set_real(&tau, &[0.5 + w, 0.5 - w, -0.5 - w, -0.5 + w]).unwrap()).1;
+        exchange += count_allocations(|| inst.set_real(&push, &[if k >= 300 { -20.0 } else { 0.0 }; 2]).unwrap()).1;
         let (status, n) = count_allocations(|| unsafe { (api.fmi2DoStep)(inst.component, k as f64 * h, h, 1) });
         assert_eq!(status, 0, "fmi2DoStep at step {k}");
         total += n;
         if n > 0 && allocating_steps.len() < 10 {
             allocating_steps.push((k, n));
         }
+        exchange += count_allocations(|| inst.get_real_into(&outputs, &mut values).unwrap()).1;
         steps += 1;
         if inst.get_boolean(&contact).unwrap().iter().all(|&c| c) {
             contact_steps += 1;
@@ -56,5 +67,7 @@ fn do_step_allocates_nothing_after_initialization() {
     }
     println!("{steps} steps ({contact_steps} with both tips in contact, {gust_steps} in the gust): {total} heap allocations inside fmi2DoStep; first allocating steps (step, count): {allocating_steps:?}");
     assert!(contact_steps > 1000 && gust_steps > 1000, "the run must cover contact and the gust");
+    println!("fmi2SetReal of the inputs and fmi2GetReal of all {} Real outputs: {exchange} heap allocations", outputs.len());
     assert_eq!(total, 0, "fmi2DoStep allocated");
+    assert_eq!(exchange, 0, "fmi2SetReal or fmi2GetReal allocated");
 }

@@ -23,7 +23,7 @@ fn vr(name: &str) -> u32 {
 }
 
 #[test]
-fn do_step_allocates_nothing_after_initialization() {
+fn a_coupled_step_allocates_nothing_after_initialization() {
     let api = api();
     let inst = Instance::new(&api, "no_alloc", &Model::interface().guid, None, false).unwrap();
     inst.setup_experiment(None, 0.0, None).unwrap();
@@ -40,6 +40,16 @@ fn do_step_allocates_nothing_after_initialization() {
     let qr = posture_at_gap(&ArmModel::default_right(), false, &surface, -0.002).unwrap();
     let angles = [vr("arm_left.q[1]"), vr("arm_left.q[2]"), vr("arm_right.q[1]"), vr("arm_right.q[2]")];
     inst.set_real(&angles, &[ql[0], ql[1], qr[0], qr[1]]).unwrap();
+    let outputs: Vec<u32> = Model::interface()
+        .table
+        .vars
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == hydroarm_fmi2_schema::Causality::Output && v.ty.base_type() == hydroarm_fmi2_export::variables::BaseType::Real)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let mut values = vec![0.0; outputs.len()];
+    let mut exchange = 0;
     let h = 1e-3;
     let (mut steps, mut contact_steps) = (0u64, 0u64);
     let mut allocating_steps = vec![];
@@ -49,14 +59,15 @@ fn do_step_allocates_nothing_after_initialization() {
         let w = 0.05 * (k as f64 * 0.01).sin();
         // no force for the first 0.3 s, then the tips press with about 10 N
         let f = if k < 300 { 0.0 } else { 10.0 + w };
-        inst.set_real(&forces, &[f, f + 0.5, -2.8 * f / 10.0, -3.1 * f / 10.0]).unwrap();
-        inst.set_real(&rates, &[0.05 + w, -0.1, -0.05, 0.1 - w, 0.3]).unwrap();
+        exchange += count_allocations(|| inst.set_real(&forces, &[f, f + 0.5, -2.8 * f / 10.0, -3.1 * f / 10.0]).unwrap()).1;
+        exchange += count_allocations(|| inst.set_real(&rates, &[0.05 + w, -0.1, -0.05, 0.1 - w, 0.3]).unwrap()).1;
         let (status, n) = count_allocations(|| unsafe { (api.fmi2DoStep)(inst.component, k as f64 * h, h, 1) });
         assert_eq!(status, 0, "fmi2DoStep at step {k}");
         total += n;
         if n > 0 && allocating_steps.len() < 10 {
             allocating_steps.push((k, n));
         }
+        exchange += count_allocations(|| inst.get_real_into(&outputs, &mut values).unwrap()).1;
         steps += 1;
         if inst.get_boolean(&contact).unwrap().iter().all(|&c| c) {
             contact_steps += 1;
@@ -64,5 +75,7 @@ fn do_step_allocates_nothing_after_initialization() {
     }
     println!("{steps} steps ({contact_steps} with both arms in contact): {total} heap allocations inside fmi2DoStep; first allocating steps (step, count): {allocating_steps:?}");
     assert!(contact_steps > 1000, "the run must reach the contact phase");
+    println!("fmi2SetReal of the inputs and fmi2GetReal of all {} Real outputs: {exchange} heap allocations", outputs.len());
     assert_eq!(total, 0, "fmi2DoStep allocated");
+    assert_eq!(exchange, 0, "fmi2SetReal or fmi2GetReal allocated");
 }
