@@ -4,8 +4,11 @@
 # again, back to back, then prints every median and its ratio to MuJoCo's time per 1 ms step
 # measured around it (mean of the two runs). Absolute times drift with the machine's load;
 # the ratios are what the README reports.
+# The group "harness" (the hydroarm binary on the packaged FMUs) also times the same closed
+# loop driven by fmpy's FMU2Slave (tests/python/bench_fmpy_loop.py, five runs) right after
+# it and prints the ratio of the medians.
 # Usage: scripts/bench.sh [group...]   groups: dual-arm controller coupled plant control ode
-#                                      passive (default: all)
+#                                      passive harness (default: all)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -24,10 +27,15 @@ declare -A target=(
     [control]="-p hydroarm-control --bench sample"
     [ode]="-p hydroarm-ode --bench dopri5"
     [passive]="-p passive-foundation-fmu --bench do_step"
+    [harness]="-p hydroarm --bench coupled"
 )
 groups=("$@")
-[ ${#groups[@]} -eq 0 ] && groups=(dual-arm controller coupled plant control ode passive)
+[ ${#groups[@]} -eq 0 ] && groups=(dual-arm controller coupled plant control ode passive harness)
 cargo bench --workspace --no-run >&2
+if [[ " ${groups[*]} " == *" harness "* ]]; then
+    cargo xtask package >&2
+    cargo build --release -p hydroarm >&2
+fi
 out="target/bench"
 mkdir -p "$out"
 : > "$out/runs.tsv"
@@ -37,6 +45,10 @@ for g in "${groups[@]}"; do
     started="$(date +%s.%N)"
     # shellcheck disable=SC2086
     cargo bench ${target[$g]} >&2
+    if [ "$g" = harness ]; then
+        target/release/hydroarm run -p hybrid --starts-json "$out/starts.json" >/dev/null
+        for _ in 1 2 3 4 5; do "$py" tests/python/bench_fmpy_loop.py "$out/starts.json"; done > "$out/fmpy.txt"
+    fi
     after="$("$py" benches/mujoco/mujoco_dualarm.py)"
     printf '%s\t%s\t%s\t%s\n' "$g" "$started" "$before" "$after" >> "$out/runs.tsv"
 done
@@ -50,6 +62,8 @@ print(f"MuJoCo {version}, comparable model (benches/mujoco), RK4 at 1 ms, measur
 print("| benchmark | median | MuJoCo step around it | ratio |")
 print("| --- | --- | --- | --- |")
 for i, (group, started, before, after) in enumerate(runs):
+    if group == "harness":
+        continue  # whole runs, compared with fmpy below
     end = float(runs[i + 1][1]) if i + 1 < len(runs) else float("inf")
     ref = 0.5 * (us(before) + us(after))
     for est in estimates:
@@ -58,4 +72,12 @@ for i, (group, started, before, after) in enumerate(runs):
         title = json.loads((est.parent / "benchmark.json").read_text())["title"]
         median = json.loads(est.read_text())["median"]["point_estimate"] / 1e3
         print(f"| {title} | {median:.2f} us | {ref:.2f} us ({us(before):.1f} / {us(after):.1f}) | {median / ref:.3f} |")
+fmpy = pathlib.Path("target/bench/fmpy.txt")
+harness = [e for e in estimates if json.loads((e.parent / "benchmark.json").read_text())["title"] == "harness/run/hybrid_5s"]
+if any(g == "harness" for g, *_ in runs) and fmpy.exists() and harness:
+    walls = sorted(float(re.search(r"steps in ([0-9.]+) s", line).group(1)) for line in fmpy.read_text().splitlines())
+    fm = walls[len(walls) // 2] * 1e3
+    hm = json.loads(harness[0].read_text())["median"]["point_estimate"] / 1e6
+    print(f"\nthe same 5 s closed loop (5000 coupled steps): fmpy FMU2Slave median of {len(walls)} runs {fm:.1f} ms, "
+          f"harness run/hybrid_5s {hm:.1f} ms (states saved, 60 signals recorded): the harness is {fm / hm:.2f}x faster")
 PY
