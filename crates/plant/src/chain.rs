@@ -174,6 +174,45 @@ impl Fluid {
     }
 }
 
+/// The hydrodynamic force families on the links, each switchable on its own so that an
+/// external tool can replace exactly what it computes (all on by default; [`Fluid::water`]
+/// off still removes all water). They act on the links only; a floating base keeps its
+/// lumped buoyancy, added mass and drag while the water is on.
+///
+/// * `buoyancy`: `rho V g` at each link's centre of buoyancy (paper Eq. 2, `G(q)`);
+/// * `added_mass`: the strip added mass `C_a rho pi D^2/4` normal to the axis, in `M = M_RB + M_A`
+///   (paper Eq. 3), with its velocity terms relative to the water and its flow-acceleration
+///   force `C_a rho A (du/dt . n) n`;
+/// * `froude_krylov`: the pressure-gradient force `rho A du/dt` of accelerating water;
+/// * `drag`: Morison normal drag `1/2 rho C_d D |v_rn| v_rn`;
+/// * `skin_friction`: tangential skin friction `1/2 rho C_f pi D |v_rt| v_rt`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ForceFamilies {
+    pub buoyancy: bool,
+    pub added_mass: bool,
+    pub froude_krylov: bool,
+    pub drag: bool,
+    pub skin_friction: bool,
+}
+
+impl Default for ForceFamilies {
+    fn default() -> Self {
+        ForceFamilies::ALL
+    }
+}
+
+impl ForceFamilies {
+    /// Every family on.
+    pub const ALL: ForceFamilies = ForceFamilies { buoyancy: true, added_mass: true, froude_krylov: true, drag: true, skin_friction: true };
+
+    /// The families of bits 0..5 of `bits` (buoyancy, added mass, Froude-Krylov, drag, skin
+    /// friction), for looping over every combination.
+    pub fn from_bits(bits: u32) -> Self {
+        let on = |k: u32| bits & (1 << k) != 0;
+        ForceFamilies { buoyancy: on(0), added_mass: on(1), froude_krylov: on(2), drag: on(3), skin_friction: on(4) }
+    }
+}
+
 /// Pose of the base centre: position (y, z) and angle psi (same sense as phi).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BasePose {

@@ -7,6 +7,8 @@
 //!   tip Jacobian, CRBA mass matrix, RNEA inverse dynamics, bias, gravity-buoyancy and drag
 //!   torques) that a controller can reuse with its own nominal parameters.
 //! * [`multibody`]: the planar CRBA/RNEA engine on the base + arms tree.
+//! * [`strip`]: the Morison strip drag and skin friction of one link from its kinematics
+//!   (the plant's law, and the wrench an external hydrodynamics unit computes).
 //! * [`water`]: uniform current, Airy waves with depth decay, current gust.
 //! * [`contact`]: moving tilted surface, Hunt-Crossley normal force, smoothed Coulomb
 //!   friction, force sensor with seeded noise.
@@ -27,9 +29,11 @@ pub mod contact;
 pub mod multibody;
 pub mod plant;
 pub mod quadrature;
+pub mod strip;
 pub mod water;
 
-pub use chain::{ArmModel, BasePose, Fluid, LinkParams};
+pub use chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
+pub use strip::{LinkKinematics, StripDrag};
 pub use contact::{ContactState, ForceSensor, Surface};
 pub use plant::{
     ArmOutputs, BaseMode, EnergyAccount, ExternalWrench, FloatingParams, FoundationParams, Plant, PlantError,

@@ -32,7 +32,7 @@
 //! conserves energy; in moving water the difference does work, returned by
 //! [`Multibody::water_inertia_power`].
 
-use crate::chain::{ArmModel, BasePose, Fluid};
+use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -119,6 +119,8 @@ pub struct Multibody {
     pub(crate) base: BaseDofs,
     pub(crate) arms: Vec<ArmModel>,
     pub(crate) fluid: Fluid,
+    /// The link force families in use (all on unless [`Multibody::set_families`]).
+    pub(crate) families: ForceFamilies,
     pub(crate) nq: usize,
     pub(crate) nbase: usize,
     pub(crate) parent: Vec<usize>,
@@ -188,6 +190,7 @@ impl Multibody {
             base,
             arms,
             fluid,
+            families: ForceFamilies::ALL,
             nq,
             nbase,
             parent,
@@ -213,6 +216,11 @@ impl Multibody {
             c: vec![0.0; nq],
             chol: vec![0.0; nq * nq],
         }
+    }
+
+    /// Switch the link force families on or off one by one (takes effect at the next `update`).
+    pub fn set_families(&mut self, families: ForceFamilies) {
+        self.families = families;
     }
 
     /// Number of generalised coordinates.
@@ -266,7 +274,7 @@ impl Multibody {
             }
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
-        let water = self.fluid.water;
+        let added_mass = self.fluid.water && self.families.added_mass;
         let rho = self.fluid.rho;
         for a in 0..self.arms.len() {
             let arm = &self.arms[a];
@@ -285,7 +293,7 @@ impl Multibody {
                 let com = p + ax * l.com;
                 let mut inert = inertia_at(com, &(Matrix2::identity() * l.mass), l.inertia);
                 let mut inert_a = M3::zeros();
-                if water && l.c_a != 0.0 {
+                if added_mass && l.c_a != 0.0 {
                     // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
                     // the axis; the normal velocity of the strip at s is u(s).v with
                     // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
@@ -495,14 +503,14 @@ impl Multibody {
     pub fn apply_gravity_buoyancy(&mut self) {
         let g = self.fluid.g;
         let rho = self.fluid.rho;
-        let water = self.fluid.water;
+        let buoyancy = self.fluid.water && self.families.buoyancy;
         for a in 0..self.arms.len() {
             for k in 0..self.arms[a].links.len() {
                 let i = self.body(a, k);
                 let l = self.arms[a].links[k];
                 let com = self.p0[i] + self.ax[i] * l.com;
                 self.fext[i] += point_force(com, V2::new(0.0, -l.mass * g));
-                if water {
+                if buoyancy {
                     let cob = self.p0[i] + self.ax[i] * l.cob;
                     self.fext[i] += point_force(cob, V2::new(0.0, rho * l.volume() * g));
                 }
@@ -519,7 +527,7 @@ impl Multibody {
                 let i = self.body(a, k);
                 let l = &self.arms[a].links[k];
                 e += l.mass * g * (self.p0[i] + self.ax[i] * l.com).y;
-                if self.fluid.water {
+                if self.fluid.water && self.families.buoyancy {
                     e -= self.fluid.rho * l.volume() * g * (self.p0[i] + self.ax[i] * l.cob).y;
                 }
             }
@@ -527,7 +535,8 @@ impl Multibody {
         e
     }
 
-    /// Morison strip theory on every link (DNV-RP-C205 Sec. 6.2; Morison et al. 1950),
+    /// Morison strip theory on every link (DNV-RP-C205 Sec. 6.2; Morison et al. 1950; each
+    /// term only if its family of [`ForceFamilies`] is on),
     /// integrated along the link with Gauss-Legendre quadrature: per unit length
     /// `f = -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a
     ///      + rho A du/dt + C_a rho A (du/dt . n) n`,
@@ -540,15 +549,17 @@ impl Multibody {
             return (0.0, 0.0);
         }
         let rho = self.fluid.rho;
+        let fam = self.families;
         let (mut pd, mut pf) = (0.0, 0.0);
         for a in 0..self.arms.len() {
             for k in 0..self.arms[a].links.len() {
                 let i = self.body(a, k);
                 let l = self.arms[a].links[k];
                 let (p0, ax, nm, v) = (self.p0[i], self.ax[i], self.nm[i], self.v[i]);
-                let cn = 0.5 * rho * l.c_d * l.diameter;
-                let ct = 0.5 * rho * l.c_f * std::f64::consts::PI * l.diameter;
+                let (cn, ct) = crate::strip::drag_coefficients(&l, rho, fam.drag, fam.skin_friction);
                 let area = l.area();
+                let fk = if fam.froude_krylov { rho * area } else { 0.0 };
+                let ca = if fam.added_mass { l.c_a * rho * area } else { 0.0 };
                 let mut fsum = V3::zeros();
                 for (x, w) in self.gl_x.iter().zip(&self.gl_w) {
                     let sl = 0.5 * l.length * (x + 1.0);
@@ -557,10 +568,8 @@ impl Multibody {
                     let vp = point_velocity(&v, p);
                     let (u, du) = water.kinematics(t, p);
                     let vr = vp - u;
-                    let vn = nm.dot(&vr);
-                    let vt = ax.dot(&vr);
-                    let fd = nm * (-cn * vn.abs() * vn) + ax * (-ct * vt.abs() * vt);
-                    let ff = du * (rho * area) + nm * (l.c_a * rho * area * du.dot(&nm));
+                    let fd = crate::strip::drag_per_length(ax, nm, vr, cn, ct);
+                    let ff = du * fk + nm * (ca * du.dot(&nm));
                     let f = (fd + ff) * wl;
                     fsum += point_force(p, f);
                     pd += wl * fd.dot(&vp);

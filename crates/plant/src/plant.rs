@@ -12,7 +12,8 @@
 //! | `2nq .. 2nq + 2na` | force-sensor filter states, per arm (F_n, F_t) |
 //! | `2nq + 2na .. + NWORK` | cumulative works, see [`Work`] |
 
-use crate::chain::{ArmModel, BasePose, Fluid, LinkParams};
+use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
+use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_velocity, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
@@ -124,6 +125,8 @@ impl Default for FloatingParams {
 pub struct PlantParams {
     /// Fluid (rho = 1025 kg/m^3 sea water, g = 9.81 m/s^2, water on, 8 Gauss points per link).
     pub fluid: Fluid,
+    /// The link force families in use while the water is on (all by default).
+    pub families: ForceFamilies,
     /// Arms: left (r 0.15 m, beta -pi/2) and right (r 0.15 m, beta +pi/2), two Table 2 links each.
     pub arms: Vec<ArmModel>,
     /// Base model (Table 2 scenario: passive foundation, paper Fig. 2).
@@ -229,6 +232,7 @@ impl PlantParams {
         ];
         PlantParams {
             fluid: Fluid::default(),
+            families: ForceFamilies::ALL,
             arms: vec![left, right],
             base_mode: BaseMode::PassiveFoundation,
             base_pose: BasePose::default(),
@@ -293,6 +297,12 @@ pub struct ArmOutputs {
     pub sensor_f_n: f64,
     /// Force-sensor tangential reading, N.
     pub sensor_f_t: f64,
+    /// Per link: kinematics at the mid-length point, where the link's wrench input acts
+    /// (paper Eq. 11-12 and their time derivative).
+    pub links: Vec<LinkKinematics>,
+    /// Per link: velocity (Y, Z) of the water at the mid-length point (current input + gust
+    /// + waves), m/s.
+    pub link_water_velocity: Vec<Vector2<f64>>,
 }
 
 /// Energy account, J. `residual = total - initial_total - work_total` is zero up to the
@@ -426,6 +436,12 @@ impl PlantSystem {
         self.mb.nq()
     }
 
+    /// The water field at time `t` (uniform current input and gust evaluated once).
+    fn water(&self, t: f64) -> WaterEval {
+        let (gv, ga) = self.gust.kinematics(t);
+        WaterEval { uniform_v: self.inputs.current + gv, uniform_a: ga, wave: self.wave, k: self.k_wave }
+    }
+
     fn base_mass(&self) -> f64 {
         match self.mode {
             BaseMode::Fixed => 0.0,
@@ -499,8 +515,7 @@ impl PlantSystem {
         let (q, rest) = x.split_at(nq);
         let qd = &rest[..nq];
         // Water: uniform current input + gust + wave.
-        let (gv, ga) = self.gust.kinematics(t);
-        let water = WaterEval { uniform_v: self.inputs.current + gv, uniform_a: ga, wave: self.wave, k: self.k_wave };
+        let water = self.water(t);
         self.mb.update(q, qd);
         self.mb.set_water_velocity(t, &water);
         self.mb.crba();
@@ -886,7 +901,8 @@ impl Plant {
                 added: if p.fluid.water { p.floating.added } else { [0.0; 3] },
             }),
         };
-        let mb = Multibody::new(base, p.arms.clone(), p.fluid);
+        let mut mb = Multibody::new(base, p.arms.clone(), p.fluid);
+        mb.set_families(p.families);
         let nq = mb.nq();
         let na = p.arms.len();
         let dim = 2 * nq + 2 * na + NWORK;
@@ -1141,6 +1157,7 @@ impl Plant {
         let qd = &rest[..nq];
         let sens = &self.x[2 * nq..2 * nq + 2 * na];
         let works = &self.x[2 * nq + 2 * na..];
+        let water = self.sys.water(t);
         let out = &mut self.out;
         out.time = t;
         out.arms.resize_with(na, ArmOutputs::default);
@@ -1160,6 +1177,15 @@ impl Plant {
             let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
             ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
             ao.sensor_f_t = ft + sp.bias_t + sp.noise_std * self.noise[2 * a + 1];
+            ao.links.resize_with(n, LinkKinematics::default);
+            ao.link_water_velocity.resize_with(n, Vector2::zeros);
+            let mb = &self.sys.mb;
+            for k in 0..n {
+                let i = off + k;
+                let pm = mb.p0[i] + mb.ax[i] * (0.5 * self.params.arms[a].links[k].length);
+                ao.links[k] = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(&mb.v[i], pm), omega: mb.v[i][0] };
+                ao.link_water_velocity[k] = water.velocity(t, pm);
+            }
         }
         out.base_pose = self.sys.mb.pose;
         out.base_velocity = if self.sys.mb.nbase() == 3 { [qd[0], qd[1], qd[2]] } else { [0.0; 3] };

@@ -16,8 +16,14 @@
 //!     joint friction `A.joint[i].friction.viscous`, `.coulomb`, `.coulomb_eps`;
 //!   * inputs `A.tau[i]`, `A.link[i].wrench.F_y`, `.F_z`, `.M_x`;
 //!   * outputs `A.q[i]`, `A.qd[i]`, `A.tip.y`, `.z`, `.v_y`, `.v_z`, `.F_n`, `.F_t`,
-//!     `.contact`, `.penetration`, `.slip`, `A.sensor.F_n`, `.F_t`.
-//! * water/environment: `g`, `water.*`, `wave.*`, `gust.*`, `surface.*`, `contact.*`,
+//!     `.contact`, `.penetration`, `.slip`, `A.sensor.F_n`, `.F_t`, and for external
+//!     hydrodynamics the link kinematics at the mid-length point where the wrench acts,
+//!     `A.link[i].y`, `.z`, `.phi`, `.v_y`, `.v_z`, `.omega`, with the water velocity there,
+//!     `A.link[i].water.v_y`, `.water.v_z` (appended to the table: the older value references
+//!     are unchanged).
+//! * water/environment: `g`, `water.*` (the master switch `water.enabled` and one switch per
+//!   link force family, `water.buoyancy.enabled`, `water.added_mass.enabled`,
+//!   `water.froude_krylov.enabled`, `water.drag.enabled`, `water.skin_friction.enabled`), `wave.*`, `gust.*`, `surface.*`, `contact.*`,
 //!   `sensor.*`; inputs `water.current.v_y`, `water.current.v_z`.
 //! * base: `base.mode` (Integer: 1 = fixed, 2 = passive_foundation, 3 = floating),
 //!   `base.y_start`, `base.z_start`, `base.psi_start`, `base.foundation.*`,
@@ -116,6 +122,8 @@ pub struct ArmVars {
     slip: Real,
     sensor_f_n: Real,
     sensor_f_t: Real,
+    /// Per link: (y, z, phi, v_y, v_z, omega, water v_y, water v_z) at the mid-length point.
+    link_out: Vec<[Real; 8]>,
 }
 
 /// Handles of every variable.
@@ -187,7 +195,18 @@ pub struct Vars {
     works: Vec<Real>,
     work_total: Real,
     residual: Real,
+    /// Link force families: buoyancy, added mass, Froude-Krylov, drag, skin friction.
+    families: [Boolean; 5],
 }
+
+/// The link force-family switches (`water.<family>.enabled`) and what each switches.
+const FAMILIES: [(&str, &str); 5] = [
+    ("water.buoyancy.enabled", "Link buoyancy rho V g at each centre of buoyancy (paper Eq. 2, G(q)); off with water.enabled = true: an external tool supplies it through the link wrench inputs"),
+    ("water.added_mass.enabled", "Link added mass C_a rho pi D^2/4 normal to the axis in M = M_RB + M_A (paper Eq. 3), with its velocity terms relative to the water and its flow-acceleration force; keep it on: an added mass of the order of the link's own cannot be exchanged explicitly between co-simulation units (README, Coupling your own hydrodynamics)"),
+    ("water.froude_krylov.enabled", "Froude-Krylov force rho A du/dt of accelerating water on the links (gust ramps, waves)"),
+    ("water.drag.enabled", "Morison normal drag 1/2 rho C_d D |v_rn| v_rn on the links, relative to the water; off: an external tool (e.g. LinkHydrodynamics.fmu) supplies it through the link wrench inputs"),
+    ("water.skin_friction.enabled", "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt on the links, relative to the water; off: an external tool supplies it through the link wrench inputs"),
+];
 
 const SIDE: [&str; ARMS] = ["left", "right"];
 const AXES: [&str; 3] = ["y", "z", "psi"];
@@ -407,7 +426,7 @@ fn build() -> (Interface, Vars) {
         let sensor_f_t = t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
         arms.push(ArmVars {
             r, beta, links, q0, qd0, tau, wrench, q, qd, tip_y, tip_z, tip_vy, tip_vz, f_n, f_t, contact, penetration, slip,
-            sensor_f_n, sensor_f_t,
+            sensor_f_n, sensor_f_t, link_out: Vec::new(),
         });
     }
     let base_y = t.output("base.y", "m", "Base centre Y");
@@ -426,6 +445,30 @@ fn build() -> (Interface, Vars) {
     let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
     let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
 
+    // ---- appended after the original table (their value references stay): link kinematics
+    // for external hydrodynamics, and the force-family switches.
+    for (a, arm_name) in ARM_NAMES.iter().enumerate() {
+        let side = SIDE[a];
+        arms[a].link_out = (0..LINKS)
+            .map(|k| {
+                let p = format!("{arm_name}.link[{}]", k + 1);
+                let at = format!("link {} of the {side} arm at mid-length, where its wrench input acts", k + 1);
+                [
+                    t.output(&format!("{p}.y"), "m", &format!("Position Y (world) of {at} (Eq. 11-12)")),
+                    t.output(&format!("{p}.z"), "m", &format!("Position Z (world) of {at} (Eq. 11-12)")),
+                    t.output(&format!("{p}.phi"), "rad", &format!("Absolute angle phi = beta + psi + theta_1..{} of link {} of the {side} arm, from +Z towards +Y: the link points along (sin phi, cos phi)", k + 1, k + 1)),
+                    t.output(&format!("{p}.v_y"), "m/s", &format!("Velocity Y (world) of {at}")),
+                    t.output(&format!("{p}.v_z"), "m/s", &format!("Velocity Z (world) of {at}")),
+                    t.output(&format!("{p}.omega"), "rad/s", &format!("Angular rate d phi/dt of link {} of the {side} arm (phi sense; the wrench input M_x is about +X, the opposite sense)", k + 1)),
+                    t.output(&format!("{p}.water.v_y"), "m/s", &format!("Water velocity Y the plant uses at {at} (current input + gust + waves)")),
+                    t.output(&format!("{p}.water.v_z"), "m/s", &format!("Water velocity Z the plant uses at {at} (current input + gust + waves)")),
+                ]
+            })
+            .collect();
+    }
+    let on = [d.families.buoyancy, d.families.added_mass, d.families.froude_krylov, d.families.drag, d.families.skin_friction];
+    let families = [0, 1, 2, 3, 4].map(|i| t.boolean_parameter(FAMILIES[i].0, on[i], FAMILIES[i].1));
+
     // No input reaches an output in initialization mode: the torques, disturbances and
     // sensor inputs act only through fmi2DoStep (tested by the misuse suite's perturbation).
     t.initial_dependencies(|_| InitialDependencies::ParametersAnd(Vec::new()));
@@ -443,7 +486,7 @@ fn build() -> (Interface, Vars) {
         surface_vt, k_e, hc_damping, mu, friction_eps, sensor_bandwidth, sensor_bias_n, sensor_bias_t, sensor_noise, sensor_seed,
         base_mode, base_y0, base_z0, base_psi0, fd_mass, fd_inertia, fd_k, fd_r, fl_mass, fl_inertia, fl_added, fl_volume, fl_cob,
         fl_lin, fl_quad, rtol, atol, h_max, h_min, max_steps, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
-        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual,
+        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual, families,
     };
     (interface, vars)
 }
@@ -487,6 +530,8 @@ pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
     p.fluid.g = v.real(h.g);
     p.fluid.water = v.boolean(h.water_on);
     p.fluid.quadrature_points = v.integer(h.quadrature) as usize;
+    let [buoyancy, added_mass, froude_krylov, drag, skin_friction] = h.families.map(|b| v.boolean(b));
+    p.families = hydroarm_plant::ForceFamilies { buoyancy, added_mass, froude_krylov, drag, skin_friction };
     p.wave.height = v.real(h.wave_height);
     p.wave.period = v.real(h.wave_period);
     p.wave.direction = v.real(h.wave_direction);
@@ -588,6 +633,8 @@ impl Model {
                 && [a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]
                     .iter()
                     .all(|x| x.is_finite())
+                && a.links.iter().all(|l| [l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega].iter().all(|x| x.is_finite()))
+                && a.link_water_velocity.iter().all(|u| u.x.is_finite() && u.y.is_finite())
         });
         arms_ok
             && [o.base_pose.y, o.base_pose.z, o.base_pose.psi].iter().chain(&o.base_velocity).all(|x| x.is_finite())
@@ -630,6 +677,12 @@ impl FmuModel for Model {
             v.set_real(av.slip, ao.contact.slip);
             v.set_real(av.sensor_f_n, ao.sensor_f_n);
             v.set_real(av.sensor_f_t, ao.sensor_f_t);
+            for ((h, l), u) in av.link_out.iter().zip(&ao.links).zip(&ao.link_water_velocity) {
+                let values = [l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega, u.x, u.y];
+                for (vr, x) in h.iter().zip(values) {
+                    v.set_real(*vr, x);
+                }
+            }
         }
         v.set_real(h.base_y, o.base_pose.y);
         v.set_real(h.base_z, o.base_pose.z);
