@@ -1263,6 +1263,70 @@ impl Plant {
 mod tests {
     use super::*;
 
+    /// The interface is complete: a plant with its own drag and skin friction off, given as
+    /// link wrench inputs what [`crate::strip::StripDrag::link_wrench`] computes from nothing
+    /// but its link outputs (mid-length kinematics) and the water field, has the right-hand
+    /// side of the plant with them on (accelerations to 2e-14 relative, and the external work
+    /// rate equals the internal drag power), in the gust, in waves, on every base.
+    #[test]
+    fn link_outputs_and_the_strip_law_reproduce_the_internal_drag() {
+        for mode in [BaseMode::PassiveFoundation, BaseMode::Floating, BaseMode::Fixed] {
+            let mut p = PlantParams { base_mode: mode, ..PlantParams::default() };
+            p.gust.onset = 0.1;
+            p.wave.height = 0.8;
+            p.wave.period = 3.0;
+            p.wave.surface_z = 1.0;
+            let mut off = p.clone();
+            off.families.drag = false;
+            off.families.skin_friction = false;
+            let mut inner = Plant::new(p.clone()).unwrap();
+            let mut outer = Plant::new(off).unwrap();
+            let strip = crate::strip::StripDrag::new(p.fluid.quadrature_points);
+            let (mut worst, mut worst_power): (f64, f64) = (0.0, 0.0);
+            for k in 0..400 {
+                let w = (k as f64 * 0.03).sin();
+                for pl in [&mut inner, &mut outer] {
+                    pl.set_torques(0, &[1.5 + w, -0.8]).unwrap();
+                    pl.set_torques(1, &[-1.2, 0.9 - w]).unwrap();
+                    pl.inputs_mut().current = Vector2::new(0.2 * w, -0.05);
+                }
+                // the state of the outer plant is set to the inner one's, so both evaluate at the same point
+                let (t, x) = (inner.time(), inner.x.clone());
+                outer.x.copy_from_slice(&x);
+                outer.time = t;
+                outer.sys.invalidate();
+                outer.evaluate().unwrap();
+                let water = outer.sys.water(t);
+                for a in 0..2 {
+                    for i in 0..2 {
+                        let kin = outer.outputs().arms[a].links[i];
+                        let wr = strip.link_wrench(&p.arms[a].links[i], p.fluid.rho, &kin, t, &water, true, true);
+                        outer.inputs_mut().wrench[a][i] = wr;
+                    }
+                }
+                let mut d_in = vec![0.0; x.len()];
+                let mut d_out = vec![0.0; x.len()];
+                inner.sys.invalidate();
+                inner.sys.eval(t, &x, &mut d_in).unwrap();
+                outer.sys.invalidate();
+                outer.sys.eval(t, &x, &mut d_out).unwrap();
+                let nq = inner.nq();
+                let scale = d_in[nq..2 * nq].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for j in nq..2 * nq {
+                    worst = worst.max((d_in[j] - d_out[j]).abs() / scale);
+                }
+                let works = 2 * nq + 4;
+                let (p_drag, p_ext) = (d_in[works + Work::HydroDrag as usize], d_out[works + Work::External as usize]);
+                assert_eq!(d_out[works + Work::HydroDrag as usize], 0.0, "drag off must do no drag work");
+                worst_power = worst_power.max((p_drag - p_ext).abs() / p_drag.abs().max(1e-3));
+                inner.step(t, 1e-3).unwrap();
+            }
+            println!("{mode:?}: largest relative difference of the accelerations {worst:e}, of the drag power {worst_power:e}");
+            // measured: accelerations 1.2e-15 to 2.4e-15, power 3.1e-14 to 7.5e-14
+            assert!(worst < 2e-14 && worst_power < 5e-13, "{mode:?}: accelerations {worst:e}, power {worst_power:e}");
+        }
+    }
+
     /// Right-hand side at `(t, x)` with the evaluation cache cleared first.
     fn fresh(sys: &mut PlantSystem, t: f64, x: &[f64]) -> Vec<f64> {
         let mut dx = vec![0.0; x.len()];
