@@ -43,6 +43,7 @@ fn source(name: &str) -> &'static str {
     match name {
         "water.rho" | "g" => "sea water, 1025 kg/m^3 (typical at salinity 35 and 10-20 deg C); gravity 9.81 m/s^2",
         "water.enabled" => "underwater arm",
+        n if n.starts_with("water.") && n.ends_with(".enabled") => "every link force family on: the plant's own hydrodynamics; switch one off to supply it through the link wrench inputs (README, Coupling your own hydrodynamics)",
         "water.quadrature_points" => "8-point Gauss-Legendre strip integral of the quadratic drag (converged for the default links)",
         n if n.starts_with("wave.") => "waves off by default; when enabled T = 6 s, 50 m depth, mean surface 10 m above the base (our choice); linear Airy theory (Dean & Dalrymple, Water Wave Mechanics Ch. 3-4; DNV-RP-C205 Sec. 3.2)",
         "gust.onset" => "hydroarm's Table 2 scenario (our choice: after the force has settled, so that the paper's 'maximum disturbance response' is measured on [3 s, 4 s])",
