@@ -11,7 +11,7 @@ FMU_DIR = pathlib.Path(os.environ.get("HYDROARM_FMU_DIR", ROOT / "target" / "fmu
 
 
 # The FMUs `cargo xtask package` builds; each must be there (a missing one fails, never skips).
-EXPECTED = ("DualArmDynamics", "HybridImpedanceController", "PassiveFoundation")
+EXPECTED = ("DualArmDynamics", "HybridImpedanceController", "LinkHydrodynamics", "PassiveFoundation")
 
 
 def fmu_paths():
