@@ -23,8 +23,8 @@
  * names at run time with DualArmDynamics_hydroarmValueReference().
  * The item values DualArmDynamics_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics_GUID "{9d833b39-6b37-5431-a18e-63a7dba04111}"
-#define DualArmDynamics_NUMBER_OF_VARIABLES 191u
+#define DualArmDynamics_GUID "{54fb9825-d29c-5113-8148-aa7175c5ed8d}"
+#define DualArmDynamics_NUMBER_OF_VARIABLES 228u
 
 /** arm_left.r (Parameter Fixed Real, m) */
 #define DualArmDynamics_VR_arm_left_r 0u
@@ -408,6 +408,80 @@
 #define DualArmDynamics_VR_work_total 189u
 /** energy.balance_residual (Output Continuous Real, J) */
 #define DualArmDynamics_VR_energy_balance_residual 190u
+/** arm_left.link[1].y (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_left_link_1__y 191u
+/** arm_left.link[1].z (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_left_link_1__z 192u
+/** arm_left.link[1].phi (Output Continuous Real, rad) */
+#define DualArmDynamics_VR_arm_left_link_1__phi 193u
+/** arm_left.link[1].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_1__v_y 194u
+/** arm_left.link[1].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_1__v_z 195u
+/** arm_left.link[1].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics_VR_arm_left_link_1__omega 196u
+/** arm_left.link[1].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_1__water_v_y 197u
+/** arm_left.link[1].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_1__water_v_z 198u
+/** arm_left.link[2].y (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_left_link_2__y 199u
+/** arm_left.link[2].z (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_left_link_2__z 200u
+/** arm_left.link[2].phi (Output Continuous Real, rad) */
+#define DualArmDynamics_VR_arm_left_link_2__phi 201u
+/** arm_left.link[2].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_2__v_y 202u
+/** arm_left.link[2].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_2__v_z 203u
+/** arm_left.link[2].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics_VR_arm_left_link_2__omega 204u
+/** arm_left.link[2].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_2__water_v_y 205u
+/** arm_left.link[2].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_left_link_2__water_v_z 206u
+/** arm_right.link[1].y (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_right_link_1__y 207u
+/** arm_right.link[1].z (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_right_link_1__z 208u
+/** arm_right.link[1].phi (Output Continuous Real, rad) */
+#define DualArmDynamics_VR_arm_right_link_1__phi 209u
+/** arm_right.link[1].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_1__v_y 210u
+/** arm_right.link[1].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_1__v_z 211u
+/** arm_right.link[1].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics_VR_arm_right_link_1__omega 212u
+/** arm_right.link[1].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_1__water_v_y 213u
+/** arm_right.link[1].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_1__water_v_z 214u
+/** arm_right.link[2].y (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_right_link_2__y 215u
+/** arm_right.link[2].z (Output Continuous Real, m) */
+#define DualArmDynamics_VR_arm_right_link_2__z 216u
+/** arm_right.link[2].phi (Output Continuous Real, rad) */
+#define DualArmDynamics_VR_arm_right_link_2__phi 217u
+/** arm_right.link[2].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_2__v_y 218u
+/** arm_right.link[2].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_2__v_z 219u
+/** arm_right.link[2].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics_VR_arm_right_link_2__omega 220u
+/** arm_right.link[2].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_2__water_v_y 221u
+/** arm_right.link[2].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics_VR_arm_right_link_2__water_v_z 222u
+/** water.buoyancy.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics_VR_water_buoyancy_enabled 223u
+/** water.added_mass.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics_VR_water_added_mass_enabled 224u
+/** water.froude_krylov.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics_VR_water_froude_krylov_enabled 225u
+/** water.drag.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics_VR_water_drag_enabled 226u
+/** water.skin_friction.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics_VR_water_skin_friction_enabled 227u
 
 /* Item values of the Integer selection variables (stable across versions). */
 /* values of base.mode */

@@ -51,6 +51,24 @@ def test_c_example_links_the_library_and_runs(tmp_path):
     assert abs(residual) < 1e-6
 
 
+def test_link_hydrodynamics_c_example_links_the_library_and_gives_the_morison_drag(tmp_path):
+    """examples/c/link_hydrodynamics.c against the packaged binary: a link at rest normal to a
+    0.3 m/s current feels 1/2 rho C_d D u^2 L along the current (DualArmDynamics' default
+    link), no moment about its mid-length point."""
+    lib = _library_dir(tmp_path, "LinkHydrodynamics")
+    exe = tmp_path / "link_hydrodynamics"
+    subprocess.run(["cc", "-std=c11", "-Wall", "-Werror", f"-I{ROOT / 'include'}", str(ROOT / "examples/c/link_hydrodynamics.c"),
+                    f"-L{lib}", "-l:LinkHydrodynamics.so", f"-Wl,-rpath,{lib}", "-o", str(exe)], check=True)
+    needed = subprocess.run(["readelf", "-d", str(exe)], check=True, capture_output=True, text=True).stdout
+    assert "LinkHydrodynamics.so" in needed, "the example must link the library, not dlopen it"
+    out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout
+    fy, fz, mx = (float.fromhex(w) for w in out.split())
+    rho, c_d, d, length, u = 1025.0, 0.816, 0.08, 0.4, 0.3
+    want = 0.5 * rho * c_d * d * u * u * length
+    print(f"F = ({fy!r}, {fz!r}) N, M_x = {mx!r} N m; closed form F_y = {want!r} N")
+    assert abs(fy - want) <= 1e-13 * want and abs(fz) < 1e-13 * want and abs(mx) < 1e-13 * want
+
+
 def _library_dir(tmp_path, model):
     """The binary inside the packaged FMU: the C program and fmpy run the very same file."""
     import zipfile
