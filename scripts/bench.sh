@@ -5,7 +5,7 @@
 # measured around it (mean of the two runs). Absolute times drift with the machine's load;
 # the ratios are what the README reports.
 # Usage: scripts/bench.sh [group...]   groups: dual-arm controller coupled plant control ode
-#                                      passive (default: all)
+#                                      passive hydro (default: all)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -24,9 +24,10 @@ declare -A target=(
     [control]="-p hydroarm-control --bench sample"
     [ode]="-p hydroarm-ode --bench dopri5"
     [passive]="-p passive-foundation-fmu --bench do_step"
+    [hydro]="-p link-hydrodynamics-fmu --bench do_step"
 )
 groups=("$@")
-[ ${#groups[@]} -eq 0 ] && groups=(dual-arm controller coupled plant control ode passive)
+[ ${#groups[@]} -eq 0 ] && groups=(dual-arm controller coupled plant control ode passive hydro)
 cargo bench --workspace --no-run >&2
 out="target/bench"
 mkdir -p "$out"
