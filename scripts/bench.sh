@@ -8,7 +8,7 @@
 # loop driven by fmpy's FMU2Slave (tests/python/bench_fmpy_loop.py, five runs) right after
 # it and prints the ratio of the medians.
 # Usage: scripts/bench.sh [group...]   groups: dual-arm controller coupled plant control ode
-#                                      passive harness (default: all)
+#                                      passive hydro harness (default: all)
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
@@ -27,10 +27,11 @@ declare -A target=(
     [control]="-p hydroarm-control --bench sample"
     [ode]="-p hydroarm-ode --bench dopri5"
     [passive]="-p passive-foundation-fmu --bench do_step"
+    [hydro]="-p link-hydrodynamics-fmu --bench do_step"
     [harness]="-p hydroarm --bench coupled"
 )
 groups=("$@")
-[ ${#groups[@]} -eq 0 ] && groups=(dual-arm controller coupled plant control ode passive harness)
+[ ${#groups[@]} -eq 0 ] && groups=(dual-arm controller coupled plant control ode passive hydro harness)
 cargo bench --workspace --no-run >&2
 if [[ " ${groups[*]} " == *" harness "* ]]; then
     cargo xtask package >&2
