@@ -73,14 +73,20 @@ fn registry<T>(m: &'static Mutex<T>) -> std::sync::MutexGuard<'static, T> {
 }
 
 /// A saved FMU state (`fmi2FMUstate` points at one of these).
-#[derive(Clone)]
+///
+/// The model is kept as the bytes of [`FmuModel::save_state`], not as a clone: a master
+/// that saves a state at every communication point (to retry a discarded step) passes the
+/// same `fmi2FMUstate` back each time, and overwriting it then reuses every buffer instead
+/// of deep-copying the model. `fmi2SetFMUstate` rebuilds the model with
+/// [`FmuModel::load_state`], the path `fmi2DeSerializeFMUstate` has always taken.
 pub struct Snapshot<M> {
     phase: Phase,
     time: f64,
     experiment: Experiment,
     values: ValueStore,
-    model: Option<M>,
+    model_state: Option<Vec<u8>>,
     parameters_dirty: bool,
+    model: std::marker::PhantomData<fn() -> M>,
 }
 
 /// The data behind an `fmi2Component`.
@@ -213,25 +219,56 @@ impl<M: FmuModel> Instance<M> {
         }
     }
 
-    fn snapshot(&self) -> Snapshot<M> {
-        Snapshot {
-            phase: self.phase,
-            time: self.time,
-            experiment: self.experiment.clone(),
-            values: self.values.clone(),
-            model: self.model.clone(),
-            parameters_dirty: self.parameters_dirty,
-        }
+    /// Writes the current state into `s`, reusing its buffers.
+    fn snapshot_into(&self, s: &mut Snapshot<M>) {
+        s.phase = self.phase;
+        s.time = self.time;
+        s.experiment.clone_from(&self.experiment);
+        s.values.clone_from(&self.values);
+        s.parameters_dirty = self.parameters_dirty;
+        s.model_state = match (&self.model, s.model_state.take()) {
+            (None, _) => None,
+            (Some(m), buffer) => {
+                let mut w = StateWriter { bytes: buffer.unwrap_or_default() };
+                w.bytes.clear();
+                m.save_state(&mut w);
+                Some(w.bytes)
+            }
+        };
     }
 
-    fn restore(&mut self, s: &Snapshot<M>) {
+    fn snapshot(&self) -> Snapshot<M> {
+        let mut s = Snapshot {
+            phase: self.phase,
+            time: self.time,
+            experiment: Experiment::default(),
+            values: ValueStore::default(),
+            model_state: None,
+            parameters_dirty: self.parameters_dirty,
+            model: std::marker::PhantomData,
+        };
+        self.snapshot_into(&mut s);
+        s
+    }
+
+    /// Returns to `s`; if the model cannot be rebuilt from it, nothing changes.
+    fn restore(&mut self, s: &Snapshot<M>) -> Result<()> {
+        let model = match &s.model_state {
+            None => None,
+            Some(bytes) => {
+                let mut r = StateReader::new(bytes);
+                let m = M::load_state(&s.values, &s.experiment, &mut r).and_then(|m| r.finish().map(|()| m));
+                Some(m.map_err(|e| Failure { status: fmi2Error, message: format!("fmi2SetFMUstate: {e}") })?)
+            }
+        };
         self.phase = s.phase;
         self.time = s.time;
-        self.experiment = s.experiment.clone();
-        self.values = s.values.clone();
-        self.model = s.model.clone();
+        self.experiment.clone_from(&s.experiment);
+        self.values.clone_from(&s.values);
+        self.model = model;
         self.parameters_dirty = s.parameters_dirty;
         self.outputs_current = false;
+        Ok(())
     }
 }
 
@@ -746,13 +783,15 @@ unsafe fn get_values<M: FmuModel, T: Access>(
         let vrs = slice(T::GET, "vr", vr, n)?;
         let out = slice_mut(T::GET, "value", value, n)?;
         inst.log_call(|| format!("{}(vr={vrs:?})", T::GET));
-        let slots = vrs
-            .iter()
-            .map(|&r| inst.variable(T::GET, r, T::TYPE).map(|v| v.slot))
-            .collect::<Result<Vec<_>>>()?;
+        for &r in vrs {
+            inst.variable(T::GET, r, T::TYPE)?;
+        }
         inst.refresh_outputs()?;
-        for (o, s) in out.iter_mut().zip(slots) {
-            *o = T::read(&inst.values, s);
+        let table = &Instance::<M>::iface().table;
+        for (o, &r) in out.iter_mut().zip(vrs) {
+            // Every reference was validated above.
+            let slot = table.get(r).map_or(0, |v| v.slot);
+            *o = T::read(&inst.values, slot);
         }
         Ok(fmi2OK)
     })
@@ -792,19 +831,23 @@ fn set_checked<M: FmuModel>(
     check: &dyn Fn(usize, &VariableSpec) -> std::result::Result<(), String>,
     write: &mut dyn FnMut(&mut ValueStore, usize, usize),
 ) -> Result<fmi2Status> {
-    let mut targets = Vec::with_capacity(vrs.len());
+    let mut parameter_changed = false;
     for (k, &r) in vrs.iter().enumerate() {
         let v = inst.variable(function, r, ty)?;
         inst.check_settable(function, r, v)?;
         check(k, v).map_err(|m| Failure { status: fmi2Error, message: format!("{function}: {} (vr {r}): {m}", v.name) })?;
-        targets.push((k, v));
-    }
-    let before = inst.values.clone();
-    inst.outputs_current = false;
-    let mut parameter_changed = false;
-    for &(k, v) in &targets {
-        write(&mut inst.values, k, v.slot);
         parameter_changed |= v.causality != hydroarm_fmi2_schema::Causality::Input;
+    }
+    // Only a tunable parameter change during simulation can be rejected after writing; only
+    // then is the store copied (inputs, set every step, cost no copy).
+    let model_decides = parameter_changed && !matches!(inst.phase, Instantiated | InitializationMode) && inst.model.is_some();
+    let before = if model_decides { Some(inst.values.clone()) } else { None };
+    inst.outputs_current = false;
+    let table = &Instance::<M>::iface().table;
+    for (k, &r) in vrs.iter().enumerate() {
+        // Every reference was validated above.
+        let slot = table.get(r).map_or(0, |v| v.slot);
+        write(&mut inst.values, k, slot);
     }
     if parameter_changed {
         match inst.phase {
@@ -812,7 +855,9 @@ fn set_checked<M: FmuModel>(
             _ => {
                 if let Some(model) = inst.model.as_mut() {
                     if let Err(e) = model.parameters_changed(&inst.values) {
-                        inst.values = before;
+                        if let Some(before) = before {
+                            inst.values = before;
+                        }
                         return error(format!("{function}: rejected parameter change: {e}"));
                     }
                 }
@@ -932,8 +977,12 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
             return error("fmi2GetFMUstate: FMUstate is NULL");
         }
         inst.log_call(|| "fmi2GetFMUstate()".into());
-        let snap = inst.snapshot();
-        store_snapshot(&mut *state, c as usize, snap)?;
+        if (*state).is_null() {
+            store_snapshot(&mut *state, c as usize, inst.snapshot())?;
+        } else {
+            let existing = state_address::<M>("fmi2GetFMUstate", c as usize, *state)?;
+            inst.snapshot_into(&mut *existing);
+        }
         Ok(fmi2OK)
     })
 }
@@ -942,7 +991,7 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
     with_instance::<M>(c, "fmi2SetFMUstate", allowed::FMU_STATE, |inst| {
         inst.log_call(|| "fmi2SetFMUstate()".into());
         let snap = state_address::<M>("fmi2SetFMUstate", c as usize, state)?;
-        inst.restore(&*snap);
+        inst.restore(&*snap)?;
         Ok(fmi2OK)
     })
 }
@@ -979,11 +1028,9 @@ fn serialize_snapshot<M: FmuModel>(s: &Snapshot<M>) -> Vec<u8> {
     s.values.booleans.iter().for_each(|&x| w.bool(x));
     w.u64(s.values.strings.len() as u64);
     s.values.strings.iter().for_each(|x| w.str(x));
-    w.bool(s.model.is_some());
-    if let Some(m) = &s.model {
-        let mut mw = StateWriter::default();
-        m.save_state(&mut mw);
-        w.bytes(&mw.bytes);
+    w.bool(s.model_state.is_some());
+    if let Some(bytes) = &s.model_state {
+        w.bytes(bytes);
     }
     snapshot::frame(&M::interface().guid, &w.bytes)
 }
@@ -1017,19 +1064,21 @@ fn deserialize_snapshot<M: FmuModel>(resource_dir: Option<PathBuf>, bytes: &[u8]
     for x in values.strings.iter_mut() {
         *x = r.str()?.to_string();
     }
-    let model = if r.bool()? {
-        let mut mr = StateReader::new(r.bytes()?);
-        let m = M::load_state(&values, &experiment, &mut mr)?;
+    let model_state = if r.bool()? {
+        let bytes = r.bytes()?;
+        // Checked now, so that a state that deserializes is one fmi2SetFMUstate can restore.
+        let mut mr = StateReader::new(bytes);
+        M::load_state(&values, &experiment, &mut mr)?;
         mr.finish()?;
-        Some(m)
+        Some(bytes.to_vec())
     } else {
         None
     };
     r.finish()?;
-    if model.is_none() && !matches!(phase, Instantiated | InitializationMode) {
+    if model_state.is_none() && !matches!(phase, Instantiated | InitializationMode) {
         return Err(StateError(format!("a state in phase {phase:?} must carry the model state")));
     }
-    Ok(Snapshot { phase, time, experiment, values, model, parameters_dirty })
+    Ok(Snapshot { phase, time, experiment, values, model_state, parameters_dirty, model: std::marker::PhantomData })
 }
 
 pub unsafe fn serialized_fmu_state_size<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate, size: *mut usize) -> fmi2Status {

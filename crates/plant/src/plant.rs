@@ -13,7 +13,8 @@
 //! | `2nq + 2na .. + NWORK` | cumulative works, see [`Work`] |
 
 use crate::beam::{cholesky, cholesky_solve, segment_arm, BeamParams, JointKind};
-use crate::chain::{ArmModel, BasePose, Fluid, LinkParams};
+use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
+use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_velocity, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
@@ -125,6 +126,8 @@ impl Default for FloatingParams {
 pub struct PlantParams {
     /// Fluid (rho = 1025 kg/m^3 sea water, g = 9.81 m/s^2, water on, 8 Gauss points per link).
     pub fluid: Fluid,
+    /// The link force families in use while the water is on (all by default).
+    pub families: ForceFamilies,
     /// Arms: left (r 0.15 m, beta -pi/2) and right (r 0.15 m, beta +pi/2), two Table 2 links each.
     pub arms: Vec<ArmModel>,
     /// Base model (Table 2 scenario: passive foundation, paper Fig. 2).
@@ -253,6 +256,7 @@ impl PlantParams {
         ];
         PlantParams {
             fluid: Fluid::default(),
+            families: ForceFamilies::ALL,
             arms: vec![left, right],
             base_mode: BaseMode::PassiveFoundation,
             base_pose: BasePose::default(),
@@ -320,6 +324,12 @@ pub struct ArmOutputs {
     pub sensor_f_n: f64,
     /// Force-sensor tangential reading, N.
     pub sensor_f_t: f64,
+    /// Per link: kinematics at the mid-length point, where the link's wrench input acts
+    /// (paper Eq. 11-12 and their time derivative).
+    pub links: Vec<LinkKinematics>,
+    /// Per link: velocity (Y, Z) of the water at the mid-length point (current input + gust
+    /// + waves), m/s.
+    pub link_water_velocity: Vec<Vector2<f64>>,
     /// Segment joint angles of the flexible links, link by link from the shoulder, rad
     /// (empty for rigid arms).
     pub segment_angles: Vec<f64>,
@@ -490,6 +500,12 @@ impl PlantSystem {
         self.mb.nq()
     }
 
+    /// The water field at time `t` (uniform current input and gust evaluated once).
+    fn water(&self, t: f64) -> WaterEval {
+        let (gv, ga) = self.gust.kinematics(t);
+        WaterEval { uniform_v: self.inputs.current + gv, uniform_a: ga, wave: self.wave, k: self.k_wave }
+    }
+
     fn base_mass(&self) -> f64 {
         match self.mode {
             BaseMode::Fixed => 0.0,
@@ -563,8 +579,7 @@ impl PlantSystem {
         let (q, rest) = x.split_at(nq);
         let qd = &rest[..nq];
         // Water: uniform current input + gust + wave.
-        let (gv, ga) = self.gust.kinematics(t);
-        let water = WaterEval { uniform_v: self.inputs.current + gv, uniform_a: ga, wave: self.wave, k: self.k_wave };
+        let water = self.water(t);
         self.mb.update(q, qd);
         self.mb.set_water_velocity(t, &water);
         self.mb.crba();
@@ -1059,7 +1074,8 @@ impl Plant {
         };
         let segmented: Vec<_> =
             p.arms.iter().enumerate().map(|(a, arm)| segment_arm(arm, p.beams.get(a).map_or(&[][..], |b| &b[..]))).collect();
-        let mb = Multibody::new(base, segmented.iter().map(|s| s.arm.clone()).collect(), p.fluid);
+        let mut mb = Multibody::new(base, segmented.iter().map(|s| s.arm.clone()).collect(), p.fluid);
+        mb.set_families(p.families);
         let nq = mb.nq();
         let na = p.arms.len();
         let mut actuated = vec![];
@@ -1396,6 +1412,7 @@ impl Plant {
         let qd = &rest[..nq];
         let sens = &self.x[2 * nq..2 * nq + 2 * na];
         let works = &self.x[2 * nq + 2 * na..];
+        let water = self.sys.water(t);
         let out = &mut self.out;
         out.time = t;
         out.arms.resize_with(na, ArmOutputs::default);
@@ -1418,6 +1435,17 @@ impl Plant {
             let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
             ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
             ao.sensor_f_t = ft + sp.bias_t + sp.noise_std * self.noise[2 * a + 1];
+            let n = self.params.arms[a].n();
+            ao.links.resize_with(n, LinkKinematics::default);
+            ao.link_water_velocity.resize_with(n, Vector2::zeros);
+            let mb = &self.sys.mb;
+            // the mid-length point of each link (of a flexible link: on the body holding it)
+            for (k, &(kb, s)) in self.sys.mid[a].iter().enumerate() {
+                let i = off + kb;
+                let pm = mb.p0[i] + mb.ax[i] * s;
+                ao.links[k] = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(&mb.v[i], pm), omega: mb.v[i][0] };
+                ao.link_water_velocity[k] = water.velocity(t, pm);
+            }
         }
         out.base_pose = self.sys.mb.pose;
         out.base_velocity = if self.sys.mb.nbase() == 3 { [qd[0], qd[1], qd[2]] } else { [0.0; 3] };
@@ -1500,6 +1528,70 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The interface is complete: a plant with its own drag and skin friction off, given as
+    /// link wrench inputs what [`crate::strip::StripDrag::link_wrench`] computes from nothing
+    /// but its link outputs (mid-length kinematics) and the water field, has the right-hand
+    /// side of the plant with them on (accelerations to 2e-14 relative, and the external work
+    /// rate equals the internal drag power), in the gust, in waves, on every base.
+    #[test]
+    fn link_outputs_and_the_strip_law_reproduce_the_internal_drag() {
+        for mode in [BaseMode::PassiveFoundation, BaseMode::Floating, BaseMode::Fixed] {
+            let mut p = PlantParams { base_mode: mode, ..PlantParams::default() };
+            p.gust.onset = 0.1;
+            p.wave.height = 0.8;
+            p.wave.period = 3.0;
+            p.wave.surface_z = 1.0;
+            let mut off = p.clone();
+            off.families.drag = false;
+            off.families.skin_friction = false;
+            let mut inner = Plant::new(p.clone()).unwrap();
+            let mut outer = Plant::new(off).unwrap();
+            let strip = crate::strip::StripDrag::new(p.fluid.quadrature_points);
+            let (mut worst, mut worst_power): (f64, f64) = (0.0, 0.0);
+            for k in 0..400 {
+                let w = (k as f64 * 0.03).sin();
+                for pl in [&mut inner, &mut outer] {
+                    pl.set_torques(0, &[1.5 + w, -0.8]).unwrap();
+                    pl.set_torques(1, &[-1.2, 0.9 - w]).unwrap();
+                    pl.inputs_mut().current = Vector2::new(0.2 * w, -0.05);
+                }
+                // the state of the outer plant is set to the inner one's, so both evaluate at the same point
+                let (t, x) = (inner.time(), inner.x.clone());
+                outer.x.copy_from_slice(&x);
+                outer.time = t;
+                outer.sys.invalidate();
+                outer.evaluate().unwrap();
+                let water = outer.sys.water(t);
+                for a in 0..2 {
+                    for i in 0..2 {
+                        let kin = outer.outputs().arms[a].links[i];
+                        let wr = strip.link_wrench(&p.arms[a].links[i], p.fluid.rho, &kin, t, &water, true, true);
+                        outer.inputs_mut().wrench[a][i] = wr;
+                    }
+                }
+                let mut d_in = vec![0.0; x.len()];
+                let mut d_out = vec![0.0; x.len()];
+                inner.sys.invalidate();
+                inner.sys.eval(t, &x, &mut d_in).unwrap();
+                outer.sys.invalidate();
+                outer.sys.eval(t, &x, &mut d_out).unwrap();
+                let nq = inner.nq();
+                let scale = d_in[nq..2 * nq].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                for j in nq..2 * nq {
+                    worst = worst.max((d_in[j] - d_out[j]).abs() / scale);
+                }
+                let works = 2 * nq + 4;
+                let (p_drag, p_ext) = (d_in[works + Work::HydroDrag as usize], d_out[works + Work::External as usize]);
+                assert_eq!(d_out[works + Work::HydroDrag as usize], 0.0, "drag off must do no drag work");
+                worst_power = worst_power.max((p_drag - p_ext).abs() / p_drag.abs().max(1e-3));
+                inner.step(t, 1e-3).unwrap();
+            }
+            println!("{mode:?}: largest relative difference of the accelerations {worst:e}, of the drag power {worst_power:e}");
+            // measured: accelerations 1.2e-15 to 2.4e-15, power 3.1e-14 to 7.5e-14
+            assert!(worst < 2e-14 && worst_power < 5e-13, "{mode:?}: accelerations {worst:e}, power {worst_power:e}");
+        }
+    }
 
     /// Right-hand side at `(t, x)` with the evaluation cache cleared first.
     fn fresh(sys: &mut PlantSystem, t: f64, x: &[f64]) -> Vec<f64> {
