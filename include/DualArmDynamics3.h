@@ -23,8 +23,8 @@
  * names at run time with DualArmDynamics3_hydroarmValueReference().
  * The item values DualArmDynamics3_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics3_GUID "{5a5af1a9-5cf0-5ce3-a30e-91cd693c19ec}"
-#define DualArmDynamics3_NUMBER_OF_VARIABLES 231u
+#define DualArmDynamics3_GUID "{60d963c3-df85-565a-b969-eeb67f1a9664}"
+#define DualArmDynamics3_NUMBER_OF_VARIABLES 284u
 
 /** arm_left.r (Parameter Fixed Real, m) */
 #define DualArmDynamics3_VR_arm_left_r 0u
@@ -488,6 +488,112 @@
 #define DualArmDynamics3_VR_work_total 229u
 /** energy.balance_residual (Output Continuous Real, J) */
 #define DualArmDynamics3_VR_energy_balance_residual 230u
+/** arm_left.link[1].y (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_left_link_1__y 231u
+/** arm_left.link[1].z (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_left_link_1__z 232u
+/** arm_left.link[1].phi (Output Continuous Real, rad) */
+#define DualArmDynamics3_VR_arm_left_link_1__phi 233u
+/** arm_left.link[1].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_1__v_y 234u
+/** arm_left.link[1].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_1__v_z 235u
+/** arm_left.link[1].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics3_VR_arm_left_link_1__omega 236u
+/** arm_left.link[1].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_1__water_v_y 237u
+/** arm_left.link[1].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_1__water_v_z 238u
+/** arm_left.link[2].y (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_left_link_2__y 239u
+/** arm_left.link[2].z (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_left_link_2__z 240u
+/** arm_left.link[2].phi (Output Continuous Real, rad) */
+#define DualArmDynamics3_VR_arm_left_link_2__phi 241u
+/** arm_left.link[2].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_2__v_y 242u
+/** arm_left.link[2].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_2__v_z 243u
+/** arm_left.link[2].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics3_VR_arm_left_link_2__omega 244u
+/** arm_left.link[2].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_2__water_v_y 245u
+/** arm_left.link[2].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_2__water_v_z 246u
+/** arm_left.link[3].y (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_left_link_3__y 247u
+/** arm_left.link[3].z (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_left_link_3__z 248u
+/** arm_left.link[3].phi (Output Continuous Real, rad) */
+#define DualArmDynamics3_VR_arm_left_link_3__phi 249u
+/** arm_left.link[3].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_3__v_y 250u
+/** arm_left.link[3].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_3__v_z 251u
+/** arm_left.link[3].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics3_VR_arm_left_link_3__omega 252u
+/** arm_left.link[3].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_3__water_v_y 253u
+/** arm_left.link[3].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_left_link_3__water_v_z 254u
+/** arm_right.link[1].y (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_right_link_1__y 255u
+/** arm_right.link[1].z (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_right_link_1__z 256u
+/** arm_right.link[1].phi (Output Continuous Real, rad) */
+#define DualArmDynamics3_VR_arm_right_link_1__phi 257u
+/** arm_right.link[1].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_1__v_y 258u
+/** arm_right.link[1].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_1__v_z 259u
+/** arm_right.link[1].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics3_VR_arm_right_link_1__omega 260u
+/** arm_right.link[1].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_1__water_v_y 261u
+/** arm_right.link[1].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_1__water_v_z 262u
+/** arm_right.link[2].y (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_right_link_2__y 263u
+/** arm_right.link[2].z (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_right_link_2__z 264u
+/** arm_right.link[2].phi (Output Continuous Real, rad) */
+#define DualArmDynamics3_VR_arm_right_link_2__phi 265u
+/** arm_right.link[2].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_2__v_y 266u
+/** arm_right.link[2].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_2__v_z 267u
+/** arm_right.link[2].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics3_VR_arm_right_link_2__omega 268u
+/** arm_right.link[2].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_2__water_v_y 269u
+/** arm_right.link[2].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_2__water_v_z 270u
+/** arm_right.link[3].y (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_right_link_3__y 271u
+/** arm_right.link[3].z (Output Continuous Real, m) */
+#define DualArmDynamics3_VR_arm_right_link_3__z 272u
+/** arm_right.link[3].phi (Output Continuous Real, rad) */
+#define DualArmDynamics3_VR_arm_right_link_3__phi 273u
+/** arm_right.link[3].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_3__v_y 274u
+/** arm_right.link[3].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_3__v_z 275u
+/** arm_right.link[3].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamics3_VR_arm_right_link_3__omega 276u
+/** arm_right.link[3].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_3__water_v_y 277u
+/** arm_right.link[3].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamics3_VR_arm_right_link_3__water_v_z 278u
+/** water.buoyancy.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics3_VR_water_buoyancy_enabled 279u
+/** water.added_mass.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics3_VR_water_added_mass_enabled 280u
+/** water.froude_krylov.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics3_VR_water_froude_krylov_enabled 281u
+/** water.drag.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics3_VR_water_drag_enabled 282u
+/** water.skin_friction.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamics3_VR_water_skin_friction_enabled 283u
 
 /* Item values of the Integer selection variables (stable across versions). */
 /* values of base.mode */

@@ -23,8 +23,8 @@
  * names at run time with DualArmDynamicsFlexible_hydroarmValueReference().
  * The item values DualArmDynamicsFlexible_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamicsFlexible_GUID "{c7a50103-e45c-5c29-a264-3f7c8d0ffc11}"
-#define DualArmDynamicsFlexible_NUMBER_OF_VARIABLES 226u
+#define DualArmDynamicsFlexible_GUID "{38667224-d966-57c0-ad3f-f370630efc3d}"
+#define DualArmDynamicsFlexible_NUMBER_OF_VARIABLES 263u
 
 /** arm_left.r (Parameter Fixed Real, m) */
 #define DualArmDynamicsFlexible_VR_arm_left_r 0u
@@ -478,6 +478,80 @@
 #define DualArmDynamicsFlexible_VR_work_segment_damping 224u
 /** solver.stiff_rtol (Parameter Fixed Real, 1) */
 #define DualArmDynamicsFlexible_VR_solver_stiff_rtol 225u
+/** arm_left.link[1].y (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__y 226u
+/** arm_left.link[1].z (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__z 227u
+/** arm_left.link[1].phi (Output Continuous Real, rad) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__phi 228u
+/** arm_left.link[1].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__v_y 229u
+/** arm_left.link[1].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__v_z 230u
+/** arm_left.link[1].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__omega 231u
+/** arm_left.link[1].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__water_v_y 232u
+/** arm_left.link[1].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_1__water_v_z 233u
+/** arm_left.link[2].y (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__y 234u
+/** arm_left.link[2].z (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__z 235u
+/** arm_left.link[2].phi (Output Continuous Real, rad) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__phi 236u
+/** arm_left.link[2].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__v_y 237u
+/** arm_left.link[2].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__v_z 238u
+/** arm_left.link[2].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__omega 239u
+/** arm_left.link[2].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__water_v_y 240u
+/** arm_left.link[2].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_left_link_2__water_v_z 241u
+/** arm_right.link[1].y (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__y 242u
+/** arm_right.link[1].z (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__z 243u
+/** arm_right.link[1].phi (Output Continuous Real, rad) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__phi 244u
+/** arm_right.link[1].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__v_y 245u
+/** arm_right.link[1].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__v_z 246u
+/** arm_right.link[1].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__omega 247u
+/** arm_right.link[1].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__water_v_y 248u
+/** arm_right.link[1].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_1__water_v_z 249u
+/** arm_right.link[2].y (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__y 250u
+/** arm_right.link[2].z (Output Continuous Real, m) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__z 251u
+/** arm_right.link[2].phi (Output Continuous Real, rad) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__phi 252u
+/** arm_right.link[2].v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__v_y 253u
+/** arm_right.link[2].v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__v_z 254u
+/** arm_right.link[2].omega (Output Continuous Real, rad/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__omega 255u
+/** arm_right.link[2].water.v_y (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__water_v_y 256u
+/** arm_right.link[2].water.v_z (Output Continuous Real, m/s) */
+#define DualArmDynamicsFlexible_VR_arm_right_link_2__water_v_z 257u
+/** water.buoyancy.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamicsFlexible_VR_water_buoyancy_enabled 258u
+/** water.added_mass.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamicsFlexible_VR_water_added_mass_enabled 259u
+/** water.froude_krylov.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamicsFlexible_VR_water_froude_krylov_enabled 260u
+/** water.drag.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamicsFlexible_VR_water_drag_enabled 261u
+/** water.skin_friction.enabled (Parameter Fixed Boolean) */
+#define DualArmDynamicsFlexible_VR_water_skin_friction_enabled 262u
 
 /* Item values of the Integer selection variables (stable across versions). */
 /* values of base.mode */
