@@ -7,6 +7,7 @@
 //!   tip Jacobian, CRBA mass matrix, RNEA inverse dynamics, bias, gravity-buoyancy and drag
 //!   torques) that a controller can reuse with its own nominal parameters.
 //! * [`multibody`]: the planar CRBA/RNEA engine on the base + arms tree.
+//! * [`strip`]: Morison strip loads on one link, closed form in uniform water, quadrature otherwise.
 //! * [`water`]: uniform current, Airy waves with depth decay, current gust.
 //! * [`contact`]: moving tilted surface, Hunt-Crossley normal force, smoothed Coulomb
 //!   friction, force sensor with seeded noise.
@@ -27,6 +28,7 @@ pub mod contact;
 pub mod multibody;
 pub mod plant;
 pub mod quadrature;
+pub mod strip;
 pub mod water;
 
 pub use chain::{ArmModel, BasePose, Fluid, LinkParams};

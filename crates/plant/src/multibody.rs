@@ -33,6 +33,7 @@
 //! [`Multibody::water_inertia_power`].
 
 use crate::chain::{ArmModel, BasePose, Fluid};
+use crate::strip::{strip_load, strip_load_quadrature, LinkKinematics};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -527,46 +528,30 @@ impl Multibody {
         e
     }
 
-    /// Morison strip theory on every link (DNV-RP-C205 Sec. 6.2; Morison et al. 1950),
-    /// integrated along the link with Gauss-Legendre quadrature: per unit length
-    /// `f = -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a
-    ///      + rho A du/dt + C_a rho A (du/dt . n) n`,
-    /// with `v_r = v - u` the velocity relative to the local water, `A = pi D^2/4`; the last
-    /// two terms are the Froude-Krylov and the flow-acceleration added-mass forces (the
-    /// body-acceleration part of the added mass is in M). Returns (drag power, Froude-Krylov
-    /// power). Requires `update`; does nothing when water is off.
+    /// Morison strip theory on every link ([`crate::strip`]; DNV-RP-C205 Sec. 6.2): in
+    /// closed form when the water is uniform over the links ([`WaterField::uniform`]: current
+    /// and gust), by Gauss-Legendre quadrature with `fluid.quadrature_points` otherwise
+    /// (waves). Returns (drag power, Froude-Krylov power). Requires `update`; does nothing
+    /// when water is off.
     pub fn apply_hydrodynamics<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) -> (f64, f64) {
         if !self.fluid.water {
             return (0.0, 0.0);
         }
         let rho = self.fluid.rho;
+        let uniform = water.uniform(t);
         let (mut pd, mut pf) = (0.0, 0.0);
         for a in 0..self.arms.len() {
             for k in 0..self.arms[a].links.len() {
                 let i = self.body(a, k);
-                let l = self.arms[a].links[k];
-                let (p0, ax, nm, v) = (self.p0[i], self.ax[i], self.nm[i], self.v[i]);
-                let cn = 0.5 * rho * l.c_d * l.diameter;
-                let ct = 0.5 * rho * l.c_f * std::f64::consts::PI * l.diameter;
-                let area = l.area();
-                let mut fsum = V3::zeros();
-                for (x, w) in self.gl_x.iter().zip(&self.gl_w) {
-                    let sl = 0.5 * l.length * (x + 1.0);
-                    let wl = 0.5 * l.length * w;
-                    let p = p0 + ax * sl;
-                    let vp = point_velocity(&v, p);
-                    let (u, du) = water.kinematics(t, p);
-                    let vr = vp - u;
-                    let vn = nm.dot(&vr);
-                    let vt = ax.dot(&vr);
-                    let fd = nm * (-cn * vn.abs() * vn) + ax * (-ct * vt.abs() * vt);
-                    let ff = du * (rho * area) + nm * (l.c_a * rho * area * du.dot(&nm));
-                    let f = (fd + ff) * wl;
-                    fsum += point_force(p, f);
-                    pd += wl * fd.dot(&vp);
-                    pf += wl * ff.dot(&vp);
-                }
-                self.fext[i] += fsum;
+                let l = &self.arms[a].links[k];
+                let lk = LinkKinematics { joint: self.p0[i], axis: self.ax[i], normal: self.nm[i], velocity: self.v[i] };
+                let s = match uniform {
+                    Some((u, du)) => strip_load(l, rho, &lk, u, du),
+                    None => strip_load_quadrature(l, rho, &lk, water, t, &self.gl_x, &self.gl_w),
+                };
+                self.fext[i] += s.wrench;
+                pd += s.drag_power;
+                pf += s.froude_krylov_power;
             }
         }
         (pd, pf)

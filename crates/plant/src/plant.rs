@@ -377,6 +377,9 @@ impl WaterField for WaterEval {
             self.uniform_a + self.wave.kinematics_with_k(self.k, t, p).1
         }
     }
+    fn uniform(&self, _t: f64) -> Option<(V2, V2)> {
+        (self.wave.height == 0.0).then_some((self.uniform_v, self.uniform_a))
+    }
 }
 
 #[derive(Debug, Clone)]

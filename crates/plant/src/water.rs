@@ -27,6 +27,12 @@ pub trait WaterField {
     fn kinematics(&self, t: f64, p: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
         (self.velocity(t, p), self.acceleration(t, p))
     }
+    /// `Some((u, du/dt))` if the field is uniform in space at time `t` (then the strip loads
+    /// are integrated in closed form, [`crate::strip::strip_load`]); `None` (the default)
+    /// if it may vary along a link.
+    fn uniform(&self, _t: f64) -> Option<(Vector2<f64>, Vector2<f64>)> {
+        None
+    }
 }
 
 /// Still water.
@@ -36,6 +42,9 @@ impl WaterField for StillWater {
     fn velocity(&self, _t: f64, _p: Vector2<f64>) -> Vector2<f64> {
         Vector2::zeros()
     }
+    fn uniform(&self, _t: f64) -> Option<(Vector2<f64>, Vector2<f64>)> {
+        Some((Vector2::zeros(), Vector2::zeros()))
+    }
 }
 
 /// A uniform, steady current.
@@ -44,6 +53,9 @@ pub struct UniformCurrent(pub Vector2<f64>);
 impl WaterField for UniformCurrent {
     fn velocity(&self, _t: f64, _p: Vector2<f64>) -> Vector2<f64> {
         self.0
+    }
+    fn uniform(&self, _t: f64) -> Option<(Vector2<f64>, Vector2<f64>)> {
+        Some((self.0, Vector2::zeros()))
     }
 }
 
@@ -359,5 +371,12 @@ impl WaterField for Water {
         let (gu, ga) = self.gust.kinematics(t);
         let (wu, wa) = self.wave.kinematics(t, p);
         (self.current + gu + wu, ga + wa)
+    }
+    fn uniform(&self, t: f64) -> Option<(Vector2<f64>, Vector2<f64>)> {
+        if self.wave.height != 0.0 {
+            return None;
+        }
+        let (gu, ga) = self.gust.kinematics(t);
+        Some((self.current + gu, ga))
     }
 }

@@ -154,6 +154,17 @@ fn rnea_consistent_with_crba() {
     assert!(worst_g < 1e-7, "{worst_g:e}");
 }
 
+/// The wrapped field without its [`hydroarm_plant::WaterField::uniform`] declaration.
+struct NotDeclaredUniform<W>(W);
+impl<W: hydroarm_plant::WaterField> hydroarm_plant::WaterField for NotDeclaredUniform<W> {
+    fn velocity(&self, t: f64, p: Vector2<f64>) -> Vector2<f64> {
+        self.0.velocity(t, p)
+    }
+    fn acceleration(&self, t: f64, p: Vector2<f64>) -> Vector2<f64> {
+        self.0.acceleration(t, p)
+    }
+}
+
 #[test]
 fn drag_quadrature_converges() {
     // A current makes the normal relative velocity change sign along the links (a kink in
@@ -161,7 +172,8 @@ fn drag_quadrature_converges() {
     let a = arm(2);
     let q = [0.3, 0.8];
     let qd = [1.2, -2.0];
-    let water = UniformCurrent(Vector2::new(0.3, -0.1));
+    // (a field that does not declare itself uniform takes the quadrature path)
+    let water = NotDeclaredUniform(UniformCurrent(Vector2::new(0.3, -0.1)));
     let reference = drag_torques(&a, &Fluid { quadrature_points: 64, ..Fluid::default() }, &BASE, &q, &qd, 0.0, &water);
     let mut errs = vec![];
     for np in [2usize, 4, 8, 16, 32] {
@@ -177,7 +189,7 @@ fn drag_quadrature_converges() {
     let one = ArmModel::uniform(0.0, 0.0, 1, LinkParams::default());
     let l = one.links[0];
     let w = 1.7;
-    let d = drag_torques(&one, &Fluid { quadrature_points: 2, ..Fluid::default() }, &BasePose::default(), &[0.3], &[w], 0.0, &hydroarm_plant::StillWater);
+    let d = drag_torques(&one, &Fluid { quadrature_points: 2, ..Fluid::default() }, &BasePose::default(), &[0.3], &[w], 0.0, &NotDeclaredUniform(hydroarm_plant::StillWater));
     let exact = 0.5 * 1025.0 * l.c_d * l.diameter * w * w * l.length.powi(4) / 4.0;
     assert!((d[0] - exact).abs() < 1e-13 * exact, "{} vs {exact}", d[0]);
 }
