@@ -273,7 +273,8 @@ impl Multibody {
             let arm = &self.arms[a];
             let off = self.arm_offset[a];
             let mut phi = arm.beta + psi;
-            let mut p = b + V2::new(phi.sin(), phi.cos()) * arm.r;
+            let (sb, cb) = phi.sin_cos();
+            let mut p = b + V2::new(sb, cb) * arm.r;
             let mut vpar = if self.nbase == 3 { self.v[2] } else { V3::zeros() };
             for (k, l) in arm.links.iter().enumerate() {
                 let i = off + k;
@@ -284,20 +285,26 @@ impl Multibody {
                 let s = V3::new(1.0, -p.y, p.x);
                 let v = vpar + s * qd[i];
                 let com = p + ax * l.com;
-                let mut inert = inertia_at(com, &(Matrix2::identity() * l.mass), l.inertia);
+                // inertia_at(com, m 1, j) written out: m P(c)^T P(c) + j e1 e1^T
+                let m = l.mass;
+                let mut inert = M3::new(
+                    l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x,
+                    m * com.y, m, 0.0,
+                    -m * com.x, 0.0, m,
+                );
                 let mut inert_a = M3::zeros();
                 if water && l.c_a != 0.0 {
                     // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
                     // the axis; the normal velocity of the strip at s is u(s).v with
                     // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
                     let ma = l.added_mass(rho);
-                    let u0 = V3::new(nm.x * p.y - nm.y * p.x, nm.x, nm.y);
-                    let e1 = V3::new(1.0, 0.0, 0.0);
-                    let ll = l.length;
-                    let ia = (u0 * u0.transpose()
-                        + (u0 * e1.transpose() + e1 * u0.transpose()) * (0.5 * ll)
-                        + e1 * e1.transpose() * (ll * ll / 3.0))
-                        * ma;
+                    let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
+                    let h = 0.5 * l.length;
+                    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + l.length * l.length / 3.0);
+                    let a01 = ma * (u[0] + h) * u[1];
+                    let a02 = ma * (u[0] + h) * u[2];
+                    let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
+                    let ia = M3::new(a00, a01, a02, a01, a11, a12, a02, a12, a22);
                     inert += ia;
                     inert_a = ia;
                 }
@@ -403,6 +410,14 @@ impl Multibody {
     /// Requires `update`; does nothing when water is off.
     pub fn set_water_velocity<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) {
         if !self.fluid.water {
+            return;
+        }
+        if let Some((u, _)) = water.uniform(t) {
+            for i in 0..self.nq {
+                if self.inert_a[i] != M3::zeros() {
+                    self.uw[i] = V3::new(0.0, u.x, u.y);
+                }
+            }
             return;
         }
         for i in 0..self.nq {
@@ -557,7 +572,7 @@ impl Multibody {
         (pd, pf)
     }
 
-    /// In-place Cholesky factorisation of M (copied) and solve `M x = b` (b overwritten).
+    /// Factorisation of M (copied, [`Multibody::factor_mass`]) and solve `M x = b` (b overwritten).
     /// Fails if M is not positive definite.
     pub fn solve_mass(&mut self, b: &mut [f64]) -> Result<(), &'static str> {
         self.factor_mass()?;
@@ -565,55 +580,58 @@ impl Multibody {
         Ok(())
     }
 
-    /// Cholesky factorisation `M = L L^T` (Golub & Van Loan, *Matrix Computations*, Alg.
-    /// 4.2.1, row-oriented), kept for [`Multibody::solve_factored`]. Fails if M is not
-    /// positive definite. Requires `crba`.
+    /// Sparse `L^T D L` factorisation of M (RBDA Sec. 6.5, Table 6.3 "LTDL"): in the
+    /// parent-first numbering of a kinematic tree, `M_ij` is zero unless one of i, j is an
+    /// ancestor of the other, and the factor has no fill-in, so each row visits only the
+    /// ancestors of its body (cost about the sum of the squared depths, not `n^3 / 6`).
+    /// `L` (unit diagonal) and `D` are kept for [`Multibody::solve_factored`]. Fails if M is
+    /// not positive definite (a pivot `D_k <= 0`). Requires `crba`.
     pub fn factor_mass(&mut self) -> Result<(), &'static str> {
         let n = self.nq;
-        let l = &mut self.chol;
-        l.copy_from_slice(&self.m);
-        for j in 0..n {
-            let (_, tail) = l.split_at_mut(j * n);
-            let (row_j, below) = tail.split_at_mut(n);
-            let mut d = row_j[j];
-            for x in &row_j[..j] {
-                d -= x * x;
-            }
+        let h = &mut self.chol;
+        h.copy_from_slice(&self.m);
+        for k in (0..n).rev() {
+            let d = h[k * n + k];
             if !(d > 0.0) || !d.is_finite() {
                 return Err("mass matrix not positive definite");
             }
-            let d = d.sqrt();
-            row_j[j] = d;
-            // Column j below the diagonal, row by row.
-            for r in below.chunks_exact_mut(n) {
-                let mut s = r[j];
-                for k in 0..j {
-                    s -= r[k] * row_j[k];
+            let mut i = self.parent[k];
+            while i != NONE {
+                let a = h[k * n + i] / d;
+                let mut j = i;
+                while j != NONE {
+                    h[i * n + j] -= h[k * n + j] * a;
+                    j = self.parent[j];
                 }
-                r[j] = s / d;
+                h[k * n + i] = a;
+                i = self.parent[i];
             }
         }
         Ok(())
     }
 
-    /// Solve `L L^T x = b` with the factor of [`Multibody::factor_mass`] (b overwritten).
+    /// Solve `L^T D L x = b` with the factor of [`Multibody::factor_mass`] (b overwritten;
+    /// RBDA Sec. 6.5: back-substitution with `L^T`, division by `D`, forward substitution
+    /// with `L`, each along the ancestor chains).
     pub fn solve_factored(&self, b: &mut [f64]) {
         let n = self.nq;
-        let l = &self.chol;
-        for i in 0..n {
-            let row = &l[i * n..i * n + n];
-            let mut s = b[i];
-            for k in 0..i {
-                s -= row[k] * b[k];
-            }
-            b[i] = s / row[i];
-        }
+        let h = &self.chol;
         for i in (0..n).rev() {
-            let mut s = b[i];
-            for k in (i + 1)..n {
-                s -= l[k * n + i] * b[k];
+            let mut j = self.parent[i];
+            while j != NONE {
+                b[j] -= h[i * n + j] * b[i];
+                j = self.parent[j];
             }
-            b[i] = s / l[i * n + i];
+        }
+        for i in 0..n {
+            b[i] /= h[i * n + i];
+        }
+        for i in 0..n {
+            let mut j = self.parent[i];
+            while j != NONE {
+                b[i] -= h[i * n + j] * b[j];
+                j = self.parent[j];
+            }
         }
     }
 
