@@ -26,6 +26,33 @@ pub struct SurfaceParams {
     pub normal_velocity: f64,
     /// Sliding velocity of the surface material along `t` (m/s), default -0.2.
     pub tangential_velocity: f64,
+    /// `(sin alpha, cos alpha)` of the last `alpha` asked for (a sample uses them a dozen times).
+    pub trig: TrigCache,
+}
+
+/// `(sin, cos)` of an angle, recomputed only when the angle's bits change. Never part of a
+/// comparison (`==` is always true), so it does not change what two parameter sets compare.
+#[derive(Debug, Clone, Default)]
+pub struct TrigCache(std::cell::Cell<Option<(u64, f64, f64)>>);
+
+impl PartialEq for TrigCache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+impl TrigCache {
+    /// `angle.sin_cos()`, cached.
+    pub fn sin_cos(&self, angle: f64) -> (f64, f64) {
+        match self.0.get() {
+            Some((bits, s, c)) if bits == angle.to_bits() => (s, c),
+            _ => {
+                let (s, c) = angle.sin_cos();
+                self.0.set(Some((angle.to_bits(), s, c)));
+                (s, c)
+            }
+        }
+    }
 }
 
 impl Default for SurfaceParams {
@@ -35,6 +62,7 @@ impl Default for SurfaceParams {
             offset: -0.70,
             normal_velocity: 0.0,
             tangential_velocity: -0.2,
+            trig: TrigCache::default(),
         }
     }
 }
@@ -52,17 +80,19 @@ impl SurfaceParams {
 
     /// Unit normal `n` (out of the surface, towards the free side).
     pub fn normal(&self) -> [f64; 2] {
-        [-self.alpha.sin(), self.alpha.cos()]
+        let (s, c) = self.trig.sin_cos(self.alpha);
+        [-s, c]
     }
 
     /// Unit tangent `t`.
     pub fn tangent(&self) -> [f64; 2] {
-        [self.alpha.cos(), self.alpha.sin()]
+        let (s, c) = self.trig.sin_cos(self.alpha);
+        [c, s]
     }
 
     /// Signed distance of the line from the origin along `n` at time `t`.
     pub fn offset_at(&self, t: f64) -> f64 {
-        self.offset * self.alpha.cos() + self.normal_velocity * t
+        self.offset * self.trig.sin_cos(self.alpha).1 + self.normal_velocity * t
     }
 
     /// Task coordinates `(x_n, s)` of point `p` at time `t`.

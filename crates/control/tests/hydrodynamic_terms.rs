@@ -95,7 +95,7 @@ fn mass(a: &ArmModel, q2: f64, rigid: bool) -> ([f64; 3], [f64; 3]) {
 fn only(set: impl Fn(&mut HybridParams)) -> ControllerParams {
     let mut p = ControllerParams::default();
     p.mode = Mode::Hybrid;
-    p.surface = SurfaceParams { alpha: 0.15, offset: -0.9, normal_velocity: 0.0, tangential_velocity: -0.25 };
+    p.surface = SurfaceParams { alpha: 0.15, offset: -0.9, normal_velocity: 0.0, tangential_velocity: -0.25, ..SurfaceParams::default() };
     p.impedance.kp = Axes::new(0.0, 0.0);
     p.impedance.kv = Axes::new(0.0, 0.0);
     p.impedance.k_fq = Axes::new(0.0, 0.0);

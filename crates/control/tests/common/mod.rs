@@ -188,7 +188,7 @@ pub fn no_current(_t: f64) -> [f64; 2] {
 impl World {
     pub fn floor(z: f64, alpha: f64) -> Self {
         World {
-            surface: SurfaceParams { alpha, offset: z, normal_velocity: 0.0, tangential_velocity: -0.2 },
+            surface: SurfaceParams { alpha, offset: z, normal_velocity: 0.0, tangential_velocity: -0.2, ..SurfaceParams::default() },
             k_e: 1e4,
             c_e: 20.0,
             mu: 0.0,
