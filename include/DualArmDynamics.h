@@ -23,7 +23,7 @@
  * names at run time with DualArmDynamics_hydroarmValueReference().
  * The item values DualArmDynamics_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics_GUID "{9d833b39-6b37-5431-a18e-63a7dba04111}"
+#define DualArmDynamics_GUID "{938c149c-9ea3-5142-89c3-d9f298be18c1}"
 #define DualArmDynamics_NUMBER_OF_VARIABLES 191u
 
 /** arm_left.r (Parameter Fixed Real, m) */
