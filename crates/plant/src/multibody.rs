@@ -127,6 +127,8 @@ pub struct Multibody {
     pub(crate) arm_offset: Vec<usize>,
     gl_x: Vec<f64>,
     gl_w: Vec<f64>,
+    /// `(sin beta, cos beta)` of each arm's shoulder angle.
+    beta_trig: Vec<(f64, f64)>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
     pub(crate) s: Vec<V3>,
@@ -185,8 +187,10 @@ impl Multibody {
             BaseDofs::Fixed(p) => p,
             _ => BasePose::default(),
         };
+        let beta_trig = arms.iter().map(|a| a.beta.sin_cos()).collect();
         Multibody {
             base,
+            beta_trig,
             arms,
             fluid,
             nq,
@@ -244,8 +248,11 @@ impl Multibody {
     /// velocity to still water (see [`Multibody::set_water_velocity`]).
     pub fn update(&mut self, q: &[f64], qd: &[f64]) {
         self.uw.iter_mut().for_each(|u| *u = V3::zeros());
-        let (b, psi) = match self.base {
-            BaseDofs::Fixed(p) => (V2::new(p.y, p.z), p.psi),
+        let (b, psi, spsi, cpsi) = match self.base {
+            BaseDofs::Fixed(p) => {
+                let (sp, cp) = p.psi.sin_cos();
+                (V2::new(p.y, p.z), p.psi, sp, cp)
+            }
             BaseDofs::Planar(bi) => {
                 let b = V2::new(q[0], q[1]);
                 let psi = q[2];
@@ -263,7 +270,7 @@ impl Multibody {
                 self.inert[2] = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
                 let aa = Matrix2::new(bi.added[0], 0.0, 0.0, bi.added[1]);
                 self.inert_a[2] = inertia_at(b, &(r * aa * r.transpose()), bi.added[2]);
-                (b, psi)
+                (b, psi, sp, cp)
             }
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
@@ -273,7 +280,9 @@ impl Multibody {
             let arm = &self.arms[a];
             let off = self.arm_offset[a];
             let mut phi = arm.beta + psi;
-            let (sb, cb) = phi.sin_cos();
+            // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
+            let (sbeta, cbeta) = self.beta_trig[a];
+            let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
             let mut p = b + V2::new(sb, cb) * arm.r;
             let mut vpar = if self.nbase == 3 { self.v[2] } else { V3::zeros() };
             for (k, l) in arm.links.iter().enumerate() {

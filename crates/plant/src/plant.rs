@@ -539,7 +539,7 @@ impl PlantSystem {
         let (vs, ns, ts) = (frame.velocity, frame.normal, frame.tangent);
         for a in 0..na {
             let tip = self.mb.tip(a);
-            let vt = self.mb.tip_velocity(a);
+            let vt = point_velocity(&self.mb.v[self.mb.tip_body(a)], tip);
             let c = self.surface.contact_in(&frame, t, tip, vt);
             if c.in_contact {
                 let i = self.mb.tip_body(a);

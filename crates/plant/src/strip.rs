@@ -45,37 +45,31 @@ pub struct StripLoad {
     pub froude_krylov_power: f64,
 }
 
-/// `[int s^m (a + b s)^k ds]` over `[s1, s2]` for `(m, k)` = (0, 2), (1, 2), (0, 3).
+/// Antiderivatives from 0 of `(a + b s)^2`, `s (a + b s)^2` and `(a + b s)^3`, at `s`.
 #[inline]
-fn poly_integrals(a: f64, b: f64, s1: f64, s2: f64) -> [f64; 3] {
-    let (p1, p2, p3, p4) = (s2 - s1, s2 * s2 - s1 * s1, s2 * s2 * s2 - s1 * s1 * s1, s2.powi(4) - s1.powi(4));
+fn antiderivatives(a: f64, b: f64, s: f64) -> [f64; 3] {
     let (aa, ab, bb) = (a * a, a * b, b * b);
-    [
-        aa * p1 + ab * p2 + bb * p3 / 3.0,
-        0.5 * aa * p2 + 2.0 / 3.0 * ab * p3 + 0.25 * bb * p4,
-        a * aa * p1 + 1.5 * aa * b * p2 + a * bb * p3 + 0.25 * b * bb * p4,
-    ]
+    let (s2, s3) = (s * s, s * s * s);
+    let s4 = s2 * s2;
+    [aa * s + ab * s2 + bb * s3 / 3.0, 0.5 * aa * s2 + 2.0 / 3.0 * ab * s3 + 0.25 * bb * s4, a * aa * s + 1.5 * aa * b * s2 + a * bb * s3 + 0.25 * b * bb * s4]
 }
 
-/// `(J0, J1, J3)` of the module docs for `v_n(s) = a + b s` on `[0, L]`, exact.
+/// `(J0, J1, J3)` of the module docs for `v_n(s) = a + b s` on `[0, L]`, exact: with `F` the
+/// antiderivatives of the powers of `a + b s`, `sigma F(L)` without a sign change, and
+/// `sigma_1 F(s*) + sigma_2 (F(L) - F(s*))` with a root `s*` inside (`sigma_2 = -sigma_1`).
 pub fn normal_drag_integrals(a: f64, b: f64, length: f64) -> (f64, f64, f64) {
-    let root = if b != 0.0 { -a / b } else { f64::NAN };
-    let mut j = [0.0; 3];
-    let mut add = |s1: f64, s2: f64| {
-        let x = a + b * (0.5 * (s1 + s2));
-        let sigma = if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
-        let p = poly_integrals(a, b, s1, s2);
-        for (j, p) in j.iter_mut().zip(p) {
-            *j += sigma * p;
-        }
-    };
+    let sign = |x: f64| if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
+    // b = 0 gives an infinite or NaN root, never inside the link
+    let root = -a / b;
+    let fl = antiderivatives(a, b, length);
     if root > 0.0 && root < length {
-        add(0.0, root);
-        add(root, length);
+        let (s1, fr) = (sign(a), antiderivatives(a, b, root));
+        let j = |k: usize| 2.0 * s1 * fr[k] - s1 * fl[k];
+        (j(0), j(1), j(2))
     } else {
-        add(0.0, length);
+        let s = sign(a + b * (0.5 * length));
+        (s * fl[0], s * fl[1], s * fl[2])
     }
-    (j[0], j[1], j[2])
 }
 
 /// Strip load of link `l` in water of uniform velocity `u` and acceleration `du` over the
