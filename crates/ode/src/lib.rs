@@ -47,6 +47,12 @@ pub trait OdeSystem {
     fn dim(&self) -> usize;
     /// Evaluate `dxdt = f(t, x)`. `x.len() == dxdt.len() == self.dim()`.
     fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError>;
+    /// True if `rhs` returns an error whenever the derivative it would write is not finite;
+    /// [`Dopri5`] then does not scan each stage derivative again (the step is retried shorter
+    /// on either kind of failure). Default: false.
+    fn reports_non_finite(&self) -> bool {
+        false
+    }
 }
 
 /// Integration failure. The state slice passed to `integrate` then holds the last
@@ -453,6 +459,7 @@ impl Dopri5 {
     /// Evaluate stages 2..7 and the 5th-order solution into `xn`, using `k1 = f(t, x)`.
     fn stages<S: OdeSystem + ?Sized>(&mut self, sys: &mut S, t: f64, h: f64, x: &[f64], stats: &mut Stats) -> StageOutcome {
         let n = self.dim;
+        let scan = !sys.reports_non_finite();
         macro_rules! eval {
             ($tt:expr, $k:ident) => {{
                 let result = sys.rhs($tt, &self.xs, &mut self.$k);
@@ -460,7 +467,7 @@ impl Dopri5 {
                 if let Err(error) = result {
                     return StageOutcome::RhsFailed(error);
                 }
-                if !all_finite(&self.$k) {
+                if scan && !all_finite(&self.$k) {
                     return StageOutcome::NonFinite;
                 }
             }};
@@ -508,7 +515,7 @@ impl Dopri5 {
         if let Err(error) = result {
             return StageOutcome::RhsFailed(error);
         }
-        if !all_finite(&self.k7) {
+        if scan && !all_finite(&self.k7) {
             return StageOutcome::NonFinite;
         }
         StageOutcome::Complete

@@ -400,6 +400,11 @@ impl Multibody {
                 a += self.s[i] * qdd[i];
             }
             self.acc[i] = a;
+            if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
+                // the massless intermediate bodies of the planar base
+                self.fw[i] = V3::zeros();
+                continue;
+            }
             let iv = self.inert[i] * self.v[i];
             self.fw[i] = self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
         }

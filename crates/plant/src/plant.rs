@@ -595,7 +595,13 @@ impl PlantSystem {
         cache.t = t;
         cache.x.copy_from_slice(x);
         cache.current = self.inputs.current;
-        cache.wrench.clone_from(&self.inputs.wrench);
+        if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
+            for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
+                c.copy_from_slice(w);
+            }
+        } else {
+            cache.wrench.clone_from(&self.inputs.wrench);
+        }
         cache.valid = true;
         self.finish(x, dx)
     }
@@ -682,6 +688,10 @@ impl OdeSystem for PlantSystem {
     }
     fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError> {
         self.eval(t, x, dxdt)
+    }
+    /// `finish` refuses a non-finite derivative.
+    fn reports_non_finite(&self) -> bool {
+        true
     }
 }
 
