@@ -119,3 +119,24 @@ impl SurfaceParams {
 pub(crate) fn dot(a: [f64; 2], b: [f64; 2]) -> f64 {
     a[0] * b[0] + a[1] * b[1]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The cached sine and cosine follow a changed tilt (a tunable or a new scenario).
+    #[test]
+    fn frame_follows_a_changed_tilt() {
+        let mut s = SurfaceParams::default();
+        for alpha in [0.1745, 0.5, -1.2, 0.5] {
+            let _ = s.normal();
+            s.alpha = alpha;
+            let (n, t) = (s.normal(), s.tangent());
+            println!("alpha {alpha}: n {n:?}, t {t:?}");
+            assert_eq!(n, [-alpha.sin(), alpha.cos()]);
+            assert_eq!(t, [alpha.cos(), alpha.sin()]);
+            assert_eq!(s.offset_at(0.0), s.offset * alpha.cos());
+        }
+        assert_eq!(s.clone(), SurfaceParams { alpha: 0.5, ..SurfaceParams::default() });
+    }
+}

@@ -148,7 +148,7 @@ fn multibody_uses_the_closed_form_in_uniform_water() {
     let mut fine = Multibody::new(BaseDofs::Fixed(BasePose::default()), vec![arm], Fluid { quadrature_points: 64, ..Fluid::default() });
     let (q, qd) = ([0.4, 0.9], [1.1, -2.3]);
     let u = Vector2::new(0.3, -0.1);
-    let mut loads = |mb: &mut Multibody, w: &dyn WaterField| {
+    let loads = |mb: &mut Multibody, w: &dyn WaterField| {
         mb.update(&q, &qd);
         mb.clear_fext();
         let p = mb.apply_hydrodynamics(0.0, w);
