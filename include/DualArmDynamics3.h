@@ -23,7 +23,7 @@
  * names at run time with DualArmDynamics3_hydroarmValueReference().
  * The item values DualArmDynamics3_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics3_GUID "{60d963c3-df85-565a-b969-eeb67f1a9664}"
+#define DualArmDynamics3_GUID "{a6882816-1b8e-5eb1-a432-0d6354c13392}"
 #define DualArmDynamics3_NUMBER_OF_VARIABLES 284u
 
 /** arm_left.r (Parameter Fixed Real, m) */

@@ -33,6 +33,7 @@
 //! [`Multibody::water_inertia_power`].
 
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies};
+use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -128,6 +129,8 @@ pub struct Multibody {
     pub(crate) arm_offset: Vec<usize>,
     gl_x: Vec<f64>,
     gl_w: Vec<f64>,
+    /// `(sin beta, cos beta)` of each arm's shoulder angle.
+    beta_trig: Vec<(f64, f64)>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
     pub(crate) s: Vec<V3>,
@@ -186,8 +189,10 @@ impl Multibody {
             BaseDofs::Fixed(p) => p,
             _ => BasePose::default(),
         };
+        let beta_trig = arms.iter().map(|a| a.beta.sin_cos()).collect();
         Multibody {
             base,
+            beta_trig,
             arms,
             fluid,
             families: ForceFamilies::ALL,
@@ -251,8 +256,11 @@ impl Multibody {
     /// velocity to still water (see [`Multibody::set_water_velocity`]).
     pub fn update(&mut self, q: &[f64], qd: &[f64]) {
         self.uw.iter_mut().for_each(|u| *u = V3::zeros());
-        let (b, psi) = match self.base {
-            BaseDofs::Fixed(p) => (V2::new(p.y, p.z), p.psi),
+        let (b, psi, spsi, cpsi) = match self.base {
+            BaseDofs::Fixed(p) => {
+                let (sp, cp) = p.psi.sin_cos();
+                (V2::new(p.y, p.z), p.psi, sp, cp)
+            }
             BaseDofs::Planar(bi) => {
                 let b = V2::new(q[0], q[1]);
                 let psi = q[2];
@@ -270,7 +278,7 @@ impl Multibody {
                 self.inert[2] = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
                 let aa = Matrix2::new(bi.added[0], 0.0, 0.0, bi.added[1]);
                 self.inert_a[2] = inertia_at(b, &(r * aa * r.transpose()), bi.added[2]);
-                (b, psi)
+                (b, psi, sp, cp)
             }
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
@@ -280,7 +288,10 @@ impl Multibody {
             let arm = &self.arms[a];
             let off = self.arm_offset[a];
             let mut phi = arm.beta + psi;
-            let mut p = b + V2::new(phi.sin(), phi.cos()) * arm.r;
+            // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
+            let (sbeta, cbeta) = self.beta_trig[a];
+            let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
+            let mut p = b + V2::new(sb, cb) * arm.r;
             let mut vpar = if self.nbase == 3 { self.v[2] } else { V3::zeros() };
             for (k, l) in arm.links.iter().enumerate() {
                 let i = off + k;
@@ -291,20 +302,26 @@ impl Multibody {
                 let s = V3::new(1.0, -p.y, p.x);
                 let v = vpar + s * qd[i];
                 let com = p + ax * l.com;
-                let mut inert = inertia_at(com, &(Matrix2::identity() * l.mass), l.inertia);
+                // inertia_at(com, m 1, j) written out: m P(c)^T P(c) + j e1 e1^T
+                let m = l.mass;
+                let mut inert = M3::new(
+                    l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x,
+                    m * com.y, m, 0.0,
+                    -m * com.x, 0.0, m,
+                );
                 let mut inert_a = M3::zeros();
                 if added_mass && l.c_a != 0.0 {
                     // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
                     // the axis; the normal velocity of the strip at s is u(s).v with
                     // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
                     let ma = l.added_mass(rho);
-                    let u0 = V3::new(nm.x * p.y - nm.y * p.x, nm.x, nm.y);
-                    let e1 = V3::new(1.0, 0.0, 0.0);
-                    let ll = l.length;
-                    let ia = (u0 * u0.transpose()
-                        + (u0 * e1.transpose() + e1 * u0.transpose()) * (0.5 * ll)
-                        + e1 * e1.transpose() * (ll * ll / 3.0))
-                        * ma;
+                    let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
+                    let h = 0.5 * l.length;
+                    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + l.length * l.length / 3.0);
+                    let a01 = ma * (u[0] + h) * u[1];
+                    let a02 = ma * (u[0] + h) * u[2];
+                    let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
+                    let ia = M3::new(a00, a01, a02, a01, a11, a12, a02, a12, a22);
                     inert += ia;
                     inert_a = ia;
                 }
@@ -391,6 +408,11 @@ impl Multibody {
                 a += self.s[i] * qdd[i];
             }
             self.acc[i] = a;
+            if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
+                // the massless intermediate bodies of the planar base
+                self.fw[i] = V3::zeros();
+                continue;
+            }
             let iv = self.inert[i] * self.v[i];
             self.fw[i] = self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
         }
@@ -410,6 +432,14 @@ impl Multibody {
     /// Requires `update`; does nothing when water is off.
     pub fn set_water_velocity<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) {
         if !self.fluid.water {
+            return;
+        }
+        if let Some((u, _)) = water.uniform(t) {
+            for i in 0..self.nq {
+                if self.inert_a[i] != M3::zeros() {
+                    self.uw[i] = V3::new(0.0, u.x, u.y);
+                }
+            }
             return;
         }
         for i in 0..self.nq {
@@ -535,53 +565,38 @@ impl Multibody {
         e
     }
 
-    /// Morison strip theory on every link (DNV-RP-C205 Sec. 6.2; Morison et al. 1950; each
-    /// term only if its family of [`ForceFamilies`] is on),
-    /// integrated along the link with Gauss-Legendre quadrature: per unit length
-    /// `f = -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a
-    ///      + rho A du/dt + C_a rho A (du/dt . n) n`,
-    /// with `v_r = v - u` the velocity relative to the local water, `A = pi D^2/4`; the last
-    /// two terms are the Froude-Krylov and the flow-acceleration added-mass forces (the
-    /// body-acceleration part of the added mass is in M). Returns (drag power, Froude-Krylov
-    /// power). Requires `update`; does nothing when water is off.
+    /// Morison strip theory on every link ([`crate::strip`]; DNV-RP-C205 Sec. 6.2; each
+    /// term only if its family of [`ForceFamilies`] is on): in closed form when the water is
+    /// uniform over the links ([`WaterField::uniform`]: current and gust), by Gauss-Legendre
+    /// quadrature with `fluid.quadrature_points` otherwise (waves). Returns (drag power,
+    /// Froude-Krylov power). Requires `update`; does nothing when water is off.
     pub fn apply_hydrodynamics<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) -> (f64, f64) {
         if !self.fluid.water {
             return (0.0, 0.0);
         }
         let rho = self.fluid.rho;
         let fam = self.families;
+        let uniform = water.uniform(t);
         let (mut pd, mut pf) = (0.0, 0.0);
         for a in 0..self.arms.len() {
             for k in 0..self.arms[a].links.len() {
                 let i = self.body(a, k);
-                let l = self.arms[a].links[k];
-                let (p0, ax, nm, v) = (self.p0[i], self.ax[i], self.nm[i], self.v[i]);
-                let (cn, ct) = crate::strip::drag_coefficients(&l, rho, fam.drag, fam.skin_friction);
-                let area = l.area();
-                let fk = if fam.froude_krylov { rho * area } else { 0.0 };
-                let ca = if fam.added_mass { l.c_a * rho * area } else { 0.0 };
-                let mut fsum = V3::zeros();
-                for (x, w) in self.gl_x.iter().zip(&self.gl_w) {
-                    let sl = 0.5 * l.length * (x + 1.0);
-                    let wl = 0.5 * l.length * w;
-                    let p = p0 + ax * sl;
-                    let vp = point_velocity(&v, p);
-                    let (u, du) = water.kinematics(t, p);
-                    let vr = vp - u;
-                    let fd = crate::strip::drag_per_length(ax, nm, vr, cn, ct);
-                    let ff = du * fk + nm * (ca * du.dot(&nm));
-                    let f = (fd + ff) * wl;
-                    fsum += point_force(p, f);
-                    pd += wl * fd.dot(&vp);
-                    pf += wl * ff.dot(&vp);
-                }
-                self.fext[i] += fsum;
+                let l = &self.arms[a].links[k];
+                let c = StripCoefficients::new(l, rho, &fam);
+                let lk = StripKinematics { joint: self.p0[i], axis: self.ax[i], normal: self.nm[i], velocity: self.v[i] };
+                let s = match uniform {
+                    Some((u, du)) => strip_load(l, &c, &lk, u, du),
+                    None => strip_load_quadrature(l, &c, &lk, water, t, &self.gl_x, &self.gl_w),
+                };
+                self.fext[i] += s.wrench;
+                pd += s.drag_power;
+                pf += s.froude_krylov_power;
             }
         }
         (pd, pf)
     }
 
-    /// In-place Cholesky factorisation of M (copied) and solve `M x = b` (b overwritten).
+    /// Factorisation of M (copied, [`Multibody::factor_mass`]) and solve `M x = b` (b overwritten).
     /// Fails if M is not positive definite.
     pub fn solve_mass(&mut self, b: &mut [f64]) -> Result<(), &'static str> {
         self.factor_mass()?;
@@ -589,55 +604,58 @@ impl Multibody {
         Ok(())
     }
 
-    /// Cholesky factorisation `M = L L^T` (Golub & Van Loan, *Matrix Computations*, Alg.
-    /// 4.2.1, row-oriented), kept for [`Multibody::solve_factored`]. Fails if M is not
-    /// positive definite. Requires `crba`.
+    /// Sparse `L^T D L` factorisation of M (RBDA Sec. 6.5, Table 6.3 "LTDL"): in the
+    /// parent-first numbering of a kinematic tree, `M_ij` is zero unless one of i, j is an
+    /// ancestor of the other, and the factor has no fill-in, so each row visits only the
+    /// ancestors of its body (cost about the sum of the squared depths, not `n^3 / 6`).
+    /// `L` (unit diagonal) and `D` are kept for [`Multibody::solve_factored`]. Fails if M is
+    /// not positive definite (a pivot `D_k <= 0`). Requires `crba`.
     pub fn factor_mass(&mut self) -> Result<(), &'static str> {
         let n = self.nq;
-        let l = &mut self.chol;
-        l.copy_from_slice(&self.m);
-        for j in 0..n {
-            let (_, tail) = l.split_at_mut(j * n);
-            let (row_j, below) = tail.split_at_mut(n);
-            let mut d = row_j[j];
-            for x in &row_j[..j] {
-                d -= x * x;
-            }
+        let h = &mut self.chol;
+        h.copy_from_slice(&self.m);
+        for k in (0..n).rev() {
+            let d = h[k * n + k];
             if !(d > 0.0) || !d.is_finite() {
                 return Err("mass matrix not positive definite");
             }
-            let d = d.sqrt();
-            row_j[j] = d;
-            // Column j below the diagonal, row by row.
-            for r in below.chunks_exact_mut(n) {
-                let mut s = r[j];
-                for k in 0..j {
-                    s -= r[k] * row_j[k];
+            let mut i = self.parent[k];
+            while i != NONE {
+                let a = h[k * n + i] / d;
+                let mut j = i;
+                while j != NONE {
+                    h[i * n + j] -= h[k * n + j] * a;
+                    j = self.parent[j];
                 }
-                r[j] = s / d;
+                h[k * n + i] = a;
+                i = self.parent[i];
             }
         }
         Ok(())
     }
 
-    /// Solve `L L^T x = b` with the factor of [`Multibody::factor_mass`] (b overwritten).
+    /// Solve `L^T D L x = b` with the factor of [`Multibody::factor_mass`] (b overwritten;
+    /// RBDA Sec. 6.5: back-substitution with `L^T`, division by `D`, forward substitution
+    /// with `L`, each along the ancestor chains).
     pub fn solve_factored(&self, b: &mut [f64]) {
         let n = self.nq;
-        let l = &self.chol;
-        for i in 0..n {
-            let row = &l[i * n..i * n + n];
-            let mut s = b[i];
-            for k in 0..i {
-                s -= row[k] * b[k];
-            }
-            b[i] = s / row[i];
-        }
+        let h = &self.chol;
         for i in (0..n).rev() {
-            let mut s = b[i];
-            for k in (i + 1)..n {
-                s -= l[k * n + i] * b[k];
+            let mut j = self.parent[i];
+            while j != NONE {
+                b[j] -= h[i * n + j] * b[i];
+                j = self.parent[j];
             }
-            b[i] = s / l[i * n + i];
+        }
+        for i in 0..n {
+            b[i] /= h[i * n + i];
+        }
+        for i in 0..n {
+            let mut j = self.parent[i];
+            while j != NONE {
+                b[i] -= h[i * n + j] * b[j];
+                j = self.parent[j];
+            }
         }
     }
 

@@ -421,6 +421,9 @@ impl WaterField for WaterEval {
             self.uniform_a + self.wave.kinematics_with_k(self.k, t, p).1
         }
     }
+    fn uniform(&self, _t: f64) -> Option<(V2, V2)> {
+        (self.wave.height == 0.0).then_some((self.uniform_v, self.uniform_a))
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -615,7 +618,7 @@ impl PlantSystem {
         let (vs, ns, ts) = (frame.velocity, frame.normal, frame.tangent);
         for a in 0..na {
             let tip = self.mb.tip(a);
-            let vt = self.mb.tip_velocity(a);
+            let vt = point_velocity(&self.mb.v[self.mb.tip_body(a)], tip);
             let c = self.surface.contact_in(&frame, t, tip, vt);
             if c.in_contact {
                 let i = self.mb.tip_body(a);
@@ -671,7 +674,13 @@ impl PlantSystem {
         cache.t = t;
         cache.x.copy_from_slice(x);
         cache.current = self.inputs.current;
-        cache.wrench.clone_from(&self.inputs.wrench);
+        if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
+            for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
+                c.copy_from_slice(w);
+            }
+        } else {
+            cache.wrench.clone_from(&self.inputs.wrench);
+        }
         cache.valid = true;
         self.finish(x, dx)
     }
@@ -765,6 +774,10 @@ impl OdeSystem for PlantSystem {
     }
     fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError> {
         self.eval(t, x, dxdt)
+    }
+    /// `finish` refuses a non-finite derivative.
+    fn reports_non_finite(&self) -> bool {
+        true
     }
 }
 

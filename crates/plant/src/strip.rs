@@ -1,18 +1,32 @@
-//! Morison strip drag and skin friction of one link from its kinematics: the law the plant
-//! integrates along its links ([`crate::multibody::Multibody::apply_hydrodynamics`] uses
-//! [`drag_per_length`]) and the wrench an external hydrodynamics unit computes from the
-//! plant's link outputs ([`StripDrag::link_wrench`], used by `LinkHydrodynamics.fmu`).
+//! Morison strip theory on one rigid link (DNV-RP-C205 Sec. 6.2; Morison et al. 1950): the
+//! load per unit length at arc length `s` from the joint is
+//! `f(s) = -1/2 rho C_d D |v_n| v_n n - 1/2 rho C_f pi D |v_t| v_t a + rho A du/dt + C_a rho A (du/dt . n) n`
+//! with `v_r = v - u` the velocity relative to the local water, `v_n = n . v_r`,
+//! `v_t = a . v_r`, `A = pi D^2/4`; the terms are the normal drag, the skin friction, the
+//! Froude-Krylov force and the flow-acceleration added-mass force (the body-acceleration part
+//! of the added mass is in the mass matrix), each switched by its family of
+//! [`ForceFamilies`] through [`StripCoefficients`].
 //!
-//! Per unit length (DNV-RP-C205 Sec. 6.2; Morison et al. 1950), with `v_r = v - u` the
-//! velocity of the strip relative to the local water, `n` the link normal, `a` its axis:
-//! `f = -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a`.
+//! * [`strip_load`] integrates the law in closed form when the water is uniform over the link
+//!   ([`WaterField::uniform`]), [`strip_load_quadrature`] by Gauss-Legendre quadrature for
+//!   any field; the plant ([`crate::multibody::Multibody::apply_hydrodynamics`]) uses both.
+//! * [`StripDrag::link_wrench`] is the same law for an external hydrodynamics unit
+//!   (`LinkHydrodynamics.fmu`): drag and skin friction from the plant's link outputs
+//!   ([`LinkKinematics`], mid-length point), as the wrench the plant's link inputs take.
+//!
+//! Closed form: on a rigid link turning at `omega`, the point velocity is
+//! `v(s) = v(0) + omega s n`, so in uniform water `v_n(s) = a + b s` with `a = n . v_r(0)`,
+//! `b = omega`, and `v_t` is constant along the link. With `g(x) = |x| x` the force, the
+//! moment about the joint and the drag power need `J0 = int_0^L g(a + b s) ds`,
+//! `J1 = int_0^L s g(a + b s) ds` and `J3 = int_0^L |a + b s|^3 ds`; on each interval where
+//! `a + b s` keeps its sign `sigma` (split at the root `s* = -a/b`) these are the polynomials
+//! `sigma int (a + b s)^k s^m ds` integrated exactly.
 
-use crate::chain::LinkParams;
+use crate::chain::{ForceFamilies, LinkParams};
+use crate::multibody::{moment, point_force, point_velocity, V2, V3};
 use crate::plant::ExternalWrench;
 use crate::water::WaterField;
-use nalgebra::Vector2;
-
-type V2 = Vector2<f64>;
+use std::f64::consts::PI;
 
 /// Kinematics of a link at its mid-length point, where its wrench input acts (world frame,
 /// components (Y, Z); angles in the phi sense of paper Eq. 11-12, from +Z towards +Y).
@@ -41,27 +55,160 @@ impl LinkKinematics {
     }
 }
 
-/// The coefficients `(1/2 rho C_d D, 1/2 rho C_f pi D)` of [`drag_per_length`], each 0 when
-/// its family is off.
-#[inline]
-pub fn drag_coefficients(l: &LinkParams, rho: f64, drag: bool, skin_friction: bool) -> (f64, f64) {
-    let cn = if drag { 0.5 * rho * l.c_d * l.diameter } else { 0.0 };
-    let ct = if skin_friction { 0.5 * rho * l.c_f * std::f64::consts::PI * l.diameter } else { 0.0 };
-    (cn, ct)
+/// Position, axis and velocity of one rigid link as the strip integrals use them (world
+/// frame, Y, Z).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StripKinematics {
+    /// Joint point (s = 0), m.
+    pub joint: V2,
+    /// Unit axis `a = (sin phi, cos phi)` from the joint towards the tip.
+    pub axis: V2,
+    /// Unit normal `n = (cos phi, -sin phi)`.
+    pub normal: V2,
+    /// Planar spatial velocity `(omega, v_Oy, v_Oz)` (see [`crate::multibody`]).
+    pub velocity: V3,
 }
 
-/// Morison normal drag plus skin friction per unit length (module docs), for link axis `ax`,
-/// normal `nm = (cos phi, -sin phi)`, relative velocity `vr` and the coefficients of
-/// [`drag_coefficients`].
-#[inline]
-pub fn drag_per_length(ax: V2, nm: V2, vr: V2, cn: f64, ct: f64) -> V2 {
-    let vn = nm.dot(&vr);
-    let vt = ax.dot(&vr);
-    nm * (-cn * vn.abs() * vn) + ax * (-ct * vt.abs() * vt)
+impl StripKinematics {
+    /// The link of length `length` whose mid-length point moves as `k`: joint
+    /// `p - a L/2`, spatial velocity `(omega, v_p - omega (p_z, -p_y))`.
+    pub fn from_mid_length(k: &LinkKinematics, length: f64) -> Self {
+        let (sn, cs) = k.phi.sin_cos();
+        let axis = V2::new(sn, cs);
+        let p = k.position;
+        StripKinematics {
+            joint: p - axis * (0.5 * length),
+            axis,
+            normal: V2::new(cs, -sn),
+            velocity: V3::new(k.omega, k.velocity.x - k.omega * p.y, k.velocity.y + k.omega * p.x),
+        }
+    }
 }
 
-/// The strip integral of [`drag_per_length`] along a link by Gauss-Legendre quadrature (the
-/// plant's rule, [`crate::quadrature::gauss_legendre`]); nodes computed once.
+/// The per-length coefficients of the strip law (module docs), each 0 when its family is off:
+/// `c_n = 1/2 rho C_d D`, `c_t = 1/2 rho C_f pi D`, `c_fk = rho A`, `c_am = C_a rho A`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StripCoefficients {
+    pub c_n: f64,
+    pub c_t: f64,
+    pub c_fk: f64,
+    pub c_am: f64,
+}
+
+impl StripCoefficients {
+    /// The coefficients of link `l` in water of density `rho` with the families `on`.
+    pub fn new(l: &LinkParams, rho: f64, on: &ForceFamilies) -> Self {
+        let area = l.area();
+        let keep = |x: f64, family: bool| if family { x } else { 0.0 };
+        StripCoefficients {
+            c_n: keep(0.5 * rho * l.c_d * l.diameter, on.drag),
+            c_t: keep(0.5 * rho * l.c_f * PI * l.diameter, on.skin_friction),
+            c_fk: keep(rho * area, on.froude_krylov),
+            c_am: keep(l.c_a * rho * area, on.added_mass),
+        }
+    }
+}
+
+/// Resultant strip load on a link.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripLoad {
+    /// Spatial force `(n_O, F_y, F_z)` about the world origin (every switched-on term).
+    pub wrench: V3,
+    /// Power of the normal drag and skin friction on the link, `int f_drag . v ds`, W.
+    pub drag_power: f64,
+    /// Power of the Froude-Krylov and flow-acceleration forces, W.
+    pub froude_krylov_power: f64,
+}
+
+/// Antiderivatives from 0 of `(a + b s)^2`, `s (a + b s)^2` and `(a + b s)^3`, at `s`.
+#[inline]
+fn antiderivatives(a: f64, b: f64, s: f64) -> [f64; 3] {
+    let (aa, ab, bb) = (a * a, a * b, b * b);
+    let (s2, s3) = (s * s, s * s * s);
+    let s4 = s2 * s2;
+    [aa * s + ab * s2 + bb * s3 / 3.0, 0.5 * aa * s2 + 2.0 / 3.0 * ab * s3 + 0.25 * bb * s4, a * aa * s + 1.5 * aa * b * s2 + a * bb * s3 + 0.25 * b * bb * s4]
+}
+
+/// `(J0, J1, J3)` of the module docs for `v_n(s) = a + b s` on `[0, L]`, exact: with `F` the
+/// antiderivatives of the powers of `a + b s`, `sigma F(L)` without a sign change, and
+/// `sigma_1 F(s*) + sigma_2 (F(L) - F(s*))` with a root `s*` inside (`sigma_2 = -sigma_1`).
+pub fn normal_drag_integrals(a: f64, b: f64, length: f64) -> (f64, f64, f64) {
+    let sign = |x: f64| if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
+    // b = 0 gives an infinite or NaN root, never inside the link
+    let root = -a / b;
+    let fl = antiderivatives(a, b, length);
+    if root > 0.0 && root < length {
+        let (s1, fr) = (sign(a), antiderivatives(a, b, root));
+        let j = |k: usize| 2.0 * s1 * fr[k] - s1 * fl[k];
+        (j(0), j(1), j(2))
+    } else {
+        let s = sign(a + b * (0.5 * length));
+        (s * fl[0], s * fl[1], s * fl[2])
+    }
+}
+
+/// Strip load of link `l` in water of uniform velocity `u` and acceleration `du` over the
+/// link, in closed form (module docs): `F = -c_n J0 n - c_t |v_t| v_t L a + f_FK L`,
+/// `n_O = n_O(joint, F) - c_n J1 + n_O(a, f_FK) L^2/2` (the moment of `n` about the joint
+/// along `a` is 1), drag power `-c_n J3 - c_t |v_t|^3 L + F_drag . u`, Froude-Krylov power
+/// `f_FK . (v(0) L + omega n L^2/2)`, with `f_FK = c_fk du + c_am (du . n) n`.
+pub fn strip_load(l: &LinkParams, c: &StripCoefficients, k: &StripKinematics, u: V2, du: V2) -> StripLoad {
+    let (ax, nm, v) = (k.axis, k.normal, k.velocity);
+    let ll = l.length;
+    let (cn, ct) = (c.c_n, c.c_t);
+    let v0 = point_velocity(&v, k.joint);
+    let vr0 = v0 - u;
+    let vt = ax.dot(&vr0);
+    let (j0, j1, j3) = normal_drag_integrals(nm.dot(&vr0), v[0], ll);
+    let ft = -ct * vt.abs() * vt * ll;
+    let fdrag = nm * (-cn * j0) + ax * ft;
+    let ff = du * c.c_fk + nm * (c.c_am * du.dot(&nm));
+    let f = fdrag + ff * ll;
+    let n_o = moment(k.joint, f) + moment(ax, nm) * (-cn * j1) + moment(ax, ff) * (0.5 * ll * ll);
+    StripLoad {
+        wrench: V3::new(n_o, f.x, f.y),
+        drag_power: -cn * j3 - ct * vt.abs() * vt * vt * ll + fdrag.dot(&u),
+        froude_krylov_power: ff.dot(&(v0 * ll + nm * (v[0] * 0.5 * ll * ll))),
+    }
+}
+
+/// Strip load of link `l` in any water field at time `t` by Gauss-Legendre quadrature with
+/// nodes `x` and weights `w` on [-1, 1] (exact for uniform water while `v_n` keeps its sign
+/// along the link; the kink of `|v_n| v_n` at a sign change limits its accuracy).
+#[allow(clippy::too_many_arguments)]
+pub fn strip_load_quadrature<W: WaterField + ?Sized>(
+    l: &LinkParams,
+    c: &StripCoefficients,
+    k: &StripKinematics,
+    water: &W,
+    t: f64,
+    x: &[f64],
+    w: &[f64],
+) -> StripLoad {
+    let (p0, ax, nm, v) = (k.joint, k.axis, k.normal, k.velocity);
+    let (cn, ct) = (c.c_n, c.c_t);
+    let mut out = StripLoad::default();
+    for (x, w) in x.iter().zip(w) {
+        let sl = 0.5 * l.length * (x + 1.0);
+        let wl = 0.5 * l.length * w;
+        let p = p0 + ax * sl;
+        let vp = point_velocity(&v, p);
+        let (u, du) = water.kinematics(t, p);
+        let vr = vp - u;
+        let vn = nm.dot(&vr);
+        let vt = ax.dot(&vr);
+        let fd = nm * (-cn * vn.abs() * vn) + ax * (-ct * vt.abs() * vt);
+        let ff = du * c.c_fk + nm * (c.c_am * du.dot(&nm));
+        out.wrench += point_force(p, (fd + ff) * wl);
+        out.drag_power += wl * fd.dot(&vp);
+        out.froude_krylov_power += wl * ff.dot(&vp);
+    }
+    out
+}
+
+/// The plant's strip law for an external hydrodynamics unit: normal drag and skin friction
+/// of one link from its mid-length kinematics, in closed form in uniform water and by this
+/// Gauss-Legendre rule otherwise, exactly as the plant integrates them itself.
 #[derive(Debug, Clone)]
 pub struct StripDrag {
     x: Vec<f64>,
@@ -69,7 +216,7 @@ pub struct StripDrag {
 }
 
 impl StripDrag {
-    /// A rule of `points` Gauss-Legendre points per link (at least 1).
+    /// A rule of `points` Gauss-Legendre points per link (at least 1) for non-uniform water.
     pub fn new(points: usize) -> Self {
         let (x, w) = crate::quadrature::gauss_legendre(points.max(1));
         StripDrag { x, w }
@@ -80,11 +227,12 @@ impl StripDrag {
         self.x.len()
     }
 
-    /// Normal drag and skin friction on link `l` with kinematics `k` in water of density
-    /// `rho` moving as `water` at time `t`, as the wrench at the mid-length point that the
-    /// plant's `A.link[i].wrench.*` inputs take: the resultant force, and the moment about
-    /// world +X (`M_x = -M_phi`, `M_phi = sum r_z f_y - r_y f_z` over the strips at offset
-    /// `r` from the mid-length point). `drag` and `skin_friction` select the families.
+    /// Normal drag and skin friction on link `l` with mid-length kinematics `k` in water of
+    /// density `rho` moving as `water` at time `t`, as the wrench at the mid-length point
+    /// `p` that the plant's `A.link[i].wrench.*` inputs take: the resultant force and the
+    /// moment about world +X, `M_x = -(n_O - n_O(p, F))` (`n_O` the moment about the origin
+    /// in the phi sense of [`StripLoad::wrench`]). `drag` and `skin_friction` select the
+    /// families.
     #[allow(clippy::too_many_arguments)]
     pub fn link_wrench<W: WaterField + ?Sized>(
         &self,
@@ -96,21 +244,14 @@ impl StripDrag {
         drag: bool,
         skin_friction: bool,
     ) -> ExternalWrench {
-        let (cn, ct) = drag_coefficients(l, rho, drag, skin_friction);
-        let (sn, cs) = k.phi.sin_cos();
-        let ax = V2::new(sn, cs);
-        let nm = V2::new(cs, -sn);
-        let mut force = V2::zeros();
-        let mut m_phi = 0.0;
-        for (x, w) in self.x.iter().zip(&self.w) {
-            let r = ax * (0.5 * l.length * x);
-            let wl = 0.5 * l.length * w;
-            let p = k.position + r;
-            let vr = k.point_velocity(r) - water.velocity(t, p);
-            let f = drag_per_length(ax, nm, vr, cn, ct) * wl;
-            force += f;
-            m_phi += r.y * f.x - r.x * f.y;
-        }
-        ExternalWrench { fy: force.x, fz: force.y, mx: -m_phi }
+        let on = ForceFamilies { buoyancy: false, added_mass: false, froude_krylov: false, drag, skin_friction };
+        let c = StripCoefficients::new(l, rho, &on);
+        let sk = StripKinematics::from_mid_length(k, l.length);
+        let s = match water.uniform(t) {
+            Some((u, du)) => strip_load(l, &c, &sk, u, du),
+            None => strip_load_quadrature(l, &c, &sk, water, t, &self.x, &self.w),
+        };
+        let force = V2::new(s.wrench[1], s.wrench[2]);
+        ExternalWrench { fy: force.x, fz: force.y, mx: -(s.wrench[0] - moment(k.position, force)) }
     }
 }

@@ -180,6 +180,24 @@ impl WaterField for WaterModel {
             uniform + self.wave.kinematics_with_k(self.k, t, p).0
         }
     }
+    fn kinematics(&self, t: f64, p: V2) -> (V2, V2) {
+        let (gu, ga) = self.gust.kinematics(t);
+        if self.wave.height == 0.0 {
+            (self.current + gu, ga)
+        } else {
+            let (wu, wa) = self.wave.kinematics_with_k(self.k, t, p);
+            (self.current + gu + wu, ga + wa)
+        }
+    }
+    /// Without waves the field is uniform, and the strip integrals are exact (closed form),
+    /// as in the plant.
+    fn uniform(&self, t: f64) -> Option<(V2, V2)> {
+        if self.wave.height != 0.0 {
+            return None;
+        }
+        let (gu, ga) = self.gust.kinematics(t);
+        Some((self.current + gu, ga))
+    }
 }
 
 /// The FMU's model.

@@ -113,10 +113,11 @@ fn outputs_are_the_sample_at_the_step_start_in_the_gust() {
         if k == 500 {
             inst.do_step(k as f64 * h, h).unwrap();
             // the sample of t = 0.5 s
-            close(wrench(&inst)[0], drag(0.5 * u), 1e-9, "F_y at 0.5 s");
+            let held = wrench(&inst)[0];
+            close(held, drag(0.5 * u), 1e-9, "F_y at 0.5 s");
             // inputs set after the step do not move the held outputs
             set_kinematics(&inst, [0.0, -0.5, phi, 10.0, 0.0, 0.0]);
-            assert_eq!(wrench(&inst)[0], drag(0.5 * u), "the held sample changed with an input");
+            assert_eq!(wrench(&inst)[0].to_bits(), held.to_bits(), "the held sample changed with an input");
             set_kinematics(&inst, [0.0, -0.5, phi, 0.0, 0.0, 0.0]);
         } else {
             inst.do_step(k as f64 * h, h).unwrap();
