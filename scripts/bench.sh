@@ -5,8 +5,9 @@
 # measured around it (mean of the two runs). Absolute times drift with the machine's load;
 # the ratios are what the README reports.
 # The group "harness" (the hydroarm binary on the packaged FMUs) also times the same closed
-# loop driven by fmpy's FMU2Slave (tests/python/bench_fmpy_loop.py, five runs) right after
-# it and prints the ratio of the medians.
+# loop driven by fmpy's FMU2Slave (tests/python/bench_fmpy_loop.py, five runs each: the
+# couplings only, and the harness's whole work per step) right after it and prints the
+# ratios of the medians.
 # Usage: scripts/bench.sh [group...]   groups: dual-arm controller coupled plant control ode
 #                                      passive hydro harness (default: all)
 set -euo pipefail
@@ -47,8 +48,11 @@ for g in "${groups[@]}"; do
     # shellcheck disable=SC2086
     cargo bench ${target[$g]} >&2
     if [ "$g" = harness ]; then
-        target/release/hydroarm run -p hybrid --starts-json "$out/starts.json" >/dev/null
-        for _ in 1 2 3 4 5; do "$py" tests/python/bench_fmpy_loop.py "$out/starts.json"; done > "$out/fmpy.txt"
+        target/release/hydroarm run -p hybrid --starts-json "$out/starts.json" --csv "$out/run.csv" >/dev/null
+        for _ in 1 2 3 4 5; do
+            "$py" tests/python/bench_fmpy_loop.py "$out/starts.json"
+            "$py" tests/python/bench_fmpy_loop.py "$out/starts.json" --like "$out/run.csv"
+        done > "$out/fmpy.txt"
     fi
     after="$("$py" benches/mujoco/mujoco_dualarm.py)"
     printf '%s\t%s\t%s\t%s\n' "$g" "$started" "$before" "$after" >> "$out/runs.tsv"
@@ -76,9 +80,10 @@ for i, (group, started, before, after) in enumerate(runs):
 fmpy = pathlib.Path("target/bench/fmpy.txt")
 harness = [e for e in estimates if json.loads((e.parent / "benchmark.json").read_text())["title"] == "harness/run/hybrid_5s"]
 if any(g == "harness" for g, *_ in runs) and fmpy.exists() and harness:
-    walls = sorted(float(re.search(r"steps in ([0-9.]+) s", line).group(1)) for line in fmpy.read_text().splitlines())
-    fm = walls[len(walls) // 2] * 1e3
     hm = json.loads(harness[0].read_text())["median"]["point_estimate"] / 1e6
-    print(f"\nthe same 5 s closed loop (5000 coupled steps): fmpy FMU2Slave median of {len(walls)} runs {fm:.1f} ms, "
-          f"harness run/hybrid_5s {hm:.1f} ms (states saved, 60 signals recorded): the harness is {fm / hm:.2f}x faster")
+    print(f"\nthe same 5 s closed loop (5000 coupled steps); harness run/hybrid_5s (60 signals recorded, both FMU states saved every step): {hm:.1f} ms")
+    for label, key in (("couplings only", "couplings only"), ("the harness's work per step", "like the harness")):
+        walls = sorted(float(re.search(r"steps in ([0-9.]+) s", line).group(1)) for line in fmpy.read_text().splitlines() if key in line)
+        fm = walls[len(walls) // 2] * 1e3
+        print(f"fmpy FMU2Slave, {label}: median of {len(walls)} runs {fm:.1f} ms; the harness is {fm / hm:.2f}x faster")
 PY

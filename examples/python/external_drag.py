@@ -24,27 +24,44 @@ WRENCH = ("wrench.F_y", "wrench.F_z", "wrench.M_x")
 
 # The plant's defaults (DualArmDynamics README): sea water, 0.40 m x 0.08 m links.
 RHO, LENGTH, DIAMETER, C_D, C_F = 1025.0, 0.40, 0.08, 0.816, 0.005
-NODES, WEIGHTS = np.polynomial.legendre.leggauss(8)
+
+
+def normal_drag_integrals(a, b, half):
+    """I0 = int g(a + b s) ds and I1 = int s g(a + b s) ds over s in [-half, half], with
+    g(x) = |x| x, exactly: g is sigma x^2 where a + b s keeps its sign sigma, so split at the
+    root s* = -a/b and integrate the polynomials (a + b s)^2 and s (a + b s)^2."""
+    p0 = lambda s: a * a * s + a * b * s * s + b * b * s ** 3 / 3.0
+    p1 = lambda s: a * a * s * s / 2.0 + 2.0 * a * b * s ** 3 / 3.0 + b * b * s ** 4 / 4.0
+    pieces = [-half, half]
+    if b != 0.0 and -half < -a / b < half:
+        pieces = [-half, -a / b, half]
+    i0 = i1 = 0.0
+    for lo, hi in zip(pieces, pieces[1:]):
+        sigma = np.sign(a + b * 0.5 * (lo + hi))
+        i0 += sigma * (p0(hi) - p0(lo))
+        i1 += sigma * (p1(hi) - p1(lo))
+    return i0, i1
 
 
 def drag_wrench(y, z, phi, v_y, v_z, omega, u_y, u_z):
     """Morison normal drag and skin friction on one link (DNV-RP-C205 Sec. 6.2), per unit
-    length -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a, integrated by
-    8-point Gauss-Legendre along the link, as the wrench at mid-length the plant takes:
+    length -1/2 rho C_d D |v_rn| v_rn n - 1/2 rho C_f pi D |v_rt| v_rt a, integrated exactly
+    along the link in uniform water, as the wrench at mid-length the plant takes:
     (F_y, F_z, M_x), M_x about world +X. The link points along a = (sin phi, cos phi), its
     normal is n = (cos phi, -sin phi); a point at offset s along the link from the mid-length
-    point moves at v + omega (s a_z, -s a_y). (u_y, u_z) is the water velocity at mid-length
-    (the plant's output; exact for a uniform current and gust)."""
+    point moves at v + omega s n, so v_rn(s) = v_rn(0) + omega s and v_rt is constant; the
+    moment of the normal load about mid-length is int s f_n(s) ds (phi sense). (u_y, u_z) is
+    the water velocity at mid-length (the plant's output; the same along the link for a
+    uniform current and gust)."""
     a = np.array([np.sin(phi), np.cos(phi)])
     n = np.array([np.cos(phi), -np.sin(phi)])
-    s = 0.5 * LENGTH * NODES
-    w = 0.5 * LENGTH * WEIGHTS
-    v_r = np.array([v_y - u_y, v_z - u_z])[:, None] + omega * np.outer([a[1], -a[0]], s)
-    vn, vt = n @ v_r, a @ v_r
-    f = -0.5 * RHO * C_D * DIAMETER * np.abs(vn) * vn * n[:, None] - 0.5 * RHO * C_F * np.pi * DIAMETER * np.abs(vt) * vt * a[:, None]
-    f = f * w
-    m_phi = np.sum(s * (a[1] * f[0] - a[0] * f[1]))  # moment about mid-length, phi sense
-    return float(f[0].sum()), float(f[1].sum()), float(-m_phi)
+    v_r = np.array([v_y - u_y, v_z - u_z])
+    vn0, vt = float(n @ v_r), float(a @ v_r)
+    i0, i1 = normal_drag_integrals(vn0, omega, 0.5 * LENGTH)
+    c_n, c_t = 0.5 * RHO * C_D * DIAMETER, 0.5 * RHO * C_F * np.pi * DIAMETER
+    f = -c_n * i0 * n - c_t * abs(vt) * vt * LENGTH * a
+    m_phi = -c_n * i1
+    return float(f[0]), float(f[1]), float(-m_phi)
 
 
 class Slave:

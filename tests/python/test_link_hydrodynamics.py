@@ -51,7 +51,7 @@ def test_a_python_function_replaces_link_hydrodynamics(runs):
     run of LinkHydrodynamics.fmu."""
     p, f = example.differences(runs[("python", 1e-3)], runs[("fmu", 1e-3)])
     print(f"python function vs LinkHydrodynamics: tip paths {p:.3e} m, contact forces {f:.3e} N")
-    # measured 2.7e-15 m, 3.4e-12 N (rounding)
+    # measured 3.0e-15 m, 4.1e-12 N (rounding)
     assert p < 3e-14 and f < 3e-11
 
 
