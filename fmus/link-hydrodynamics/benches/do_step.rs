@@ -1,5 +1,5 @@
 //! Cost of one `fmi2DoStep` of LinkHydrodynamics through the exported C entry point: the
-//! Morison strip drag and skin friction of the four links (8 Gauss points each) from a
+//! Morison strip drag and skin friction of the four links (closed-form strip integrals in the uniform current) from a
 //! moving posture (inputs set once).
 
 use criterion::{criterion_group, criterion_main, Criterion};
@@ -27,7 +27,7 @@ fn bench(c: &mut Criterion) {
     inst.set_real(&kin, &values).unwrap();
     let h = 1e-3;
     let mut k = 0u64;
-    c.bench_function("LinkHydrodynamics fmi2DoStep 1 ms (4 links, 8 Gauss points each)", |b| {
+    c.bench_function("LinkHydrodynamics fmi2DoStep 1 ms (4 links, closed-form strip integrals)", |b| {
         b.iter(|| {
             inst.do_step(k as f64 * h, h).unwrap();
             k += 1;
