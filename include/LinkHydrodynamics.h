@@ -23,7 +23,7 @@
  * names at run time with LinkHydrodynamics_hydroarmValueReference().
  * The item values LinkHydrodynamics_ITEM_* of the Integer selection variables are stable.
  */
-#define LinkHydrodynamics_GUID "{a59a9882-3d7d-5519-b51f-ca75e6fdff95}"
+#define LinkHydrodynamics_GUID "{6be3f9fd-e7d1-59b5-9dd0-878e779ca3ec}"
 #define LinkHydrodynamics_NUMBER_OF_VARIABLES 70u
 
 /** arm_left.link[1].L (Parameter Fixed Real, m) */

@@ -103,7 +103,7 @@ fn build() -> (Interface, Vars) {
     }
     let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
     let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (for the wave dispersion relation)");
-    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link for the drag strip integral");
+    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link for the drag strip integral, used only with waves (in a uniform current and gust the integral is exact, in closed form)");
     let drag_on = t.boolean_parameter("water.drag.enabled", true, "Morison normal drag 1/2 rho C_d D |v_rn| v_rn, relative to the water");
     let friction_on = t.boolean_parameter("water.skin_friction.enabled", true, "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt, relative to the water");
     let w = &d.wave;

@@ -79,7 +79,9 @@ fn rotating_link_in_still_water_feels_a_drag_moment_and_no_force() {
     // omega about the mid-length point: the strip at offset s moves normal to the link at
     // -omega s along n = (cos phi, -sin phi) (v = omega (r_z, -r_y), r = s a), so
     // f(s) = cn |omega s| omega s n and M_phi = int s (a x f) = -cn |omega| omega 2 (L/2)^4 / 4.
-    // The integrand |s|^3 has a kink at s = 0: the 64-point Gauss-Legendre rule converges to it.
+    // The integrand |s|^3 has a kink at s = 0, where v_n changes sign: in still water the FMU
+    // integrates exactly (split at the root), as the plant does; water.quadrature_points
+    // (set to 64 here) applies only with waves.
     let (phi, omega) = (-0.7, 1.5);
     let inst = Instance::new(&lib.api, "rot", &Model::interface().guid, None, false).unwrap();
     for (n, v) in [("water.rho", RHO), ("gust.speed", 0.0), ("arm_left.link[2].L", L), ("arm_left.link[2].D", D), ("arm_left.link[2].C_d", CD), ("arm_left.link[2].C_f", CF)] {
@@ -94,8 +96,8 @@ fn rotating_link_in_still_water_feels_a_drag_moment_and_no_force() {
     let m_phi = -cn * omega.abs() * omega * 2.0 * (L / 2.0).powi(4) / 4.0;
     println!("F = ({fy:e}, {fz:e})");
     assert!(fy.abs() < 1e-12 && fz.abs() < 1e-12);
-    // measured relative error of the 64-point rule on |s|^3: 1.6e-7
-    close(mx, -m_phi, 1e-6, "M_x");
+    // the 64-point rule was off by 1.6e-7 here; the closed form agrees to rounding
+    close(mx, -m_phi, 1e-13, "M_x");
 }
 
 #[test]
