@@ -187,6 +187,11 @@ impl VariableTable {
     pub fn get(&self, vr: u32) -> Option<&VariableSpec> {
         self.vars.get(vr as usize)
     }
+    /// Value references of every Real output, in table order.
+    pub fn real_outputs(&self) -> Vec<u32> {
+        let real_output = |v: &VariableSpec| v.causality == Causality::Output && v.ty.base_type() == BaseType::Real;
+        self.vars.iter().enumerate().filter(|(_, v)| real_output(v)).map(|(i, _)| i as u32).collect()
+    }
     pub fn by_name(&self, name: &str) -> Option<(VarId, &VariableSpec)> {
         self.vars.iter().enumerate().find(|(_, v)| v.name == name).map(|(i, v)| (VarId(i as u32), v))
     }

@@ -31,14 +31,7 @@ fn a_coupled_step_allocates_nothing_after_initialization() {
     let contact = [vr("arm_left.tip.contact"), vr("arm_right.tip.contact")];
     let onset = inst.get_real(&[vr("gust.onset")]).unwrap()[0];
     let speed = inst.get_real(&[vr("gust.speed")]).unwrap()[0];
-    let outputs: Vec<u32> = Model::interface()
-        .table
-        .vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == hydroarm_fmi2_schema::Causality::Output && v.ty.base_type() == hydroarm_fmi2_export::variables::BaseType::Real)
-        .map(|(i, _)| i as u32)
-        .collect();
+    let outputs = Model::interface().table.real_outputs();
     let mut values = vec![0.0; outputs.len()];
     let mut exchange = 0;
     let h = 1e-3;

@@ -40,14 +40,7 @@ fn a_coupled_step_allocates_nothing_after_initialization() {
     let qr = posture_at_gap(&ArmModel::default_right(), false, &surface, -0.002).unwrap();
     let angles = [vr("arm_left.q[1]"), vr("arm_left.q[2]"), vr("arm_right.q[1]"), vr("arm_right.q[2]")];
     inst.set_real(&angles, &[ql[0], ql[1], qr[0], qr[1]]).unwrap();
-    let outputs: Vec<u32> = Model::interface()
-        .table
-        .vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == hydroarm_fmi2_schema::Causality::Output && v.ty.base_type() == hydroarm_fmi2_export::variables::BaseType::Real)
-        .map(|(i, _)| i as u32)
-        .collect();
+    let outputs = Model::interface().table.real_outputs();
     let mut values = vec![0.0; outputs.len()];
     let mut exchange = 0;
     let h = 1e-3;

@@ -22,14 +22,7 @@ fn a_coupled_step_allocates_nothing_after_initialization() {
     inst.initialize(0.0, None).unwrap();
     let kin: Vec<u32> = ["y", "z", "phi", "v_y", "v_z", "omega"].iter().map(|s| vr(&format!("arm_right.link[2].{s}"))).collect();
     let fz = [vr("arm_right.link[2].wrench.F_z")];
-    let outputs: Vec<u32> = Model::interface()
-        .table
-        .vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == hydroarm_fmi2_schema::Causality::Output && v.ty.base_type() == hydroarm_fmi2_export::variables::BaseType::Real)
-        .map(|(i, _)| i as u32)
-        .collect();
+    let outputs = Model::interface().table.real_outputs();
     let mut values = vec![0.0; outputs.len()];
     let mut exchange = 0;
     let h = 1e-3;
