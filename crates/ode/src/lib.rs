@@ -193,8 +193,30 @@ const FAC_MAX: f64 = 10.0; // h_new <= 10 h
 const BETA: f64 = 0.04; // PI (Lund stabilisation) exponent
 const EXPO1: f64 = 0.2 - BETA * 0.75;
 
-fn all_finite(v: &[f64]) -> bool {
+pub(crate) fn all_finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
+}
+
+/// Per-component absolute tolerances of a `dim`-dimensional integrator, checked.
+pub(crate) fn check_atol(dim: usize, atol: &[f64]) -> Result<(), OdeError> {
+    if atol.len() != dim {
+        return Err(OdeError::DimensionMismatch { expected: dim, got: atol.len() });
+    }
+    if atol.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
+        return Err(OdeError::InvalidArgument("atol must be finite and >= 0"));
+    }
+    Ok(())
+}
+
+/// The interval and tolerances of an adaptive `integrate` call, checked.
+pub(crate) fn check_interval(t0: f64, t1: f64, tol: &Tolerances) -> Result<(), OdeError> {
+    if !(t0.is_finite() && t1.is_finite()) || t1 < t0 {
+        return Err(OdeError::InvalidArgument("need finite t0 <= t1"));
+    }
+    if !(tol.rtol >= 0.0 && tol.rtol.is_finite() && tol.h_min >= 0.0 && tol.h_max > 0.0) {
+        return Err(OdeError::InvalidArgument("bad tolerances"));
+    }
+    Ok(())
 }
 
 /// Adaptive Dormand-Prince 5(4) integrator with preallocated work buffers.
@@ -254,12 +276,7 @@ impl Dopri5 {
 
     /// Per-component absolute tolerances (length must equal `dim`).
     pub fn set_atol_components(&mut self, atol: &[f64]) -> Result<(), OdeError> {
-        if atol.len() != self.dim {
-            return Err(OdeError::DimensionMismatch { expected: self.dim, got: atol.len() });
-        }
-        if atol.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
-            return Err(OdeError::InvalidArgument("atol must be finite and >= 0"));
-        }
+        check_atol(self.dim, atol)?;
         self.atol.copy_from_slice(atol);
         Ok(())
     }
@@ -349,13 +366,8 @@ impl Dopri5 {
         if x.len() != n {
             return Err(OdeError::DimensionMismatch { expected: n, got: x.len() });
         }
-        if !(t0.is_finite() && t1.is_finite()) || t1 < t0 {
-            return Err(OdeError::InvalidArgument("need finite t0 <= t1"));
-        }
         let tol = self.tol;
-        if !(tol.rtol >= 0.0 && tol.rtol.is_finite() && tol.h_min >= 0.0 && tol.h_max > 0.0) {
-            return Err(OdeError::InvalidArgument("bad tolerances"));
-        }
+        check_interval(t0, t1, &tol)?;
         let mut stats = Stats { h_next: self.warm.h, ..Stats::default() };
         if !all_finite(x) {
             return Err(OdeError::NonFiniteState { t: t0 });

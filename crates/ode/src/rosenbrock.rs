@@ -26,7 +26,7 @@
 //! Step-size control: the error norm is the weighted RMS of [`crate::Dopri5`]; the next step
 //! is `h min(5, max(0.2, 0.9 err^(-1/3)))`. FSAL: `F2` is the next step's `F0`.
 
-use crate::{OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
+use crate::{all_finite, check_atol, check_interval, OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
 
 const D: f64 = 0.292_893_218_813_452_5; // 1 / (2 + sqrt 2)
 const E32: f64 = 7.414_213_562_373_095; // 6 + sqrt 2
@@ -41,10 +41,6 @@ pub trait LinearlyImplicit: OdeSystem {
     fn prepare_w(&mut self, t: f64, x: &[f64], gamma: f64) -> Result<(), RhsError>;
     /// Overwrite `r` with `W^-1 r`.
     fn solve_w(&mut self, r: &mut [f64]);
-}
-
-fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
 }
 
 /// The Rosenbrock-W 2(3) integrator with preallocated work buffers.
@@ -92,12 +88,7 @@ impl Rosenbrock23 {
     /// Per-component absolute tolerances (length must equal `dim`), as
     /// [`crate::Dopri5::set_atol_components`].
     pub fn set_atol_components(&mut self, atol: &[f64]) -> Result<(), OdeError> {
-        if atol.len() != self.dim {
-            return Err(OdeError::DimensionMismatch { expected: self.dim, got: atol.len() });
-        }
-        if atol.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
-            return Err(OdeError::InvalidArgument("atol must be finite and >= 0"));
-        }
+        check_atol(self.dim, atol)?;
         self.atol.copy_from_slice(atol);
         Ok(())
     }
@@ -179,13 +170,8 @@ impl Rosenbrock23 {
         if sys.dim() != n || x.len() != n {
             return Err(OdeError::DimensionMismatch { expected: n, got: if x.len() != n { x.len() } else { sys.dim() } });
         }
-        if !(t0.is_finite() && t1.is_finite()) || t1 < t0 {
-            return Err(OdeError::InvalidArgument("need finite t0 <= t1"));
-        }
         let tol = self.tol;
-        if !(tol.rtol >= 0.0 && tol.rtol.is_finite() && tol.h_min >= 0.0 && tol.h_max > 0.0) {
-            return Err(OdeError::InvalidArgument("bad tolerances"));
-        }
+        check_interval(t0, t1, &tol)?;
         let mut stats = Stats { h_next: self.warm.h, ..Stats::default() };
         if !all_finite(x) {
             return Err(OdeError::NonFiniteState { t: t0 });
