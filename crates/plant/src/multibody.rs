@@ -4,8 +4,10 @@
 //! vectors (Sec. 2.16 "planar vectors"), spatial vectors in absolute coordinates with
 //! joint axes `s_i` expressed at the world origin (Sec. 2.9-2.12, and the absolute-coordinate
 //! variants noted in Sec. 5.3 and 6.2), the recursive Newton-Euler algorithm (RNEA, Table 5.1)
-//! and the composite-rigid-body algorithm (CRBA, Table 6.2). In absolute coordinates no
-//! coordinate transforms are needed: composite inertias are plain sums.
+//! the composite-rigid-body algorithm (CRBA, Table 6.2) and the articulated-body algorithm
+//! (ABA, Table 7.1, as a factorisation of `M + diag(d)`, [`ArticulatedFactor`]). In absolute
+//! coordinates no coordinate transforms are needed: composite and articulated inertias are
+//! plain sums.
 //!
 //! Sign conventions (the paper's Eq. 11-12): a planar motion vector is `(omega, v_Oy, v_Oz)`,
 //! where `omega` is positive from +Z towards +Y (i.e. about -X), and `v_O` is the velocity of
@@ -83,6 +85,131 @@ pub(crate) fn inertia_at(c: V2, a: &Matrix2<f64>, j: f64) -> M3 {
     let mut m = p.transpose() * a * p;
     m[(0, 0)] += j;
     m
+}
+
+/// Symmetric 3x3 matrix (a planar spatial or articulated inertia), upper triangle
+/// `[xx, xy, xz, yy, yz, zz]`, with the few operations of the articulated-body passes
+/// written out (6 stored entries instead of 9).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct Sym3([f64; 6]);
+
+impl Sym3 {
+    #[inline]
+    fn from_m3(m: &M3) -> Self {
+        Sym3([m[(0, 0)], m[(0, 1)], m[(0, 2)], m[(1, 1)], m[(1, 2)], m[(2, 2)]])
+    }
+
+    #[inline]
+    fn mul(&self, v: &V3) -> V3 {
+        let a = &self.0;
+        V3::new(
+            a[0] * v[0] + a[1] * v[1] + a[2] * v[2],
+            a[1] * v[0] + a[3] * v[1] + a[4] * v[2],
+            a[2] * v[0] + a[4] * v[1] + a[5] * v[2],
+        )
+    }
+
+    /// `self += other - u w^T` with `w = u / D`: adds the articulated inertia `I^a` passed
+    /// to the parent (RBDA Table 7.1).
+    #[inline]
+    fn add_reduced(&mut self, other: &Sym3, u: &V3, w: &V3) {
+        let (a, b) = (&mut self.0, &other.0);
+        a[0] += b[0] - u[0] * w[0];
+        a[1] += b[1] - u[0] * w[1];
+        a[2] += b[2] - u[0] * w[2];
+        a[3] += b[3] - u[1] * w[1];
+        a[4] += b[4] - u[1] * w[2];
+        a[5] += b[5] - u[2] * w[2];
+    }
+}
+
+/// The articulated-body factorisation of `M + diag(d)` (`M` the joint-space inertia of the
+/// tree, `d >= 0` a joint armature) and its O(n) solve (Featherstone, RBDA Sec. 7.2-7.3,
+/// Table 7.1, in absolute coordinates, where the table's transforms `X` are identities and
+/// the inertias add directly).
+///
+/// Factor (tip to root, [`Multibody::factor_articulated`]; Table 7.1, second loop):
+/// `I^A_i = I_i + sum_children I^a_j`, `U_i = I^A_i s_i`, `D_i = s_i^T U_i + d_i`,
+/// `I^a_i = I^A_i - U_i U_i^T / D_i`. The armature enters only `D_i`: the joint equation
+/// becomes `tau_i = s_i^T f_i + d_i qdd_i`, whose elimination of `qdd_i` in the derivation
+/// of Sec. 7.2 puts `s_i^T I^A_i s_i + d_i` where `s_i^T I^A_i s_i` stood.
+///
+/// Solve (any generalised force `b`, [`ArticulatedFactor::solve`]): Table 7.1's second and
+/// third loops at zero velocity (no velocity products `c_i`, no bias forces `p_i`): tip to
+/// root `u_i = b_i - s_i^T p^A_i`, `p^A_parent += p^A_i + U_i u_i / D_i`; root to tip
+/// `qdd_i = (u_i - U_i^T a_parent) / D_i`, `a_i = a_parent + s_i qdd_i` (`a_root_parent =
+/// 0`). That is the forward dynamics of the tree at rest under the joint forces `b`,
+/// `x = (M + diag(d))^-1 b`.
+///
+/// Each pass visits each body once: O(n) in the bodies, against the CRBA's and `L^T D L`'s
+/// sum of squared chain depths. The factor keeps its own copy of the joint axes, so it stays
+/// valid while the tree is updated to other states (the Rosenbrock stages).
+#[derive(Debug, Clone, Default)]
+pub struct ArticulatedFactor {
+    parent: Vec<usize>,
+    s: Vec<V3>,
+    /// `U_i = I^A_i s_i`.
+    u: Vec<V3>,
+    /// `1 / D_i`.
+    dinv: Vec<f64>,
+    ia: Vec<Sym3>,
+    pa: Vec<V3>,
+    acc: Vec<V3>,
+}
+
+impl ArticulatedFactor {
+    /// Workspace for the tree `mb` (allocates; factorise with [`Multibody::factor_articulated`]).
+    pub fn new(mb: &Multibody) -> Self {
+        let n = mb.nq;
+        ArticulatedFactor {
+            parent: mb.parent.clone(),
+            s: vec![V3::zeros(); n],
+            u: vec![V3::zeros(); n],
+            dinv: vec![0.0; n],
+            ia: vec![Sym3::default(); n],
+            pa: vec![V3::zeros(); n],
+            acc: vec![V3::zeros(); n],
+        }
+    }
+
+    /// Number of joints.
+    pub fn len(&self) -> usize {
+        self.s.len()
+    }
+
+    /// True for an empty tree.
+    pub fn is_empty(&self) -> bool {
+        self.s.is_empty()
+    }
+
+    /// Overwrite `b` with `(M + diag(d))^-1 b` (type docs). No allocation.
+    pub fn solve(&mut self, b: &mut [f64]) {
+        let n = self.s.len();
+        self.pa.iter_mut().for_each(|p| *p = V3::zeros());
+        for i in (0..n).rev() {
+            let pa = self.pa[i];
+            let s = &self.s[i];
+            let ui = b[i] - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
+            b[i] = ui;
+            let p = self.parent[i];
+            if p != NONE {
+                let k = ui * self.dinv[i];
+                let u = &self.u[i];
+                let q = &mut self.pa[p];
+                q[0] += pa[0] + u[0] * k;
+                q[1] += pa[1] + u[1] * k;
+                q[2] += pa[2] + u[2] * k;
+            }
+        }
+        for i in 0..n {
+            let p = self.parent[i];
+            let u = &self.u[i];
+            let ap = if p == NONE { V3::zeros() } else { self.acc[p] };
+            let x = (b[i] - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * self.dinv[i];
+            b[i] = x;
+            self.acc[i] = ap + self.s[i] * x;
+        }
+    }
 }
 
 /// Body kind of a tree node.
@@ -362,6 +489,67 @@ impl Multibody {
                 self.m[i * n + j] = mij;
                 self.m[j * n + i] = mij;
                 j = self.parent[j];
+            }
+        }
+    }
+
+    /// The articulated-body factor of `M + diag(armature)` into `f` ([`ArticulatedFactor`];
+    /// `None`: no armature), with `M` the CRBA's (the body inertias include the added mass).
+    /// Fails if a pivot `D_i` is not positive and finite (M + diag(d) not positive definite).
+    /// Requires `update`.
+    pub fn factor_articulated(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor) -> Result<(), &'static str> {
+        let n = self.nq;
+        f.s.copy_from_slice(&self.s);
+        for (ia, i) in f.ia.iter_mut().zip(&self.inert) {
+            *ia = Sym3::from_m3(i);
+        }
+        for i in (0..n).rev() {
+            let ia = f.ia[i];
+            let s = &self.s[i];
+            let u = ia.mul(s);
+            let mut d = s[0] * u[0] + s[1] * u[1] + s[2] * u[2];
+            if let Some(arm) = armature {
+                d += arm[i];
+            }
+            if !(d > 0.0) || !d.is_finite() {
+                return Err("mass matrix not positive definite");
+            }
+            let dinv = 1.0 / d;
+            f.u[i] = u;
+            f.dinv[i] = dinv;
+            let p = self.parent[i];
+            if p != NONE {
+                f.ia[p].add_reduced(&ia, &u, &(u * dinv));
+            }
+        }
+        Ok(())
+    }
+
+    /// Generalised forces `Q_ext - C(q, qd) qd` into `out`: the RNEA of [`Multibody::rnea`]
+    /// with `qdd = 0` and the projection of the external forces of
+    /// [`Multibody::project_fext`] in one backward pass, `out_i = s_i^T sum_{j in subtree(i)}
+    /// (f^ext_j - f_j)` (RBDA Table 5.1 with the external forces, Eq. 5.20). Requires
+    /// `update`, `set_water_velocity` and the external forces.
+    pub fn generalised_forces(&mut self, qd: &[f64], out: &mut [f64]) {
+        let n = self.nq;
+        for i in 0..n {
+            let p = self.parent[i];
+            let ap = if p == NONE { V3::zeros() } else { self.acc[p] };
+            let a = ap + crm(&self.v[i], &self.s[i]) * qd[i];
+            self.acc[i] = a;
+            self.fw[i] = if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
+                self.fext[i]
+            } else {
+                let iv = self.inert[i] * self.v[i];
+                self.fext[i] - (self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i))
+            };
+        }
+        for i in (0..n).rev() {
+            let fi = self.fw[i];
+            out[i] = self.s[i].dot(&fi);
+            let p = self.parent[i];
+            if p != NONE {
+                self.fw[p] += fi;
             }
         }
     }
@@ -659,8 +847,16 @@ impl Multibody {
         }
     }
 
-    /// Kinetic energy `1/2 qd^T M qd` (rigid body + added mass). Requires `crba`.
-    pub fn kinetic_energy(&self, qd: &[f64]) -> f64 {
+    /// Kinetic energy `1/2 qd^T M qd` (rigid body + added mass) as the sum over the bodies
+    /// `1/2 v_i^T I_i v_i` (`M = sum_i J_i^T I_i J_i` with `v_i = J_i qd`; RBDA Sec. 6.2),
+    /// O(n). Requires `update`.
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.v.iter().zip(&self.inert).map(|(v, i)| v.dot(&(i * v))).sum::<f64>()
+    }
+
+    /// Kinetic energy `1/2 qd^T M qd` from the CRBA's `M` (the reference of
+    /// [`Multibody::kinetic_energy`]). Requires `crba`.
+    pub fn kinetic_energy_crba(&self, qd: &[f64]) -> f64 {
         let n = self.nq;
         let mut e = 0.0;
         for i in 0..n {
@@ -671,5 +867,10 @@ impl Multibody {
             e += qd[i] * r;
         }
         0.5 * e
+    }
+
+    /// The CRBA's joint-space inertia `M` (row-major nq x nq). Requires `crba`.
+    pub fn mass_matrix(&self) -> &[f64] {
+        &self.m
     }
 }

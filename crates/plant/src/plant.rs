@@ -12,11 +12,11 @@
 //! | `2nq .. 2nq + 2na` | force-sensor filter states, per arm (F_n, F_t) |
 //! | `2nq + 2na .. + NWORK` | cumulative works, see [`Work`] |
 
-use crate::beam::{cholesky, cholesky_solve, segment_arm, BeamParams, JointKind};
+use crate::beam::{segment_arm, BeamParams, JointKind};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
-use crate::multibody::{point_velocity, BaseDofs, BaseInertia, Multibody, V2};
+use crate::multibody::{point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
 use hydroarm_ode::{Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
 use nalgebra::{Matrix2, Vector2};
@@ -460,10 +460,10 @@ struct PlantSystem {
 #[derive(Debug, Clone, Default)]
 struct WMatrix {
     gamma: f64,
-    /// M at the step start (row-major).
-    m: Vec<f64>,
-    /// Cholesky factor of `M + gamma C + gamma^2 K`.
-    e: Vec<f64>,
+    /// The armature `gamma C + gamma^2 K` of the step.
+    d: Vec<f64>,
+    /// Articulated-body factor of `M + gamma C + gamma^2 K` at the step start.
+    fac: ArticulatedFactor,
     /// Diagonal linear stiffness K and damping C of the generalised coordinates (C at the
     /// step start: `c0` plus the smoothed Coulomb friction's slope).
     k: Vec<f64>,
@@ -481,7 +481,8 @@ struct WMatrix {
 /// integrator evaluates the end of each step (FSAL), the plant its outputs there, and the next
 /// communication step its start with new torques. Only the actuator torques enter after the
 /// generalised forces, so those evaluations reuse the kinematics, inertia, bias, forces and
-/// the factorised mass matrix, with the same arithmetic in the same order (bit-identical).
+/// the articulated-body factor of the mass matrix, with the same arithmetic in the same
+/// order (bit-identical).
 #[derive(Debug, Clone)]
 struct EvalCache {
     valid: bool,
@@ -490,8 +491,10 @@ struct EvalCache {
     current: Vector2<f64>,
     wrench: Vec<Vec<ExternalWrench>>,
     /// Generalised forces of the external spatial forces (gravity, buoyancy, hydrodynamics,
-    /// wrenches, contact).
+    /// wrenches, contact) minus the bias `C qd`.
     generalised: Vec<f64>,
+    /// Articulated-body factor of M.
+    aba: ArticulatedFactor,
     /// Joint friction torques.
     friction: Vec<f64>,
     /// Work rates without the actuators and the foundation dampers.
@@ -585,8 +588,6 @@ impl PlantSystem {
         let water = self.water(t);
         self.mb.update(q, qd);
         self.mb.set_water_velocity(t, &water);
-        self.mb.crba();
-        self.mb.bias(qd);
         self.mb.clear_fext();
         self.mb.apply_gravity_buoyancy();
         self.apply_base_gravity();
@@ -654,11 +655,10 @@ impl PlantSystem {
             pw[Work::BaseHydro as usize] += m * w;
         }
 
-        // Generalised forces: external spatial forces projected on the joint axes, and the
-        // joint friction; the actuator torques are added in `finish`.
+        // Generalised forces: external spatial forces projected on the joint axes minus the
+        // bias, and the joint friction; the actuator torques are added in `finish`.
         let cache = &mut self.cache;
-        cache.generalised.iter_mut().for_each(|v| *v = 0.0);
-        self.mb.project_fext(&mut cache.generalised);
+        self.mb.generalised_forces(qd, &mut cache.generalised);
         for a in 0..na {
             let off = self.mb.arm_offset(a);
             for (k, l) in self.mb.arms[a].links.iter().enumerate() {
@@ -669,7 +669,7 @@ impl PlantSystem {
                 pw[Work::JointFriction as usize] += fr * w;
             }
         }
-        self.mb.factor_mass().map_err(RhsError::new)?;
+        self.mb.factor_articulated(None, &mut cache.aba).map_err(RhsError::new)?;
         cache.works = pw;
         cache.t = t;
         cache.x.copy_from_slice(x);
@@ -740,10 +740,7 @@ impl PlantSystem {
                 pw[Work::FoundationDamping as usize] += fd * qd[i];
             }
         }
-        for (a, c) in qdd.iter_mut().zip(&self.mb.c) {
-            *a -= c;
-        }
-        self.mb.solve_factored(qdd);
+        self.cache.aba.solve(qdd);
 
         // Sensor filters.
         let (sens, works) = rest.split_at_mut(2 * na);
@@ -786,8 +783,11 @@ impl OdeSystem for PlantSystem {
 /// smoothed Coulomb friction, foundation springs and dampers `C`, all diagonal) and the
 /// sensor filters; the rest of `df/dx` is left to the W-method's explicit
 /// part. On the `(q, qd)` block `J = [[0, I], [-M^-1 K, -M^-1 C]]`, so `W z = r` reduces to
-/// `(M + gamma C + gamma^2 K) z_qd = M r_qd - gamma K r_q`, `z_q = r_q + gamma z_qd`: one
-/// Cholesky factorisation of an `nq x nq` matrix per step, whose cost does not depend on `K`.
+/// `(M + gamma C + gamma^2 K) z_qd = M r_qd - gamma K r_q`, `z_q = r_q + gamma z_qd`. With
+/// the diagonal `D = gamma C + gamma^2 K` that is
+/// `z_qd = r_qd - (M + D)^-1 (D r_qd + gamma K r_q)`, which needs no product with M: one
+/// articulated-body factorisation of `M + D` per step (D as the joint armature,
+/// [`ArticulatedFactor`]) and one O(n) solve per stage, whose cost does not depend on `K`.
 impl LinearlyImplicit for PlantSystem {
     fn prepare_w(&mut self, t: f64, x: &[f64], gamma: f64) -> Result<(), RhsError> {
         if !self.cached(t, x) {
@@ -803,12 +803,10 @@ impl LinearlyImplicit for PlantSystem {
             let th = (x[n + i] / eps).tanh();
             w.c[i] += f / eps * (1.0 - th * th);
         }
-        w.m.copy_from_slice(&self.mb.m);
-        w.e.copy_from_slice(&self.mb.m);
         for i in 0..n {
-            w.e[i * n + i] += gamma * w.c[i] + gamma * gamma * w.k[i];
+            w.d[i] = gamma * w.c[i] + gamma * gamma * w.k[i];
         }
-        cholesky(&mut w.e, n).map_err(RhsError::new)?;
+        self.mb.factor_articulated(Some(&w.d), &mut w.fac).map_err(RhsError::new)?;
         w.gamma = gamma;
         Ok(())
     }
@@ -819,16 +817,12 @@ impl LinearlyImplicit for PlantSystem {
         let (rq, rest) = r.split_at_mut(n);
         let (rqd, rest) = rest.split_at_mut(n);
         for i in 0..n {
-            let mut s = -w.gamma * w.k[i] * rq[i];
-            for j in 0..n {
-                s += w.m[i * n + j] * rqd[j];
-            }
-            w.b[i] = s;
+            w.b[i] = w.d[i] * rqd[i] + w.gamma * w.k[i] * rq[i];
         }
-        cholesky_solve(&w.e, n, &mut w.b);
+        w.fac.solve(&mut w.b);
         for i in 0..n {
-            rqd[i] = w.b[i];
-            rq[i] += w.gamma * w.b[i];
+            rqd[i] -= w.b[i];
+            rq[i] += w.gamma * rqd[i];
         }
         let ns = 2 * self.mb.arms.len();
         for v in &mut rest[..ns] {
@@ -1147,6 +1141,7 @@ impl Plant {
             current: Vector2::zeros(),
             wrench: p.arms.iter().map(|a| vec![ExternalWrench::default(); a.n()]).collect(),
         };
+        let aba = ArticulatedFactor::new(&mb);
         let mut sys = PlantSystem {
             mb,
             mode: p.base_mode,
@@ -1171,6 +1166,7 @@ impl Plant {
                 current: Vector2::zeros(),
                 wrench: p.arms.iter().map(|a| vec![ExternalWrench::default(); a.n()]).collect(),
                 generalised: vec![0.0; nq],
+                aba: aba.clone(),
                 friction: vec![0.0; nq],
                 works: [0.0; NWORK],
             },
@@ -1179,8 +1175,8 @@ impl Plant {
             passive,
             w: WMatrix {
                 gamma: 0.0,
-                m: vec![0.0; nq * nq],
-                e: vec![0.0; nq * nq],
+                d: vec![0.0; nq],
+                fac: aba,
                 k: w_k,
                 c: vec![0.0; nq],
                 c0: w_c,
@@ -1463,7 +1459,7 @@ impl Plant {
         out.base_pose = self.sys.mb.pose;
         out.base_velocity = if self.sys.mb.nbase() == 3 { [qd[0], qd[1], qd[2]] } else { [0.0; 3] };
         let e = &mut out.energy;
-        e.kinetic = self.sys.mb.kinetic_energy(qd);
+        e.kinetic = self.sys.mb.kinetic_energy();
         e.potential_gravity_buoyancy = self.sys.mb.link_potential() + self.sys.base_potential();
         e.spring_contact = self.sys.contact_energy();
         e.spring_foundation = self.sys.foundation_energy(q);
@@ -1659,5 +1655,66 @@ mod tests {
             // except where the wrench input changes
             assert!(hits >= 590, "{mode:?}: only {hits} of {checked} steps started from the cache");
         }
+    }
+
+    /// The O(n) Rosenbrock-W solve (`z_qd = r_qd - (M + D)^-1 (D r_qd + gamma K r_q)` with the
+    /// articulated factor of `M + D`) against the dense solve of the same reduced system,
+    /// `(M + gamma C + gamma^2 K) z_qd = M r_qd - gamma K r_q` with the CRBA's M and
+    /// nalgebra's Cholesky, `z_q = r_q + gamma z_qd`, on flexible plants of 1 to 16 segments
+    /// per link (soft and aluminium EI, joint Coulomb friction in C) and a rigid one, over a
+    /// range of `gamma` covering the integrator's step sizes.
+    #[test]
+    fn rosenbrock_solve_matches_a_dense_solve_of_the_reduced_system() {
+        let mut worst = 0.0f64;
+        for (segments, ei) in [(0usize, 0.0), (1, 8.46e4), (2, 1000.0), (5, 8.46e4), (8, 50.0), (16, 8.46e4), (16, 1000.0)] {
+            let mut p = PlantParams::default();
+            if segments > 0 {
+                p.beams = vec![vec![Some(BeamParams { ei, segments, damping_ratio: 0.02, hub_inertia: 0.005 }); 2]; 2];
+            }
+            p.integrator = Integrator::Rosenbrock;
+            let mut plant = Plant::new(p).unwrap();
+            for k in 0..40 {
+                plant.set_torques(0, &[1.0, -0.5]).unwrap();
+                plant.set_torques(1, &[-1.0, 0.5]).unwrap();
+                plant.step(plant.time(), 1e-3).unwrap();
+                if k % 10 != 9 {
+                    continue;
+                }
+                let (t, x) = (plant.time(), plant.x.clone());
+                let n = plant.nq();
+                let dim = x.len();
+                for gamma in [2.9e-6, 2.9e-5, 2.9e-4] {
+                    let sys = &mut plant.sys;
+                    sys.invalidate();
+                    sys.prepare_w(t, &x, gamma).unwrap();
+                    let r: Vec<f64> = (0..dim).map(|i| (i as f64 * 0.37).sin() * if i < n { 1e-3 } else { 1.0 }).collect();
+                    let mut z = r.clone();
+                    sys.solve_w(&mut z);
+                    // the dense reference at the same state
+                    sys.mb.update(&x[..n], &x[n..2 * n]);
+                    sys.mb.crba();
+                    let m = nalgebra::DMatrix::from_row_slice(n, n, sys.mb.mass_matrix());
+                    let w = &sys.w;
+                    let a = &m + nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(n, (0..n).map(|i| gamma * w.c[i] + gamma * gamma * w.k[i])));
+                    let rq = nalgebra::DVector::from_column_slice(&r[..n]);
+                    let rqd = nalgebra::DVector::from_column_slice(&r[n..2 * n]);
+                    let kq = nalgebra::DVector::from_iterator(n, (0..n).map(|i| gamma * w.k[i] * rq[i]));
+                    let zqd = a.cholesky().unwrap().solve(&(&m * &rqd - kq));
+                    let zq = &rq + &zqd * gamma;
+                    let scale_q = zq.amax();
+                    let scale_qd = zqd.amax();
+                    let e = (0..n)
+                        .map(|i| ((z[i] - zq[i]) / scale_q).abs().max(((z[n + i] - zqd[i]) / scale_qd).abs()))
+                        .fold(0.0, f64::max);
+                    worst = worst.max(e);
+                    println!("{segments:2} segments, EI {ei:8.0}, {n:2} DOF, gamma {gamma:.1e}: largest difference {e:.1e} (relative to the largest |z_q|, |z_qd|)");
+                    sys.invalidate();
+                }
+            }
+        }
+        println!("measured: O(n) Rosenbrock-W solve against the dense solve {worst:.1e}");
+        // largest at the smallest gamma, where M + D tends to M and both solves carry the
+        // error of M's conditioning (as the M solves of tests/articulated.rs, 1.9e-11 at 71 DOF)
+        assert!(worst < 1e-10, "{worst:e}");
     }
 }
