@@ -17,7 +17,31 @@ fn plant(n: usize, ei: f64, integrator: Integrator) -> (Plant, Vec<Vec<f64>>) {
     (Plant::new(p).unwrap(), target)
 }
 
+/// One 1 ms step of the benchmarked trajectory (joint PD towards `target`).
+fn step(plant: &mut Plant, target: &[Vec<f64>], tau: &mut [f64], t: f64) {
+    for (a, q_target) in target.iter().enumerate() {
+        let o = &plant.outputs().arms[a];
+        for j in 0..2 {
+            tau[j] = 5.0 * (q_target[j] - o.q[j]) - 1.0 * o.qd[j];
+        }
+        plant.set_torques(a, tau).unwrap();
+    }
+    plant.step(t, 1e-3).unwrap();
+}
+
 fn run(c: &mut Criterion, name: &str, n: usize, ei: f64, integrator: Integrator) {
+    // the integrator's internal steps per 1 ms over the 1000 steps the benchmark cycles through
+    // (deterministic), to tell the cost per step from the step count
+    {
+        let (mut plant, target) = plant(n, ei, integrator);
+        let mut tau = vec![0.0; 2];
+        let (mut t, s0) = (plant.time(), plant.integrator_steps());
+        for _ in 0..1000 {
+            step(&mut plant, &target, &mut tau, t);
+            t += 1e-3;
+        }
+        println!("{name}: {:.2} internal steps per 1 ms", (plant.integrator_steps() - s0) as f64 / 1000.0);
+    }
     c.bench_function(name, |b| {
         let (base, target) = plant(n, ei, integrator);
         let mut plant = base.clone();
@@ -30,14 +54,7 @@ fn run(c: &mut Criterion, name: &str, n: usize, ei: f64, integrator: Integrator)
                 t = plant.time();
                 i = 0;
             }
-            for (a, q_target) in target.iter().enumerate() {
-                let o = &plant.outputs().arms[a];
-                for j in 0..2 {
-                    tau[j] = 5.0 * (q_target[j] - o.q[j]) - 1.0 * o.qd[j];
-                }
-                plant.set_torques(a, &tau).unwrap();
-            }
-            plant.step(t, 1e-3).unwrap();
+            step(&mut plant, &target, &mut tau, t);
             t += 1e-3;
             i += 1;
             black_box(plant.outputs().arms[0].tip)

@@ -267,6 +267,8 @@ pub struct Multibody {
     inert_a: Vec<M3>,
     /// Water spatial velocity `(0, u_y, u_z)` at each body (zero: still water).
     uw: Vec<V3>,
+    /// `f_A(v_r) - f_A(v)` of each body (zero: still water), set with `uw`.
+    fwd: Vec<V3>,
     ic: Vec<M3>,
     acc: Vec<V3>,
     fw: Vec<V3>,
@@ -336,6 +338,7 @@ impl Multibody {
             inert: vec![M3::zeros(); nq],
             inert_a: vec![M3::zeros(); nq],
             uw: vec![V3::zeros(); nq],
+            fwd: vec![V3::zeros(); nq],
             ic: vec![M3::zeros(); nq],
             acc: vec![V3::zeros(); nq],
             fw: vec![V3::zeros(); nq],
@@ -383,6 +386,7 @@ impl Multibody {
     /// velocity to still water (see [`Multibody::set_water_velocity`]).
     pub fn update(&mut self, q: &[f64], qd: &[f64]) {
         self.uw.iter_mut().for_each(|u| *u = V3::zeros());
+        self.fwd.iter_mut().for_each(|f| *f = V3::zeros());
         let (b, psi, spsi, cpsi) = match self.base {
             BaseDofs::Fixed(p) => {
                 let (sp, cp) = p.psi.sin_cos();
@@ -626,6 +630,7 @@ impl Multibody {
             for i in 0..self.nq {
                 if self.inert_a[i] != M3::zeros() {
                     self.uw[i] = V3::new(0.0, u.x, u.y);
+                    self.fwd[i] = self.inertia_delta(i);
                 }
             }
             return;
@@ -640,13 +645,19 @@ impl Multibody {
             };
             let u = water.velocity(t, p);
             self.uw[i] = V3::new(0.0, u.x, u.y);
+            self.fwd[i] = self.inertia_delta(i);
         }
+    }
+
+    /// `f_A(v_r) - f_A(v)` of body `i` as [`Multibody::set_water_velocity`] left it.
+    #[inline]
+    fn water_inertia_delta(&self, i: usize) -> V3 {
+        self.fwd[i]
     }
 
     /// `f_A(v_r) - f_A(v)` of body `i`: `I_A (v x u) + v_r x* I_A v_r - v x* I_A v` (zero in
     /// still water).
-    #[inline]
-    fn water_inertia_delta(&self, i: usize) -> V3 {
+    fn inertia_delta(&self, i: usize) -> V3 {
         let u = self.uw[i];
         if u == V3::zeros() {
             return V3::zeros();
@@ -722,16 +733,19 @@ impl Multibody {
         let g = self.fluid.g;
         let rho = self.fluid.rho;
         let buoyancy = self.fluid.water && self.families.buoyancy;
-        for a in 0..self.arms.len() {
-            for k in 0..self.arms[a].links.len() {
-                let i = self.body(a, k);
-                let l = self.arms[a].links[k];
-                let com = self.p0[i] + self.ax[i] * l.com;
-                self.fext[i] += point_force(com, V2::new(0.0, -l.mass * g));
+        for (a, arm) in self.arms.iter().enumerate() {
+            let off = self.arm_offset[a];
+            for (k, l) in arm.links.iter().enumerate() {
+                let i = off + k;
+                // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
+                let w = -l.mass * g;
+                let mut f = V3::new(-(self.p0[i].x + self.ax[i].x * l.com) * w, 0.0, w);
                 if buoyancy {
-                    let cob = self.p0[i] + self.ax[i] * l.cob;
-                    self.fext[i] += point_force(cob, V2::new(0.0, rho * l.volume() * g));
+                    let b = rho * l.volume() * g;
+                    f[0] -= (self.p0[i].x + self.ax[i].x * l.cob) * b;
+                    f[2] += b;
                 }
+                self.fext[i] += f;
             }
         }
     }
