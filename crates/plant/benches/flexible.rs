@@ -30,24 +30,25 @@ fn step(plant: &mut Plant, target: &[Vec<f64>], tau: &mut [f64], t: f64) {
 }
 
 fn run(c: &mut Criterion, name: &str, n: usize, ei: f64, integrator: Integrator) {
-    // the integrator's internal steps per 1 ms over the 1000 steps the benchmark cycles through
-    // (deterministic), to tell the cost per step from the step count
-    {
-        let (mut plant, target) = plant(n, ei, integrator);
-        let mut tau = vec![0.0; 2];
-        let (mut t, s0) = (plant.time(), plant.integrator_steps());
-        for _ in 0..1000 {
-            step(&mut plant, &target, &mut tau, t);
-            t += 1e-3;
-        }
-        println!("{name}: {:.2} internal steps per 1 ms", (plant.integrator_steps() - s0) as f64 / 1000.0);
-    }
+    let mut counted = false;
     c.bench_function(name, |b| {
         let (base, target) = plant(n, ei, integrator);
+        let mut tau = vec![0.0; 2];
+        // the integrator's internal steps per 1 ms over the 1000 steps the benchmark cycles
+        // through (deterministic), to tell the cost per step from the step count
+        if !counted {
+            counted = true;
+            let mut plant = base.clone();
+            let (mut t, s0) = (plant.time(), plant.integrator_steps());
+            for _ in 0..1000 {
+                step(&mut plant, &target, &mut tau, t);
+                t += 1e-3;
+            }
+            println!("{name}: {:.2} internal steps per 1 ms", (plant.integrator_steps() - s0) as f64 / 1000.0);
+        }
         let mut plant = base.clone();
         let mut t = plant.time();
         let mut i = 0;
-        let mut tau = vec![0.0; 2];
         b.iter(|| {
             if i == 1000 {
                 plant = base.clone();

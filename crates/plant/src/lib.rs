@@ -6,7 +6,8 @@
 //! * [`chain`]: arm parameters and the kinematics / dynamics functions (forward kinematics,
 //!   tip Jacobian, CRBA mass matrix, RNEA inverse dynamics, bias, gravity-buoyancy and drag
 //!   torques) that a controller can reuse with its own nominal parameters.
-//! * [`multibody`]: the planar CRBA/RNEA engine on the base + arms tree.
+//! * [`multibody`]: the planar RNEA / articulated-body (forward dynamics) engine on the base +
+//!   arms tree, with the CRBA and `L^T D L` for the joint-space inertia matrix.
 //! * [`strip`]: Morison strip loads on one link, closed form in uniform water, quadrature
 //!   otherwise: the plant's law, and the wrench an external hydrodynamics unit computes.
 //! * [`water`]: uniform current, Airy waves with depth decay, current gust.
