@@ -42,7 +42,7 @@ pub use strip::{LinkKinematics, StripCoefficients, StripDrag, StripKinematics};
 pub use contact::{ContactState, ForceSensor, Surface};
 pub use plant::{
     ArmOutputs, BaseMode, EnergyAccount, ExternalWrench, FloatingParams, FoundationParams, Integrator, Plant, PlantError,
-    PlantInputs, PlantOutputs, PlantParams, PlantSnapshot, Work, NWORK,
+    PlantInputs, PlantOutputs, PlantParams, PlantSnapshot, PlantStateRef, Work, NWORK,
 };
 pub use plant::{bent_posture, default_q0, posture_at_gap, INITIAL_GAP,
 };

@@ -874,6 +874,20 @@ pub struct PlantSnapshot {
     pub gust: GustSchedule,
 }
 
+/// The whole mutable plant state as [`PlantSnapshot`] holds it, borrowed from the plant
+/// instead of copied ([`Plant::state_ref`]): what a serialiser reads, without allocating.
+#[derive(Debug, Clone, Copy)]
+pub struct PlantStateRef<'a> {
+    pub time: f64,
+    pub x: &'a [f64],
+    pub warm_start: [f64; 2],
+    pub rng_state: u64,
+    pub noise: &'a [f64],
+    pub initial_energy: f64,
+    pub inputs: &'a PlantInputs,
+    pub gust: &'a GustSchedule,
+}
+
 impl PlantSnapshot {
     /// Flatten to plain `f64` and `u64` arrays (for an FMI serialisation).
     pub fn to_vecs(&self) -> (Vec<f64>, Vec<u64>) {
@@ -1488,6 +1502,20 @@ impl Plant {
             initial_energy: self.e0,
             inputs: self.sys.inputs.clone(),
             gust: self.sys.gust.clone(),
+        }
+    }
+
+    /// The state [`Plant::save`] copies, borrowed (no allocation).
+    pub fn state_ref(&self) -> PlantStateRef<'_> {
+        PlantStateRef {
+            time: self.time,
+            x: &self.x,
+            warm_start: self.ode.warm_start().to_array(),
+            rng_state: self.rng.state,
+            noise: &self.noise,
+            initial_energy: self.e0,
+            inputs: &self.sys.inputs,
+            gust: &self.sys.gust,
         }
     }
 

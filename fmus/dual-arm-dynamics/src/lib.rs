@@ -786,7 +786,7 @@ impl FmuModel for Model {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        let s = self.plant.save();
+        let s = self.plant.state_ref();
         w.f64(self.start_time);
         w.f64(s.time);
         w.f64s(&s.x);

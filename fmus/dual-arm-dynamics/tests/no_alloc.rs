@@ -3,7 +3,9 @@
 //! library linked into this test (so the FMU's allocations go through that allocator too).
 //! The run covers the regimes of the default experiment: free motion, both tips pressing on
 //! the moving surface, and the gust's onset and raised-cosine ramp (internal steps split at
-//! its kinks), with torques that change every step as from a controller.
+//! its kinks), with torques that change every step as from a controller. `fmi2GetFMUstate`
+//! into the state saved the step before (the master's overwrite of an existing
+//! `fmi2FMUstate`, every step) allocates nothing either.
 
 use hydroarm_fmi2_export::FmuModel;
 use hydroarm_fmi2_import::{count_allocations, Api, CountingAllocator, Instance};
@@ -38,6 +40,10 @@ fn a_coupled_step_allocates_nothing_after_initialization() {
     let (mut steps, mut contact_steps, mut gust_steps) = (0u64, 0u64, 0u64);
     let mut allocating_steps = vec![];
     let mut total = 0;
+    // the first save allocates the state; each later one overwrites it
+    let mut state = None;
+    inst.save_fmu_state(&mut state).unwrap();
+    let mut saving = 0;
     assert_eq!(count_allocations(|| Vec::<u8>::with_capacity(8)).1, 1, "the counting allocator counts");
     for k in 0..4500u64 {
         let w = 0.05 * (k as f64 * 0.01).sin();
@@ -50,6 +56,7 @@ fn a_coupled_step_allocates_nothing_after_initialization() {
             allocating_steps.push((k, n));
         }
         exchange += count_allocations(|| inst.get_real_into(&outputs, &mut values).unwrap()).1;
+        saving += count_allocations(|| inst.save_fmu_state(&mut state).unwrap()).1;
         steps += 1;
         if inst.get_boolean(&contact).unwrap().iter().all(|&c| c) {
             contact_steps += 1;
@@ -61,6 +68,9 @@ fn a_coupled_step_allocates_nothing_after_initialization() {
     println!("{steps} steps ({contact_steps} with both tips in contact, {gust_steps} in the gust): {total} heap allocations inside fmi2DoStep; first allocating steps (step, count): {allocating_steps:?}");
     assert!(contact_steps > 1000 && gust_steps > 1000, "the run must cover contact and the gust");
     println!("fmi2SetReal of the inputs and fmi2GetReal of all {} Real outputs: {exchange} heap allocations", outputs.len());
+    println!("fmi2GetFMUstate into the existing state, every step: {saving} heap allocations");
     assert_eq!(total, 0, "fmi2DoStep allocated");
+    assert_eq!(saving, 0, "fmi2GetFMUstate into an existing state allocated");
+    inst.free_fmu_state(state.take().unwrap()).unwrap();
     assert_eq!(exchange, 0, "fmi2SetReal or fmi2GetReal allocated");
 }
