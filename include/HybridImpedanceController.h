@@ -23,8 +23,8 @@
  * names at run time with HybridImpedanceController_hydroarmValueReference().
  * The item values HybridImpedanceController_ITEM_* of the Integer selection variables are stable.
  */
-#define HybridImpedanceController_GUID "{693c8904-7703-5c75-ad3a-08108c5a9237}"
-#define HybridImpedanceController_NUMBER_OF_VARIABLES 322u
+#define HybridImpedanceController_GUID "{496ccc94-de7d-507a-9775-fd2d727ab1ab}"
+#define HybridImpedanceController_NUMBER_OF_VARIABLES 323u
 
 /** mode (Parameter Fixed Integer) */
 #define HybridImpedanceController_VR_mode 0u
@@ -170,506 +170,508 @@
 #define HybridImpedanceController_VR_torque_limit 70u
 /** dls_damping (Parameter Fixed Real, m) */
 #define HybridImpedanceController_VR_dls_damping 71u
+/** rate_filter.cutoff (Parameter Fixed Real, Hz) */
+#define HybridImpedanceController_VR_rate_filter_cutoff 72u
 /** water.current.measured (Parameter Fixed Boolean) */
-#define HybridImpedanceController_VR_water_current_measured 72u
+#define HybridImpedanceController_VR_water_current_measured 73u
 /** water.current.default_v_y (Parameter Fixed Real, m/s) */
-#define HybridImpedanceController_VR_water_current_default_v_y 73u
+#define HybridImpedanceController_VR_water_current_default_v_y 74u
 /** water.current.default_v_z (Parameter Fixed Real, m/s) */
-#define HybridImpedanceController_VR_water_current_default_v_z 74u
+#define HybridImpedanceController_VR_water_current_default_v_z 75u
 /** arm_left.reference.a (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_arm_left_reference_a 75u
+#define HybridImpedanceController_VR_arm_left_reference_a 76u
 /** arm_left.reference.T (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_T 76u
+#define HybridImpedanceController_VR_arm_left_reference_T 77u
 /** arm_left.reference.t_start (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_t_start 77u
+#define HybridImpedanceController_VR_arm_left_reference_t_start 78u
 /** arm_left.reference.F_d (Parameter Tunable Real, N) */
-#define HybridImpedanceController_VR_arm_left_reference_F_d 78u
+#define HybridImpedanceController_VR_arm_left_reference_F_d 79u
 /** arm_left.reference.force_ramp_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_force_ramp_duration 79u
+#define HybridImpedanceController_VR_arm_left_reference_force_ramp_duration 80u
 /** arm_left.reference.ramp_shape (Parameter Fixed Integer) */
-#define HybridImpedanceController_VR_arm_left_reference_ramp_shape 80u
+#define HybridImpedanceController_VR_arm_left_reference_ramp_shape 81u
 /** arm_left.reference.tangential_travel (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_arm_left_reference_tangential_travel 81u
+#define HybridImpedanceController_VR_arm_left_reference_tangential_travel 82u
 /** arm_left.reference.tangential_delay (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_tangential_delay 82u
+#define HybridImpedanceController_VR_arm_left_reference_tangential_delay 83u
 /** arm_left.reference.tangential_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_tangential_duration 83u
+#define HybridImpedanceController_VR_arm_left_reference_tangential_duration 84u
 /** arm_left.reference.contact_on_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController_VR_arm_left_reference_contact_on_force 84u
+#define HybridImpedanceController_VR_arm_left_reference_contact_on_force 85u
 /** arm_left.reference.contact_off_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController_VR_arm_left_reference_contact_off_force 85u
+#define HybridImpedanceController_VR_arm_left_reference_contact_off_force 86u
 /** arm_left.reference.contact_release_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_contact_release_time 86u
+#define HybridImpedanceController_VR_arm_left_reference_contact_release_time 87u
 /** arm_left.reference.contact_filter_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_contact_filter_time 87u
+#define HybridImpedanceController_VR_arm_left_reference_contact_filter_time 88u
 /** arm_left.reference.contact_confirm_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_contact_confirm_time 88u
+#define HybridImpedanceController_VR_arm_left_reference_contact_confirm_time 89u
 /** arm_left.reference.contact_distance (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_arm_left_reference_contact_distance 89u
+#define HybridImpedanceController_VR_arm_left_reference_contact_distance 90u
 /** arm_left.reference.force_tare_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_left_reference_force_tare_time 90u
+#define HybridImpedanceController_VR_arm_left_reference_force_tare_time 91u
 /** nominal.arm_left.r (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_r 91u
+#define HybridImpedanceController_VR_nominal_arm_left_r 92u
 /** nominal.arm_left.beta (Parameter Fixed Real, rad) */
-#define HybridImpedanceController_VR_nominal_arm_left_beta 92u
+#define HybridImpedanceController_VR_nominal_arm_left_beta 93u
 /** nominal.arm_left.link[1].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__L 93u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__L 94u
 /** nominal.arm_left.link[1].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__D 94u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__D 95u
 /** nominal.arm_left.link[1].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__m 95u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__m 96u
 /** nominal.arm_left.link[1].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__com 96u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__com 97u
 /** nominal.arm_left.link[1].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__cob 97u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__cob 98u
 /** nominal.arm_left.link[1].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__I 98u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__I 99u
 /** nominal.arm_left.link[1].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__C_a 99u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__C_a 100u
 /** nominal.arm_left.link[1].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__C_d 100u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__C_d 101u
 /** nominal.arm_left.link[1].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_1__C_f 101u
+#define HybridImpedanceController_VR_nominal_arm_left_link_1__C_f 102u
 /** nominal.arm_left.link[2].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__L 102u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__L 103u
 /** nominal.arm_left.link[2].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__D 103u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__D 104u
 /** nominal.arm_left.link[2].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__m 104u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__m 105u
 /** nominal.arm_left.link[2].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__com 105u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__com 106u
 /** nominal.arm_left.link[2].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__cob 106u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__cob 107u
 /** nominal.arm_left.link[2].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__I 107u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__I 108u
 /** nominal.arm_left.link[2].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__C_a 108u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__C_a 109u
 /** nominal.arm_left.link[2].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__C_d 109u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__C_d 110u
 /** nominal.arm_left.link[2].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_left_link_2__C_f 110u
+#define HybridImpedanceController_VR_nominal_arm_left_link_2__C_f 111u
 /** arm_right.reference.a (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_arm_right_reference_a 111u
+#define HybridImpedanceController_VR_arm_right_reference_a 112u
 /** arm_right.reference.T (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_T 112u
+#define HybridImpedanceController_VR_arm_right_reference_T 113u
 /** arm_right.reference.t_start (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_t_start 113u
+#define HybridImpedanceController_VR_arm_right_reference_t_start 114u
 /** arm_right.reference.F_d (Parameter Tunable Real, N) */
-#define HybridImpedanceController_VR_arm_right_reference_F_d 114u
+#define HybridImpedanceController_VR_arm_right_reference_F_d 115u
 /** arm_right.reference.force_ramp_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_force_ramp_duration 115u
+#define HybridImpedanceController_VR_arm_right_reference_force_ramp_duration 116u
 /** arm_right.reference.ramp_shape (Parameter Fixed Integer) */
-#define HybridImpedanceController_VR_arm_right_reference_ramp_shape 116u
+#define HybridImpedanceController_VR_arm_right_reference_ramp_shape 117u
 /** arm_right.reference.tangential_travel (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_arm_right_reference_tangential_travel 117u
+#define HybridImpedanceController_VR_arm_right_reference_tangential_travel 118u
 /** arm_right.reference.tangential_delay (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_tangential_delay 118u
+#define HybridImpedanceController_VR_arm_right_reference_tangential_delay 119u
 /** arm_right.reference.tangential_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_tangential_duration 119u
+#define HybridImpedanceController_VR_arm_right_reference_tangential_duration 120u
 /** arm_right.reference.contact_on_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController_VR_arm_right_reference_contact_on_force 120u
+#define HybridImpedanceController_VR_arm_right_reference_contact_on_force 121u
 /** arm_right.reference.contact_off_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController_VR_arm_right_reference_contact_off_force 121u
+#define HybridImpedanceController_VR_arm_right_reference_contact_off_force 122u
 /** arm_right.reference.contact_release_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_contact_release_time 122u
+#define HybridImpedanceController_VR_arm_right_reference_contact_release_time 123u
 /** arm_right.reference.contact_filter_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_contact_filter_time 123u
+#define HybridImpedanceController_VR_arm_right_reference_contact_filter_time 124u
 /** arm_right.reference.contact_confirm_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_contact_confirm_time 124u
+#define HybridImpedanceController_VR_arm_right_reference_contact_confirm_time 125u
 /** arm_right.reference.contact_distance (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_arm_right_reference_contact_distance 125u
+#define HybridImpedanceController_VR_arm_right_reference_contact_distance 126u
 /** arm_right.reference.force_tare_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController_VR_arm_right_reference_force_tare_time 126u
+#define HybridImpedanceController_VR_arm_right_reference_force_tare_time 127u
 /** nominal.arm_right.r (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_r 127u
+#define HybridImpedanceController_VR_nominal_arm_right_r 128u
 /** nominal.arm_right.beta (Parameter Fixed Real, rad) */
-#define HybridImpedanceController_VR_nominal_arm_right_beta 128u
+#define HybridImpedanceController_VR_nominal_arm_right_beta 129u
 /** nominal.arm_right.link[1].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__L 129u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__L 130u
 /** nominal.arm_right.link[1].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__D 130u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__D 131u
 /** nominal.arm_right.link[1].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__m 131u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__m 132u
 /** nominal.arm_right.link[1].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__com 132u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__com 133u
 /** nominal.arm_right.link[1].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__cob 133u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__cob 134u
 /** nominal.arm_right.link[1].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__I 134u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__I 135u
 /** nominal.arm_right.link[1].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__C_a 135u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__C_a 136u
 /** nominal.arm_right.link[1].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__C_d 136u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__C_d 137u
 /** nominal.arm_right.link[1].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_1__C_f 137u
+#define HybridImpedanceController_VR_nominal_arm_right_link_1__C_f 138u
 /** nominal.arm_right.link[2].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__L 138u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__L 139u
 /** nominal.arm_right.link[2].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__D 139u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__D 140u
 /** nominal.arm_right.link[2].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__m 140u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__m 141u
 /** nominal.arm_right.link[2].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__com 141u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__com 142u
 /** nominal.arm_right.link[2].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__cob 142u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__cob 143u
 /** nominal.arm_right.link[2].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__I 143u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__I 144u
 /** nominal.arm_right.link[2].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__C_a 144u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__C_a 145u
 /** nominal.arm_right.link[2].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__C_d 145u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__C_d 146u
 /** nominal.arm_right.link[2].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController_VR_nominal_arm_right_link_2__C_f 146u
+#define HybridImpedanceController_VR_nominal_arm_right_link_2__C_f 147u
 /** nominal.water.rho (Parameter Fixed Real, kg/m3) */
-#define HybridImpedanceController_VR_nominal_water_rho 147u
+#define HybridImpedanceController_VR_nominal_water_rho 148u
 /** nominal.g (Parameter Fixed Real, m/s2) */
-#define HybridImpedanceController_VR_nominal_g 148u
+#define HybridImpedanceController_VR_nominal_g 149u
 /** nominal.water.enabled (Parameter Fixed Boolean) */
-#define HybridImpedanceController_VR_nominal_water_enabled 149u
+#define HybridImpedanceController_VR_nominal_water_enabled 150u
 /** nominal.water.quadrature_points (Parameter Fixed Integer) */
-#define HybridImpedanceController_VR_nominal_water_quadrature_points 150u
+#define HybridImpedanceController_VR_nominal_water_quadrature_points 151u
 /** nominal.base.y (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_base_y 151u
+#define HybridImpedanceController_VR_nominal_base_y 152u
 /** nominal.base.z (Parameter Fixed Real, m) */
-#define HybridImpedanceController_VR_nominal_base_z 152u
+#define HybridImpedanceController_VR_nominal_base_z 153u
 /** nominal.base.psi (Parameter Fixed Real, rad) */
-#define HybridImpedanceController_VR_nominal_base_psi 153u
+#define HybridImpedanceController_VR_nominal_base_psi 154u
 /** arm_left.q[1] (Input Continuous Real, rad) */
-#define HybridImpedanceController_VR_arm_left_q_1_ 154u
+#define HybridImpedanceController_VR_arm_left_q_1_ 155u
 /** arm_left.q[2] (Input Continuous Real, rad) */
-#define HybridImpedanceController_VR_arm_left_q_2_ 155u
+#define HybridImpedanceController_VR_arm_left_q_2_ 156u
 /** arm_left.qd[1] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController_VR_arm_left_qd_1_ 156u
+#define HybridImpedanceController_VR_arm_left_qd_1_ 157u
 /** arm_left.qd[2] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController_VR_arm_left_qd_2_ 157u
+#define HybridImpedanceController_VR_arm_left_qd_2_ 158u
 /** arm_left.sensor.F_n (Input Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_sensor_F_n 158u
+#define HybridImpedanceController_VR_arm_left_sensor_F_n 159u
 /** arm_left.sensor.F_t (Input Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_sensor_F_t 159u
+#define HybridImpedanceController_VR_arm_left_sensor_F_t 160u
 /** arm_right.q[1] (Input Continuous Real, rad) */
-#define HybridImpedanceController_VR_arm_right_q_1_ 160u
+#define HybridImpedanceController_VR_arm_right_q_1_ 161u
 /** arm_right.q[2] (Input Continuous Real, rad) */
-#define HybridImpedanceController_VR_arm_right_q_2_ 161u
+#define HybridImpedanceController_VR_arm_right_q_2_ 162u
 /** arm_right.qd[1] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController_VR_arm_right_qd_1_ 162u
+#define HybridImpedanceController_VR_arm_right_qd_1_ 163u
 /** arm_right.qd[2] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController_VR_arm_right_qd_2_ 163u
+#define HybridImpedanceController_VR_arm_right_qd_2_ 164u
 /** arm_right.sensor.F_n (Input Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_sensor_F_n 164u
+#define HybridImpedanceController_VR_arm_right_sensor_F_n 165u
 /** arm_right.sensor.F_t (Input Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_sensor_F_t 165u
+#define HybridImpedanceController_VR_arm_right_sensor_F_t 166u
 /** water.current.v_y (Input Continuous Real, m/s) */
-#define HybridImpedanceController_VR_water_current_v_y 166u
+#define HybridImpedanceController_VR_water_current_v_y 167u
 /** water.current.v_z (Input Continuous Real, m/s) */
-#define HybridImpedanceController_VR_water_current_v_z 167u
+#define HybridImpedanceController_VR_water_current_v_z 168u
 /** arm_left.tau[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_1_ 168u
+#define HybridImpedanceController_VR_arm_left_tau_1_ 169u
 /** arm_left.tau[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_2_ 169u
+#define HybridImpedanceController_VR_arm_left_tau_2_ 170u
 /** arm_left.tau_IC[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_1_ 170u
+#define HybridImpedanceController_VR_arm_left_tau_IC_1_ 171u
 /** arm_left.tau_IC[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_2_ 171u
+#define HybridImpedanceController_VR_arm_left_tau_IC_2_ 172u
 /** arm_left.tau_PID[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_PID_1_ 172u
+#define HybridImpedanceController_VR_arm_left_tau_PID_1_ 173u
 /** arm_left.tau_PID[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_PID_2_ 173u
+#define HybridImpedanceController_VR_arm_left_tau_PID_2_ 174u
 /** arm_left.tau_H[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_1_ 174u
+#define HybridImpedanceController_VR_arm_left_tau_H_1_ 175u
 /** arm_left.tau_H[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_2_ 175u
+#define HybridImpedanceController_VR_arm_left_tau_H_2_ 176u
 /** arm_left.tau_boundary[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_boundary_1_ 176u
+#define HybridImpedanceController_VR_arm_left_tau_boundary_1_ 177u
 /** arm_left.tau_boundary[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_boundary_2_ 177u
+#define HybridImpedanceController_VR_arm_left_tau_boundary_2_ 178u
 /** arm_left.tau_IC_impedance[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_impedance_1_ 178u
+#define HybridImpedanceController_VR_arm_left_tau_IC_impedance_1_ 179u
 /** arm_left.tau_IC_impedance[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_impedance_2_ 179u
+#define HybridImpedanceController_VR_arm_left_tau_IC_impedance_2_ 180u
 /** arm_left.tau_IC_force_ff[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_force_ff_1_ 180u
+#define HybridImpedanceController_VR_arm_left_tau_IC_force_ff_1_ 181u
 /** arm_left.tau_IC_force_ff[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_force_ff_2_ 181u
+#define HybridImpedanceController_VR_arm_left_tau_IC_force_ff_2_ 182u
 /** arm_left.tau_IC_damping[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_damping_1_ 182u
+#define HybridImpedanceController_VR_arm_left_tau_IC_damping_1_ 183u
 /** arm_left.tau_IC_damping[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_damping_2_ 183u
+#define HybridImpedanceController_VR_arm_left_tau_IC_damping_2_ 184u
 /** arm_left.tau_IC_gravity[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_gravity_1_ 184u
+#define HybridImpedanceController_VR_arm_left_tau_IC_gravity_1_ 185u
 /** arm_left.tau_IC_gravity[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_IC_gravity_2_ 185u
+#define HybridImpedanceController_VR_arm_left_tau_IC_gravity_2_ 186u
 /** arm_left.tau_PID_force[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_PID_force_1_ 186u
+#define HybridImpedanceController_VR_arm_left_tau_PID_force_1_ 187u
 /** arm_left.tau_PID_force[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_PID_force_2_ 187u
+#define HybridImpedanceController_VR_arm_left_tau_PID_force_2_ 188u
 /** arm_left.tau_PID_tangential[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_PID_tangential_1_ 188u
+#define HybridImpedanceController_VR_arm_left_tau_PID_tangential_1_ 189u
 /** arm_left.tau_PID_tangential[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_PID_tangential_2_ 189u
+#define HybridImpedanceController_VR_arm_left_tau_PID_tangential_2_ 190u
 /** arm_left.tau_H_added_mass[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_added_mass_1_ 190u
+#define HybridImpedanceController_VR_arm_left_tau_H_added_mass_1_ 191u
 /** arm_left.tau_H_added_mass[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_added_mass_2_ 191u
+#define HybridImpedanceController_VR_arm_left_tau_H_added_mass_2_ 192u
 /** arm_left.tau_H_coriolis[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_coriolis_1_ 192u
+#define HybridImpedanceController_VR_arm_left_tau_H_coriolis_1_ 193u
 /** arm_left.tau_H_coriolis[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_coriolis_2_ 193u
+#define HybridImpedanceController_VR_arm_left_tau_H_coriolis_2_ 194u
 /** arm_left.tau_H_drag[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_drag_1_ 194u
+#define HybridImpedanceController_VR_arm_left_tau_H_drag_1_ 195u
 /** arm_left.tau_H_drag[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_drag_2_ 195u
+#define HybridImpedanceController_VR_arm_left_tau_H_drag_2_ 196u
 /** arm_left.tau_H_friction[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_friction_1_ 196u
+#define HybridImpedanceController_VR_arm_left_tau_H_friction_1_ 197u
 /** arm_left.tau_H_friction[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_left_tau_H_friction_2_ 197u
+#define HybridImpedanceController_VR_arm_left_tau_H_friction_2_ 198u
 /** arm_left.tip_nominal.y (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_tip_nominal_y 198u
+#define HybridImpedanceController_VR_arm_left_tip_nominal_y 199u
 /** arm_left.tip_nominal.z (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_tip_nominal_z 199u
+#define HybridImpedanceController_VR_arm_left_tip_nominal_z 200u
 /** arm_left.tip_nominal.v_y (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_tip_nominal_v_y 200u
+#define HybridImpedanceController_VR_arm_left_tip_nominal_v_y 201u
 /** arm_left.tip_nominal.v_z (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_tip_nominal_v_z 201u
+#define HybridImpedanceController_VR_arm_left_tip_nominal_v_z 202u
 /** arm_left.x_ref.y (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_x_ref_y 202u
+#define HybridImpedanceController_VR_arm_left_x_ref_y 203u
 /** arm_left.x_ref.z (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_x_ref_z 203u
+#define HybridImpedanceController_VR_arm_left_x_ref_z 204u
 /** arm_left.v_ref.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_v_ref_y 204u
+#define HybridImpedanceController_VR_arm_left_v_ref_y 205u
 /** arm_left.v_ref.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_v_ref_z 205u
+#define HybridImpedanceController_VR_arm_left_v_ref_z 206u
 /** arm_left.a_ref.y (Output Continuous Real, m/s2) */
-#define HybridImpedanceController_VR_arm_left_a_ref_y 206u
+#define HybridImpedanceController_VR_arm_left_a_ref_y 207u
 /** arm_left.a_ref.z (Output Continuous Real, m/s2) */
-#define HybridImpedanceController_VR_arm_left_a_ref_z 207u
+#define HybridImpedanceController_VR_arm_left_a_ref_z 208u
 /** arm_left.x_r.y (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_x_r_y 208u
+#define HybridImpedanceController_VR_arm_left_x_r_y 209u
 /** arm_left.x_r.z (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_x_r_z 209u
+#define HybridImpedanceController_VR_arm_left_x_r_z 210u
 /** arm_left.v_r.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_v_r_y 210u
+#define HybridImpedanceController_VR_arm_left_v_r_y 211u
 /** arm_left.v_r.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_v_r_z 211u
+#define HybridImpedanceController_VR_arm_left_v_r_z 212u
 /** arm_left.F_ref.n (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_F_ref_n 212u
+#define HybridImpedanceController_VR_arm_left_F_ref_n 213u
 /** arm_left.F_ref.y (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_F_ref_y 213u
+#define HybridImpedanceController_VR_arm_left_F_ref_y 214u
 /** arm_left.F_ref.z (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_F_ref_z 214u
+#define HybridImpedanceController_VR_arm_left_F_ref_z 215u
 /** arm_left.error.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_error_x_n 215u
+#define HybridImpedanceController_VR_arm_left_error_x_n 216u
 /** arm_left.error.s (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_error_s 216u
+#define HybridImpedanceController_VR_arm_left_error_s 217u
 /** arm_left.error.v_n (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_error_v_n 217u
+#define HybridImpedanceController_VR_arm_left_error_v_n 218u
 /** arm_left.error.v_t (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_left_error_v_t 218u
+#define HybridImpedanceController_VR_arm_left_error_v_t 219u
 /** arm_left.error.F_n (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_error_F_n 219u
+#define HybridImpedanceController_VR_arm_left_error_F_n 220u
 /** arm_left.task.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_task_x_n 220u
+#define HybridImpedanceController_VR_arm_left_task_x_n 221u
 /** arm_left.task.s (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_task_s 221u
+#define HybridImpedanceController_VR_arm_left_task_s 222u
 /** arm_left.pid_force.P (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_force_P 222u
+#define HybridImpedanceController_VR_arm_left_pid_force_P 223u
 /** arm_left.pid_force.I (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_force_I 223u
+#define HybridImpedanceController_VR_arm_left_pid_force_I 224u
 /** arm_left.pid_force.D (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_force_D 224u
+#define HybridImpedanceController_VR_arm_left_pid_force_D 225u
 /** arm_left.pid_force.output (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_force_output 225u
+#define HybridImpedanceController_VR_arm_left_pid_force_output 226u
 /** arm_left.pid_force.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_force_integrator 226u
+#define HybridImpedanceController_VR_arm_left_pid_force_integrator 227u
 /** arm_left.pid_tangential.P (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_tangential_P 227u
+#define HybridImpedanceController_VR_arm_left_pid_tangential_P 228u
 /** arm_left.pid_tangential.I (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_tangential_I 228u
+#define HybridImpedanceController_VR_arm_left_pid_tangential_I 229u
 /** arm_left.pid_tangential.D (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_tangential_D 229u
+#define HybridImpedanceController_VR_arm_left_pid_tangential_D 230u
 /** arm_left.pid_tangential.output (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_tangential_output 230u
+#define HybridImpedanceController_VR_arm_left_pid_tangential_output 231u
 /** arm_left.pid_tangential.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_pid_tangential_integrator 231u
+#define HybridImpedanceController_VR_arm_left_pid_tangential_integrator 232u
 /** arm_left.compliance.xi_n (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_compliance_xi_n 232u
+#define HybridImpedanceController_VR_arm_left_compliance_xi_n 233u
 /** arm_left.compliance.xi_t (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_compliance_xi_t 233u
+#define HybridImpedanceController_VR_arm_left_compliance_xi_t 234u
 /** arm_left.boundary.distance (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_left_boundary_distance 234u
+#define HybridImpedanceController_VR_arm_left_boundary_distance 235u
 /** arm_left.boundary.F_y (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_boundary_F_y 235u
+#define HybridImpedanceController_VR_arm_left_boundary_F_y 236u
 /** arm_left.boundary.F_z (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_left_boundary_F_z 236u
+#define HybridImpedanceController_VR_arm_left_boundary_F_z 237u
 /** arm_left.manipulability (Output Continuous Real, m2) */
-#define HybridImpedanceController_VR_arm_left_manipulability 237u
+#define HybridImpedanceController_VR_arm_left_manipulability 238u
 /** arm_left.saturation_scale (Output Continuous Real, 1) */
-#define HybridImpedanceController_VR_arm_left_saturation_scale 238u
+#define HybridImpedanceController_VR_arm_left_saturation_scale 239u
 /** arm_left.t_contact (Output Continuous Real, s) */
-#define HybridImpedanceController_VR_arm_left_t_contact 239u
+#define HybridImpedanceController_VR_arm_left_t_contact 240u
 /** arm_left.contact (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_arm_left_contact 240u
+#define HybridImpedanceController_VR_arm_left_contact 241u
 /** arm_left.contact_latched (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_arm_left_contact_latched 241u
+#define HybridImpedanceController_VR_arm_left_contact_latched 242u
 /** arm_left.input_fault (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_arm_left_input_fault 242u
+#define HybridImpedanceController_VR_arm_left_input_fault 243u
 /** arm_left.phase (Output Discrete Integer) */
-#define HybridImpedanceController_VR_arm_left_phase 243u
+#define HybridImpedanceController_VR_arm_left_phase 244u
 /** arm_right.tau[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_1_ 244u
+#define HybridImpedanceController_VR_arm_right_tau_1_ 245u
 /** arm_right.tau[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_2_ 245u
+#define HybridImpedanceController_VR_arm_right_tau_2_ 246u
 /** arm_right.tau_IC[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_1_ 246u
+#define HybridImpedanceController_VR_arm_right_tau_IC_1_ 247u
 /** arm_right.tau_IC[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_2_ 247u
+#define HybridImpedanceController_VR_arm_right_tau_IC_2_ 248u
 /** arm_right.tau_PID[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_PID_1_ 248u
+#define HybridImpedanceController_VR_arm_right_tau_PID_1_ 249u
 /** arm_right.tau_PID[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_PID_2_ 249u
+#define HybridImpedanceController_VR_arm_right_tau_PID_2_ 250u
 /** arm_right.tau_H[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_1_ 250u
+#define HybridImpedanceController_VR_arm_right_tau_H_1_ 251u
 /** arm_right.tau_H[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_2_ 251u
+#define HybridImpedanceController_VR_arm_right_tau_H_2_ 252u
 /** arm_right.tau_boundary[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_boundary_1_ 252u
+#define HybridImpedanceController_VR_arm_right_tau_boundary_1_ 253u
 /** arm_right.tau_boundary[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_boundary_2_ 253u
+#define HybridImpedanceController_VR_arm_right_tau_boundary_2_ 254u
 /** arm_right.tau_IC_impedance[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_impedance_1_ 254u
+#define HybridImpedanceController_VR_arm_right_tau_IC_impedance_1_ 255u
 /** arm_right.tau_IC_impedance[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_impedance_2_ 255u
+#define HybridImpedanceController_VR_arm_right_tau_IC_impedance_2_ 256u
 /** arm_right.tau_IC_force_ff[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_force_ff_1_ 256u
+#define HybridImpedanceController_VR_arm_right_tau_IC_force_ff_1_ 257u
 /** arm_right.tau_IC_force_ff[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_force_ff_2_ 257u
+#define HybridImpedanceController_VR_arm_right_tau_IC_force_ff_2_ 258u
 /** arm_right.tau_IC_damping[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_damping_1_ 258u
+#define HybridImpedanceController_VR_arm_right_tau_IC_damping_1_ 259u
 /** arm_right.tau_IC_damping[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_damping_2_ 259u
+#define HybridImpedanceController_VR_arm_right_tau_IC_damping_2_ 260u
 /** arm_right.tau_IC_gravity[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_gravity_1_ 260u
+#define HybridImpedanceController_VR_arm_right_tau_IC_gravity_1_ 261u
 /** arm_right.tau_IC_gravity[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_IC_gravity_2_ 261u
+#define HybridImpedanceController_VR_arm_right_tau_IC_gravity_2_ 262u
 /** arm_right.tau_PID_force[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_PID_force_1_ 262u
+#define HybridImpedanceController_VR_arm_right_tau_PID_force_1_ 263u
 /** arm_right.tau_PID_force[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_PID_force_2_ 263u
+#define HybridImpedanceController_VR_arm_right_tau_PID_force_2_ 264u
 /** arm_right.tau_PID_tangential[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_PID_tangential_1_ 264u
+#define HybridImpedanceController_VR_arm_right_tau_PID_tangential_1_ 265u
 /** arm_right.tau_PID_tangential[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_PID_tangential_2_ 265u
+#define HybridImpedanceController_VR_arm_right_tau_PID_tangential_2_ 266u
 /** arm_right.tau_H_added_mass[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_added_mass_1_ 266u
+#define HybridImpedanceController_VR_arm_right_tau_H_added_mass_1_ 267u
 /** arm_right.tau_H_added_mass[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_added_mass_2_ 267u
+#define HybridImpedanceController_VR_arm_right_tau_H_added_mass_2_ 268u
 /** arm_right.tau_H_coriolis[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_coriolis_1_ 268u
+#define HybridImpedanceController_VR_arm_right_tau_H_coriolis_1_ 269u
 /** arm_right.tau_H_coriolis[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_coriolis_2_ 269u
+#define HybridImpedanceController_VR_arm_right_tau_H_coriolis_2_ 270u
 /** arm_right.tau_H_drag[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_drag_1_ 270u
+#define HybridImpedanceController_VR_arm_right_tau_H_drag_1_ 271u
 /** arm_right.tau_H_drag[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_drag_2_ 271u
+#define HybridImpedanceController_VR_arm_right_tau_H_drag_2_ 272u
 /** arm_right.tau_H_friction[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_friction_1_ 272u
+#define HybridImpedanceController_VR_arm_right_tau_H_friction_1_ 273u
 /** arm_right.tau_H_friction[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController_VR_arm_right_tau_H_friction_2_ 273u
+#define HybridImpedanceController_VR_arm_right_tau_H_friction_2_ 274u
 /** arm_right.tip_nominal.y (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_tip_nominal_y 274u
+#define HybridImpedanceController_VR_arm_right_tip_nominal_y 275u
 /** arm_right.tip_nominal.z (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_tip_nominal_z 275u
+#define HybridImpedanceController_VR_arm_right_tip_nominal_z 276u
 /** arm_right.tip_nominal.v_y (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_tip_nominal_v_y 276u
+#define HybridImpedanceController_VR_arm_right_tip_nominal_v_y 277u
 /** arm_right.tip_nominal.v_z (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_tip_nominal_v_z 277u
+#define HybridImpedanceController_VR_arm_right_tip_nominal_v_z 278u
 /** arm_right.x_ref.y (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_x_ref_y 278u
+#define HybridImpedanceController_VR_arm_right_x_ref_y 279u
 /** arm_right.x_ref.z (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_x_ref_z 279u
+#define HybridImpedanceController_VR_arm_right_x_ref_z 280u
 /** arm_right.v_ref.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_v_ref_y 280u
+#define HybridImpedanceController_VR_arm_right_v_ref_y 281u
 /** arm_right.v_ref.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_v_ref_z 281u
+#define HybridImpedanceController_VR_arm_right_v_ref_z 282u
 /** arm_right.a_ref.y (Output Continuous Real, m/s2) */
-#define HybridImpedanceController_VR_arm_right_a_ref_y 282u
+#define HybridImpedanceController_VR_arm_right_a_ref_y 283u
 /** arm_right.a_ref.z (Output Continuous Real, m/s2) */
-#define HybridImpedanceController_VR_arm_right_a_ref_z 283u
+#define HybridImpedanceController_VR_arm_right_a_ref_z 284u
 /** arm_right.x_r.y (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_x_r_y 284u
+#define HybridImpedanceController_VR_arm_right_x_r_y 285u
 /** arm_right.x_r.z (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_x_r_z 285u
+#define HybridImpedanceController_VR_arm_right_x_r_z 286u
 /** arm_right.v_r.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_v_r_y 286u
+#define HybridImpedanceController_VR_arm_right_v_r_y 287u
 /** arm_right.v_r.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_v_r_z 287u
+#define HybridImpedanceController_VR_arm_right_v_r_z 288u
 /** arm_right.F_ref.n (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_F_ref_n 288u
+#define HybridImpedanceController_VR_arm_right_F_ref_n 289u
 /** arm_right.F_ref.y (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_F_ref_y 289u
+#define HybridImpedanceController_VR_arm_right_F_ref_y 290u
 /** arm_right.F_ref.z (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_F_ref_z 290u
+#define HybridImpedanceController_VR_arm_right_F_ref_z 291u
 /** arm_right.error.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_error_x_n 291u
+#define HybridImpedanceController_VR_arm_right_error_x_n 292u
 /** arm_right.error.s (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_error_s 292u
+#define HybridImpedanceController_VR_arm_right_error_s 293u
 /** arm_right.error.v_n (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_error_v_n 293u
+#define HybridImpedanceController_VR_arm_right_error_v_n 294u
 /** arm_right.error.v_t (Output Continuous Real, m/s) */
-#define HybridImpedanceController_VR_arm_right_error_v_t 294u
+#define HybridImpedanceController_VR_arm_right_error_v_t 295u
 /** arm_right.error.F_n (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_error_F_n 295u
+#define HybridImpedanceController_VR_arm_right_error_F_n 296u
 /** arm_right.task.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_task_x_n 296u
+#define HybridImpedanceController_VR_arm_right_task_x_n 297u
 /** arm_right.task.s (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_task_s 297u
+#define HybridImpedanceController_VR_arm_right_task_s 298u
 /** arm_right.pid_force.P (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_force_P 298u
+#define HybridImpedanceController_VR_arm_right_pid_force_P 299u
 /** arm_right.pid_force.I (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_force_I 299u
+#define HybridImpedanceController_VR_arm_right_pid_force_I 300u
 /** arm_right.pid_force.D (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_force_D 300u
+#define HybridImpedanceController_VR_arm_right_pid_force_D 301u
 /** arm_right.pid_force.output (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_force_output 301u
+#define HybridImpedanceController_VR_arm_right_pid_force_output 302u
 /** arm_right.pid_force.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_force_integrator 302u
+#define HybridImpedanceController_VR_arm_right_pid_force_integrator 303u
 /** arm_right.pid_tangential.P (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_tangential_P 303u
+#define HybridImpedanceController_VR_arm_right_pid_tangential_P 304u
 /** arm_right.pid_tangential.I (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_tangential_I 304u
+#define HybridImpedanceController_VR_arm_right_pid_tangential_I 305u
 /** arm_right.pid_tangential.D (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_tangential_D 305u
+#define HybridImpedanceController_VR_arm_right_pid_tangential_D 306u
 /** arm_right.pid_tangential.output (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_tangential_output 306u
+#define HybridImpedanceController_VR_arm_right_pid_tangential_output 307u
 /** arm_right.pid_tangential.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_pid_tangential_integrator 307u
+#define HybridImpedanceController_VR_arm_right_pid_tangential_integrator 308u
 /** arm_right.compliance.xi_n (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_compliance_xi_n 308u
+#define HybridImpedanceController_VR_arm_right_compliance_xi_n 309u
 /** arm_right.compliance.xi_t (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_compliance_xi_t 309u
+#define HybridImpedanceController_VR_arm_right_compliance_xi_t 310u
 /** arm_right.boundary.distance (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_arm_right_boundary_distance 310u
+#define HybridImpedanceController_VR_arm_right_boundary_distance 311u
 /** arm_right.boundary.F_y (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_boundary_F_y 311u
+#define HybridImpedanceController_VR_arm_right_boundary_F_y 312u
 /** arm_right.boundary.F_z (Output Continuous Real, N) */
-#define HybridImpedanceController_VR_arm_right_boundary_F_z 312u
+#define HybridImpedanceController_VR_arm_right_boundary_F_z 313u
 /** arm_right.manipulability (Output Continuous Real, m2) */
-#define HybridImpedanceController_VR_arm_right_manipulability 313u
+#define HybridImpedanceController_VR_arm_right_manipulability 314u
 /** arm_right.saturation_scale (Output Continuous Real, 1) */
-#define HybridImpedanceController_VR_arm_right_saturation_scale 314u
+#define HybridImpedanceController_VR_arm_right_saturation_scale 315u
 /** arm_right.t_contact (Output Continuous Real, s) */
-#define HybridImpedanceController_VR_arm_right_t_contact 315u
+#define HybridImpedanceController_VR_arm_right_t_contact 316u
 /** arm_right.contact (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_arm_right_contact 316u
+#define HybridImpedanceController_VR_arm_right_contact 317u
 /** arm_right.contact_latched (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_arm_right_contact_latched 317u
+#define HybridImpedanceController_VR_arm_right_contact_latched 318u
 /** arm_right.input_fault (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_arm_right_input_fault 318u
+#define HybridImpedanceController_VR_arm_right_input_fault 319u
 /** arm_right.phase (Output Discrete Integer) */
-#define HybridImpedanceController_VR_arm_right_phase 319u
+#define HybridImpedanceController_VR_arm_right_phase 320u
 /** tip_distance (Output Continuous Real, m) */
-#define HybridImpedanceController_VR_tip_distance 320u
+#define HybridImpedanceController_VR_tip_distance 321u
 /** current_fault (Output Discrete Boolean) */
-#define HybridImpedanceController_VR_current_fault 321u
+#define HybridImpedanceController_VR_current_fault 322u
 
 /* Item values of the Integer selection variables (stable across versions). */
 /* values of mode */

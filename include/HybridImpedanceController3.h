@@ -23,8 +23,8 @@
  * names at run time with HybridImpedanceController3_hydroarmValueReference().
  * The item values HybridImpedanceController3_ITEM_* of the Integer selection variables are stable.
  */
-#define HybridImpedanceController3_GUID "{0864f055-13f0-5c93-a222-5073b717fc27}"
-#define HybridImpedanceController3_NUMBER_OF_VARIABLES 374u
+#define HybridImpedanceController3_GUID "{8187d88b-0a48-530b-8415-48b3c4f567fa}"
+#define HybridImpedanceController3_NUMBER_OF_VARIABLES 375u
 
 /** mode (Parameter Fixed Integer) */
 #define HybridImpedanceController3_VR_mode 0u
@@ -170,610 +170,612 @@
 #define HybridImpedanceController3_VR_torque_limit 70u
 /** dls_damping (Parameter Fixed Real, m) */
 #define HybridImpedanceController3_VR_dls_damping 71u
+/** rate_filter.cutoff (Parameter Fixed Real, Hz) */
+#define HybridImpedanceController3_VR_rate_filter_cutoff 72u
 /** water.current.measured (Parameter Fixed Boolean) */
-#define HybridImpedanceController3_VR_water_current_measured 72u
+#define HybridImpedanceController3_VR_water_current_measured 73u
 /** water.current.default_v_y (Parameter Fixed Real, m/s) */
-#define HybridImpedanceController3_VR_water_current_default_v_y 73u
+#define HybridImpedanceController3_VR_water_current_default_v_y 74u
 /** water.current.default_v_z (Parameter Fixed Real, m/s) */
-#define HybridImpedanceController3_VR_water_current_default_v_z 74u
+#define HybridImpedanceController3_VR_water_current_default_v_z 75u
 /** arm_left.reference.a (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_arm_left_reference_a 75u
+#define HybridImpedanceController3_VR_arm_left_reference_a 76u
 /** arm_left.reference.T (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_T 76u
+#define HybridImpedanceController3_VR_arm_left_reference_T 77u
 /** arm_left.reference.t_start (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_t_start 77u
+#define HybridImpedanceController3_VR_arm_left_reference_t_start 78u
 /** arm_left.reference.F_d (Parameter Tunable Real, N) */
-#define HybridImpedanceController3_VR_arm_left_reference_F_d 78u
+#define HybridImpedanceController3_VR_arm_left_reference_F_d 79u
 /** arm_left.reference.force_ramp_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_force_ramp_duration 79u
+#define HybridImpedanceController3_VR_arm_left_reference_force_ramp_duration 80u
 /** arm_left.reference.ramp_shape (Parameter Fixed Integer) */
-#define HybridImpedanceController3_VR_arm_left_reference_ramp_shape 80u
+#define HybridImpedanceController3_VR_arm_left_reference_ramp_shape 81u
 /** arm_left.reference.tangential_travel (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_arm_left_reference_tangential_travel 81u
+#define HybridImpedanceController3_VR_arm_left_reference_tangential_travel 82u
 /** arm_left.reference.tangential_delay (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_tangential_delay 82u
+#define HybridImpedanceController3_VR_arm_left_reference_tangential_delay 83u
 /** arm_left.reference.tangential_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_tangential_duration 83u
+#define HybridImpedanceController3_VR_arm_left_reference_tangential_duration 84u
 /** arm_left.reference.contact_on_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController3_VR_arm_left_reference_contact_on_force 84u
+#define HybridImpedanceController3_VR_arm_left_reference_contact_on_force 85u
 /** arm_left.reference.contact_off_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController3_VR_arm_left_reference_contact_off_force 85u
+#define HybridImpedanceController3_VR_arm_left_reference_contact_off_force 86u
 /** arm_left.reference.contact_release_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_contact_release_time 86u
+#define HybridImpedanceController3_VR_arm_left_reference_contact_release_time 87u
 /** arm_left.reference.contact_filter_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_contact_filter_time 87u
+#define HybridImpedanceController3_VR_arm_left_reference_contact_filter_time 88u
 /** arm_left.reference.contact_confirm_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_contact_confirm_time 88u
+#define HybridImpedanceController3_VR_arm_left_reference_contact_confirm_time 89u
 /** arm_left.reference.contact_distance (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_arm_left_reference_contact_distance 89u
+#define HybridImpedanceController3_VR_arm_left_reference_contact_distance 90u
 /** arm_left.reference.force_tare_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_left_reference_force_tare_time 90u
+#define HybridImpedanceController3_VR_arm_left_reference_force_tare_time 91u
 /** nominal.arm_left.r (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_r 91u
+#define HybridImpedanceController3_VR_nominal_arm_left_r 92u
 /** nominal.arm_left.beta (Parameter Fixed Real, rad) */
-#define HybridImpedanceController3_VR_nominal_arm_left_beta 92u
+#define HybridImpedanceController3_VR_nominal_arm_left_beta 93u
 /** nominal.arm_left.link[1].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__L 93u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__L 94u
 /** nominal.arm_left.link[1].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__D 94u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__D 95u
 /** nominal.arm_left.link[1].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__m 95u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__m 96u
 /** nominal.arm_left.link[1].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__com 96u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__com 97u
 /** nominal.arm_left.link[1].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__cob 97u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__cob 98u
 /** nominal.arm_left.link[1].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__I 98u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__I 99u
 /** nominal.arm_left.link[1].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__C_a 99u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__C_a 100u
 /** nominal.arm_left.link[1].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__C_d 100u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__C_d 101u
 /** nominal.arm_left.link[1].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_1__C_f 101u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_1__C_f 102u
 /** nominal.arm_left.link[2].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__L 102u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__L 103u
 /** nominal.arm_left.link[2].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__D 103u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__D 104u
 /** nominal.arm_left.link[2].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__m 104u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__m 105u
 /** nominal.arm_left.link[2].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__com 105u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__com 106u
 /** nominal.arm_left.link[2].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__cob 106u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__cob 107u
 /** nominal.arm_left.link[2].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__I 107u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__I 108u
 /** nominal.arm_left.link[2].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__C_a 108u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__C_a 109u
 /** nominal.arm_left.link[2].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__C_d 109u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__C_d 110u
 /** nominal.arm_left.link[2].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_2__C_f 110u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_2__C_f 111u
 /** nominal.arm_left.link[3].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__L 111u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__L 112u
 /** nominal.arm_left.link[3].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__D 112u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__D 113u
 /** nominal.arm_left.link[3].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__m 113u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__m 114u
 /** nominal.arm_left.link[3].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__com 114u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__com 115u
 /** nominal.arm_left.link[3].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__cob 115u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__cob 116u
 /** nominal.arm_left.link[3].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__I 116u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__I 117u
 /** nominal.arm_left.link[3].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__C_a 117u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__C_a 118u
 /** nominal.arm_left.link[3].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__C_d 118u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__C_d 119u
 /** nominal.arm_left.link[3].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_left_link_3__C_f 119u
+#define HybridImpedanceController3_VR_nominal_arm_left_link_3__C_f 120u
 /** arm_right.reference.a (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_arm_right_reference_a 120u
+#define HybridImpedanceController3_VR_arm_right_reference_a 121u
 /** arm_right.reference.T (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_T 121u
+#define HybridImpedanceController3_VR_arm_right_reference_T 122u
 /** arm_right.reference.t_start (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_t_start 122u
+#define HybridImpedanceController3_VR_arm_right_reference_t_start 123u
 /** arm_right.reference.F_d (Parameter Tunable Real, N) */
-#define HybridImpedanceController3_VR_arm_right_reference_F_d 123u
+#define HybridImpedanceController3_VR_arm_right_reference_F_d 124u
 /** arm_right.reference.force_ramp_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_force_ramp_duration 124u
+#define HybridImpedanceController3_VR_arm_right_reference_force_ramp_duration 125u
 /** arm_right.reference.ramp_shape (Parameter Fixed Integer) */
-#define HybridImpedanceController3_VR_arm_right_reference_ramp_shape 125u
+#define HybridImpedanceController3_VR_arm_right_reference_ramp_shape 126u
 /** arm_right.reference.tangential_travel (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_arm_right_reference_tangential_travel 126u
+#define HybridImpedanceController3_VR_arm_right_reference_tangential_travel 127u
 /** arm_right.reference.tangential_delay (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_tangential_delay 127u
+#define HybridImpedanceController3_VR_arm_right_reference_tangential_delay 128u
 /** arm_right.reference.tangential_duration (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_tangential_duration 128u
+#define HybridImpedanceController3_VR_arm_right_reference_tangential_duration 129u
 /** arm_right.reference.contact_on_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController3_VR_arm_right_reference_contact_on_force 129u
+#define HybridImpedanceController3_VR_arm_right_reference_contact_on_force 130u
 /** arm_right.reference.contact_off_force (Parameter Fixed Real, N) */
-#define HybridImpedanceController3_VR_arm_right_reference_contact_off_force 130u
+#define HybridImpedanceController3_VR_arm_right_reference_contact_off_force 131u
 /** arm_right.reference.contact_release_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_contact_release_time 131u
+#define HybridImpedanceController3_VR_arm_right_reference_contact_release_time 132u
 /** arm_right.reference.contact_filter_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_contact_filter_time 132u
+#define HybridImpedanceController3_VR_arm_right_reference_contact_filter_time 133u
 /** arm_right.reference.contact_confirm_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_contact_confirm_time 133u
+#define HybridImpedanceController3_VR_arm_right_reference_contact_confirm_time 134u
 /** arm_right.reference.contact_distance (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_arm_right_reference_contact_distance 134u
+#define HybridImpedanceController3_VR_arm_right_reference_contact_distance 135u
 /** arm_right.reference.force_tare_time (Parameter Fixed Real, s) */
-#define HybridImpedanceController3_VR_arm_right_reference_force_tare_time 135u
+#define HybridImpedanceController3_VR_arm_right_reference_force_tare_time 136u
 /** nominal.arm_right.r (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_r 136u
+#define HybridImpedanceController3_VR_nominal_arm_right_r 137u
 /** nominal.arm_right.beta (Parameter Fixed Real, rad) */
-#define HybridImpedanceController3_VR_nominal_arm_right_beta 137u
+#define HybridImpedanceController3_VR_nominal_arm_right_beta 138u
 /** nominal.arm_right.link[1].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__L 138u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__L 139u
 /** nominal.arm_right.link[1].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__D 139u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__D 140u
 /** nominal.arm_right.link[1].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__m 140u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__m 141u
 /** nominal.arm_right.link[1].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__com 141u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__com 142u
 /** nominal.arm_right.link[1].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__cob 142u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__cob 143u
 /** nominal.arm_right.link[1].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__I 143u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__I 144u
 /** nominal.arm_right.link[1].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__C_a 144u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__C_a 145u
 /** nominal.arm_right.link[1].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__C_d 145u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__C_d 146u
 /** nominal.arm_right.link[1].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_1__C_f 146u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_1__C_f 147u
 /** nominal.arm_right.link[2].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__L 147u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__L 148u
 /** nominal.arm_right.link[2].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__D 148u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__D 149u
 /** nominal.arm_right.link[2].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__m 149u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__m 150u
 /** nominal.arm_right.link[2].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__com 150u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__com 151u
 /** nominal.arm_right.link[2].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__cob 151u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__cob 152u
 /** nominal.arm_right.link[2].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__I 152u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__I 153u
 /** nominal.arm_right.link[2].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__C_a 153u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__C_a 154u
 /** nominal.arm_right.link[2].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__C_d 154u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__C_d 155u
 /** nominal.arm_right.link[2].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_2__C_f 155u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_2__C_f 156u
 /** nominal.arm_right.link[3].L (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__L 156u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__L 157u
 /** nominal.arm_right.link[3].D (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__D 157u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__D 158u
 /** nominal.arm_right.link[3].m (Parameter Fixed Real, kg) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__m 158u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__m 159u
 /** nominal.arm_right.link[3].com (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__com 159u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__com 160u
 /** nominal.arm_right.link[3].cob (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__cob 160u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__cob 161u
 /** nominal.arm_right.link[3].I (Parameter Fixed Real, kg.m2) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__I 161u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__I 162u
 /** nominal.arm_right.link[3].C_a (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__C_a 162u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__C_a 163u
 /** nominal.arm_right.link[3].C_d (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__C_d 163u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__C_d 164u
 /** nominal.arm_right.link[3].C_f (Parameter Fixed Real, 1) */
-#define HybridImpedanceController3_VR_nominal_arm_right_link_3__C_f 164u
+#define HybridImpedanceController3_VR_nominal_arm_right_link_3__C_f 165u
 /** nominal.water.rho (Parameter Fixed Real, kg/m3) */
-#define HybridImpedanceController3_VR_nominal_water_rho 165u
+#define HybridImpedanceController3_VR_nominal_water_rho 166u
 /** nominal.g (Parameter Fixed Real, m/s2) */
-#define HybridImpedanceController3_VR_nominal_g 166u
+#define HybridImpedanceController3_VR_nominal_g 167u
 /** nominal.water.enabled (Parameter Fixed Boolean) */
-#define HybridImpedanceController3_VR_nominal_water_enabled 167u
+#define HybridImpedanceController3_VR_nominal_water_enabled 168u
 /** nominal.water.quadrature_points (Parameter Fixed Integer) */
-#define HybridImpedanceController3_VR_nominal_water_quadrature_points 168u
+#define HybridImpedanceController3_VR_nominal_water_quadrature_points 169u
 /** nominal.base.y (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_base_y 169u
+#define HybridImpedanceController3_VR_nominal_base_y 170u
 /** nominal.base.z (Parameter Fixed Real, m) */
-#define HybridImpedanceController3_VR_nominal_base_z 170u
+#define HybridImpedanceController3_VR_nominal_base_z 171u
 /** nominal.base.psi (Parameter Fixed Real, rad) */
-#define HybridImpedanceController3_VR_nominal_base_psi 171u
+#define HybridImpedanceController3_VR_nominal_base_psi 172u
 /** arm_left.q[1] (Input Continuous Real, rad) */
-#define HybridImpedanceController3_VR_arm_left_q_1_ 172u
+#define HybridImpedanceController3_VR_arm_left_q_1_ 173u
 /** arm_left.q[2] (Input Continuous Real, rad) */
-#define HybridImpedanceController3_VR_arm_left_q_2_ 173u
+#define HybridImpedanceController3_VR_arm_left_q_2_ 174u
 /** arm_left.q[3] (Input Continuous Real, rad) */
-#define HybridImpedanceController3_VR_arm_left_q_3_ 174u
+#define HybridImpedanceController3_VR_arm_left_q_3_ 175u
 /** arm_left.qd[1] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController3_VR_arm_left_qd_1_ 175u
+#define HybridImpedanceController3_VR_arm_left_qd_1_ 176u
 /** arm_left.qd[2] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController3_VR_arm_left_qd_2_ 176u
+#define HybridImpedanceController3_VR_arm_left_qd_2_ 177u
 /** arm_left.qd[3] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController3_VR_arm_left_qd_3_ 177u
+#define HybridImpedanceController3_VR_arm_left_qd_3_ 178u
 /** arm_left.sensor.F_n (Input Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_sensor_F_n 178u
+#define HybridImpedanceController3_VR_arm_left_sensor_F_n 179u
 /** arm_left.sensor.F_t (Input Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_sensor_F_t 179u
+#define HybridImpedanceController3_VR_arm_left_sensor_F_t 180u
 /** arm_right.q[1] (Input Continuous Real, rad) */
-#define HybridImpedanceController3_VR_arm_right_q_1_ 180u
+#define HybridImpedanceController3_VR_arm_right_q_1_ 181u
 /** arm_right.q[2] (Input Continuous Real, rad) */
-#define HybridImpedanceController3_VR_arm_right_q_2_ 181u
+#define HybridImpedanceController3_VR_arm_right_q_2_ 182u
 /** arm_right.q[3] (Input Continuous Real, rad) */
-#define HybridImpedanceController3_VR_arm_right_q_3_ 182u
+#define HybridImpedanceController3_VR_arm_right_q_3_ 183u
 /** arm_right.qd[1] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController3_VR_arm_right_qd_1_ 183u
+#define HybridImpedanceController3_VR_arm_right_qd_1_ 184u
 /** arm_right.qd[2] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController3_VR_arm_right_qd_2_ 184u
+#define HybridImpedanceController3_VR_arm_right_qd_2_ 185u
 /** arm_right.qd[3] (Input Continuous Real, rad/s) */
-#define HybridImpedanceController3_VR_arm_right_qd_3_ 185u
+#define HybridImpedanceController3_VR_arm_right_qd_3_ 186u
 /** arm_right.sensor.F_n (Input Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_sensor_F_n 186u
+#define HybridImpedanceController3_VR_arm_right_sensor_F_n 187u
 /** arm_right.sensor.F_t (Input Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_sensor_F_t 187u
+#define HybridImpedanceController3_VR_arm_right_sensor_F_t 188u
 /** water.current.v_y (Input Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_water_current_v_y 188u
+#define HybridImpedanceController3_VR_water_current_v_y 189u
 /** water.current.v_z (Input Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_water_current_v_z 189u
+#define HybridImpedanceController3_VR_water_current_v_z 190u
 /** arm_left.tau[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_1_ 190u
+#define HybridImpedanceController3_VR_arm_left_tau_1_ 191u
 /** arm_left.tau[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_2_ 191u
+#define HybridImpedanceController3_VR_arm_left_tau_2_ 192u
 /** arm_left.tau[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_3_ 192u
+#define HybridImpedanceController3_VR_arm_left_tau_3_ 193u
 /** arm_left.tau_IC[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_1_ 193u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_1_ 194u
 /** arm_left.tau_IC[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_2_ 194u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_2_ 195u
 /** arm_left.tau_IC[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_3_ 195u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_3_ 196u
 /** arm_left.tau_PID[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_1_ 196u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_1_ 197u
 /** arm_left.tau_PID[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_2_ 197u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_2_ 198u
 /** arm_left.tau_PID[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_3_ 198u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_3_ 199u
 /** arm_left.tau_H[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_1_ 199u
+#define HybridImpedanceController3_VR_arm_left_tau_H_1_ 200u
 /** arm_left.tau_H[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_2_ 200u
+#define HybridImpedanceController3_VR_arm_left_tau_H_2_ 201u
 /** arm_left.tau_H[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_3_ 201u
+#define HybridImpedanceController3_VR_arm_left_tau_H_3_ 202u
 /** arm_left.tau_boundary[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_boundary_1_ 202u
+#define HybridImpedanceController3_VR_arm_left_tau_boundary_1_ 203u
 /** arm_left.tau_boundary[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_boundary_2_ 203u
+#define HybridImpedanceController3_VR_arm_left_tau_boundary_2_ 204u
 /** arm_left.tau_boundary[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_boundary_3_ 204u
+#define HybridImpedanceController3_VR_arm_left_tau_boundary_3_ 205u
 /** arm_left.tau_IC_impedance[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_impedance_1_ 205u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_impedance_1_ 206u
 /** arm_left.tau_IC_impedance[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_impedance_2_ 206u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_impedance_2_ 207u
 /** arm_left.tau_IC_impedance[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_impedance_3_ 207u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_impedance_3_ 208u
 /** arm_left.tau_IC_force_ff[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_force_ff_1_ 208u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_force_ff_1_ 209u
 /** arm_left.tau_IC_force_ff[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_force_ff_2_ 209u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_force_ff_2_ 210u
 /** arm_left.tau_IC_force_ff[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_force_ff_3_ 210u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_force_ff_3_ 211u
 /** arm_left.tau_IC_damping[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_damping_1_ 211u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_damping_1_ 212u
 /** arm_left.tau_IC_damping[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_damping_2_ 212u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_damping_2_ 213u
 /** arm_left.tau_IC_damping[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_damping_3_ 213u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_damping_3_ 214u
 /** arm_left.tau_IC_gravity[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_gravity_1_ 214u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_gravity_1_ 215u
 /** arm_left.tau_IC_gravity[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_gravity_2_ 215u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_gravity_2_ 216u
 /** arm_left.tau_IC_gravity[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_IC_gravity_3_ 216u
+#define HybridImpedanceController3_VR_arm_left_tau_IC_gravity_3_ 217u
 /** arm_left.tau_PID_force[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_force_1_ 217u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_force_1_ 218u
 /** arm_left.tau_PID_force[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_force_2_ 218u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_force_2_ 219u
 /** arm_left.tau_PID_force[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_force_3_ 219u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_force_3_ 220u
 /** arm_left.tau_PID_tangential[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_tangential_1_ 220u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_tangential_1_ 221u
 /** arm_left.tau_PID_tangential[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_tangential_2_ 221u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_tangential_2_ 222u
 /** arm_left.tau_PID_tangential[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_PID_tangential_3_ 222u
+#define HybridImpedanceController3_VR_arm_left_tau_PID_tangential_3_ 223u
 /** arm_left.tau_H_added_mass[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_added_mass_1_ 223u
+#define HybridImpedanceController3_VR_arm_left_tau_H_added_mass_1_ 224u
 /** arm_left.tau_H_added_mass[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_added_mass_2_ 224u
+#define HybridImpedanceController3_VR_arm_left_tau_H_added_mass_2_ 225u
 /** arm_left.tau_H_added_mass[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_added_mass_3_ 225u
+#define HybridImpedanceController3_VR_arm_left_tau_H_added_mass_3_ 226u
 /** arm_left.tau_H_coriolis[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_coriolis_1_ 226u
+#define HybridImpedanceController3_VR_arm_left_tau_H_coriolis_1_ 227u
 /** arm_left.tau_H_coriolis[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_coriolis_2_ 227u
+#define HybridImpedanceController3_VR_arm_left_tau_H_coriolis_2_ 228u
 /** arm_left.tau_H_coriolis[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_coriolis_3_ 228u
+#define HybridImpedanceController3_VR_arm_left_tau_H_coriolis_3_ 229u
 /** arm_left.tau_H_drag[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_drag_1_ 229u
+#define HybridImpedanceController3_VR_arm_left_tau_H_drag_1_ 230u
 /** arm_left.tau_H_drag[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_drag_2_ 230u
+#define HybridImpedanceController3_VR_arm_left_tau_H_drag_2_ 231u
 /** arm_left.tau_H_drag[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_drag_3_ 231u
+#define HybridImpedanceController3_VR_arm_left_tau_H_drag_3_ 232u
 /** arm_left.tau_H_friction[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_friction_1_ 232u
+#define HybridImpedanceController3_VR_arm_left_tau_H_friction_1_ 233u
 /** arm_left.tau_H_friction[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_friction_2_ 233u
+#define HybridImpedanceController3_VR_arm_left_tau_H_friction_2_ 234u
 /** arm_left.tau_H_friction[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_left_tau_H_friction_3_ 234u
+#define HybridImpedanceController3_VR_arm_left_tau_H_friction_3_ 235u
 /** arm_left.tip_nominal.y (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_tip_nominal_y 235u
+#define HybridImpedanceController3_VR_arm_left_tip_nominal_y 236u
 /** arm_left.tip_nominal.z (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_tip_nominal_z 236u
+#define HybridImpedanceController3_VR_arm_left_tip_nominal_z 237u
 /** arm_left.tip_nominal.v_y (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_tip_nominal_v_y 237u
+#define HybridImpedanceController3_VR_arm_left_tip_nominal_v_y 238u
 /** arm_left.tip_nominal.v_z (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_tip_nominal_v_z 238u
+#define HybridImpedanceController3_VR_arm_left_tip_nominal_v_z 239u
 /** arm_left.x_ref.y (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_x_ref_y 239u
+#define HybridImpedanceController3_VR_arm_left_x_ref_y 240u
 /** arm_left.x_ref.z (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_x_ref_z 240u
+#define HybridImpedanceController3_VR_arm_left_x_ref_z 241u
 /** arm_left.v_ref.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_v_ref_y 241u
+#define HybridImpedanceController3_VR_arm_left_v_ref_y 242u
 /** arm_left.v_ref.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_v_ref_z 242u
+#define HybridImpedanceController3_VR_arm_left_v_ref_z 243u
 /** arm_left.a_ref.y (Output Continuous Real, m/s2) */
-#define HybridImpedanceController3_VR_arm_left_a_ref_y 243u
+#define HybridImpedanceController3_VR_arm_left_a_ref_y 244u
 /** arm_left.a_ref.z (Output Continuous Real, m/s2) */
-#define HybridImpedanceController3_VR_arm_left_a_ref_z 244u
+#define HybridImpedanceController3_VR_arm_left_a_ref_z 245u
 /** arm_left.x_r.y (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_x_r_y 245u
+#define HybridImpedanceController3_VR_arm_left_x_r_y 246u
 /** arm_left.x_r.z (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_x_r_z 246u
+#define HybridImpedanceController3_VR_arm_left_x_r_z 247u
 /** arm_left.v_r.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_v_r_y 247u
+#define HybridImpedanceController3_VR_arm_left_v_r_y 248u
 /** arm_left.v_r.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_v_r_z 248u
+#define HybridImpedanceController3_VR_arm_left_v_r_z 249u
 /** arm_left.F_ref.n (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_F_ref_n 249u
+#define HybridImpedanceController3_VR_arm_left_F_ref_n 250u
 /** arm_left.F_ref.y (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_F_ref_y 250u
+#define HybridImpedanceController3_VR_arm_left_F_ref_y 251u
 /** arm_left.F_ref.z (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_F_ref_z 251u
+#define HybridImpedanceController3_VR_arm_left_F_ref_z 252u
 /** arm_left.error.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_error_x_n 252u
+#define HybridImpedanceController3_VR_arm_left_error_x_n 253u
 /** arm_left.error.s (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_error_s 253u
+#define HybridImpedanceController3_VR_arm_left_error_s 254u
 /** arm_left.error.v_n (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_error_v_n 254u
+#define HybridImpedanceController3_VR_arm_left_error_v_n 255u
 /** arm_left.error.v_t (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_left_error_v_t 255u
+#define HybridImpedanceController3_VR_arm_left_error_v_t 256u
 /** arm_left.error.F_n (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_error_F_n 256u
+#define HybridImpedanceController3_VR_arm_left_error_F_n 257u
 /** arm_left.task.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_task_x_n 257u
+#define HybridImpedanceController3_VR_arm_left_task_x_n 258u
 /** arm_left.task.s (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_task_s 258u
+#define HybridImpedanceController3_VR_arm_left_task_s 259u
 /** arm_left.pid_force.P (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_force_P 259u
+#define HybridImpedanceController3_VR_arm_left_pid_force_P 260u
 /** arm_left.pid_force.I (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_force_I 260u
+#define HybridImpedanceController3_VR_arm_left_pid_force_I 261u
 /** arm_left.pid_force.D (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_force_D 261u
+#define HybridImpedanceController3_VR_arm_left_pid_force_D 262u
 /** arm_left.pid_force.output (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_force_output 262u
+#define HybridImpedanceController3_VR_arm_left_pid_force_output 263u
 /** arm_left.pid_force.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_force_integrator 263u
+#define HybridImpedanceController3_VR_arm_left_pid_force_integrator 264u
 /** arm_left.pid_tangential.P (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_tangential_P 264u
+#define HybridImpedanceController3_VR_arm_left_pid_tangential_P 265u
 /** arm_left.pid_tangential.I (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_tangential_I 265u
+#define HybridImpedanceController3_VR_arm_left_pid_tangential_I 266u
 /** arm_left.pid_tangential.D (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_tangential_D 266u
+#define HybridImpedanceController3_VR_arm_left_pid_tangential_D 267u
 /** arm_left.pid_tangential.output (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_tangential_output 267u
+#define HybridImpedanceController3_VR_arm_left_pid_tangential_output 268u
 /** arm_left.pid_tangential.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_pid_tangential_integrator 268u
+#define HybridImpedanceController3_VR_arm_left_pid_tangential_integrator 269u
 /** arm_left.compliance.xi_n (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_compliance_xi_n 269u
+#define HybridImpedanceController3_VR_arm_left_compliance_xi_n 270u
 /** arm_left.compliance.xi_t (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_compliance_xi_t 270u
+#define HybridImpedanceController3_VR_arm_left_compliance_xi_t 271u
 /** arm_left.boundary.distance (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_left_boundary_distance 271u
+#define HybridImpedanceController3_VR_arm_left_boundary_distance 272u
 /** arm_left.boundary.F_y (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_boundary_F_y 272u
+#define HybridImpedanceController3_VR_arm_left_boundary_F_y 273u
 /** arm_left.boundary.F_z (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_left_boundary_F_z 273u
+#define HybridImpedanceController3_VR_arm_left_boundary_F_z 274u
 /** arm_left.manipulability (Output Continuous Real, m2) */
-#define HybridImpedanceController3_VR_arm_left_manipulability 274u
+#define HybridImpedanceController3_VR_arm_left_manipulability 275u
 /** arm_left.saturation_scale (Output Continuous Real, 1) */
-#define HybridImpedanceController3_VR_arm_left_saturation_scale 275u
+#define HybridImpedanceController3_VR_arm_left_saturation_scale 276u
 /** arm_left.t_contact (Output Continuous Real, s) */
-#define HybridImpedanceController3_VR_arm_left_t_contact 276u
+#define HybridImpedanceController3_VR_arm_left_t_contact 277u
 /** arm_left.contact (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_arm_left_contact 277u
+#define HybridImpedanceController3_VR_arm_left_contact 278u
 /** arm_left.contact_latched (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_arm_left_contact_latched 278u
+#define HybridImpedanceController3_VR_arm_left_contact_latched 279u
 /** arm_left.input_fault (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_arm_left_input_fault 279u
+#define HybridImpedanceController3_VR_arm_left_input_fault 280u
 /** arm_left.phase (Output Discrete Integer) */
-#define HybridImpedanceController3_VR_arm_left_phase 280u
+#define HybridImpedanceController3_VR_arm_left_phase 281u
 /** arm_right.tau[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_1_ 281u
+#define HybridImpedanceController3_VR_arm_right_tau_1_ 282u
 /** arm_right.tau[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_2_ 282u
+#define HybridImpedanceController3_VR_arm_right_tau_2_ 283u
 /** arm_right.tau[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_3_ 283u
+#define HybridImpedanceController3_VR_arm_right_tau_3_ 284u
 /** arm_right.tau_IC[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_1_ 284u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_1_ 285u
 /** arm_right.tau_IC[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_2_ 285u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_2_ 286u
 /** arm_right.tau_IC[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_3_ 286u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_3_ 287u
 /** arm_right.tau_PID[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_1_ 287u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_1_ 288u
 /** arm_right.tau_PID[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_2_ 288u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_2_ 289u
 /** arm_right.tau_PID[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_3_ 289u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_3_ 290u
 /** arm_right.tau_H[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_1_ 290u
+#define HybridImpedanceController3_VR_arm_right_tau_H_1_ 291u
 /** arm_right.tau_H[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_2_ 291u
+#define HybridImpedanceController3_VR_arm_right_tau_H_2_ 292u
 /** arm_right.tau_H[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_3_ 292u
+#define HybridImpedanceController3_VR_arm_right_tau_H_3_ 293u
 /** arm_right.tau_boundary[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_boundary_1_ 293u
+#define HybridImpedanceController3_VR_arm_right_tau_boundary_1_ 294u
 /** arm_right.tau_boundary[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_boundary_2_ 294u
+#define HybridImpedanceController3_VR_arm_right_tau_boundary_2_ 295u
 /** arm_right.tau_boundary[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_boundary_3_ 295u
+#define HybridImpedanceController3_VR_arm_right_tau_boundary_3_ 296u
 /** arm_right.tau_IC_impedance[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_impedance_1_ 296u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_impedance_1_ 297u
 /** arm_right.tau_IC_impedance[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_impedance_2_ 297u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_impedance_2_ 298u
 /** arm_right.tau_IC_impedance[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_impedance_3_ 298u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_impedance_3_ 299u
 /** arm_right.tau_IC_force_ff[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_force_ff_1_ 299u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_force_ff_1_ 300u
 /** arm_right.tau_IC_force_ff[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_force_ff_2_ 300u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_force_ff_2_ 301u
 /** arm_right.tau_IC_force_ff[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_force_ff_3_ 301u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_force_ff_3_ 302u
 /** arm_right.tau_IC_damping[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_damping_1_ 302u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_damping_1_ 303u
 /** arm_right.tau_IC_damping[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_damping_2_ 303u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_damping_2_ 304u
 /** arm_right.tau_IC_damping[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_damping_3_ 304u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_damping_3_ 305u
 /** arm_right.tau_IC_gravity[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_gravity_1_ 305u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_gravity_1_ 306u
 /** arm_right.tau_IC_gravity[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_gravity_2_ 306u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_gravity_2_ 307u
 /** arm_right.tau_IC_gravity[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_IC_gravity_3_ 307u
+#define HybridImpedanceController3_VR_arm_right_tau_IC_gravity_3_ 308u
 /** arm_right.tau_PID_force[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_force_1_ 308u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_force_1_ 309u
 /** arm_right.tau_PID_force[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_force_2_ 309u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_force_2_ 310u
 /** arm_right.tau_PID_force[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_force_3_ 310u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_force_3_ 311u
 /** arm_right.tau_PID_tangential[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_tangential_1_ 311u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_tangential_1_ 312u
 /** arm_right.tau_PID_tangential[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_tangential_2_ 312u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_tangential_2_ 313u
 /** arm_right.tau_PID_tangential[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_PID_tangential_3_ 313u
+#define HybridImpedanceController3_VR_arm_right_tau_PID_tangential_3_ 314u
 /** arm_right.tau_H_added_mass[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_added_mass_1_ 314u
+#define HybridImpedanceController3_VR_arm_right_tau_H_added_mass_1_ 315u
 /** arm_right.tau_H_added_mass[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_added_mass_2_ 315u
+#define HybridImpedanceController3_VR_arm_right_tau_H_added_mass_2_ 316u
 /** arm_right.tau_H_added_mass[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_added_mass_3_ 316u
+#define HybridImpedanceController3_VR_arm_right_tau_H_added_mass_3_ 317u
 /** arm_right.tau_H_coriolis[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_coriolis_1_ 317u
+#define HybridImpedanceController3_VR_arm_right_tau_H_coriolis_1_ 318u
 /** arm_right.tau_H_coriolis[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_coriolis_2_ 318u
+#define HybridImpedanceController3_VR_arm_right_tau_H_coriolis_2_ 319u
 /** arm_right.tau_H_coriolis[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_coriolis_3_ 319u
+#define HybridImpedanceController3_VR_arm_right_tau_H_coriolis_3_ 320u
 /** arm_right.tau_H_drag[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_drag_1_ 320u
+#define HybridImpedanceController3_VR_arm_right_tau_H_drag_1_ 321u
 /** arm_right.tau_H_drag[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_drag_2_ 321u
+#define HybridImpedanceController3_VR_arm_right_tau_H_drag_2_ 322u
 /** arm_right.tau_H_drag[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_drag_3_ 322u
+#define HybridImpedanceController3_VR_arm_right_tau_H_drag_3_ 323u
 /** arm_right.tau_H_friction[1] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_friction_1_ 323u
+#define HybridImpedanceController3_VR_arm_right_tau_H_friction_1_ 324u
 /** arm_right.tau_H_friction[2] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_friction_2_ 324u
+#define HybridImpedanceController3_VR_arm_right_tau_H_friction_2_ 325u
 /** arm_right.tau_H_friction[3] (Output Continuous Real, N.m) */
-#define HybridImpedanceController3_VR_arm_right_tau_H_friction_3_ 325u
+#define HybridImpedanceController3_VR_arm_right_tau_H_friction_3_ 326u
 /** arm_right.tip_nominal.y (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_tip_nominal_y 326u
+#define HybridImpedanceController3_VR_arm_right_tip_nominal_y 327u
 /** arm_right.tip_nominal.z (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_tip_nominal_z 327u
+#define HybridImpedanceController3_VR_arm_right_tip_nominal_z 328u
 /** arm_right.tip_nominal.v_y (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_tip_nominal_v_y 328u
+#define HybridImpedanceController3_VR_arm_right_tip_nominal_v_y 329u
 /** arm_right.tip_nominal.v_z (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_tip_nominal_v_z 329u
+#define HybridImpedanceController3_VR_arm_right_tip_nominal_v_z 330u
 /** arm_right.x_ref.y (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_x_ref_y 330u
+#define HybridImpedanceController3_VR_arm_right_x_ref_y 331u
 /** arm_right.x_ref.z (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_x_ref_z 331u
+#define HybridImpedanceController3_VR_arm_right_x_ref_z 332u
 /** arm_right.v_ref.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_v_ref_y 332u
+#define HybridImpedanceController3_VR_arm_right_v_ref_y 333u
 /** arm_right.v_ref.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_v_ref_z 333u
+#define HybridImpedanceController3_VR_arm_right_v_ref_z 334u
 /** arm_right.a_ref.y (Output Continuous Real, m/s2) */
-#define HybridImpedanceController3_VR_arm_right_a_ref_y 334u
+#define HybridImpedanceController3_VR_arm_right_a_ref_y 335u
 /** arm_right.a_ref.z (Output Continuous Real, m/s2) */
-#define HybridImpedanceController3_VR_arm_right_a_ref_z 335u
+#define HybridImpedanceController3_VR_arm_right_a_ref_z 336u
 /** arm_right.x_r.y (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_x_r_y 336u
+#define HybridImpedanceController3_VR_arm_right_x_r_y 337u
 /** arm_right.x_r.z (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_x_r_z 337u
+#define HybridImpedanceController3_VR_arm_right_x_r_z 338u
 /** arm_right.v_r.y (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_v_r_y 338u
+#define HybridImpedanceController3_VR_arm_right_v_r_y 339u
 /** arm_right.v_r.z (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_v_r_z 339u
+#define HybridImpedanceController3_VR_arm_right_v_r_z 340u
 /** arm_right.F_ref.n (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_F_ref_n 340u
+#define HybridImpedanceController3_VR_arm_right_F_ref_n 341u
 /** arm_right.F_ref.y (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_F_ref_y 341u
+#define HybridImpedanceController3_VR_arm_right_F_ref_y 342u
 /** arm_right.F_ref.z (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_F_ref_z 342u
+#define HybridImpedanceController3_VR_arm_right_F_ref_z 343u
 /** arm_right.error.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_error_x_n 343u
+#define HybridImpedanceController3_VR_arm_right_error_x_n 344u
 /** arm_right.error.s (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_error_s 344u
+#define HybridImpedanceController3_VR_arm_right_error_s 345u
 /** arm_right.error.v_n (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_error_v_n 345u
+#define HybridImpedanceController3_VR_arm_right_error_v_n 346u
 /** arm_right.error.v_t (Output Continuous Real, m/s) */
-#define HybridImpedanceController3_VR_arm_right_error_v_t 346u
+#define HybridImpedanceController3_VR_arm_right_error_v_t 347u
 /** arm_right.error.F_n (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_error_F_n 347u
+#define HybridImpedanceController3_VR_arm_right_error_F_n 348u
 /** arm_right.task.x_n (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_task_x_n 348u
+#define HybridImpedanceController3_VR_arm_right_task_x_n 349u
 /** arm_right.task.s (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_task_s 349u
+#define HybridImpedanceController3_VR_arm_right_task_s 350u
 /** arm_right.pid_force.P (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_force_P 350u
+#define HybridImpedanceController3_VR_arm_right_pid_force_P 351u
 /** arm_right.pid_force.I (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_force_I 351u
+#define HybridImpedanceController3_VR_arm_right_pid_force_I 352u
 /** arm_right.pid_force.D (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_force_D 352u
+#define HybridImpedanceController3_VR_arm_right_pid_force_D 353u
 /** arm_right.pid_force.output (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_force_output 353u
+#define HybridImpedanceController3_VR_arm_right_pid_force_output 354u
 /** arm_right.pid_force.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_force_integrator 354u
+#define HybridImpedanceController3_VR_arm_right_pid_force_integrator 355u
 /** arm_right.pid_tangential.P (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_tangential_P 355u
+#define HybridImpedanceController3_VR_arm_right_pid_tangential_P 356u
 /** arm_right.pid_tangential.I (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_tangential_I 356u
+#define HybridImpedanceController3_VR_arm_right_pid_tangential_I 357u
 /** arm_right.pid_tangential.D (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_tangential_D 357u
+#define HybridImpedanceController3_VR_arm_right_pid_tangential_D 358u
 /** arm_right.pid_tangential.output (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_tangential_output 358u
+#define HybridImpedanceController3_VR_arm_right_pid_tangential_output 359u
 /** arm_right.pid_tangential.integrator (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_pid_tangential_integrator 359u
+#define HybridImpedanceController3_VR_arm_right_pid_tangential_integrator 360u
 /** arm_right.compliance.xi_n (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_compliance_xi_n 360u
+#define HybridImpedanceController3_VR_arm_right_compliance_xi_n 361u
 /** arm_right.compliance.xi_t (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_compliance_xi_t 361u
+#define HybridImpedanceController3_VR_arm_right_compliance_xi_t 362u
 /** arm_right.boundary.distance (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_arm_right_boundary_distance 362u
+#define HybridImpedanceController3_VR_arm_right_boundary_distance 363u
 /** arm_right.boundary.F_y (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_boundary_F_y 363u
+#define HybridImpedanceController3_VR_arm_right_boundary_F_y 364u
 /** arm_right.boundary.F_z (Output Continuous Real, N) */
-#define HybridImpedanceController3_VR_arm_right_boundary_F_z 364u
+#define HybridImpedanceController3_VR_arm_right_boundary_F_z 365u
 /** arm_right.manipulability (Output Continuous Real, m2) */
-#define HybridImpedanceController3_VR_arm_right_manipulability 365u
+#define HybridImpedanceController3_VR_arm_right_manipulability 366u
 /** arm_right.saturation_scale (Output Continuous Real, 1) */
-#define HybridImpedanceController3_VR_arm_right_saturation_scale 366u
+#define HybridImpedanceController3_VR_arm_right_saturation_scale 367u
 /** arm_right.t_contact (Output Continuous Real, s) */
-#define HybridImpedanceController3_VR_arm_right_t_contact 367u
+#define HybridImpedanceController3_VR_arm_right_t_contact 368u
 /** arm_right.contact (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_arm_right_contact 368u
+#define HybridImpedanceController3_VR_arm_right_contact 369u
 /** arm_right.contact_latched (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_arm_right_contact_latched 369u
+#define HybridImpedanceController3_VR_arm_right_contact_latched 370u
 /** arm_right.input_fault (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_arm_right_input_fault 370u
+#define HybridImpedanceController3_VR_arm_right_input_fault 371u
 /** arm_right.phase (Output Discrete Integer) */
-#define HybridImpedanceController3_VR_arm_right_phase 371u
+#define HybridImpedanceController3_VR_arm_right_phase 372u
 /** tip_distance (Output Continuous Real, m) */
-#define HybridImpedanceController3_VR_tip_distance 372u
+#define HybridImpedanceController3_VR_tip_distance 373u
 /** current_fault (Output Discrete Boolean) */
-#define HybridImpedanceController3_VR_current_fault 373u
+#define HybridImpedanceController3_VR_current_fault 374u
 
 /* Item values of the Integer selection variables (stable across versions). */
 /* values of mode */

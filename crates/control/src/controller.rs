@@ -177,7 +177,14 @@ pub struct ArmState {
     pub xi: [f64; 2],
     pub pid_force: PidState,
     pub pid_tangential: PidState,
+    /// Low-passed joint rates of [`ControllerParams::rate_filter_cutoff`] (rad/s; the first
+    /// [`MAX_FILTERED_JOINTS`] joints) and whether they hold a sample yet.
+    pub rate_filtered: [f64; MAX_FILTERED_JOINTS],
+    pub rate_filter_initialized: bool,
 }
+
+/// Joints per arm the measured-rate low-pass can hold ([`ControllerParams::rate_filter_cutoff`]).
+pub const MAX_FILTERED_JOINTS: usize = 4;
 
 /// Plain-data internal state of the controller; `restore(snapshot())` continues
 /// bit-identically. [`ControllerState::to_vec`] / [`ControllerState::from_vec`] give a flat
@@ -187,7 +194,7 @@ pub struct ControllerState {
     pub arms: [ArmState; 2],
 }
 
-const ARM_LEN: usize = 20;
+const ARM_LEN: usize = 20 + MAX_FILTERED_JOINTS;
 
 impl ControllerState {
     /// Length of the flat form.
@@ -211,7 +218,8 @@ impl ControllerState {
                 v.extend([p.integrator, p.filtered, p.initialized as u8 as f64]);
             }
             v.extend([r.t_approach, a.above_time, a.force_filtered, a.tare]);
-            v.push(0.0); // reserved
+            v.push(a.rate_filter_initialized as u8 as f64);
+            v.extend(a.rate_filtered);
         }
         v
     }
@@ -249,6 +257,8 @@ impl ControllerState {
             a.above_time = w[16];
             a.force_filtered = w[17];
             a.tare = w[18];
+            a.rate_filter_initialized = flag(w[19])?;
+            a.rate_filtered.copy_from_slice(&w[20..20 + MAX_FILTERED_JOINTS]);
         }
         Some(s)
     }
@@ -312,6 +322,7 @@ impl<M: NominalModel> Controller<M> {
         if left.dof() == 0 || right.dof() == 0 {
             return Err(ParamError("nominal models must have at least one joint".into()));
         }
+        check_rate_filter(&params, left.dof().max(right.dof()))?;
         let nominal = [NominalState::with_dof(left.dof()), NominalState::with_dof(right.dof())];
         Ok(Controller { params, models: [left, right], state: ControllerState::default(), nominal })
     }
@@ -323,6 +334,7 @@ impl<M: NominalModel> Controller<M> {
     /// Replace the parameters (validated); the internal state is kept.
     pub fn set_params(&mut self, params: ControllerParams) -> Result<(), ParamError> {
         params.validate()?;
+        check_rate_filter(&params, self.models[0].dof().max(self.models[1].dof()))?;
         self.params = params;
         Ok(())
     }
@@ -374,13 +386,38 @@ impl<M: NominalModel> Controller<M> {
             None => (self.params.default_current, false),
         };
         out.current_fault = current_fault;
-        let arm_in = [&inputs.left, &inputs.right];
         let terms = self.terms();
-        // Pass 1: validation and the nominal model of each arm, evaluated once.
+        // Pass 0: validation and the measured-rate low-pass (off: the inputs as they are).
         let mut faults = [None, None];
+        let mut rates = [[0.0; MAX_FILTERED_JOINTS]; 2];
+        let mut filtered = [inputs.left, inputs.right];
+        for i in 0..2 {
+            faults[i] = input_fault(self.models[i].dof(), [&inputs.left, &inputs.right][i]);
+        }
+        if self.params.rate_filter_cutoff > 0.0 {
+            let a = 1.0 - (-2.0 * std::f64::consts::PI * self.params.rate_filter_cutoff * dt).exp();
+            for i in 0..2 {
+                if faults[i].is_none() {
+                    let st = &mut self.state.arms[i];
+                    let n = filtered[i].qd.len();
+                    for (j, w) in filtered[i].qd.iter().enumerate() {
+                        let y = &mut st.rate_filtered[j];
+                        *y = if st.rate_filter_initialized { *y + a * (w - *y) } else { *w };
+                    }
+                    st.rate_filter_initialized = true;
+                    rates[i][..n].copy_from_slice(&st.rate_filtered[..n]);
+                }
+            }
+            for (f, r) in filtered.iter_mut().zip(&rates) {
+                if f.qd.len() <= MAX_FILTERED_JOINTS {
+                    f.qd = &r[..f.qd.len()];
+                }
+            }
+        }
+        let arm_in = [&filtered[0], &filtered[1]];
+        // Pass 1: the nominal model of each arm, evaluated once.
         let mut tips: [Option<TipMotion>; 2] = [None, None];
         for i in 0..2 {
-            faults[i] = input_fault(self.models[i].dof(), arm_in[i]);
             if faults[i].is_none() {
                 let a = arm_in[i];
                 let ns = &mut self.nominal[i];
@@ -473,6 +510,14 @@ impl<M: NominalModel> Controller<M> {
 }
 
 /// What is wrong with an arm's inputs, if anything.
+/// The measured-rate low-pass keeps [`MAX_FILTERED_JOINTS`] rates per arm.
+fn check_rate_filter(params: &ControllerParams, dof: usize) -> Result<(), ParamError> {
+    if params.rate_filter_cutoff > 0.0 && dof > MAX_FILTERED_JOINTS {
+        return Err(ParamError(format!("rate_filter_cutoff: the rate low-pass holds at most {MAX_FILTERED_JOINTS} joints per arm (got {dof})")));
+    }
+    Ok(())
+}
+
 fn input_fault(n: usize, a: &ArmInputs) -> Option<InputFault> {
     if a.q.len() != n || a.qd.len() != n {
         Some(InputFault::WrongLength)

@@ -261,6 +261,15 @@ pub struct ControllerParams {
     /// Damping `lambda` (m) of the damped-least-squares inverse used for the reference joint
     /// acceleration (`J^T (J J^T + lambda^2 I)^-1`), default 0.02; never a plain `J^-1`.
     pub dls_damping: f64,
+    /// Cutoff `f_c` (Hz) of a first-order low-pass on the measured joint rates, 0 = off
+    /// (default): `y_k = y_{k-1} + a (q'_k - y_{k-1})`, `a = 1 - exp(-2 pi f_c h)`, the
+    /// sampled form of `1 / (1 + s / (2 pi f_c))` (Franklin, Powell and Workman, *Digital
+    /// Control of Dynamic Systems*, 3rd ed., Sec. 6.3.2, the discrete equivalent by
+    /// step-invariance). Every law that reads `q'` (`K_v` through `J q'`, `tau_v`, `tau_H`)
+    /// reads `y`. It rolls off the joint-rate feedback above `f_c`, so that a plant's joint-side
+    /// modes beyond the controller's bandwidth (flexible links) are not driven by rate
+    /// feedback sampled at `h`.
+    pub rate_filter_cutoff: f64,
 }
 
 impl Default for ControllerParams {
@@ -275,6 +284,7 @@ impl Default for ControllerParams {
             torque_limit: 50.0,
             default_current: [0.0, 0.0],
             dls_damping: 0.02,
+            rate_filter_cutoff: 0.0,
         }
     }
 }
@@ -323,6 +333,7 @@ impl ControllerParams {
             ("hybrid.friction_coefficient", self.hybrid.friction_coefficient),
             ("torque_limit", self.torque_limit),
             ("dls_damping", self.dls_damping),
+            ("rate_filter_cutoff", self.rate_filter_cutoff),
         ] {
             if !v.is_finite() || v < 0.0 {
                 return Err(ParamError(format!("{name} must be finite and >= 0")));

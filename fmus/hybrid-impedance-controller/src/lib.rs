@@ -35,7 +35,7 @@
 //! * parameters: `mode`, `surface.*` (same names as the plant's), `impedance.*`,
 //!   `hybrid.force_pid.*`, `hybrid.tangential_pid.*`, `hybrid.tau_H.*`, `hybrid.friction.*`,
 //!   per arm `A.reference.*`, `boundary.*` with [`HALF_PLANES`] half-plane slots
-//!   `boundary.plane[k].{enabled,n_y,n_z,offset}`, `torque_limit`, `dls_damping`,
+//!   `boundary.plane[k].{enabled,n_y,n_z,offset}`, `torque_limit`, `dls_damping`, `rate_filter.cutoff`,
 //!   `water.current.{measured,default_v_y,default_v_z}`, and the controller's own nominal
 //!   model `nominal.A.{r,beta}`, `nominal.A.link[i].{L,D,m,com,cob,I,C_a,C_d,C_f}`,
 //!   `nominal.water.{rho,enabled,quadrature_points}`, `nominal.g`, `nominal.base.{y,z,psi}`
@@ -275,6 +275,7 @@ pub struct Vars {
     planes: Vec<PlaneVars>,
     torque_limit: Real,
     dls_damping: Real,
+    rate_filter_cutoff: Real,
     current_measured: Boolean,
     default_vy: Real,
     default_vz: Real,
@@ -402,6 +403,8 @@ fn build() -> (Interface, Vars) {
     nonneg(&mut t);
     let dls_damping = t.parameter("dls_damping", d.dls_damping, "m", "Damping lambda of the damped-least-squares inverse J^T (J J^T + lambda^2 I)^-1 (> 0)");
     t.range(Some(0.0), None);
+    let rate_filter_cutoff = t.parameter("rate_filter.cutoff", d.rate_filter_cutoff, "Hz", "Cutoff f_c of the first-order low-pass on the measured joint rates that every rate term reads, 0 = off");
+    nonneg(&mut t);
     let current_measured = t.boolean_parameter("water.current.measured", false, "Use the inputs water.current.v_y/v_z as the measured current; otherwise use the defaults below");
     let default_vy = t.parameter("water.current.default_v_y", d.default_current[0], "m/s", "Current Y assumed when it is not measured");
     let default_vz = t.parameter("water.current.default_v_z", d.default_current[1], "m/s", "Current Z assumed when it is not measured");
@@ -569,7 +572,7 @@ fn build() -> (Interface, Vars) {
         mode, surface_tilt, surface_offset, surface_vn, surface_vt, kp, kv, k_fq, k_ft, position_shift_limit,
         velocity_shift_limit, force_feedforward, joint_damping, gravity_compensation, force_pid, tangential_pid, added_mass,
         coriolis, drag, friction, friction_mu, friction_v_eps, boundary_enabled, min_tip_distance, safety_distance,
-        boundary_stiffness, boundary_damping, boundary_max_force, planes, torque_limit, dls_damping, current_measured,
+        boundary_stiffness, boundary_damping, boundary_max_force, planes, torque_limit, dls_damping, rate_filter_cutoff, current_measured,
         default_vy, default_vz, nominal_rho, nominal_g, nominal_water, nominal_quadrature, nominal_base, current_vy,
         current_vz, arms, out_reals, out_bools, out_ints,
     };
@@ -654,6 +657,7 @@ pub fn controller_params(v: &ValueStore) -> Result<ControllerParams, String> {
         .collect();
     p.torque_limit = v.real(h.torque_limit);
     p.dls_damping = v.real(h.dls_damping);
+    p.rate_filter_cutoff = v.real(h.rate_filter_cutoff);
     p.default_current = [v.real(h.default_vy), v.real(h.default_vz)];
     for (r, av) in p.reference.iter_mut().zip(&h.arms) {
         r.amplitude = v.real(av.amplitude);
