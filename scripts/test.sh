@@ -19,6 +19,17 @@ if [ "$status" != 0 ]; then
     exit "$status"
 fi
 grep "regression check" target/hydroarm-compare.txt
+# The same check for the other scenarios of crates/harness/baseline/SCENARIOS (their own
+# report and figures, so that target/hydroarm/report.json stays table2's).
+for s in $(grep -v '^table2$' crates/harness/baseline/SCENARIOS); do
+    target/release/hydroarm compare -s "$s" --json "target/hydroarm/$s.json" --out "target/hydroarm/$s" \
+        --check-baseline "crates/harness/baseline/$s.json" > "target/hydroarm-compare-$s.txt" 2>&1 || status=$?
+    if [ "$status" != 0 ]; then
+        cat "target/hydroarm-compare-$s.txt"
+        exit "$status"
+    fi
+    echo "$s: $(grep "regression check" "target/hydroarm-compare-$s.txt")"
+done
 target/release/hydroarm export-ssp --out target/hydroarm/table2.ssp
 python="$(scripts/venv.sh)"
 "$python" -m pytest tests/python -q -ra

@@ -1,7 +1,8 @@
 //! CI regression: every Table 2 metric of the default scenario (both comparisons, both
 //! controllers, per arm and mean) against the committed baseline
-//! `crates/harness/baseline/table2.json`, within `report::BASELINE_REL_TOLERANCE`.
-//! Regenerate the baseline after an intended change with `scripts/baseline.sh`.
+//! `crates/harness/baseline/table2.json`, within `report::BASELINE_REL_TOLERANCE`, and the
+//! same for the three-link and flexible-link scenarios (`baseline/<scenario>.json`).
+//! Regenerate the baselines after an intended change with `scripts/baseline.sh`.
 
 mod common;
 
@@ -24,6 +25,32 @@ fn table2_metrics_match_the_committed_baseline() {
         Ok((n, worst)) => println!("{n} metrics checked, largest relative deviation {worst:.2e}"),
         Err(e) => panic!("{e}"),
     }
+}
+
+/// `hydroarm compare -s <name> --check-baseline crates/harness/baseline/<name>.json`.
+fn check_builtin(name: &str, baseline: &str) {
+    let s = Scenario::named_or_file(name).unwrap();
+    let f = Fmus::open(&s, &common::fmu_dir()).unwrap();
+    let r = compare(&s, &f).unwrap().0;
+    match check_baseline(&r, baseline) {
+        Ok((n, worst)) => println!("{name}: {n} metrics checked, largest relative deviation {worst:.2e}"),
+        Err(e) => panic!("{name}: {e}"),
+    }
+}
+
+#[test]
+fn three_links_metrics_match_the_committed_baseline() {
+    check_builtin("three_links", include_str!("../baseline/three_links.json"));
+}
+
+#[test]
+fn flexible_aluminium_metrics_match_the_committed_baseline() {
+    check_builtin("flexible_aluminium", include_str!("../baseline/flexible_aluminium.json"));
+}
+
+#[test]
+fn flexible_soft_metrics_match_the_committed_baseline() {
+    check_builtin("flexible_soft", include_str!("../baseline/flexible_soft.json"));
 }
 
 #[test]

@@ -168,6 +168,11 @@ pub struct PlantParams {
     /// Relative tolerance of the Rosenbrock-W integrator (order 2; `rtol` is Dopri5's):
     /// 1e-5 by default (its accuracy against Dopri5's at `rtol` is in `tests/stiff.rs`).
     pub stiff_rtol: f64,
+    /// Start the flexible links' passive segment joints at their static equilibrium under
+    /// gravity and buoyancy for the given actuated angles (`K q_p = Q_p(q)`, solved in
+    /// [`Plant::new`]), instead of straight (default on; rigid arms have no passive joint and
+    /// are unaffected).
+    pub static_start: bool,
 }
 
 /// Choice of the plant's integrator.
@@ -276,6 +281,7 @@ impl PlantParams {
             beams: vec![],
             integrator: Integrator::Auto,
             stiff_rtol: 1e-5,
+            static_start: true,
         }
     }
 
@@ -1067,6 +1073,59 @@ fn validate(p: &PlantParams) -> Result<(), PlantError> {
     Ok(())
 }
 
+/// Generalised gravity and buoyancy forces `Q(q)` at rest (every coordinate).
+fn gravity_forces(sys: &mut PlantSystem, q: &[f64], out: &mut [f64]) {
+    sys.mb.update(q, &vec![0.0; q.len()]);
+    sys.mb.clear_fext();
+    sys.mb.apply_gravity_buoyancy();
+    out.iter_mut().for_each(|v| *v = 0.0);
+    sys.mb.project_fext(out);
+}
+
+/// The passive segment angles `q_p` of the static equilibrium `k_j q_j = Q_j(q)` (spring
+/// torque against the generalised gravity and buoyancy forces at rest) with the actuated
+/// and base coordinates held, by Newton's method on `r(q_p) = Q_p(q) - K q_p` with a
+/// central-difference Jacobian `dQ_p/dq_p - K` (Nocedal and Wright, *Numerical
+/// Optimization*, Sec. 11.1). Written into `q`.
+fn static_segments(sys: &mut PlantSystem, q: &mut [f64]) -> Result<(), PlantError> {
+    let idx: Vec<(usize, f64)> = sys.passive.iter().map(|&(i, k, _)| (i, k)).collect();
+    let np = idx.len();
+    let nq = q.len();
+    let mut qg = vec![0.0; nq];
+    let residual = |sys: &mut PlantSystem, q: &[f64], qg: &mut [f64]| -> Vec<f64> {
+        gravity_forces(sys, q, qg);
+        idx.iter().map(|&(i, k)| qg[i] - k * q[i]).collect()
+    };
+    for _ in 0..20 {
+        let r = residual(sys, q, &mut qg);
+        let scale = idx.iter().map(|&(_, k)| k).fold(0.0, f64::max);
+        if r.iter().all(|v| v.abs() <= 1e-13 * scale) {
+            return Ok(());
+        }
+        let mut jac = nalgebra::DMatrix::<f64>::zeros(np, np);
+        let eps = 1e-7;
+        for (c, &(i, _)) in idx.iter().enumerate() {
+            let q0 = q[i];
+            q[i] = q0 + eps;
+            let rp = residual(sys, q, &mut qg);
+            q[i] = q0 - eps;
+            let rm = residual(sys, q, &mut qg);
+            q[i] = q0;
+            for row in 0..np {
+                jac[(row, c)] = (rp[row] - rm[row]) / (2.0 * eps);
+            }
+        }
+        let dq = jac
+            .lu()
+            .solve(&nalgebra::DVector::from_vec(r.iter().map(|v| -v).collect()))
+            .ok_or_else(|| PlantError::InvalidParameter("static start: singular segment stiffness".into()))?;
+        for (c, &(i, _)) in idx.iter().enumerate() {
+            q[i] += dq[c];
+        }
+    }
+    Err(PlantError::InvalidParameter("static start: the segment equilibrium did not converge in 20 Newton steps (a beam too soft to carry its own weight?)".into()))
+}
+
 impl Plant {
     /// Build a plant in its initial state (t = 0).
     pub fn new(params: PlantParams) -> Result<Self, PlantError> {
@@ -1204,6 +1263,9 @@ impl Plant {
                 x[i] = p.q0[a][k];
                 x[nq + i] = p.qd0[a][k];
             }
+        }
+        if p.static_start && !sys.passive.is_empty() {
+            static_segments(&mut sys, &mut x[..nq])?;
         }
         // Foundation preload: the springs carry the initial weight (minus buoyancy) so that
         // the base starts in equilibrium.

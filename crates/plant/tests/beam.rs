@@ -228,3 +228,46 @@ fn rigid_links_are_unchanged_by_an_all_rigid_beam_list() {
     assert!(a.state().iter().zip(b.state()).all(|(x, y)| x.to_bits() == y.to_bits()));
     assert!(a.outputs().arms.iter().all(|o| o.segment_angles.is_empty()));
 }
+
+/// The horizontal cantilever under its own net weight per length `w = (mu - rho A) g`,
+/// its root held (a 1e6 kg m^2 hub: the weight's moment turns it at 4e-6 rad/s^2), at t = 0: (tip deflection, largest passive segment
+/// acceleration from the angle change over the first 1e-5 s, w).
+fn self_weight_start(n: usize, water: bool, static_start: bool) -> (f64, f64, f64) {
+    let mut p = cantilever(n, 0.02, water);
+    p.fluid.g = 9.81;
+    p.beams[0][0] = Some(BeamParams { ei: EI, segments: n, damping_ratio: 0.02, hub_inertia: 1e6 });
+    p.static_start = static_start;
+    let link = p.arms[0].links[0];
+    let w = (link.mass / L - if water { p.fluid.rho * PI * link.diameter * link.diameter / 4.0 } else { 0.0 }) * p.fluid.g;
+    let mut plant = Plant::new(p).unwrap();
+    let d = deflection(&plant);
+    let th0 = plant.outputs().arms[0].segment_angles.clone();
+    let h = 1e-5;
+    plant.step(0.0, h).unwrap();
+    let th1 = &plant.outputs().arms[0].segment_angles;
+    let acc = th0.iter().zip(th1).map(|(a, b)| 2.0 * (b - a).abs() / (h * h)).fold(0.0, f64::max);
+    (d, acc, w)
+}
+
+#[test]
+fn beams_start_at_their_static_sag_under_the_net_weight() {
+    // RFEM: the spring at x_j carries w (L - x_j)^2 / 2, so the tip sags by
+    // sum_j w (L - x_j)^3 l / (2 EI) = w L^4 / (8 EI) (1 - 1 / (2 n^2)) (midpoint rule of the
+    // Euler-Bernoulli integral): -2 % at n = 5.
+    for water in [false, true] {
+        let n = 5;
+        let (d, acc, w) = self_weight_start(n, water, true);
+        let theory = -w * L.powi(4) / (8.0 * EI);
+        let rfem = theory * (1.0 - 1.0 / (2.0 * (n * n) as f64));
+        let (d_straight, acc_straight, _) = self_weight_start(n, water, false);
+        println!(
+            "water {water}: w = {w:.4} N/m, tip sag {d:.6e} m against w L^4/(8 EI) = {theory:.6e} ({:+.3} %) and the RFEM's {rfem:.6e} ({:+.2e}); passive accelerations at t = 0: {acc:.2e} rad/s^2 (straight start: {acc_straight:.2e}, sag {d_straight:.1e})",
+            100.0 * (d / theory - 1.0),
+            d / rfem - 1.0
+        );
+        assert!((d / rfem - 1.0).abs() < 2e-4, "sag against the RFEM closed form");
+        assert!((d / theory - 1.0).abs() < 0.025, "sag against Euler-Bernoulli within the n = 5 discretisation");
+        assert!(acc < 3e-7 * acc_straight, "the passive joints start at rest in equilibrium");
+        assert!(d_straight == 0.0);
+    }
+}
