@@ -250,16 +250,10 @@ impl Scenario {
     /// Parses a scenario and checks what can be checked without the FMUs.
     ///
     /// A file may start with `extends = "<built-in name>"`: its tables are then merged
-    /// into the built-in scenario's (values replaced key by key, arrays replaced whole).
+    /// into the built-in scenario's (values replaced key by key, arrays replaced whole); the
+    /// built-in scenario may extend another in turn.
     pub fn from_toml(text: &str) -> Result<Scenario, String> {
-        let mut value: toml::Table = toml::from_str(text).map_err(|e| e.to_string())?;
-        if let Some(base) = value.remove("extends") {
-            let base = base.as_str().ok_or("extends: expected the name of a built-in scenario")?.to_string();
-            let (_, base_text) = BUILTIN.iter().find(|(n, _)| *n == base).ok_or_else(|| format!("extends: no built-in scenario named \"{base}\""))?;
-            let mut merged: toml::Table = toml::from_str(base_text).map_err(|e| format!("{base}: {e}"))?;
-            merge(&mut merged, value);
-            value = merged;
-        }
+        let value = resolve_extends(toml::from_str(text).map_err(|e| e.to_string())?, 0)?;
         let s: Scenario = toml::Value::Table(value).try_into().map_err(|e: toml::de::Error| e.to_string())?;
         s.check()?;
         Ok(s)
@@ -343,6 +337,20 @@ impl Scenario {
     }
 }
 
+/// `value` merged into the built-in scenario it extends, that one resolved first (at most
+/// 8 levels, so that a cycle is an error).
+fn resolve_extends(mut value: toml::Table, depth: usize) -> Result<toml::Table, String> {
+    let Some(base) = value.remove("extends") else { return Ok(value) };
+    let base = base.as_str().ok_or("extends: expected the name of a built-in scenario")?.to_string();
+    if depth >= 8 {
+        return Err(format!("extends: more than 8 levels (a cycle through \"{base}\"?)"));
+    }
+    let (_, base_text) = BUILTIN.iter().find(|(n, _)| *n == base).ok_or_else(|| format!("extends: no built-in scenario named \"{base}\""))?;
+    let mut merged = resolve_extends(toml::from_str(base_text).map_err(|e| format!("{base}: {e}"))?, depth + 1)?;
+    merge(&mut merged, value);
+    Ok(merged)
+}
+
 fn merge(into: &mut toml::Table, from: toml::Table) {
     for (k, v) in from {
         match (into.get_mut(&k), v) {
@@ -386,5 +394,18 @@ mod tests {
         assert!(e.contains("whole number of steps"), "{e}");
         let e = Scenario::from_toml("extends = \"table2\"\n[[comparisons]]\nname = \"x\"\ndescription = \"x\"\nconventional = \"hybrid\"\nhybrid = \"hybrid\"\n").unwrap_err();
         assert!(e.contains("is Hybrid, not conventional"), "{e}");
+    }
+
+    #[test]
+    fn extends_resolves_through_a_built_in_that_extends_another() {
+        // scenarios/flexible_soft_unfiltered.toml -> flexible_soft -> table2
+        let s = Scenario::from_toml(include_str!("../../../scenarios/flexible_soft_unfiltered.toml")).unwrap();
+        assert_eq!(s.components["plant"].fmu, "DualArmDynamicsFlexible.fmu", "flexible_soft's plant");
+        assert!(s.components["plant"].parameters.contains_key("arm_left.link[1].EI"), "flexible_soft's beams");
+        assert!(s.components["controller"].parameters.contains_key("surface.tilt"), "table2's controller values");
+        let f = &s.components["controller"].parameters["rate_filter.cutoff"];
+        assert_eq!(f.value, ParamValue::Float(0.0), "the file's own value wins over flexible_soft's 20 Hz");
+        let e = Scenario::from_toml("extends = \"nothing\"\n").unwrap_err();
+        assert!(e.contains("no built-in scenario named \"nothing\""), "{e}");
     }
 }
