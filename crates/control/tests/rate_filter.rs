@@ -5,11 +5,10 @@
 //! element) on the first segment spring (`k = EI n / L` = 12 500 N m/rad at EI = 1000 N m^2);
 //! over one 1 ms sample the rest of the link hardly moves, so the joint-rate feedback of the
 //! impedance law (`J^T K_v J + b`, about 85 N m s/rad at the shoulder with K_v = 200 N s/m)
-//! acts on the hub alone. A rate gain `D` held over `h` on an inertia `I` has the discrete
-//! pole `1 - D h / I` (Franklin, Powell and Workman, *Digital Control of Dynamic Systems*:
-//! the sampled derivative loop), here about -15: the hub rate flips sign every sample and
-//! grows until the torque limit holds it (the 500 Hz limit cycle of the flexible_soft
-//! scenario without the filter). The low-pass rolls the rate gain off above `f_c`, so the
+//! acts on the hub alone. A rate gain `D` held over `h` on an inertia `I` gives
+//! `I (w_{k+1} - w_k) = -D h w_k`, the discrete pole `1 - D h / I`, here about -15: the hub
+//! rate flips sign every sample and grows until the torque limit holds it (the 500 Hz limit
+//! cycle of the flexible_soft scenario without the filter). The low-pass rolls the rate gain off above `f_c`, so the
 //! hub, kicked, decays on its own spring and structural damping.
 #![allow(clippy::field_reassign_with_default)]
 use hydroarm_control::{ArmInputs, Controller, ControllerParams, Inputs, Mode};
