@@ -509,7 +509,6 @@ impl<M: NominalModel> Controller<M> {
     }
 }
 
-/// What is wrong with an arm's inputs, if anything.
 /// The measured-rate low-pass keeps [`MAX_FILTERED_JOINTS`] rates per arm.
 fn check_rate_filter(params: &ControllerParams, dof: usize) -> Result<(), ParamError> {
     if params.rate_filter_cutoff > 0.0 && dof > MAX_FILTERED_JOINTS {
@@ -518,6 +517,7 @@ fn check_rate_filter(params: &ControllerParams, dof: usize) -> Result<(), ParamE
     Ok(())
 }
 
+/// What is wrong with an arm's inputs, if anything.
 fn input_fault(n: usize, a: &ArmInputs) -> Option<InputFault> {
     if a.q.len() != n || a.qd.len() != n {
         Some(InputFault::WrongLength)
