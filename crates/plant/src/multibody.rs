@@ -212,6 +212,23 @@ impl ArticulatedFactor {
     }
 }
 
+/// Per-link constants of the right-hand side, computed from the link parameters, the fluid
+/// and the force families once ([`Multibody::new`], [`Multibody::set_families`]) with the
+/// same expressions the evaluations used before.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct LinkConstants {
+    /// Strip-law coefficients ([`StripCoefficients::new`]).
+    strip: StripCoefficients,
+    /// Added mass `C_a rho V` ([`crate::chain::LinkParams::added_mass`]).
+    added_mass: f64,
+    /// `L^2 / 3` of the strip added-mass inertia.
+    length_sq_third: f64,
+    /// Weight `-m g` (vertical force).
+    weight: f64,
+    /// Buoyancy `rho V g`.
+    buoyancy: f64,
+}
+
 /// Body kind of a tree node.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Node {
@@ -258,6 +275,8 @@ pub struct Multibody {
     gl_w: Vec<f64>,
     /// `(sin beta, cos beta)` of each arm's shoulder angle.
     beta_trig: Vec<(f64, f64)>,
+    /// Per body (default for the base bodies).
+    consts: Vec<LinkConstants>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
     pub(crate) s: Vec<V3>,
@@ -319,9 +338,10 @@ impl Multibody {
             _ => BasePose::default(),
         };
         let beta_trig = arms.iter().map(|a| a.beta.sin_cos()).collect();
-        Multibody {
+        let mut mb = Multibody {
             base,
             beta_trig,
+            consts: vec![LinkConstants::default(); nq],
             arms,
             fluid,
             families: ForceFamilies::ALL,
@@ -350,12 +370,30 @@ impl Multibody {
             m: vec![0.0; nq * nq],
             c: vec![0.0; nq],
             chol: vec![0.0; nq * nq],
+        };
+        mb.set_constants();
+        mb
+    }
+
+    fn set_constants(&mut self) {
+        let (rho, g) = (self.fluid.rho, self.fluid.g);
+        for (a, arm) in self.arms.iter().enumerate() {
+            for (k, l) in arm.links.iter().enumerate() {
+                self.consts[self.arm_offset[a] + k] = LinkConstants {
+                    strip: StripCoefficients::new(l, rho, &self.families),
+                    added_mass: l.added_mass(rho),
+                    length_sq_third: l.length * l.length / 3.0,
+                    weight: -l.mass * g,
+                    buoyancy: rho * l.volume() * g,
+                };
+            }
         }
     }
 
     /// Switch the link force families on or off one by one (takes effect at the next `update`).
     pub fn set_families(&mut self, families: ForceFamilies) {
         self.families = families;
+        self.set_constants();
     }
 
     /// Number of generalised coordinates.
@@ -414,7 +452,6 @@ impl Multibody {
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
         let added_mass = self.fluid.water && self.families.added_mass;
-        let rho = self.fluid.rho;
         for a in 0..self.arms.len() {
             let arm = &self.arms[a];
             let off = self.arm_offset[a];
@@ -445,10 +482,11 @@ impl Multibody {
                     // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
                     // the axis; the normal velocity of the strip at s is u(s).v with
                     // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
-                    let ma = l.added_mass(rho);
+                    let lc = &self.consts[i];
+                    let ma = lc.added_mass;
                     let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
                     let h = 0.5 * l.length;
-                    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + l.length * l.length / 3.0);
+                    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third);
                     let a01 = ma * (u[0] + h) * u[1];
                     let a02 = ma * (u[0] + h) * u[2];
                     let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
@@ -627,6 +665,11 @@ impl Multibody {
             return;
         }
         if let Some((u, _)) = water.uniform(t) {
+            if u.x == 0.0 && u.y == 0.0 {
+                // still water: `update` left `uw` and `fwd` at zero, which is what the loop
+                // below would write
+                return;
+            }
             for i in 0..self.nq {
                 if self.inert_a[i] != M3::zeros() {
                     self.uw[i] = V3::new(0.0, u.x, u.y);
@@ -730,18 +773,16 @@ impl Multibody {
     /// Eq. 2 term G(q)), as external forces. Returns nothing: both are conservative and are
     /// accounted for in the potential energy.
     pub fn apply_gravity_buoyancy(&mut self) {
-        let g = self.fluid.g;
-        let rho = self.fluid.rho;
         let buoyancy = self.fluid.water && self.families.buoyancy;
         for (a, arm) in self.arms.iter().enumerate() {
             let off = self.arm_offset[a];
             for (k, l) in arm.links.iter().enumerate() {
                 let i = off + k;
                 // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
-                let w = -l.mass * g;
+                let w = self.consts[i].weight;
                 let mut f = V3::new(-(self.p0[i].x + self.ax[i].x * l.com) * w, 0.0, w);
                 if buoyancy {
-                    let b = rho * l.volume() * g;
+                    let b = self.consts[i].buoyancy;
                     f[0] -= (self.p0[i].x + self.ax[i].x * l.cob) * b;
                     f[2] += b;
                 }
@@ -776,15 +817,13 @@ impl Multibody {
         if !self.fluid.water {
             return (0.0, 0.0);
         }
-        let rho = self.fluid.rho;
-        let fam = self.families;
         let uniform = water.uniform(t);
         let (mut pd, mut pf) = (0.0, 0.0);
         for a in 0..self.arms.len() {
             for k in 0..self.arms[a].links.len() {
                 let i = self.body(a, k);
                 let l = &self.arms[a].links[k];
-                let c = StripCoefficients::new(l, rho, &fam);
+                let c = self.consts[i].strip;
                 let lk = StripKinematics { joint: self.p0[i], axis: self.ax[i], normal: self.nm[i], velocity: self.v[i] };
                 let s = match uniform {
                     Some((u, du)) => strip_load(l, &c, &lk, u, du),

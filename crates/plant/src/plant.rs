@@ -1415,6 +1415,10 @@ impl Plant {
     }
 
     fn draw_noise(&mut self) {
+        if self.params.sensor.noise_std == 0.0 {
+            // the draws would be multiplied by zero; the noise stays at its start value 0
+            return;
+        }
         let na = self.params.arms.len();
         for a in 0..na {
             let (n1, n2) = self.rng.normal_pair();
@@ -1426,9 +1430,12 @@ impl Plant {
     /// Recompute the outputs from the state at `self.time`.
     fn evaluate(&mut self) -> Result<(), PlantError> {
         let t = self.time;
-        self.sys.eval(t, &self.x, &mut self.scratch).map_err(|e| {
-            PlantError::Integration(OdeError::Rhs { t, error: e })
-        })?;
+        // The outputs need the evaluation's kinematics and contact, not the derivative. A
+        // cached evaluation at this point (the integrator's last stage, with these torques)
+        // has already succeeded with its derivative: only an uncached point is evaluated.
+        if !self.sys.cached(t, &self.x) {
+            self.sys.eval(t, &self.x, &mut self.scratch).map_err(|e| PlantError::Integration(OdeError::Rhs { t, error: e }))?;
+        }
         let nq = self.nq();
         let na = self.params.arms.len();
         let (q, rest) = self.x.split_at(nq);

@@ -87,7 +87,7 @@ impl StripKinematics {
 
 /// The per-length coefficients of the strip law (module docs), each 0 when its family is off:
 /// `c_n = 1/2 rho C_d D`, `c_t = 1/2 rho C_f pi D`, `c_fk = rho A`, `c_am = C_a rho A`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct StripCoefficients {
     pub c_n: f64,
     pub c_t: f64,
