@@ -1692,6 +1692,43 @@ mod tests {
         }
     }
 
+    /// The outputs after a step (taken from the integrator's cached last stage, without its
+    /// derivative) equal (==) those of a full evaluation at the same state; and a
+    /// plant restored from a snapshot (cache cleared) has the outputs of the plant that saved
+    /// it. In contact, in the gust, with a filtered noisy sensor, on every base.
+    #[test]
+    fn outputs_at_the_cached_point_equal_a_full_evaluation() {
+        for mode in [BaseMode::PassiveFoundation, BaseMode::Floating, BaseMode::Fixed] {
+            let mut p = PlantParams { base_mode: mode, ..PlantParams::default() };
+            p.gust.onset = 0.2;
+            p.sensor.noise_std = 0.05;
+            p.sensor.bandwidth_hz = 50.0;
+            let mut plant = Plant::new(p.clone()).unwrap();
+            let mut other = Plant::new(p).unwrap();
+            let mut contacts = 0;
+            for k in 0..400 {
+                let w = (k as f64 * 0.05).sin();
+                plant.set_torques(0, &[0.5 + w, 0.5]).unwrap();
+                plant.set_torques(1, &[-0.5, -0.5 - w]).unwrap();
+                plant.inputs_mut().wrench[0][1].fz = -20.0;
+                plant.inputs_mut().wrench[1][1].fz = -20.0;
+                let t = plant.time();
+                plant.step(t, 1e-3).unwrap();
+                let after_step = plant.outputs().clone();
+                plant.sys.invalidate();
+                plant.evaluate().unwrap();
+                assert!(after_step == *plant.outputs(), "{mode:?} step {k}: outputs from the cache differ from a full evaluation");
+                if k % 50 == 0 {
+                    other.restore(&plant.save()).unwrap();
+                    assert!(other.outputs() == plant.outputs(), "{mode:?} step {k}: restored outputs differ");
+                }
+                contacts += after_step.arms.iter().filter(|a| a.contact.in_contact).count();
+            }
+            println!("{mode:?}: 400 steps, outputs bit-identical, {contacts} arm-steps in contact");
+            assert!(contacts > 0, "{mode:?}: the run should press on the surface");
+        }
+    }
+
     /// The O(n) Rosenbrock-W solve (`z_qd = r_qd - (M + D)^-1 (D r_qd + gamma K r_q)` with the
     /// articulated factor of `M + D`) against the dense solve of the same reduced system,
     /// `(M + gamma C + gamma^2 K) z_qd = M r_qd - gamma K r_q` with the CRBA's M and
