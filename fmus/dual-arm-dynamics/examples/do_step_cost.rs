@@ -9,8 +9,9 @@
 //!     target/release/examples/do_step_cost 2000
 //! ```
 //!
-//! gives the instructions of the `STEPS` calls (the set-up is not collected); adding
-//! `--toggle-collect='*Plant::step'` instead gives the plant's share of them.
+//! gives the instructions of the `STEPS` calls (the set-up is not collected);
+//! `callgrind_annotate --inclusive=yes` on its output splits them into `Plant::step` and the
+//! FMU layer around it.
 use hydroarm_fmi2_export::FmuModel;
 use hydroarm_fmi2_import::{Instance, Library};
 use DualArmDynamics::Model;
