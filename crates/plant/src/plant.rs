@@ -1477,6 +1477,10 @@ impl Plant {
     }
 
     fn draw_noise(&mut self) {
+        if self.params.sensor.noise_std == 0.0 {
+            // the draws would be multiplied by zero; the noise stays at its start value 0
+            return;
+        }
         let na = self.params.arms.len();
         for a in 0..na {
             let (n1, n2) = self.rng.normal_pair();
@@ -1488,9 +1492,12 @@ impl Plant {
     /// Recompute the outputs from the state at `self.time`.
     fn evaluate(&mut self) -> Result<(), PlantError> {
         let t = self.time;
-        self.sys.eval(t, &self.x, &mut self.scratch).map_err(|e| {
-            PlantError::Integration(OdeError::Rhs { t, error: e })
-        })?;
+        // The outputs need the evaluation's kinematics and contact, not the derivative. A
+        // cached evaluation at this point (the integrator's last stage, with these torques)
+        // has already succeeded with its derivative: only an uncached point is evaluated.
+        if !self.sys.cached(t, &self.x) {
+            self.sys.eval(t, &self.x, &mut self.scratch).map_err(|e| PlantError::Integration(OdeError::Rhs { t, error: e }))?;
+        }
         let nq = self.nq();
         let na = self.params.arms.len();
         let (q, rest) = self.x.split_at(nq);
@@ -1744,6 +1751,43 @@ mod tests {
             // every step starts at the state its predecessor's outputs were evaluated at,
             // except where the wrench input changes
             assert!(hits >= 590, "{mode:?}: only {hits} of {checked} steps started from the cache");
+        }
+    }
+
+    /// The outputs after a step (taken from the integrator's cached last stage, without its
+    /// derivative) equal (==) those of a full evaluation at the same state; and a
+    /// plant restored from a snapshot (cache cleared) has the outputs of the plant that saved
+    /// it. In contact, in the gust, with a filtered noisy sensor, on every base.
+    #[test]
+    fn outputs_at_the_cached_point_equal_a_full_evaluation() {
+        for mode in [BaseMode::PassiveFoundation, BaseMode::Floating, BaseMode::Fixed] {
+            let mut p = PlantParams { base_mode: mode, ..PlantParams::default() };
+            p.gust.onset = 0.2;
+            p.sensor.noise_std = 0.05;
+            p.sensor.bandwidth_hz = 50.0;
+            let mut plant = Plant::new(p.clone()).unwrap();
+            let mut other = Plant::new(p).unwrap();
+            let mut contacts = 0;
+            for k in 0..400 {
+                let w = (k as f64 * 0.05).sin();
+                plant.set_torques(0, &[0.5 + w, 0.5]).unwrap();
+                plant.set_torques(1, &[-0.5, -0.5 - w]).unwrap();
+                plant.inputs_mut().wrench[0][1].fz = -20.0;
+                plant.inputs_mut().wrench[1][1].fz = -20.0;
+                let t = plant.time();
+                plant.step(t, 1e-3).unwrap();
+                let after_step = plant.outputs().clone();
+                plant.sys.invalidate();
+                plant.evaluate().unwrap();
+                assert!(after_step == *plant.outputs(), "{mode:?} step {k}: outputs from the cache differ from a full evaluation");
+                if k % 50 == 0 {
+                    other.restore(&plant.save()).unwrap();
+                    assert!(other.outputs() == plant.outputs(), "{mode:?} step {k}: restored outputs differ");
+                }
+                contacts += after_step.arms.iter().filter(|a| a.contact.in_contact).count();
+            }
+            println!("{mode:?}: 400 steps, outputs bit-identical, {contacts} arm-steps in contact");
+            assert!(contacts > 0, "{mode:?}: the run should press on the surface");
         }
     }
 
