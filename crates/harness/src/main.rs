@@ -265,15 +265,32 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             let fmus = Fmus::open(&s, &fmu_dir)?;
             let t = s.tuning.clone().ok_or_else(|| HarnessError::scenario("the scenario has no [tuning] section"))?;
             let command = format!("hydroarm tune --scenario {} --write", path.display());
-            let wall = Instant::now();
-            // (a) the paper's protocol: the hybrid's PIDs on top of the documented impedance.
-            let a = hydroarm::tune::tune(&s, &fmus, "hybrid", &[], &t.hybrid_pid, "hybrid_itae (PID)")?;
-            // (b) equal effort: the conventional impedance by the same budget, then the PIDs on top.
-            let b1 = hydroarm::tune::tune(&s, &fmus, "conventional", &[], &t.impedance, "conventional_itae")?;
-            let imp: Vec<_> = b1.gains.iter().map(|(n, g)| ("controller".to_string(), n.clone(), hydroarm::scenario::ParamValue::Float(*g))).collect();
-            let b2 = hydroarm::tune::tune(&s, &fmus, "hybrid", &imp, &t.hybrid_pid, "hybrid_equal_effort")?;
-            let results = [("hybrid_itae", a), ("conventional_itae", b1), ("hybrid_equal_effort", b2)];
             let mut text = std::fs::read_to_string(&path).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", path.display())))?;
+            let wanted = hydroarm::tune::presets_with_blocks(&text);
+            if wanted.is_empty() {
+                return Err(HarnessError::scenario(format!("{} has no \"# BEGIN tuned <preset>\" block (presets: {})", path.display(), hydroarm::tune::PRESETS.join(", "))));
+            }
+            println!("tuning {} (the presets with a tuned block in {})", wanted.join(", "), path.display());
+            let wall = Instant::now();
+            let mut results = Vec::new();
+            // (a) the paper's protocol: the hybrid's PIDs on top of the documented impedance.
+            if wanted.contains(&"hybrid_itae") {
+                results.push(("hybrid_itae", hydroarm::tune::tune(&s, &fmus, "hybrid", &[], &t.hybrid_pid, "hybrid_itae (PID)")?));
+            }
+            // (b) equal effort: the conventional impedance by the same budget, then the PIDs on
+            // top (of the scenario's conventional_itae gains when that preset is not tuned here).
+            let mut imp = hydroarm::tune::preset_values(&s, &fmus, "conventional_itae", &t.impedance)?;
+            if wanted.contains(&"conventional_itae") {
+                let b1 = hydroarm::tune::tune(&s, &fmus, "conventional", &[], &t.impedance, "conventional_itae")?;
+                imp = b1.gains.clone();
+                results.push(("conventional_itae", b1));
+            }
+            if wanted.contains(&"hybrid_equal_effort") {
+                let base: Vec<_> = imp.iter().map(|(n, g)| ("controller".to_string(), n.clone(), hydroarm::scenario::ParamValue::Float(*g))).collect();
+                let mut b2 = hydroarm::tune::tune(&s, &fmus, "hybrid", &base, &t.hybrid_pid, "hybrid_equal_effort")?;
+                b2.gains = imp.into_iter().chain(b2.gains).collect();
+                results.push(("hybrid_equal_effort", b2));
+            }
             for (name, r) in &results {
                 println!("{name}: ITAE {:.6} -> {:.6} in {} runs", r.start_cost, r.cost, r.evaluations);
                 for (g, v) in &r.gains {
@@ -281,10 +298,6 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
                 }
                 let mut tuned = r.clone();
                 tuned.preset = name.to_string();
-                if *name == "hybrid_equal_effort" {
-                    let b1 = &results[1].1;
-                    tuned.gains = b1.gains.iter().cloned().chain(tuned.gains).collect();
-                }
                 text = hydroarm::tune::write_into(&text, &tuned, &command)?;
             }
             println!("tuning wall time {:.1} s on {} threads", wall.elapsed().as_secs_f64(), rayon::current_num_threads());

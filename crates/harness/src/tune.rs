@@ -142,6 +142,24 @@ pub fn tune(scenario: &Scenario, fmus: &Fmus, preset: &str, base: &[StartValue],
     Ok(Tuned { preset: preset.into(), gains: params.iter().map(|p| p.name.clone()).zip(best).collect(), cost, start_cost, evaluations })
 }
 
+/// The presets `hydroarm tune` can tune, in the order it tunes them: the paper protocol's
+/// hybrid (its PIDs on the documented impedance), then the equal-effort conventional
+/// controller (its impedance gains) and the equal-effort hybrid (its PIDs on those).
+pub const PRESETS: [&str; 3] = ["hybrid_itae", "conventional_itae", "hybrid_equal_effort"];
+
+/// The presets of [`PRESETS`] that have a `# BEGIN tuned <preset>` line in the scenario
+/// file `text`: the ones `hydroarm tune` tunes and `--write` rewrites. A file that extends
+/// another scenario inherits the other presets' gains unchanged.
+pub fn presets_with_blocks(text: &str) -> Vec<&'static str> {
+    PRESETS.into_iter().filter(|p| text.lines().any(|l| l.trim_end() == format!("# BEGIN tuned {p}"))).collect()
+}
+
+/// The values `preset` runs with for `params` (the scenario's preset, its components, the
+/// FMU's start values).
+pub fn preset_values(scenario: &Scenario, fmus: &Fmus, preset: &str, params: &[TunedParameter]) -> Result<Vec<(String, f64)>, HarnessError> {
+    params.iter().map(|p| Ok((p.name.clone(), crate::controller_real(scenario, fmus, preset, &[], &p.name)?))).collect()
+}
+
 /// Replaces the text between `# BEGIN tuned <preset>` and `# END tuned <preset>` in a
 /// scenario file with the tuned gains and the command that produced them.
 pub fn write_into(text: &str, tuned: &Tuned, command: &str) -> Result<String, HarnessError> {
@@ -154,4 +172,24 @@ pub fn write_into(text: &str, tuned: &Tuned, command: &str) -> Result<String, Ha
         block += &format!("\"{name}\" = {{ value = {g:?}, why = \"ITAE-tuned (paper Eq. 7) by `{command}`\" }}\n");
     }
     Ok(format!("{}{}{}", &text[..a], block, &text[b..]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tunes_the_presets_whose_blocks_the_file_has() {
+        let table2 = presets_with_blocks(crate::scenario::TABLE2);
+        let aluminium = presets_with_blocks(include_str!("../../../scenarios/flexible_aluminium.toml"));
+        let soft = presets_with_blocks(include_str!("../../../scenarios/flexible_soft.toml"));
+        let three = presets_with_blocks(include_str!("../../../scenarios/three_links.toml"));
+        let only = presets_with_blocks("# BEGIN tuned hybrid_equal_effort\n# END tuned hybrid_equal_effort\n# BEGIN tuned hybrid_itae_x\n");
+        println!("table2 {table2:?}, flexible_aluminium {aluminium:?}, flexible_soft {soft:?}, three_links {three:?}, one block {only:?}");
+        assert_eq!(table2, PRESETS);
+        assert_eq!(aluminium, ["conventional_itae", "hybrid_equal_effort"]);
+        assert_eq!(soft, ["conventional_itae", "hybrid_equal_effort"]);
+        assert!(three.is_empty());
+        assert_eq!(only, ["hybrid_equal_effort"]);
+    }
 }
