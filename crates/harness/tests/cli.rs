@@ -51,3 +51,39 @@ fn exit_codes() {
     assert_eq!(code, 4, "failed regression check");
     assert!(err.contains("paper protocol / hybrid / mean / force_error"), "{err}");
 }
+
+/// `hydroarm tune --write` on a file that extends table2 and has a tuned block for
+/// `hybrid_equal_effort` alone: it tunes and rewrites that preset only, its PIDs on top of
+/// the conventional_itae gains the file inherits from table2 (a tiny budget on a 1 s run).
+#[test]
+fn tune_rewrites_only_the_blocks_of_an_extending_file() {
+    let dir = common::scratch("tune-extends");
+    let file = dir.join("equal_effort_only.toml");
+    std::fs::write(
+        &file,
+        "extends = \"table2\"\nname = \"t\"\ndescription = \"t\"\n[experiment]\nstop = 1.0\n[tuning]\nrestarts = 1\niterations = 2\n\
+         [presets.hybrid_equal_effort.parameters]\n# BEGIN tuned hybrid_equal_effort\n# END tuned hybrid_equal_effort\n",
+    )
+    .unwrap();
+    let (code, out, err) = hydroarm(&["tune", "-s", file.to_str().unwrap(), "--write"]);
+    println!("{out}");
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("tuning hybrid_equal_effort (") && out.contains("hybrid_equal_effort: ITAE"), "{out}");
+    assert!(!out.contains("hybrid_itae: ITAE") && !out.contains("conventional_itae: ITAE"), "{out}");
+    let text = std::fs::read_to_string(&file).unwrap();
+    println!("{text}");
+    assert_eq!(text.matches("# BEGIN tuned").count(), 1);
+    assert!(text.contains("# Written by `hydroarm tune --scenario"));
+    let s = hydroarm::scenario::Scenario::load(&file).unwrap();
+    let table2 = hydroarm::scenario::Scenario::from_toml(hydroarm::scenario::TABLE2).unwrap();
+    let impedance = s.tuning.as_ref().unwrap().impedance.clone();
+    for p in &impedance {
+        let (written, inherited) = (s.real("controller", Some("hybrid_equal_effort"), &p.name), table2.real("controller", Some("conventional_itae"), &p.name));
+        println!("{}: written {written:?}, table2 conventional_itae {inherited:?}", p.name);
+        assert_eq!(written.map(f64::to_bits), inherited.map(f64::to_bits), "{}", p.name);
+    }
+    for name in ["hybrid.force_pid.K_P", "hybrid.tangential_pid.K_P"] {
+        assert_eq!(s.real("controller", Some("hybrid_itae"), name), table2.real("controller", Some("hybrid_itae"), name), "{name} of hybrid_itae stays table2's");
+        assert!(s.real("controller", Some("hybrid_equal_effort"), name).is_some_and(f64::is_finite), "{name} written");
+    }
+}
