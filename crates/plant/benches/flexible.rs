@@ -3,19 +3,10 @@
 //! at the aluminium-tube EI, and against EI at the default n, with the Rosenbrock-W
 //! integrator (the default for flexible links) and, where it finishes, Dopri5.
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use hydroarm_plant::{BeamParams, Integrator, Plant, PlantParams, DEFAULT_HUB_INERTIA, DEFAULT_SEGMENTS};
+use hydroarm_plant::{Integrator, Plant, DEFAULT_SEGMENTS};
 
-/// EI of the Table 2 link as an aluminium tube (E = 70 GPa, 80 mm outside, 63.6 mm inside:
-/// 2 kg over 0.4 m at 2700 kg/m^3), N m^2.
-const EI_ALUMINIUM: f64 = 8.46e4;
-
-fn plant(n: usize, ei: f64, integrator: Integrator) -> (Plant, Vec<Vec<f64>>) {
-    let mut p = PlantParams::default().calm();
-    p.beams = vec![vec![Some(BeamParams { ei, segments: n, damping_ratio: 0.02, hub_inertia: DEFAULT_HUB_INERTIA }); 2]; 2];
-    p.integrator = integrator;
-    let target: Vec<Vec<f64>> = p.q0.iter().map(|q| q.iter().map(|x| x + 0.2).collect()).collect();
-    (Plant::new(p).unwrap(), target)
-}
+mod trajectories;
+use trajectories::{flexible, EI_ALUMINIUM};
 
 /// One 1 ms step of the benchmarked trajectory (joint PD towards `target`).
 fn step(plant: &mut Plant, target: &[Vec<f64>], tau: &mut [f64], t: f64) {
@@ -32,7 +23,7 @@ fn step(plant: &mut Plant, target: &[Vec<f64>], tau: &mut [f64], t: f64) {
 fn run(c: &mut Criterion, name: &str, n: usize, ei: f64, integrator: Integrator) {
     let mut counted = false;
     c.bench_function(name, |b| {
-        let (base, target) = plant(n, ei, integrator);
+        let (base, target) = flexible(n, ei, integrator);
         let mut tau = vec![0.0; 2];
         // the integrator's internal steps per 1 ms over the 1000 steps the benchmark cycles
         // through (deterministic), to tell the cost per step from the step count

@@ -11,9 +11,11 @@
 //! ```
 //!
 //! gives the instructions of `STEPS` steps (the set-up is not collected).
-use hydroarm_plant::chain::tip_position;
-use hydroarm_plant::{posture_at_gap, BasePose, BeamParams, Plant, PlantParams};
-use nalgebra::Vector2;
+use hydroarm_plant::{Integrator, Plant};
+
+#[path = "../benches/trajectories/mod.rs"]
+mod trajectories;
+use trajectories::{flexible, free, pressing, EI_ALUMINIUM};
 
 /// Joint PD torques towards `target`.
 fn pd(plant: &mut Plant, target: &[Vec<f64>], kp: f64, kd: f64) {
@@ -22,36 +24,6 @@ fn pd(plant: &mut Plant, target: &[Vec<f64>], kp: f64, kd: f64) {
         let tau: Vec<f64> = (0..q_target.len()).map(|j| kp * (q_target[j] - o.q[j]) - kd * o.qd[j]).collect();
         plant.set_torques(a, &tau).unwrap();
     }
-}
-
-/// The pressing set-up of `benches/step.rs` (0.5 s of a joint PD towards a posture inside
-/// the surface), after which the torques are held.
-fn pressing(n: usize) -> Plant {
-    let mut p = PlantParams::with_links(n);
-    if n <= 2 {
-        p.surface.offset += 0.04;
-    } else {
-        let normal = Vector2::new(-p.surface.tilt.sin(), p.surface.tilt.cos());
-        let gap = (0..2)
-            .map(|a| (tip_position(&p.arms[a], &BasePose::default(), &p.q0[a]) - Vector2::new(0.0, p.surface.offset)).dot(&normal))
-            .fold(f64::NEG_INFINITY, f64::max);
-        p.surface.offset += (gap - 0.01) / p.surface.tilt.cos();
-        for a in 0..2 {
-            p.q0[a] = posture_at_gap(&p.arms[a], a == 0, &p.surface, 0.01).unwrap();
-        }
-    }
-    let target: Vec<Vec<f64>> = (0..2)
-        .map(|a| posture_at_gap(&p.arms[a], a == 0, &p.surface, if n <= 2 { -0.01 } else { -0.05 }).unwrap_or_else(|| p.q0[a].clone()))
-        .collect();
-    let gain = (n as f64 / 2.0).max(1.0);
-    let mut plant = Plant::new(p).unwrap();
-    let mut t = 0.0;
-    for _ in 0..500 {
-        pd(&mut plant, &target, gain * 30.0, gain * 3.0);
-        plant.step(t, 1e-3).unwrap();
-        t += 1e-3;
-    }
-    plant
 }
 
 #[inline(never)]
@@ -77,15 +49,12 @@ fn main() {
     let (mut plant, target) = match kind {
         "press" => (pressing(n), None),
         "free" => {
-            let p = PlantParams::with_links(n).calm();
-            let tg: Vec<Vec<f64>> = p.q0.iter().map(|q| q.iter().map(|x| x + 0.2).collect()).collect();
-            (Plant::new(p).unwrap(), Some(tg))
+            let (plant, target) = free(n);
+            (plant, Some(target))
         }
         "flex" => {
-            let mut p = PlantParams::default().calm();
-            p.beams = vec![vec![Some(BeamParams { ei: 8.46e4, segments: n, damping_ratio: 0.02, hub_inertia: 0.005 }); 2]; 2];
-            let tg: Vec<Vec<f64>> = p.q0.iter().map(|q| q.iter().map(|x| x + 0.2).collect()).collect();
-            (Plant::new(p).unwrap(), Some(tg))
+            let (plant, target) = flexible(n, EI_ALUMINIUM, Integrator::Auto);
+            (plant, Some(target))
         }
         _ => {
             eprintln!("{usage}");
