@@ -219,6 +219,34 @@ pub(crate) fn check_interval(t0: f64, t1: f64, tol: &Tolerances) -> Result<(), O
     Ok(())
 }
 
+/// The start of an adaptive `integrate` call over `[t0, t1]`, after its dimension checks:
+/// the interval and tolerances, a finite state and, unless the interval is empty, the
+/// right-hand side at `(t0, x)` into `f0` (counted in `stats`), checked finite. Returns
+/// `false` for an empty interval (`t1 == t0`: nothing to integrate).
+pub(crate) fn begin<S: OdeSystem + ?Sized>(
+    sys: &mut S,
+    t0: f64,
+    t1: f64,
+    x: &[f64],
+    tol: &Tolerances,
+    f0: &mut [f64],
+    stats: &mut Stats,
+) -> Result<bool, OdeError> {
+    check_interval(t0, t1, tol)?;
+    if !all_finite(x) {
+        return Err(OdeError::NonFiniteState { t: t0 });
+    }
+    if t1 == t0 {
+        return Ok(false);
+    }
+    sys.rhs(t0, x, f0).map_err(|error| OdeError::Rhs { t: t0, error })?;
+    stats.rhs_evals += 1;
+    if !all_finite(f0) {
+        return Err(OdeError::NonFiniteDerivative { t: t0 });
+    }
+    Ok(true)
+}
+
 /// Adaptive Dormand-Prince 5(4) integrator with preallocated work buffers.
 #[derive(Debug, Clone)]
 pub struct Dopri5 {
@@ -367,20 +395,11 @@ impl Dopri5 {
             return Err(OdeError::DimensionMismatch { expected: n, got: x.len() });
         }
         let tol = self.tol;
-        check_interval(t0, t1, &tol)?;
         let mut stats = Stats { h_next: self.warm.h, ..Stats::default() };
-        if !all_finite(x) {
-            return Err(OdeError::NonFiniteState { t: t0 });
-        }
-        if t1 == t0 {
+        if !begin(sys, t0, t1, x, &tol, &mut self.k1, &mut stats)? {
             return Ok(stats);
         }
         let mut t = t0;
-        sys.rhs(t, x, &mut self.k1).map_err(|error| OdeError::Rhs { t, error })?;
-        stats.rhs_evals += 1;
-        if !all_finite(&self.k1) {
-            return Err(OdeError::NonFiniteDerivative { t });
-        }
         let mut h = self.warm.h;
         if !(h.is_finite() && h > 0.0) {
             h = self.initial_step(sys, t, x, t1 - t0, &mut stats.rhs_evals)?;

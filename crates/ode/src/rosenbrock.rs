@@ -26,7 +26,7 @@
 //! Step-size control: the error norm is the weighted RMS of [`crate::Dopri5`]; the next step
 //! is `h min(5, max(0.2, 0.9 err^(-1/3)))`. FSAL: `F2` is the next step's `F0`.
 
-use crate::{all_finite, check_atol, check_interval, OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
+use crate::{all_finite, begin, check_atol, OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
 
 const D: f64 = 0.292_893_218_813_452_5; // 1 / (2 + sqrt 2)
 const E32: f64 = 7.414_213_562_373_095; // 6 + sqrt 2
@@ -171,20 +171,11 @@ impl Rosenbrock23 {
             return Err(OdeError::DimensionMismatch { expected: n, got: if x.len() != n { x.len() } else { sys.dim() } });
         }
         let tol = self.tol;
-        check_interval(t0, t1, &tol)?;
         let mut stats = Stats { h_next: self.warm.h, ..Stats::default() };
-        if !all_finite(x) {
-            return Err(OdeError::NonFiniteState { t: t0 });
-        }
-        if t1 == t0 {
+        if !begin(sys, t0, t1, x, &tol, &mut self.f0, &mut stats)? {
             return Ok(stats);
         }
         let mut t = t0;
-        sys.rhs(t, x, &mut self.f0).map_err(|error| OdeError::Rhs { t, error })?;
-        stats.rhs_evals += 1;
-        if !all_finite(&self.f0) {
-            return Err(OdeError::NonFiniteDerivative { t });
-        }
         let mut h = self.warm.h;
         if !(h.is_finite() && h > 0.0) {
             // HNW I Sec. II.4 (a)-(b): the first step moves x by 1 % of its size.
