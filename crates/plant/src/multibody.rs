@@ -34,7 +34,7 @@
 //! conserves energy; in moving water the difference does work, returned by
 //! [`Multibody::water_inertia_power`].
 
-use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies};
+use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
@@ -99,6 +99,13 @@ impl Sym3 {
         Sym3([m[(0, 0)], m[(0, 1)], m[(0, 2)], m[(1, 1)], m[(1, 2)], m[(2, 2)]])
     }
 
+    /// The full matrix (both triangles equal).
+    #[inline]
+    fn to_m3(self) -> M3 {
+        let a = self.0;
+        M3::new(a[0], a[1], a[2], a[1], a[3], a[4], a[2], a[4], a[5])
+    }
+
     #[inline]
     fn mul(&self, v: &V3) -> V3 {
         let a = &self.0;
@@ -121,6 +128,64 @@ impl Sym3 {
         a[4] += b[4] - u[1] * w[2];
         a[5] += b[5] - u[2] * w[2];
     }
+}
+
+/// Velocity and velocity-product acceleration of the body an arm hangs from (zero: the root).
+#[derive(Debug, Clone, Copy)]
+struct ChainParent {
+    v: V3,
+    acc: V3,
+}
+
+/// Rigid-body plus (when `added_mass` and `C_a != 0`) strip added-mass spatial inertia of
+/// link `l` with its joint at `p`, axis `ax` and normal `nm`: `inertia_at(com, m 1, j)`
+/// written out, `m P(c)^T P(c) + j e1 e1^T` (RBDA Eq. 2.62 planar), plus
+/// [`link_added_inertia`].
+#[inline]
+fn link_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, ax: V2, nm: V2, added_mass: bool) -> Sym3 {
+    let com = p + ax * l.com;
+    let m = l.mass;
+    let rigid = [l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x, m, 0.0, m];
+    if added_mass && l.c_a != 0.0 {
+        let a = link_added_inertia(l, lc, p, nm).0;
+        Sym3(std::array::from_fn(|k| rigid[k] + a[k]))
+    } else {
+        Sym3(rigid)
+    }
+}
+
+/// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
+/// D^2/4` per unit length normal to the axis; the normal velocity of the strip at s is
+/// `u(s).v` with `u(s) = u0 + s e1`, so `I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) +
+/// L^2/3 e1 e1^T]` (Newman Sec. 4.13-4.17).
+#[inline]
+fn link_added_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, nm: V2) -> Sym3 {
+    let ma = lc.added_mass;
+    let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
+    let h = 0.5 * l.length;
+    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third);
+    let a01 = ma * (u[0] + h) * u[1];
+    let a02 = ma * (u[0] + h) * u[2];
+    let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
+    Sym3([a00, a01, a02, a11, a12, a22])
+}
+
+/// The backward pass of [`Multibody::generalised_forces`] along one serial chain (body `k`
+/// the parent of `k + 1`): `f_k = f^ext_k - (f^v_k + f^w_k) + f_{k+1}`, `out_k = s_k^T f_k`
+/// (`f^v` the velocity products, `f^w` the moving-water delta). Returns the chain's total
+/// force at its first body (`None` for an empty chain).
+fn chain_forces(fext: &[V3], rb: &[V3], fwd: &[V3], s: &[V3], out: &mut [f64]) -> Option<V3> {
+    let mut total: Option<V3> = None;
+    for ((((fe, fv), fw), s), o) in fext.iter().zip(rb).zip(fwd).zip(s).zip(out).rev() {
+        let own = fe - (fv + fw);
+        let f = match total {
+            None => own,
+            Some(child) => own + child,
+        };
+        *o = s.dot(&f);
+        total = Some(f);
+    }
+    total
 }
 
 /// The articulated-body factorisation of `M + diag(d)` (`M` the joint-space inertia of the
@@ -281,9 +346,21 @@ pub struct Multibody {
     pub(crate) pose: BasePose,
     pub(crate) s: Vec<V3>,
     pub(crate) v: Vec<V3>,
-    inert: Vec<M3>,
-    /// Added-mass part of `inert`.
-    inert_a: Vec<M3>,
+    /// Spatial inertia `I_RB + I_A` of each body (the upper triangle; zero for the massless
+    /// base bodies).
+    inert: Vec<Sym3>,
+    /// The moving base's spatial inertia as computed (`inertia_at`, whose two triangles may
+    /// differ in the last bit), which the RNEA and CRBA use for that body.
+    base_inert: M3,
+    /// `(sin psi, cos psi)` of the base pose of the last `update`.
+    psi_trig: (f64, f64),
+    /// Whether the last `update` added the links' added mass (`fluid.water` and the family).
+    added_mass_on: bool,
+    /// `I_i a_i + v_i x* I_i v_i` of the RNEA at `qdd = 0` (RBDA Table 5.1, the velocity
+    /// products; `a_i` in `acc`), set by `update` (not for the massless base bodies).
+    rb: Vec<V3>,
+    /// True while `set_water_velocity` has left a non-zero `uw` or `fwd`.
+    water_moving: bool,
     /// Water spatial velocity `(0, u_y, u_z)` at each body (zero: still water).
     uw: Vec<V3>,
     /// `f_A(v_r) - f_A(v)` of each body (zero: still water), set with `uw`.
@@ -355,8 +432,12 @@ impl Multibody {
             pose,
             s: vec![V3::zeros(); nq],
             v: vec![V3::zeros(); nq],
-            inert: vec![M3::zeros(); nq],
-            inert_a: vec![M3::zeros(); nq],
+            inert: vec![Sym3::default(); nq],
+            base_inert: M3::zeros(),
+            psi_trig: (0.0, 1.0),
+            added_mass_on: false,
+            rb: vec![V3::zeros(); nq],
+            water_moving: false,
             uw: vec![V3::zeros(); nq],
             fwd: vec![V3::zeros(); nq],
             ic: vec![M3::zeros(); nq],
@@ -371,6 +452,10 @@ impl Multibody {
             c: vec![0.0; nq],
             chol: vec![0.0; nq * nq],
         };
+        if nbase == 3 {
+            mb.s[0] = V3::new(0.0, 1.0, 0.0);
+            mb.s[1] = V3::new(0.0, 0.0, 1.0);
+        }
         mb.set_constants();
         mb
     }
@@ -419,93 +504,159 @@ impl Multibody {
 
     /// Forward kinematics and velocities (RBDA Sec. 4.2 / Table 5.1 forward pass, absolute
     /// coordinates: `v_i = v_parent + s_i qd_i`, revolute `s_i = (1, -p_z, p_y)` at joint
-    /// point p, prismatic `s = (0, 1, 0)` or `(0, 0, 1)`), and body spatial inertias
-    /// `I_i = I_RB,i + I_A,i`. Joint points follow the paper's Eq. 11-12. Resets the water
-    /// velocity to still water (see [`Multibody::set_water_velocity`]).
+    /// point p, prismatic `s = (0, 1, 0)` or `(0, 0, 1)`), body spatial inertias
+    /// `I_i = I_RB,i + I_A,i`, and the velocity products of the RNEA at `qdd = 0`
+    /// (Table 5.1: `a_i = a_parent + (v_i x s_i) qd_i`, `I_i a_i + v_i x* I_i v_i`) that
+    /// [`Multibody::generalised_forces`] uses. Joint points follow the paper's Eq. 11-12.
+    /// Resets the water velocity to still water (see [`Multibody::set_water_velocity`]).
     pub fn update(&mut self, q: &[f64], qd: &[f64]) {
-        self.uw.iter_mut().for_each(|u| *u = V3::zeros());
-        self.fwd.iter_mut().for_each(|f| *f = V3::zeros());
+        if self.water_moving {
+            self.uw.iter_mut().for_each(|u| *u = V3::zeros());
+            self.fwd.iter_mut().for_each(|f| *f = V3::zeros());
+            self.water_moving = false;
+        }
         let (b, psi, spsi, cpsi) = match self.base {
             BaseDofs::Fixed(p) => {
                 let (sp, cp) = p.psi.sin_cos();
                 (V2::new(p.y, p.z), p.psi, sp, cp)
             }
-            BaseDofs::Planar(bi) => {
-                let b = V2::new(q[0], q[1]);
-                let psi = q[2];
-                self.s[0] = V3::new(0.0, 1.0, 0.0);
-                self.s[1] = V3::new(0.0, 0.0, 1.0);
-                self.s[2] = V3::new(1.0, -b.y, b.x);
-                self.v[0] = self.s[0] * qd[0];
-                self.v[1] = self.v[0] + self.s[1] * qd[1];
-                self.v[2] = self.v[1] + self.s[2] * qd[2];
-                self.inert[0] = M3::zeros();
-                self.inert[1] = M3::zeros();
-                let (sp, cp) = psi.sin_cos();
-                let r = Matrix2::new(cp, sp, -sp, cp);
-                let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
-                self.inert[2] = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
-                let aa = Matrix2::new(bi.added[0], 0.0, 0.0, bi.added[1]);
-                self.inert_a[2] = inertia_at(b, &(r * aa * r.transpose()), bi.added[2]);
-                (b, psi, sp, cp)
-            }
+            BaseDofs::Planar(bi) => self.update_base(&bi, q, qd),
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
-        let added_mass = self.fluid.water && self.families.added_mass;
+        self.psi_trig = (spsi, cpsi);
+        self.added_mass_on = self.fluid.water && self.families.added_mass;
+        let (v, acc) = if self.nbase == 3 { (self.v[2], self.acc[2]) } else { (V3::zeros(), V3::zeros()) };
+        let parent = ChainParent { v, acc };
         for a in 0..self.arms.len() {
-            let arm = &self.arms[a];
-            let off = self.arm_offset[a];
-            let mut phi = arm.beta + psi;
-            // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
-            let (sbeta, cbeta) = self.beta_trig[a];
-            let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
-            let mut p = b + V2::new(sb, cb) * arm.r;
-            let mut vpar = if self.nbase == 3 { self.v[2] } else { V3::zeros() };
-            for (k, l) in arm.links.iter().enumerate() {
-                let i = off + k;
-                phi += q[i];
-                let (sn, cs) = phi.sin_cos();
-                let ax = V2::new(sn, cs);
-                let nm = V2::new(cs, -sn);
-                let s = V3::new(1.0, -p.y, p.x);
-                let v = vpar + s * qd[i];
-                let com = p + ax * l.com;
-                // inertia_at(com, m 1, j) written out: m P(c)^T P(c) + j e1 e1^T
-                let m = l.mass;
-                let mut inert = M3::new(
-                    l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x,
-                    m * com.y, m, 0.0,
-                    -m * com.x, 0.0, m,
-                );
-                let mut inert_a = M3::zeros();
-                if added_mass && l.c_a != 0.0 {
-                    // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
-                    // the axis; the normal velocity of the strip at s is u(s).v with
-                    // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
-                    let lc = &self.consts[i];
-                    let ma = lc.added_mass;
-                    let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
-                    let h = 0.5 * l.length;
-                    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third);
-                    let a01 = ma * (u[0] + h) * u[1];
-                    let a02 = ma * (u[0] + h) * u[2];
-                    let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
-                    let ia = M3::new(a00, a01, a02, a01, a11, a12, a02, a12, a22);
-                    inert += ia;
-                    inert_a = ia;
+            self.update_arm(a, b, (spsi, cpsi), psi, parent, q, qd);
+        }
+    }
+
+    /// The planar base of [`Multibody::update`]: joint axes, velocities, the inertia of the
+    /// base body (at the base centre, rotated by psi) and the velocity-product accelerations
+    /// and forces. Returns the base centre, psi and `(sin psi, cos psi)`.
+    fn update_base(&mut self, bi: &BaseInertia, q: &[f64], qd: &[f64]) -> (V2, f64, f64, f64) {
+        let b = V2::new(q[0], q[1]);
+        let psi = q[2];
+        let s = [self.s[0], self.s[1], V3::new(1.0, -b.y, b.x)];
+        self.s[2] = s[2];
+        let v0 = s[0] * qd[0];
+        let v1 = v0 + s[1] * qd[1];
+        let v2 = v1 + s[2] * qd[2];
+        let (sp, cp) = psi.sin_cos();
+        let r = Matrix2::new(cp, sp, -sp, cp);
+        let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
+        let inert = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
+        let a0 = V3::zeros() + crm(&v0, &s[0]) * qd[0];
+        let a1 = a0 + crm(&v1, &s[1]) * qd[1];
+        let a2 = a1 + crm(&v2, &s[2]) * qd[2];
+        let iv = inert * v2;
+        self.rb[2] = inert * a2 + crf(&v2, &iv);
+        self.v[0] = v0;
+        self.v[1] = v1;
+        self.v[2] = v2;
+        self.acc[0] = a0;
+        self.acc[1] = a1;
+        self.acc[2] = a2;
+        self.base_inert = inert;
+        self.inert[2] = Sym3::from_m3(&inert);
+        (b, psi, sp, cp)
+    }
+
+    /// One arm of [`Multibody::update`]: the joint points, axes, velocities, inertias and
+    /// velocity products of its links from the shoulder at `b + r (sin, cos)(beta + psi)`
+    /// (`trig_psi = (sin psi, cos psi)`), hanging from `parent`.
+    #[allow(clippy::too_many_arguments)]
+    fn update_arm(&mut self, a: usize, b: V2, trig_psi: (f64, f64), psi: f64, parent: ChainParent, q: &[f64], qd: &[f64]) {
+        let arm = &self.arms[a];
+        let n = arm.links.len();
+        let r = self.arm_offset[a]..self.arm_offset[a] + n;
+        let (links, consts, q, qd) = (&arm.links[..n], &self.consts[r.clone()], &q[r.clone()], &qd[r.clone()]);
+        let (s, v, inert, rb) = (&mut self.s[r.clone()], &mut self.v[r.clone()], &mut self.inert[r.clone()], &mut self.rb[r.clone()]);
+        let (p0, ax, nm, phi) = (&mut self.p0[r.clone()], &mut self.ax[r.clone()], &mut self.nm[r.clone()], &mut self.phi[r.clone()]);
+        let acc = &mut self.acc[r];
+        let added_mass = self.added_mass_on;
+        let (spsi, cpsi) = trig_psi;
+        let mut phik = arm.beta + psi;
+        // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
+        let (sbeta, cbeta) = self.beta_trig[a];
+        let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
+        let mut p = b + V2::new(sb, cb) * arm.r;
+        let (mut vpar, mut apar) = (parent.v, parent.acc);
+        for k in 0..n {
+            let l = &links[k];
+            phik += q[k];
+            let (sn, cs) = phik.sin_cos();
+            let axk = V2::new(sn, cs);
+            let nmk = V2::new(cs, -sn);
+            let sk = V3::new(1.0, -p.y, p.x);
+            let vk = vpar + sk * qd[k];
+            let ik = link_inertia(l, &consts[k], p, axk, nmk, added_mass);
+            let ak = apar + crm(&vk, &sk) * qd[k];
+            let iv = ik.mul(&vk);
+            rb[k] = ik.mul(&ak) + crf(&vk, &iv);
+            s[k] = sk;
+            v[k] = vk;
+            acc[k] = ak;
+            inert[k] = ik;
+            p0[k] = p;
+            ax[k] = axk;
+            nm[k] = nmk;
+            phi[k] = phik;
+            vpar = vk;
+            apar = ak;
+            p += axk * l.length;
+        }
+    }
+
+    /// Added-mass spatial inertia `I_A` of body `i` at the state of the last `update` (zero
+    /// for bodies without added mass).
+    fn added_inertia(&self, i: usize) -> M3 {
+        match self.node[i] {
+            Node::BaseY | Node::BaseZ => M3::zeros(),
+            Node::BaseR => match self.base {
+                BaseDofs::Planar(bi) => {
+                    let (sp, cp) = self.psi_trig;
+                    let r = Matrix2::new(cp, sp, -sp, cp);
+                    let aa = Matrix2::new(bi.added[0], 0.0, 0.0, bi.added[1]);
+                    inertia_at(V2::new(self.pose.y, self.pose.z), &(r * aa * r.transpose()), bi.added[2])
                 }
-                self.s[i] = s;
-                self.v[i] = v;
-                self.inert[i] = inert;
-                self.inert_a[i] = inert_a;
-                self.p0[i] = p;
-                self.ax[i] = ax;
-                self.nm[i] = nm;
-                self.phi[i] = phi;
-                vpar = v;
-                p += ax * l.length;
+                BaseDofs::Fixed(_) => M3::zeros(),
+            },
+            Node::Link { arm, k } => {
+                let l = &self.arms[arm].links[k];
+                if self.added_mass_on && l.c_a != 0.0 {
+                    link_added_inertia(l, &self.consts[i], self.p0[i], self.nm[i]).to_m3()
+                } else {
+                    M3::zeros()
+                }
             }
         }
+    }
+
+    /// The full spatial inertia `I_i` of body `i` (last `update`).
+    fn inertia_m3(&self, i: usize) -> M3 {
+        if self.is_base_body(i) {
+            self.base_inert
+        } else {
+            self.inert[i].to_m3()
+        }
+    }
+
+    /// `I_i x` with the inertia of body `i` as the RNEA uses it.
+    #[inline]
+    fn inertia_mul(&self, i: usize, x: &V3) -> V3 {
+        if self.is_base_body(i) {
+            self.base_inert * x
+        } else {
+            self.inert[i].mul(x)
+        }
+    }
+
+    /// True for the body of a moving base (the one carrying its inertia).
+    #[inline]
+    fn is_base_body(&self, i: usize) -> bool {
+        self.nbase == 3 && i == 2
     }
 
     /// Joint space inertia matrix by the composite-rigid-body algorithm (RBDA Table 6.2):
@@ -513,7 +664,9 @@ impl Multibody {
     /// for every ancestor j of i. Requires `update`.
     pub fn crba(&mut self) {
         let n = self.nq;
-        self.ic.copy_from_slice(&self.inert);
+        for i in 0..n {
+            self.ic[i] = self.inertia_m3(i);
+        }
         for i in (0..n).rev() {
             let p = self.parent[i];
             if p != NONE {
@@ -542,9 +695,7 @@ impl Multibody {
     pub fn factor_articulated(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor) -> Result<(), &'static str> {
         let n = self.nq;
         f.s.copy_from_slice(&self.s);
-        for (ia, i) in f.ia.iter_mut().zip(&self.inert) {
-            *ia = Sym3::from_m3(i);
-        }
+        f.ia.copy_from_slice(&self.inert);
         for i in (0..n).rev() {
             let ia = f.ia[i];
             let s = &self.s[i];
@@ -570,29 +721,29 @@ impl Multibody {
     /// Generalised forces `Q_ext - C(q, qd) qd` into `out`: the RNEA of [`Multibody::rnea`]
     /// with `qdd = 0` and the projection of the external forces of
     /// [`Multibody::project_fext`] in one backward pass, `out_i = s_i^T sum_{j in subtree(i)}
-    /// (f^ext_j - f_j)` (RBDA Table 5.1 with the external forces, Eq. 5.20). Requires
-    /// `update`, `set_water_velocity` and the external forces.
-    pub fn generalised_forces(&mut self, qd: &[f64], out: &mut [f64]) {
-        let n = self.nq;
-        for i in 0..n {
-            let p = self.parent[i];
-            let ap = if p == NONE { V3::zeros() } else { self.acc[p] };
-            let a = ap + crm(&self.v[i], &self.s[i]) * qd[i];
-            self.acc[i] = a;
-            self.fw[i] = if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
-                self.fext[i]
-            } else {
-                let iv = self.inert[i] * self.v[i];
-                self.fext[i] - (self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i))
-            };
-        }
-        for i in (0..n).rev() {
-            let fi = self.fw[i];
-            out[i] = self.s[i].dot(&fi);
-            let p = self.parent[i];
-            if p != NONE {
-                self.fw[p] += fi;
+    /// (f^ext_j - f_j)` (RBDA Table 5.1 with the external forces, Eq. 5.20), chain by chain
+    /// from the tips. The forward pass (velocity products `f_j` at the velocities `qd`) was
+    /// done by `update(q, qd)`; `qd` must be the velocities given there. Requires `update`,
+    /// `set_water_velocity` and the external forces.
+    pub fn generalised_forces(&mut self, _qd: &[f64], out: &mut [f64]) {
+        let planar = self.nbase == 3;
+        let mut fbase = if planar { self.fext[2] - (self.rb[2] + self.fwd[2]) } else { V3::zeros() };
+        for a in (0..self.arms.len()).rev() {
+            let r = self.arm_offset[a]..self.arm_offset[a] + self.arms[a].links.len();
+            let (fext, rb, fwd, s) = (&self.fext[r.clone()], &self.rb[r.clone()], &self.fwd[r.clone()], &self.s[r.clone()]);
+            if let Some(f) = chain_forces(fext, rb, fwd, s, &mut out[r]) {
+                if planar {
+                    fbase += f;
+                }
             }
+        }
+        if planar {
+            // the massless base bodies BaseZ, BaseY carry only their external forces
+            out[2] = self.s[2].dot(&fbase);
+            let f1 = self.fext[1] + fbase;
+            out[1] = self.s[1].dot(&f1);
+            let f0 = self.fext[0] + f1;
+            out[0] = self.s[0].dot(&f0);
         }
     }
 
@@ -601,7 +752,9 @@ impl Multibody {
     /// into `out` (nq x nq). Requires `update`.
     pub fn added_mass_matrix(&mut self, out: &mut [f64]) {
         let n = self.nq;
-        self.ic.copy_from_slice(&self.inert_a);
+        for i in 0..n {
+            self.ic[i] = self.added_inertia(i);
+        }
         for i in (0..n).rev() {
             let p = self.parent[i];
             if p != NONE {
@@ -643,8 +796,8 @@ impl Multibody {
                 self.fw[i] = V3::zeros();
                 continue;
             }
-            let iv = self.inert[i] * self.v[i];
-            self.fw[i] = self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
+            let iv = self.inertia_mul(i, &self.v[i]);
+            self.fw[i] = self.inertia_mul(i, &a) + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
         }
         for i in (0..n).rev() {
             out[i] = self.s[i].dot(&self.fw[i]);
@@ -671,15 +824,18 @@ impl Multibody {
                 return;
             }
             for i in 0..self.nq {
-                if self.inert_a[i] != M3::zeros() {
+                let ia = self.added_inertia(i);
+                if ia != M3::zeros() {
                     self.uw[i] = V3::new(0.0, u.x, u.y);
-                    self.fwd[i] = self.inertia_delta(i);
+                    self.fwd[i] = self.inertia_delta(i, &ia);
+                    self.water_moving = true;
                 }
             }
             return;
         }
         for i in 0..self.nq {
-            if self.inert_a[i] == M3::zeros() {
+            let ia = self.added_inertia(i);
+            if ia == M3::zeros() {
                 continue;
             }
             let p = match self.node[i] {
@@ -688,7 +844,8 @@ impl Multibody {
             };
             let u = water.velocity(t, p);
             self.uw[i] = V3::new(0.0, u.x, u.y);
-            self.fwd[i] = self.inertia_delta(i);
+            self.fwd[i] = self.inertia_delta(i, &ia);
+            self.water_moving = true;
         }
     }
 
@@ -698,14 +855,13 @@ impl Multibody {
         self.fwd[i]
     }
 
-    /// `f_A(v_r) - f_A(v)` of body `i`: `I_A (v x u) + v_r x* I_A v_r - v x* I_A v` (zero in
-    /// still water).
-    fn inertia_delta(&self, i: usize) -> V3 {
+    /// `f_A(v_r) - f_A(v)` of body `i` with added-mass inertia `ia`:
+    /// `I_A (v x u) + v_r x* I_A v_r - v x* I_A v` (zero in still water).
+    fn inertia_delta(&self, i: usize, ia: &M3) -> V3 {
         let u = self.uw[i];
         if u == V3::zeros() {
             return V3::zeros();
         }
-        let ia = &self.inert_a[i];
         let v = self.v[i];
         let vr = v - u;
         ia * crm(&v, &u) + crf(&vr, &(ia * vr)) - crf(&v, &(ia * v))
@@ -904,7 +1060,7 @@ impl Multibody {
     /// `1/2 v_i^T I_i v_i` (`M = sum_i J_i^T I_i J_i` with `v_i = J_i qd`; RBDA Sec. 6.2),
     /// O(n). Requires `update`.
     pub fn kinetic_energy(&self) -> f64 {
-        0.5 * self.v.iter().zip(&self.inert).map(|(v, i)| v.dot(&(i * v))).sum::<f64>()
+        0.5 * (0..self.nq).map(|i| self.v[i].dot(&self.inertia_mul(i, &self.v[i]))).sum::<f64>()
     }
 
     /// Kinetic energy `1/2 qd^T M qd` from the CRBA's `M` (the reference of
