@@ -211,70 +211,156 @@ fn chain_forces(fext: &[V3], rb: &[V3], fwd: &[V3], s: &[V3], out: &mut [f64]) -
 /// valid while the tree is updated to other states (the Rosenbrock stages).
 #[derive(Debug, Clone, Default)]
 pub struct ArticulatedFactor {
-    parent: Vec<usize>,
-    s: Vec<V3>,
+    shape: TreeShape,
+    joints: Vec<FactorJoint>,
+}
+
+/// One joint of the [`ArticulatedFactor`].
+#[derive(Debug, Clone, Copy, Default)]
+struct FactorJoint {
+    s: V3,
     /// `U_i = I^A_i s_i`.
-    u: Vec<V3>,
+    u: V3,
     /// `1 / D_i`.
-    dinv: Vec<f64>,
-    ia: Vec<Sym3>,
-    pa: Vec<V3>,
-    acc: Vec<V3>,
+    dinv: f64,
+}
+
+/// The articulated inertia `I^a_i = I^A_i - U_i U_i^T / D_i` a body passes to its parent,
+/// as `(I^A_i, U_i, U_i / D_i)`.
+#[derive(Debug, Clone, Copy)]
+struct Reduced {
+    ia: Sym3,
+    u: V3,
+    w: V3,
+}
+
+/// The tree as serial chains: the base chain `0..nbase` (each body the parent of the
+/// next), and each arm's links, the first one hanging from the last base body (from the
+/// root without a base).
+#[derive(Debug, Clone, Default)]
+struct TreeShape {
+    nbase: usize,
+    arms: Vec<std::ops::Range<usize>>,
+}
+
+impl TreeShape {
+    /// True with a moving base (body 2 carries the arms).
+    #[inline]
+    fn planar(&self) -> bool {
+        self.nbase == 3
+    }
 }
 
 impl ArticulatedFactor {
     /// Workspace for the tree `mb` (allocates; factorise with [`Multibody::factor_articulated`]).
     pub fn new(mb: &Multibody) -> Self {
-        let n = mb.nq;
-        ArticulatedFactor {
-            parent: mb.parent.clone(),
-            s: vec![V3::zeros(); n],
-            u: vec![V3::zeros(); n],
-            dinv: vec![0.0; n],
-            ia: vec![Sym3::default(); n],
-            pa: vec![V3::zeros(); n],
-            acc: vec![V3::zeros(); n],
-        }
+        ArticulatedFactor { shape: mb.shape.clone(), joints: vec![FactorJoint::default(); mb.nq] }
     }
 
     /// Number of joints.
     pub fn len(&self) -> usize {
-        self.s.len()
+        self.joints.len()
     }
 
     /// True for an empty tree.
     pub fn is_empty(&self) -> bool {
-        self.s.is_empty()
+        self.joints.is_empty()
     }
 
-    /// Overwrite `b` with `(M + diag(d))^-1 b` (type docs). No allocation.
+    /// Overwrite `b` with `(M + diag(d))^-1 b` (type docs), chain by chain: tips to root,
+    /// then root to tips. No allocation.
     pub fn solve(&mut self, b: &mut [f64]) {
-        let n = self.s.len();
-        self.pa.iter_mut().for_each(|p| *p = V3::zeros());
-        for i in (0..n).rev() {
-            let pa = self.pa[i];
-            let s = &self.s[i];
-            let ui = b[i] - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
-            b[i] = ui;
-            let p = self.parent[i];
-            if p != NONE {
-                let k = ui * self.dinv[i];
-                let u = &self.u[i];
-                let q = &mut self.pa[p];
-                q[0] += pa[0] + u[0] * k;
-                q[1] += pa[1] + u[1] * k;
-                q[2] += pa[2] + u[2] * k;
+        let planar = self.shape.planar();
+        let mut pa_base = V3::zeros();
+        for r in self.shape.arms.iter().rev() {
+            if let Some(p) = solve_chain_backward(&self.joints[r.clone()], &mut b[r.clone()], V3::zeros()) {
+                if planar {
+                    pa_base += p;
+                }
             }
         }
-        for i in 0..n {
-            let p = self.parent[i];
-            let u = &self.u[i];
-            let ap = if p == NONE { V3::zeros() } else { self.acc[p] };
-            let x = (b[i] - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * self.dinv[i];
-            b[i] = x;
-            self.acc[i] = ap + self.s[i] * x;
+        let mut a_base = V3::zeros();
+        if planar {
+            solve_chain_backward(&self.joints[..3], &mut b[..3], pa_base);
+            a_base = solve_chain_forward(&self.joints[..3], &mut b[..3], V3::zeros());
+        }
+        for r in &self.shape.arms {
+            solve_chain_forward(&self.joints[r.clone()], &mut b[r.clone()], a_base);
         }
     }
+}
+
+/// First loop of [`ArticulatedFactor::solve`] on one serial chain, tip to first body:
+/// `u_i = b_i - s_i^T p^A_i` into `b`, `p^A_parent = 0 + (p^A_i + U_i u_i / D_i)`, with
+/// `pa_last` the accumulated `p^A` of the chain's last body. Returns the first body's
+/// contribution `p^A_i + U_i u_i / D_i` to its parent (`None` for an empty chain).
+fn solve_chain_backward(joints: &[FactorJoint], b: &mut [f64], pa_last: V3) -> Option<V3> {
+    let mut up: Option<V3> = None;
+    for (j, bi) in joints.iter().zip(b).rev() {
+        let pa = match up {
+            None => pa_last,
+            Some(c) => V3::zeros() + c,
+        };
+        let s = &j.s;
+        let ui = *bi - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
+        *bi = ui;
+        let k = ui * j.dinv;
+        let u = &j.u;
+        up = Some(V3::new(pa[0] + u[0] * k, pa[1] + u[1] * k, pa[2] + u[2] * k));
+    }
+    up
+}
+
+/// Second loop of [`ArticulatedFactor::solve`] on one serial chain, first body to tip:
+/// `qdd_i = (u_i - U_i^T a_parent) / D_i` into `b`, `a_i = a_parent + s_i qdd_i`, from
+/// the parent's `a_parent`. Returns the last body's `a_i`.
+fn solve_chain_forward(joints: &[FactorJoint], b: &mut [f64], a_parent: V3) -> V3 {
+    let mut ap = a_parent;
+    for (j, bi) in joints.iter().zip(b) {
+        let u = &j.u;
+        let x = (*bi - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * j.dinv;
+        *bi = x;
+        ap += j.s * x;
+    }
+    ap
+}
+
+/// Second loop of Table 7.1 on one serial chain for [`Multibody::factor_articulated`],
+/// tip to first body: `I^A_i = I_i + I^a_child`, `U_i`, `D_i = s_i^T U_i + d_i`, with `last`
+/// the accumulated `I^A` of the chain's last body. Returns what the first body passes to
+/// its parent (`None` for an empty chain).
+#[inline(always)]
+fn factor_chain(
+    inert: &[Sym3],
+    last: Sym3,
+    armature: Option<&[f64]>,
+    s: &[V3],
+    joints: &mut [FactorJoint],
+) -> Result<Option<Reduced>, &'static str> {
+    let mut child: Option<Reduced> = None;
+    for (k, ((ik, sk), j)) in inert.iter().zip(s).zip(joints.iter_mut()).enumerate().rev() {
+        let ia = match child {
+            None => last,
+            Some(c) => {
+                let mut ia = *ik;
+                ia.add_reduced(&c.ia, &c.u, &c.w);
+                ia
+            }
+        };
+        let u = ia.mul(sk);
+        let mut d = sk[0] * u[0] + sk[1] * u[1] + sk[2] * u[2];
+        if let Some(arm) = armature {
+            d += arm[k];
+        }
+        // positive and finite (false for NaN), in two comparisons
+        if !(d > 0.0 && d < f64::INFINITY) {
+            return Err("mass matrix not positive definite");
+        }
+        let dinv = 1.0 / d;
+        *j = FactorJoint { s: *sk, u, dinv };
+        child = Some(Reduced { ia, u, w: u * dinv });
+    }
+    Ok(child)
 }
 
 /// Per-link constants of the right-hand side, computed from the link parameters, the fluid
@@ -336,6 +422,7 @@ pub struct Multibody {
     pub(crate) parent: Vec<usize>,
     pub(crate) node: Vec<Node>,
     pub(crate) arm_offset: Vec<usize>,
+    shape: TreeShape,
     gl_x: Vec<f64>,
     gl_w: Vec<f64>,
     /// `(sin beta, cos beta)` of each arm's shoulder angle.
@@ -409,6 +496,7 @@ impl Multibody {
             }
         }
         let nq = parent.len();
+        let shape = TreeShape { nbase, arms: arms.iter().zip(&arm_offset).map(|(a, &o)| o..o + a.links.len()).collect() };
         let (gl_x, gl_w) = crate::quadrature::gauss_legendre(fluid.quadrature_points.max(1));
         let pose = match base {
             BaseDofs::Fixed(p) => p,
@@ -427,6 +515,7 @@ impl Multibody {
             parent,
             node,
             arm_offset,
+            shape,
             gl_x,
             gl_w,
             pose,
@@ -693,27 +782,21 @@ impl Multibody {
     /// Fails if a pivot `D_i` is not positive and finite (M + diag(d) not positive definite).
     /// Requires `update`.
     pub fn factor_articulated(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor) -> Result<(), &'static str> {
-        let n = self.nq;
-        f.s.copy_from_slice(&self.s);
-        f.ia.copy_from_slice(&self.inert);
-        for i in (0..n).rev() {
-            let ia = f.ia[i];
-            let s = &self.s[i];
-            let u = ia.mul(s);
-            let mut d = s[0] * u[0] + s[1] * u[1] + s[2] * u[2];
-            if let Some(arm) = armature {
-                d += arm[i];
+        let planar = self.shape.planar();
+        let mut ia_base = if planar { self.inert[2] } else { Sym3::default() };
+        for r in self.shape.arms.iter().rev() {
+            let r = r.clone();
+            let (inert, s) = (&self.inert[r.clone()], &self.s[r.clone()]);
+            let Some(&last) = inert.last() else { continue };
+            let arm = armature.map(|d| &d[r.clone()]);
+            if let Some(c) = factor_chain(inert, last, arm, s, &mut f.joints[r])? {
+                if planar {
+                    ia_base.add_reduced(&c.ia, &c.u, &c.w);
+                }
             }
-            if !(d > 0.0) || !d.is_finite() {
-                return Err("mass matrix not positive definite");
-            }
-            let dinv = 1.0 / d;
-            f.u[i] = u;
-            f.dinv[i] = dinv;
-            let p = self.parent[i];
-            if p != NONE {
-                f.ia[p].add_reduced(&ia, &u, &(u * dinv));
-            }
+        }
+        if planar {
+            factor_chain(&self.inert[..3], ia_base, armature.map(|d| &d[..3]), &self.s[..3], &mut f.joints[..3])?;
         }
         Ok(())
     }
