@@ -130,6 +130,25 @@ impl Sym3 {
     }
 }
 
+/// What `update` leaves per body for the passes.
+#[derive(Debug, Clone, Copy, Default)]
+struct BodyKin {
+    /// Joint axis `s_i`.
+    s: V3,
+    /// `I_i a_i + v_i x* I_i v_i` of the RNEA at `qdd = 0` (RBDA Table 5.1, the velocity
+    /// products, `a_i = a_parent + (v_i x s_i) qd_i`; not for the massless base bodies).
+    rb: V3,
+    /// Spatial inertia `I_RB + I_A` (the upper triangle; zero for the massless base bodies).
+    inert: Sym3,
+}
+
+/// A link body's parameters and the constants derived from them.
+#[derive(Debug, Clone, Copy)]
+struct LinkBody {
+    params: LinkParams,
+    consts: LinkConstants,
+}
+
 /// Velocity and velocity-product acceleration of the body an arm hangs from (zero: the root).
 #[derive(Debug, Clone, Copy)]
 struct ChainParent {
@@ -174,9 +193,10 @@ fn link_added_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, nm: V2) -> Sym3
 /// the parent of `k + 1`): `f_k = f^ext_k - (f^v_k + f^w_k) + f_{k+1}`, `out_k = s_k^T f_k`
 /// (`f^v` the velocity products, `f^w` the moving-water delta). Returns the chain's total
 /// force at its first body (`None` for an empty chain).
-fn chain_forces(fext: &[V3], rb: &[V3], fwd: &[V3], s: &[V3], out: &mut [f64]) -> Option<V3> {
+fn chain_forces(fext: &[V3], kin: &[BodyKin], fwd: &[V3], out: &mut [f64]) -> Option<V3> {
     let mut total: Option<V3> = None;
-    for ((((fe, fv), fw), s), o) in fext.iter().zip(rb).zip(fwd).zip(s).zip(out).rev() {
+    for (((fe, body), fw), o) in fext.iter().zip(kin).zip(fwd).zip(out).rev() {
+        let (s, fv) = (&body.s, &body.rb);
         let own = fe - (fv + fw);
         let f = match total {
             None => own,
@@ -330,19 +350,14 @@ fn solve_chain_forward(joints: &[FactorJoint], b: &mut [f64], a_parent: V3) -> V
 /// the accumulated `I^A` of the chain's last body. Returns what the first body passes to
 /// its parent (`None` for an empty chain).
 #[inline(always)]
-fn factor_chain(
-    inert: &[Sym3],
-    last: Sym3,
-    armature: Option<&[f64]>,
-    s: &[V3],
-    joints: &mut [FactorJoint],
-) -> Result<Option<Reduced>, &'static str> {
+fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &mut [FactorJoint]) -> Result<Option<Reduced>, &'static str> {
     let mut child: Option<Reduced> = None;
-    for (k, ((ik, sk), j)) in inert.iter().zip(s).zip(joints.iter_mut()).enumerate().rev() {
+    for (k, (body, j)) in kin.iter().zip(joints.iter_mut()).enumerate().rev() {
+        let sk = &body.s;
         let ia = match child {
             None => last,
             Some(c) => {
-                let mut ia = *ik;
+                let mut ia = body.inert;
                 ia.add_reduced(&c.ia, &c.u, &c.w);
                 ia
             }
@@ -357,7 +372,7 @@ fn factor_chain(
             return Err("mass matrix not positive definite");
         }
         let dinv = 1.0 / d;
-        *j = FactorJoint { s: *sk, u, dinv };
+        *j = FactorJoint { s: body.s, u, dinv };
         child = Some(Reduced { ia, u, w: u * dinv });
     }
     Ok(child)
@@ -427,15 +442,15 @@ pub struct Multibody {
     gl_w: Vec<f64>,
     /// `(sin beta, cos beta)` of each arm's shoulder angle.
     beta_trig: Vec<(f64, f64)>,
-    /// Per body (default for the base bodies).
-    consts: Vec<LinkConstants>,
+    /// The link bodies `nbase..nq` in order (arm by arm).
+    links: Vec<LinkBody>,
+    /// Per arm: the body of its last link and that link's length (`None`: no links).
+    tips: Vec<Option<(usize, f64)>>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
-    pub(crate) s: Vec<V3>,
     pub(crate) v: Vec<V3>,
-    /// Spatial inertia `I_RB + I_A` of each body (the upper triangle; zero for the massless
-    /// base bodies).
-    inert: Vec<Sym3>,
+    /// Joint axis, inertia and velocity products of each body.
+    kin: Vec<BodyKin>,
     /// The moving base's spatial inertia as computed (`inertia_at`, whose two triangles may
     /// differ in the last bit), which the RNEA and CRBA use for that body.
     base_inert: M3,
@@ -443,9 +458,6 @@ pub struct Multibody {
     psi_trig: (f64, f64),
     /// Whether the last `update` added the links' added mass (`fluid.water` and the family).
     added_mass_on: bool,
-    /// `I_i a_i + v_i x* I_i v_i` of the RNEA at `qdd = 0` (RBDA Table 5.1, the velocity
-    /// products; `a_i` in `acc`), set by `update` (not for the massless base bodies).
-    rb: Vec<V3>,
     /// True while `set_water_velocity` has left a non-zero `uw` or `fwd`.
     water_moving: bool,
     /// Water spatial velocity `(0, u_y, u_z)` at each body (zero: still water).
@@ -506,7 +518,8 @@ impl Multibody {
         let mut mb = Multibody {
             base,
             beta_trig,
-            consts: vec![LinkConstants::default(); nq],
+            links: vec![],
+            tips: vec![],
             arms,
             fluid,
             families: ForceFamilies::ALL,
@@ -519,13 +532,11 @@ impl Multibody {
             gl_x,
             gl_w,
             pose,
-            s: vec![V3::zeros(); nq],
             v: vec![V3::zeros(); nq],
-            inert: vec![Sym3::default(); nq],
+            kin: vec![BodyKin::default(); nq],
             base_inert: M3::zeros(),
             psi_trig: (0.0, 1.0),
             added_mass_on: false,
-            rb: vec![V3::zeros(); nq],
             water_moving: false,
             uw: vec![V3::zeros(); nq],
             fwd: vec![V3::zeros(); nq],
@@ -542,26 +553,32 @@ impl Multibody {
             chol: vec![0.0; nq * nq],
         };
         if nbase == 3 {
-            mb.s[0] = V3::new(0.0, 1.0, 0.0);
-            mb.s[1] = V3::new(0.0, 0.0, 1.0);
+            mb.kin[0].s = V3::new(0.0, 1.0, 0.0);
+            mb.kin[1].s = V3::new(0.0, 0.0, 1.0);
         }
+        mb.tips = mb.arms.iter().zip(&mb.arm_offset).map(|(a, &o)| a.links.last().map(|l| (o + a.links.len() - 1, l.length))).collect();
         mb.set_constants();
         mb
     }
 
     fn set_constants(&mut self) {
         let (rho, g) = (self.fluid.rho, self.fluid.g);
-        for (a, arm) in self.arms.iter().enumerate() {
-            for (k, l) in arm.links.iter().enumerate() {
-                self.consts[self.arm_offset[a] + k] = LinkConstants {
-                    strip: StripCoefficients::new(l, rho, &self.families),
+        let families = self.families;
+        self.links = self
+            .arms
+            .iter()
+            .flat_map(|arm| arm.links.iter())
+            .map(|l| LinkBody {
+                params: *l,
+                consts: LinkConstants {
+                    strip: StripCoefficients::new(l, rho, &families),
                     added_mass: l.added_mass(rho),
                     length_sq_third: l.length * l.length / 3.0,
                     weight: -l.mass * g,
                     buoyancy: rho * l.volume() * g,
-                };
-            }
-        }
+                },
+            })
+            .collect();
     }
 
     /// Switch the link force families on or off one by one (takes effect at the next `update`).
@@ -604,31 +621,31 @@ impl Multibody {
             self.fwd.iter_mut().for_each(|f| *f = V3::zeros());
             self.water_moving = false;
         }
-        let (b, psi, spsi, cpsi) = match self.base {
+        let (b, psi, spsi, cpsi, base_parent) = match self.base {
             BaseDofs::Fixed(p) => {
                 let (sp, cp) = p.psi.sin_cos();
-                (V2::new(p.y, p.z), p.psi, sp, cp)
+                (V2::new(p.y, p.z), p.psi, sp, cp, None)
             }
-            BaseDofs::Planar(bi) => self.update_base(&bi, q, qd),
+            BaseDofs::Planar(bi) => {
+                let (b, psi, sp, cp, parent) = self.update_base(&bi, q, qd);
+                (b, psi, sp, cp, Some(parent))
+            }
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
         self.psi_trig = (spsi, cpsi);
         self.added_mass_on = self.fluid.water && self.families.added_mass;
-        let (v, acc) = if self.nbase == 3 { (self.v[2], self.acc[2]) } else { (V3::zeros(), V3::zeros()) };
-        let parent = ChainParent { v, acc };
-        for a in 0..self.arms.len() {
-            self.update_arm(a, b, (spsi, cpsi), psi, parent, q, qd);
-        }
+        let parent = base_parent.unwrap_or(ChainParent { v: V3::zeros(), acc: V3::zeros() });
+        self.update_links(b, (spsi, cpsi), psi, parent, q, qd);
     }
 
     /// The planar base of [`Multibody::update`]: joint axes, velocities, the inertia of the
     /// base body (at the base centre, rotated by psi) and the velocity-product accelerations
-    /// and forces. Returns the base centre, psi and `(sin psi, cos psi)`.
-    fn update_base(&mut self, bi: &BaseInertia, q: &[f64], qd: &[f64]) -> (V2, f64, f64, f64) {
+    /// and forces. Returns the base centre, psi, `(sin psi, cos psi)` and the base body's
+    /// velocity and acceleration, which the arms hang from.
+    fn update_base(&mut self, bi: &BaseInertia, q: &[f64], qd: &[f64]) -> (V2, f64, f64, f64, ChainParent) {
         let b = V2::new(q[0], q[1]);
         let psi = q[2];
-        let s = [self.s[0], self.s[1], V3::new(1.0, -b.y, b.x)];
-        self.s[2] = s[2];
+        let s = [self.kin[0].s, self.kin[1].s, V3::new(1.0, -b.y, b.x)];
         let v0 = s[0] * qd[0];
         let v1 = v0 + s[1] * qd[1];
         let v2 = v1 + s[2] * qd[2];
@@ -640,61 +657,59 @@ impl Multibody {
         let a1 = a0 + crm(&v1, &s[1]) * qd[1];
         let a2 = a1 + crm(&v2, &s[2]) * qd[2];
         let iv = inert * v2;
-        self.rb[2] = inert * a2 + crf(&v2, &iv);
+        self.kin[2] = BodyKin { s: s[2], rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
         self.v[0] = v0;
         self.v[1] = v1;
         self.v[2] = v2;
-        self.acc[0] = a0;
-        self.acc[1] = a1;
-        self.acc[2] = a2;
         self.base_inert = inert;
-        self.inert[2] = Sym3::from_m3(&inert);
-        (b, psi, sp, cp)
+        (b, psi, sp, cp, ChainParent { v: v2, acc: a2 })
     }
 
-    /// One arm of [`Multibody::update`]: the joint points, axes, velocities, inertias and
-    /// velocity products of its links from the shoulder at `b + r (sin, cos)(beta + psi)`
-    /// (`trig_psi = (sin psi, cos psi)`), hanging from `parent`.
-    #[allow(clippy::too_many_arguments)]
-    fn update_arm(&mut self, a: usize, b: V2, trig_psi: (f64, f64), psi: f64, parent: ChainParent, q: &[f64], qd: &[f64]) {
-        let arm = &self.arms[a];
-        let n = arm.links.len();
-        let r = self.arm_offset[a]..self.arm_offset[a] + n;
-        let (links, consts, q, qd) = (&arm.links[..n], &self.consts[r.clone()], &q[r.clone()], &qd[r.clone()]);
-        let (s, v, inert, rb) = (&mut self.s[r.clone()], &mut self.v[r.clone()], &mut self.inert[r.clone()], &mut self.rb[r.clone()]);
-        let (p0, ax, nm, phi) = (&mut self.p0[r.clone()], &mut self.ax[r.clone()], &mut self.nm[r.clone()], &mut self.phi[r.clone()]);
-        let acc = &mut self.acc[r];
+    /// The links of [`Multibody::update`], arm by arm: joint points, axes, velocities,
+    /// inertias and velocity products from each shoulder at `b + r (sin, cos)(beta + psi)`
+    /// (`trig_psi = (sin psi, cos psi)`), the first link hanging from `parent`.
+    fn update_links(&mut self, b: V2, trig_psi: (f64, f64), psi: f64, parent: ChainParent, q: &[f64], qd: &[f64]) {
+        let nb = self.nbase;
         let added_mass = self.added_mass_on;
         let (spsi, cpsi) = trig_psi;
-        let mut phik = arm.beta + psi;
-        // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
-        let (sbeta, cbeta) = self.beta_trig[a];
-        let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
-        let mut p = b + V2::new(sb, cb) * arm.r;
-        let (mut vpar, mut apar) = (parent.v, parent.acc);
-        for k in 0..n {
-            let l = &links[k];
-            phik += q[k];
-            let (sn, cs) = phik.sin_cos();
-            let axk = V2::new(sn, cs);
-            let nmk = V2::new(cs, -sn);
-            let sk = V3::new(1.0, -p.y, p.x);
-            let vk = vpar + sk * qd[k];
-            let ik = link_inertia(l, &consts[k], p, axk, nmk, added_mass);
-            let ak = apar + crm(&vk, &sk) * qd[k];
-            let iv = ik.mul(&vk);
-            rb[k] = ik.mul(&ak) + crf(&vk, &iv);
-            s[k] = sk;
-            v[k] = vk;
-            acc[k] = ak;
-            inert[k] = ik;
-            p0[k] = p;
-            ax[k] = axk;
-            nm[k] = nmk;
-            phi[k] = phik;
-            vpar = vk;
-            apar = ak;
-            p += axk * l.length;
+        let mut bodies = self
+            .links
+            .iter()
+            .zip(&q[nb..])
+            .zip(&qd[nb..])
+            .zip(&mut self.kin[nb..])
+            .zip(&mut self.v[nb..])
+            .zip(&mut self.p0[nb..])
+            .zip(&mut self.ax[nb..])
+            .zip(&mut self.nm[nb..])
+            .zip(&mut self.phi[nb..]);
+        for (arm, &(sbeta, cbeta)) in self.arms.iter().zip(&self.beta_trig) {
+            let mut phik = arm.beta + psi;
+            // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
+            let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
+            let mut p = b + V2::new(sb, cb) * arm.r;
+            let (mut vpar, mut apar) = (parent.v, parent.acc);
+            for ((((((((lb, &qk), &qdk), kin), v), p0), ax), nm), phi) in bodies.by_ref().take(arm.links.len()) {
+                let l = &lb.params;
+                phik += qk;
+                let (sn, cs) = phik.sin_cos();
+                let axk = V2::new(sn, cs);
+                let nmk = V2::new(cs, -sn);
+                let sk = V3::new(1.0, -p.y, p.x);
+                let vk = vpar + sk * qdk;
+                let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
+                let ak = apar + crm(&vk, &sk) * qdk;
+                let iv = ik.mul(&vk);
+                *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
+                *v = vk;
+                *p0 = p;
+                *ax = axk;
+                *nm = nmk;
+                *phi = phik;
+                vpar = vk;
+                apar = ak;
+                p += axk * l.length;
+            }
         }
     }
 
@@ -712,10 +727,10 @@ impl Multibody {
                 }
                 BaseDofs::Fixed(_) => M3::zeros(),
             },
-            Node::Link { arm, k } => {
-                let l = &self.arms[arm].links[k];
-                if self.added_mass_on && l.c_a != 0.0 {
-                    link_added_inertia(l, &self.consts[i], self.p0[i], self.nm[i]).to_m3()
+            Node::Link { .. } => {
+                let lb = &self.links[i - self.nbase];
+                if self.added_mass_on && lb.params.c_a != 0.0 {
+                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i]).to_m3()
                 } else {
                     M3::zeros()
                 }
@@ -728,7 +743,7 @@ impl Multibody {
         if self.is_base_body(i) {
             self.base_inert
         } else {
-            self.inert[i].to_m3()
+            self.kin[i].inert.to_m3()
         }
     }
 
@@ -738,7 +753,7 @@ impl Multibody {
         if self.is_base_body(i) {
             self.base_inert * x
         } else {
-            self.inert[i].mul(x)
+            self.kin[i].inert.mul(x)
         }
     }
 
@@ -765,11 +780,11 @@ impl Multibody {
         }
         self.m.iter_mut().for_each(|x| *x = 0.0);
         for i in 0..n {
-            let f = self.ic[i] * self.s[i];
-            self.m[i * n + i] = self.s[i].dot(&f);
+            let f = self.ic[i] * self.kin[i].s;
+            self.m[i * n + i] = self.kin[i].s.dot(&f);
             let mut j = self.parent[i];
             while j != NONE {
-                let mij = self.s[j].dot(&f);
+                let mij = self.kin[j].s.dot(&f);
                 self.m[i * n + j] = mij;
                 self.m[j * n + i] = mij;
                 j = self.parent[j];
@@ -783,20 +798,20 @@ impl Multibody {
     /// Requires `update`.
     pub fn factor_articulated(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor) -> Result<(), &'static str> {
         let planar = self.shape.planar();
-        let mut ia_base = if planar { self.inert[2] } else { Sym3::default() };
+        let mut ia_base = if planar { self.kin[2].inert } else { Sym3::default() };
         for r in self.shape.arms.iter().rev() {
             let r = r.clone();
-            let (inert, s) = (&self.inert[r.clone()], &self.s[r.clone()]);
-            let Some(&last) = inert.last() else { continue };
+            let kin = &self.kin[r.clone()];
+            let Some(last) = kin.last() else { continue };
             let arm = armature.map(|d| &d[r.clone()]);
-            if let Some(c) = factor_chain(inert, last, arm, s, &mut f.joints[r])? {
+            if let Some(c) = factor_chain(kin, last.inert, arm, &mut f.joints[r])? {
                 if planar {
                     ia_base.add_reduced(&c.ia, &c.u, &c.w);
                 }
             }
         }
         if planar {
-            factor_chain(&self.inert[..3], ia_base, armature.map(|d| &d[..3]), &self.s[..3], &mut f.joints[..3])?;
+            factor_chain(&self.kin[..3], ia_base, armature.map(|d| &d[..3]), &mut f.joints[..3])?;
         }
         Ok(())
     }
@@ -810,11 +825,11 @@ impl Multibody {
     /// `set_water_velocity` and the external forces.
     pub fn generalised_forces(&mut self, _qd: &[f64], out: &mut [f64]) {
         let planar = self.nbase == 3;
-        let mut fbase = if planar { self.fext[2] - (self.rb[2] + self.fwd[2]) } else { V3::zeros() };
-        for a in (0..self.arms.len()).rev() {
-            let r = self.arm_offset[a]..self.arm_offset[a] + self.arms[a].links.len();
-            let (fext, rb, fwd, s) = (&self.fext[r.clone()], &self.rb[r.clone()], &self.fwd[r.clone()], &self.s[r.clone()]);
-            if let Some(f) = chain_forces(fext, rb, fwd, s, &mut out[r]) {
+        let mut fbase = if planar { self.fext[2] - (self.kin[2].rb + self.fwd[2]) } else { V3::zeros() };
+        for r in self.shape.arms.iter().rev() {
+            let r = r.clone();
+            let (fext, kin, fwd) = (&self.fext[r.clone()], &self.kin[r.clone()], &self.fwd[r.clone()]);
+            if let Some(f) = chain_forces(fext, kin, fwd, &mut out[r]) {
                 if planar {
                     fbase += f;
                 }
@@ -822,11 +837,11 @@ impl Multibody {
         }
         if planar {
             // the massless base bodies BaseZ, BaseY carry only their external forces
-            out[2] = self.s[2].dot(&fbase);
+            out[2] = self.kin[2].s.dot(&fbase);
             let f1 = self.fext[1] + fbase;
-            out[1] = self.s[1].dot(&f1);
+            out[1] = self.kin[1].s.dot(&f1);
             let f0 = self.fext[0] + f1;
-            out[0] = self.s[0].dot(&f0);
+            out[0] = self.kin[0].s.dot(&f0);
         }
     }
 
@@ -847,11 +862,11 @@ impl Multibody {
         }
         out.iter_mut().for_each(|x| *x = 0.0);
         for i in 0..n {
-            let f = self.ic[i] * self.s[i];
-            out[i * n + i] = self.s[i].dot(&f);
+            let f = self.ic[i] * self.kin[i].s;
+            out[i * n + i] = self.kin[i].s.dot(&f);
             let mut j = self.parent[i];
             while j != NONE {
-                let mij = self.s[j].dot(&f);
+                let mij = self.kin[j].s.dot(&f);
                 out[i * n + j] = mij;
                 out[j * n + i] = mij;
                 j = self.parent[j];
@@ -869,9 +884,10 @@ impl Multibody {
         let n = self.nq;
         for i in 0..n {
             let ap = if self.parent[i] == NONE { V3::zeros() } else { self.acc[self.parent[i]] };
-            let mut a = ap + crm(&self.v[i], &self.s[i]) * qd[i];
+            let s = self.kin[i].s;
+            let mut a = ap + crm(&self.v[i], &s) * qd[i];
             if let Some(qdd) = qdd {
-                a += self.s[i] * qdd[i];
+                a += s * qdd[i];
             }
             self.acc[i] = a;
             if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
@@ -883,7 +899,7 @@ impl Multibody {
             self.fw[i] = self.inertia_mul(i, &a) + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
         }
         for i in (0..n).rev() {
-            out[i] = self.s[i].dot(&self.fw[i]);
+            out[i] = self.kin[i].s.dot(&self.fw[i]);
             let p = self.parent[i];
             if p != NONE {
                 let fi = self.fw[i];
@@ -975,7 +991,7 @@ impl Multibody {
         let n = self.nq;
         self.fw.copy_from_slice(&self.fext);
         for i in (0..n).rev() {
-            out[i] += self.s[i].dot(&self.fw[i]);
+            out[i] += self.kin[i].s.dot(&self.fw[i]);
             let p = self.parent[i];
             if p != NONE {
                 let fi = self.fw[i];
@@ -993,19 +1009,18 @@ impl Multibody {
 
     /// World position of arm `a`'s tip.
     pub fn tip(&self, a: usize) -> V2 {
-        let i = self.body(a, self.arms[a].links.len() - 1);
-        self.p0[i] + self.ax[i] * self.arms[a].links.last().unwrap().length
+        let (i, length) = self.tips[a].expect("arm without links");
+        self.p0[i] + self.ax[i] * length
     }
 
     /// World velocity of arm `a`'s tip.
     pub fn tip_velocity(&self, a: usize) -> V2 {
-        let i = self.body(a, self.arms[a].links.len() - 1);
-        point_velocity(&self.v[i], self.tip(a))
+        point_velocity(&self.v[self.tip_body(a)], self.tip(a))
     }
 
     /// Body index of arm `a`'s last link.
     pub(crate) fn tip_body(&self, a: usize) -> usize {
-        self.body(a, self.arms[a].links.len() - 1)
+        self.tips[a].expect("arm without links").0
     }
 
     /// Gravity at each link's COM and buoyancy `rho V g` at its centre of buoyancy (paper
@@ -1013,20 +1028,19 @@ impl Multibody {
     /// accounted for in the potential energy.
     pub fn apply_gravity_buoyancy(&mut self) {
         let buoyancy = self.fluid.water && self.families.buoyancy;
-        for (a, arm) in self.arms.iter().enumerate() {
-            let off = self.arm_offset[a];
-            for (k, l) in arm.links.iter().enumerate() {
-                let i = off + k;
-                // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
-                let w = self.consts[i].weight;
-                let mut f = V3::new(-(self.p0[i].x + self.ax[i].x * l.com) * w, 0.0, w);
-                if buoyancy {
-                    let b = self.consts[i].buoyancy;
-                    f[0] -= (self.p0[i].x + self.ax[i].x * l.cob) * b;
-                    f[2] += b;
-                }
-                self.fext[i] += f;
+        let nb = self.nbase;
+        let bodies = self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]).zip(&mut self.fext[nb..]);
+        for (((lb, p0), ax), fext) in bodies {
+            let (l, c) = (&lb.params, &lb.consts);
+            // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
+            let w = c.weight;
+            let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
+            if buoyancy {
+                let b = c.buoyancy;
+                f[0] -= (p0.x + ax.x * l.cob) * b;
+                f[2] += b;
             }
+            *fext += f;
         }
     }
 
@@ -1058,20 +1072,18 @@ impl Multibody {
         }
         let uniform = water.uniform(t);
         let (mut pd, mut pf) = (0.0, 0.0);
-        for a in 0..self.arms.len() {
-            for k in 0..self.arms[a].links.len() {
-                let i = self.body(a, k);
-                let l = &self.arms[a].links[k];
-                let c = self.consts[i].strip;
-                let lk = StripKinematics { joint: self.p0[i], axis: self.ax[i], normal: self.nm[i], velocity: self.v[i] };
-                let s = match uniform {
-                    Some((u, du)) => strip_load(l, &c, &lk, u, du),
-                    None => strip_load_quadrature(l, &c, &lk, water, t, &self.gl_x, &self.gl_w),
-                };
-                self.fext[i] += s.wrench;
-                pd += s.drag_power;
-                pf += s.froude_krylov_power;
-            }
+        let nb = self.nbase;
+        let kinematics = self.p0[nb..].iter().zip(&self.ax[nb..]).zip(&self.nm[nb..]).zip(&self.v[nb..]);
+        for ((lb, (((&joint, &axis), &normal), &velocity)), fext) in self.links.iter().zip(kinematics).zip(&mut self.fext[nb..]) {
+            let (l, c) = (&lb.params, &lb.consts.strip);
+            let lk = StripKinematics { joint, axis, normal, velocity };
+            let s = match uniform {
+                Some((u, du)) => strip_load(l, c, &lk, u, du),
+                None => strip_load_quadrature(l, c, &lk, water, t, &self.gl_x, &self.gl_w),
+            };
+            *fext += s.wrench;
+            pd += s.drag_power;
+            pf += s.froude_krylov_power;
         }
         (pd, pf)
     }
