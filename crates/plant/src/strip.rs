@@ -132,6 +132,7 @@ fn antiderivatives(a: f64, b: f64, s: f64) -> [f64; 3] {
 /// `(J0, J1, J3)` of the module docs for `v_n(s) = a + b s` on `[0, L]`, exact: with `F` the
 /// antiderivatives of the powers of `a + b s`, `sigma F(L)` without a sign change, and
 /// `sigma_1 F(s*) + sigma_2 (F(L) - F(s*))` with a root `s*` inside (`sigma_2 = -sigma_1`).
+#[inline]
 pub fn normal_drag_integrals(a: f64, b: f64, length: f64) -> (f64, f64, f64) {
     let sign = |x: f64| if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
     // b = 0 gives an infinite or NaN root, never inside the link
@@ -152,6 +153,7 @@ pub fn normal_drag_integrals(a: f64, b: f64, length: f64) -> (f64, f64, f64) {
 /// `n_O = n_O(joint, F) - c_n J1 + n_O(a, f_FK) L^2/2` (the moment of `n` about the joint
 /// along `a` is 1), drag power `-c_n J3 - c_t |v_t|^3 L + F_drag . u`, Froude-Krylov power
 /// `f_FK . (v(0) L + omega n L^2/2)`, with `f_FK = c_fk du + c_am (du . n) n`.
+#[inline]
 pub fn strip_load(l: &LinkParams, c: &StripCoefficients, k: &StripKinematics, u: V2, du: V2) -> StripLoad {
     let (ax, nm, v) = (k.axis, k.normal, k.velocity);
     let ll = l.length;
