@@ -454,7 +454,8 @@ pub struct Multibody {
     /// The moving base's spatial inertia as computed (`inertia_at`, whose two triangles may
     /// differ in the last bit), which the RNEA and CRBA use for that body.
     base_inert: M3,
-    /// `(sin psi, cos psi)` of the base pose of the last `update`.
+    /// `(sin psi, cos psi)` of the base pose of the last `update` (of the fixed pose from
+    /// the start).
     psi_trig: (f64, f64),
     /// Whether the last `update` added the links' added mass (`fluid.water` and the family).
     added_mass_on: bool,
@@ -535,7 +536,7 @@ impl Multibody {
             v: vec![V3::zeros(); nq],
             kin: vec![BodyKin::default(); nq],
             base_inert: M3::zeros(),
-            psi_trig: (0.0, 1.0),
+            psi_trig: pose.psi.sin_cos(),
             added_mass_on: false,
             water_moving: false,
             uw: vec![V3::zeros(); nq],
@@ -623,7 +624,7 @@ impl Multibody {
         }
         let (b, psi, spsi, cpsi, base_parent) = match self.base {
             BaseDofs::Fixed(p) => {
-                let (sp, cp) = p.psi.sin_cos();
+                let (sp, cp) = self.psi_trig;
                 (V2::new(p.y, p.z), p.psi, sp, cp, None)
             }
             BaseDofs::Planar(bi) => {
@@ -1008,17 +1009,20 @@ impl Multibody {
     }
 
     /// World position of arm `a`'s tip.
+    #[inline]
     pub fn tip(&self, a: usize) -> V2 {
         let (i, length) = self.tips[a].expect("arm without links");
         self.p0[i] + self.ax[i] * length
     }
 
     /// World velocity of arm `a`'s tip.
+    #[inline]
     pub fn tip_velocity(&self, a: usize) -> V2 {
         point_velocity(&self.v[self.tip_body(a)], self.tip(a))
     }
 
     /// Body index of arm `a`'s last link.
+    #[inline]
     pub(crate) fn tip_body(&self, a: usize) -> usize {
         self.tips[a].expect("arm without links").0
     }
