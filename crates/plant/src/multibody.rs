@@ -749,7 +749,7 @@ impl Multibody {
     }
 
     /// `I_i x` with the inertia of body `i` as the RNEA uses it.
-    #[inline]
+    #[inline(always)]
     fn inertia_mul(&self, i: usize, x: &V3) -> V3 {
         if self.is_base_body(i) {
             self.base_inert * x
@@ -1050,16 +1050,15 @@ impl Multibody {
 
     /// Potential energy of the links' gravity and buoyancy (relative to z = 0).
     pub fn link_potential(&self) -> f64 {
-        let g = self.fluid.g;
+        let buoyancy = self.fluid.water && self.families.buoyancy;
+        let nb = self.nbase;
         let mut e = 0.0;
-        for a in 0..self.arms.len() {
-            for k in 0..self.arms[a].links.len() {
-                let i = self.body(a, k);
-                let l = &self.arms[a].links[k];
-                e += l.mass * g * (self.p0[i] + self.ax[i] * l.com).y;
-                if self.fluid.water && self.families.buoyancy {
-                    e -= self.fluid.rho * l.volume() * g * (self.p0[i] + self.ax[i] * l.cob).y;
-                }
+        for ((lb, p0), ax) in self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]) {
+            let (l, c) = (&lb.params, &lb.consts);
+            // m g = -weight exactly (negation commutes with rounding)
+            e += -c.weight * (p0 + ax * l.com).y;
+            if buoyancy {
+                e -= c.buoyancy * (p0 + ax * l.cob).y;
             }
         }
         e
