@@ -34,7 +34,7 @@
 //! conserves energy; in moving water the difference does work, returned by
 //! [`Multibody::water_inertia_power`].
 
-use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies};
+use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
@@ -99,6 +99,13 @@ impl Sym3 {
         Sym3([m[(0, 0)], m[(0, 1)], m[(0, 2)], m[(1, 1)], m[(1, 2)], m[(2, 2)]])
     }
 
+    /// The full matrix (both triangles equal).
+    #[inline]
+    fn to_m3(self) -> M3 {
+        let a = self.0;
+        M3::new(a[0], a[1], a[2], a[1], a[3], a[4], a[2], a[4], a[5])
+    }
+
     #[inline]
     fn mul(&self, v: &V3) -> V3 {
         let a = &self.0;
@@ -121,6 +128,84 @@ impl Sym3 {
         a[4] += b[4] - u[1] * w[2];
         a[5] += b[5] - u[2] * w[2];
     }
+}
+
+/// What `update` leaves per body for the passes.
+#[derive(Debug, Clone, Copy, Default)]
+struct BodyKin {
+    /// Joint axis `s_i`.
+    s: V3,
+    /// `I_i a_i + v_i x* I_i v_i` of the RNEA at `qdd = 0` (RBDA Table 5.1, the velocity
+    /// products, `a_i = a_parent + (v_i x s_i) qd_i`; not for the massless base bodies).
+    rb: V3,
+    /// Spatial inertia `I_RB + I_A` (the upper triangle; zero for the massless base bodies).
+    inert: Sym3,
+}
+
+/// A link body's parameters and the constants derived from them.
+#[derive(Debug, Clone, Copy)]
+struct LinkBody {
+    params: LinkParams,
+    consts: LinkConstants,
+}
+
+/// Velocity and velocity-product acceleration of the body an arm hangs from (zero: the root).
+#[derive(Debug, Clone, Copy)]
+struct ChainParent {
+    v: V3,
+    acc: V3,
+}
+
+/// Rigid-body plus (when `added_mass` and `C_a != 0`) strip added-mass spatial inertia of
+/// link `l` with its joint at `p`, axis `ax` and normal `nm`: `inertia_at(com, m 1, j)`
+/// written out, `m P(c)^T P(c) + j e1 e1^T` (RBDA Eq. 2.62 planar), plus
+/// [`link_added_inertia`].
+#[inline]
+fn link_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, ax: V2, nm: V2, added_mass: bool) -> Sym3 {
+    let com = p + ax * l.com;
+    let m = l.mass;
+    let rigid = [l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x, m, 0.0, m];
+    if added_mass && l.c_a != 0.0 {
+        let a = link_added_inertia(l, lc, p, nm).0;
+        Sym3(std::array::from_fn(|k| rigid[k] + a[k]))
+    } else {
+        Sym3(rigid)
+    }
+}
+
+/// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
+/// D^2/4` per unit length normal to the axis; the normal velocity of the strip at s is
+/// `u(s).v` with `u(s) = u0 + s e1`, so `I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) +
+/// L^2/3 e1 e1^T]` (Newman Sec. 4.13-4.17).
+#[inline]
+fn link_added_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, nm: V2) -> Sym3 {
+    let ma = lc.added_mass;
+    let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
+    let h = 0.5 * l.length;
+    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third);
+    let a01 = ma * (u[0] + h) * u[1];
+    let a02 = ma * (u[0] + h) * u[2];
+    let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
+    Sym3([a00, a01, a02, a11, a12, a22])
+}
+
+/// The backward pass of [`Multibody::generalised_forces`] along one serial chain (body `k`
+/// the parent of `k + 1`): `f_k = f^ext_k - (f^v_k + f^w_k) + f_{k+1}`, `out_k = s_k^T f_k`
+/// (`f^v` the velocity products, `f^w` the moving-water delta). Returns the chain's total
+/// force at its first body (`None` for an empty chain).
+fn chain_forces(fext: &[V3], kin: &[BodyKin], fwd: &[V3], out: &mut [f64]) -> Option<V3> {
+    let mut total: Option<V3> = None;
+    for (((fe, body), fw), o) in fext.iter().zip(kin).zip(fwd).zip(out).rev() {
+        let (s, fv) = (&body.s, &body.rb);
+        let own = fe - (fv + fw);
+        let f = match total {
+            None => own,
+            Some(child) => own + child,
+        };
+        *o = s.dot(&f);
+        total = Some(f);
+    }
+    total
 }
 
 /// The articulated-body factorisation of `M + diag(d)` (`M` the joint-space inertia of the
@@ -146,70 +231,151 @@ impl Sym3 {
 /// valid while the tree is updated to other states (the Rosenbrock stages).
 #[derive(Debug, Clone, Default)]
 pub struct ArticulatedFactor {
-    parent: Vec<usize>,
-    s: Vec<V3>,
+    shape: TreeShape,
+    joints: Vec<FactorJoint>,
+}
+
+/// One joint of the [`ArticulatedFactor`].
+#[derive(Debug, Clone, Copy, Default)]
+struct FactorJoint {
+    s: V3,
     /// `U_i = I^A_i s_i`.
-    u: Vec<V3>,
+    u: V3,
     /// `1 / D_i`.
-    dinv: Vec<f64>,
-    ia: Vec<Sym3>,
-    pa: Vec<V3>,
-    acc: Vec<V3>,
+    dinv: f64,
+}
+
+/// The articulated inertia `I^a_i = I^A_i - U_i U_i^T / D_i` a body passes to its parent,
+/// as `(I^A_i, U_i, U_i / D_i)`.
+#[derive(Debug, Clone, Copy)]
+struct Reduced {
+    ia: Sym3,
+    u: V3,
+    w: V3,
+}
+
+/// The tree as serial chains: the base chain `0..nbase` (each body the parent of the
+/// next), and each arm's links, the first one hanging from the last base body (from the
+/// root without a base).
+#[derive(Debug, Clone, Default)]
+struct TreeShape {
+    nbase: usize,
+    arms: Vec<std::ops::Range<usize>>,
+}
+
+impl TreeShape {
+    /// True with a moving base (body 2 carries the arms).
+    #[inline]
+    fn planar(&self) -> bool {
+        self.nbase == 3
+    }
 }
 
 impl ArticulatedFactor {
     /// Workspace for the tree `mb` (allocates; factorise with [`Multibody::factor_articulated`]).
     pub fn new(mb: &Multibody) -> Self {
-        let n = mb.nq;
-        ArticulatedFactor {
-            parent: mb.parent.clone(),
-            s: vec![V3::zeros(); n],
-            u: vec![V3::zeros(); n],
-            dinv: vec![0.0; n],
-            ia: vec![Sym3::default(); n],
-            pa: vec![V3::zeros(); n],
-            acc: vec![V3::zeros(); n],
-        }
+        ArticulatedFactor { shape: mb.shape.clone(), joints: vec![FactorJoint::default(); mb.nq] }
     }
 
     /// Number of joints.
     pub fn len(&self) -> usize {
-        self.s.len()
+        self.joints.len()
     }
 
     /// True for an empty tree.
     pub fn is_empty(&self) -> bool {
-        self.s.is_empty()
+        self.joints.is_empty()
     }
 
-    /// Overwrite `b` with `(M + diag(d))^-1 b` (type docs). No allocation.
+    /// Overwrite `b` with `(M + diag(d))^-1 b` (type docs), chain by chain: tips to root,
+    /// then root to tips. No allocation.
     pub fn solve(&mut self, b: &mut [f64]) {
-        let n = self.s.len();
-        self.pa.iter_mut().for_each(|p| *p = V3::zeros());
-        for i in (0..n).rev() {
-            let pa = self.pa[i];
-            let s = &self.s[i];
-            let ui = b[i] - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
-            b[i] = ui;
-            let p = self.parent[i];
-            if p != NONE {
-                let k = ui * self.dinv[i];
-                let u = &self.u[i];
-                let q = &mut self.pa[p];
-                q[0] += pa[0] + u[0] * k;
-                q[1] += pa[1] + u[1] * k;
-                q[2] += pa[2] + u[2] * k;
+        let planar = self.shape.planar();
+        let mut pa_base = V3::zeros();
+        for r in self.shape.arms.iter().rev() {
+            if let Some(p) = solve_chain_backward(&self.joints[r.clone()], &mut b[r.clone()], V3::zeros()) {
+                if planar {
+                    pa_base += p;
+                }
             }
         }
-        for i in 0..n {
-            let p = self.parent[i];
-            let u = &self.u[i];
-            let ap = if p == NONE { V3::zeros() } else { self.acc[p] };
-            let x = (b[i] - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * self.dinv[i];
-            b[i] = x;
-            self.acc[i] = ap + self.s[i] * x;
+        let mut a_base = V3::zeros();
+        if planar {
+            solve_chain_backward(&self.joints[..3], &mut b[..3], pa_base);
+            a_base = solve_chain_forward(&self.joints[..3], &mut b[..3], V3::zeros());
+        }
+        for r in &self.shape.arms {
+            solve_chain_forward(&self.joints[r.clone()], &mut b[r.clone()], a_base);
         }
     }
+}
+
+/// First loop of [`ArticulatedFactor::solve`] on one serial chain, tip to first body:
+/// `u_i = b_i - s_i^T p^A_i` into `b`, `p^A_parent = 0 + (p^A_i + U_i u_i / D_i)`, with
+/// `pa_last` the accumulated `p^A` of the chain's last body. Returns the first body's
+/// contribution `p^A_i + U_i u_i / D_i` to its parent (`None` for an empty chain).
+fn solve_chain_backward(joints: &[FactorJoint], b: &mut [f64], pa_last: V3) -> Option<V3> {
+    let mut up: Option<V3> = None;
+    for (j, bi) in joints.iter().zip(b).rev() {
+        let pa = match up {
+            None => pa_last,
+            Some(c) => V3::zeros() + c,
+        };
+        let s = &j.s;
+        let ui = *bi - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
+        *bi = ui;
+        let k = ui * j.dinv;
+        let u = &j.u;
+        up = Some(V3::new(pa[0] + u[0] * k, pa[1] + u[1] * k, pa[2] + u[2] * k));
+    }
+    up
+}
+
+/// Second loop of [`ArticulatedFactor::solve`] on one serial chain, first body to tip:
+/// `qdd_i = (u_i - U_i^T a_parent) / D_i` into `b`, `a_i = a_parent + s_i qdd_i`, from
+/// the parent's `a_parent`. Returns the last body's `a_i`.
+fn solve_chain_forward(joints: &[FactorJoint], b: &mut [f64], a_parent: V3) -> V3 {
+    let mut ap = a_parent;
+    for (j, bi) in joints.iter().zip(b) {
+        let u = &j.u;
+        let x = (*bi - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * j.dinv;
+        *bi = x;
+        ap += j.s * x;
+    }
+    ap
+}
+
+/// Second loop of Table 7.1 on one serial chain for [`Multibody::factor_articulated`],
+/// tip to first body: `I^A_i = I_i + I^a_child`, `U_i`, `D_i = s_i^T U_i + d_i`, with `last`
+/// the accumulated `I^A` of the chain's last body. Returns what the first body passes to
+/// its parent (`None` for an empty chain).
+#[inline(always)]
+fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &mut [FactorJoint]) -> Result<Option<Reduced>, &'static str> {
+    let mut child: Option<Reduced> = None;
+    for (k, (body, j)) in kin.iter().zip(joints.iter_mut()).enumerate().rev() {
+        let sk = &body.s;
+        let ia = match child {
+            None => last,
+            Some(c) => {
+                let mut ia = body.inert;
+                ia.add_reduced(&c.ia, &c.u, &c.w);
+                ia
+            }
+        };
+        let u = ia.mul(sk);
+        let mut d = sk[0] * u[0] + sk[1] * u[1] + sk[2] * u[2];
+        if let Some(arm) = armature {
+            d += arm[k];
+        }
+        // positive and finite (false for NaN), in two comparisons
+        if !(d > 0.0 && d < f64::INFINITY) {
+            return Err("mass matrix not positive definite");
+        }
+        let dinv = 1.0 / d;
+        *j = FactorJoint { s: body.s, u, dinv };
+        child = Some(Reduced { ia, u, w: u * dinv });
+    }
+    Ok(child)
 }
 
 /// Per-link constants of the right-hand side, computed from the link parameters, the fluid
@@ -271,19 +437,30 @@ pub struct Multibody {
     pub(crate) parent: Vec<usize>,
     pub(crate) node: Vec<Node>,
     pub(crate) arm_offset: Vec<usize>,
+    shape: TreeShape,
     gl_x: Vec<f64>,
     gl_w: Vec<f64>,
     /// `(sin beta, cos beta)` of each arm's shoulder angle.
     beta_trig: Vec<(f64, f64)>,
-    /// Per body (default for the base bodies).
-    consts: Vec<LinkConstants>,
+    /// The link bodies `nbase..nq` in order (arm by arm).
+    links: Vec<LinkBody>,
+    /// Per arm: the body of its last link and that link's length (`None`: no links).
+    tips: Vec<Option<(usize, f64)>>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
-    pub(crate) s: Vec<V3>,
     pub(crate) v: Vec<V3>,
-    inert: Vec<M3>,
-    /// Added-mass part of `inert`.
-    inert_a: Vec<M3>,
+    /// Joint axis, inertia and velocity products of each body.
+    kin: Vec<BodyKin>,
+    /// The moving base's spatial inertia as computed (`inertia_at`, whose two triangles may
+    /// differ in the last bit), which the RNEA and CRBA use for that body.
+    base_inert: M3,
+    /// `(sin psi, cos psi)` of the base pose of the last `update` (of the fixed pose from
+    /// the start).
+    psi_trig: (f64, f64),
+    /// Whether the last `update` added the links' added mass (`fluid.water` and the family).
+    added_mass_on: bool,
+    /// True while `set_water_velocity` has left a non-zero `uw` or `fwd`.
+    water_moving: bool,
     /// Water spatial velocity `(0, u_y, u_z)` at each body (zero: still water).
     uw: Vec<V3>,
     /// `f_A(v_r) - f_A(v)` of each body (zero: still water), set with `uw`.
@@ -332,6 +509,7 @@ impl Multibody {
             }
         }
         let nq = parent.len();
+        let shape = TreeShape { nbase, arms: arms.iter().zip(&arm_offset).map(|(a, &o)| o..o + a.links.len()).collect() };
         let (gl_x, gl_w) = crate::quadrature::gauss_legendre(fluid.quadrature_points.max(1));
         let pose = match base {
             BaseDofs::Fixed(p) => p,
@@ -341,7 +519,8 @@ impl Multibody {
         let mut mb = Multibody {
             base,
             beta_trig,
-            consts: vec![LinkConstants::default(); nq],
+            links: vec![],
+            tips: vec![],
             arms,
             fluid,
             families: ForceFamilies::ALL,
@@ -350,13 +529,16 @@ impl Multibody {
             parent,
             node,
             arm_offset,
+            shape,
             gl_x,
             gl_w,
             pose,
-            s: vec![V3::zeros(); nq],
             v: vec![V3::zeros(); nq],
-            inert: vec![M3::zeros(); nq],
-            inert_a: vec![M3::zeros(); nq],
+            kin: vec![BodyKin::default(); nq],
+            base_inert: M3::zeros(),
+            psi_trig: pose.psi.sin_cos(),
+            added_mass_on: false,
+            water_moving: false,
             uw: vec![V3::zeros(); nq],
             fwd: vec![V3::zeros(); nq],
             ic: vec![M3::zeros(); nq],
@@ -371,23 +553,33 @@ impl Multibody {
             c: vec![0.0; nq],
             chol: vec![0.0; nq * nq],
         };
+        if nbase == 3 {
+            mb.kin[0].s = V3::new(0.0, 1.0, 0.0);
+            mb.kin[1].s = V3::new(0.0, 0.0, 1.0);
+        }
+        mb.tips = mb.arms.iter().zip(&mb.arm_offset).map(|(a, &o)| a.links.last().map(|l| (o + a.links.len() - 1, l.length))).collect();
         mb.set_constants();
         mb
     }
 
     fn set_constants(&mut self) {
         let (rho, g) = (self.fluid.rho, self.fluid.g);
-        for (a, arm) in self.arms.iter().enumerate() {
-            for (k, l) in arm.links.iter().enumerate() {
-                self.consts[self.arm_offset[a] + k] = LinkConstants {
-                    strip: StripCoefficients::new(l, rho, &self.families),
+        let families = self.families;
+        self.links = self
+            .arms
+            .iter()
+            .flat_map(|arm| arm.links.iter())
+            .map(|l| LinkBody {
+                params: *l,
+                consts: LinkConstants {
+                    strip: StripCoefficients::new(l, rho, &families),
                     added_mass: l.added_mass(rho),
                     length_sq_third: l.length * l.length / 3.0,
                     weight: -l.mass * g,
                     buoyancy: rho * l.volume() * g,
-                };
-            }
-        }
+                },
+            })
+            .collect();
     }
 
     /// Switch the link force families on or off one by one (takes effect at the next `update`).
@@ -419,93 +611,157 @@ impl Multibody {
 
     /// Forward kinematics and velocities (RBDA Sec. 4.2 / Table 5.1 forward pass, absolute
     /// coordinates: `v_i = v_parent + s_i qd_i`, revolute `s_i = (1, -p_z, p_y)` at joint
-    /// point p, prismatic `s = (0, 1, 0)` or `(0, 0, 1)`), and body spatial inertias
-    /// `I_i = I_RB,i + I_A,i`. Joint points follow the paper's Eq. 11-12. Resets the water
-    /// velocity to still water (see [`Multibody::set_water_velocity`]).
+    /// point p, prismatic `s = (0, 1, 0)` or `(0, 0, 1)`), body spatial inertias
+    /// `I_i = I_RB,i + I_A,i`, and the velocity products of the RNEA at `qdd = 0`
+    /// (Table 5.1: `a_i = a_parent + (v_i x s_i) qd_i`, `I_i a_i + v_i x* I_i v_i`) that
+    /// [`Multibody::generalised_forces`] uses. Joint points follow the paper's Eq. 11-12.
+    /// Resets the water velocity to still water (see [`Multibody::set_water_velocity`]).
     pub fn update(&mut self, q: &[f64], qd: &[f64]) {
-        self.uw.iter_mut().for_each(|u| *u = V3::zeros());
-        self.fwd.iter_mut().for_each(|f| *f = V3::zeros());
-        let (b, psi, spsi, cpsi) = match self.base {
+        if self.water_moving {
+            self.uw.iter_mut().for_each(|u| *u = V3::zeros());
+            self.fwd.iter_mut().for_each(|f| *f = V3::zeros());
+            self.water_moving = false;
+        }
+        let (b, psi, spsi, cpsi, base_parent) = match self.base {
             BaseDofs::Fixed(p) => {
-                let (sp, cp) = p.psi.sin_cos();
-                (V2::new(p.y, p.z), p.psi, sp, cp)
+                let (sp, cp) = self.psi_trig;
+                (V2::new(p.y, p.z), p.psi, sp, cp, None)
             }
             BaseDofs::Planar(bi) => {
-                let b = V2::new(q[0], q[1]);
-                let psi = q[2];
-                self.s[0] = V3::new(0.0, 1.0, 0.0);
-                self.s[1] = V3::new(0.0, 0.0, 1.0);
-                self.s[2] = V3::new(1.0, -b.y, b.x);
-                self.v[0] = self.s[0] * qd[0];
-                self.v[1] = self.v[0] + self.s[1] * qd[1];
-                self.v[2] = self.v[1] + self.s[2] * qd[2];
-                self.inert[0] = M3::zeros();
-                self.inert[1] = M3::zeros();
-                let (sp, cp) = psi.sin_cos();
-                let r = Matrix2::new(cp, sp, -sp, cp);
-                let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
-                self.inert[2] = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
-                let aa = Matrix2::new(bi.added[0], 0.0, 0.0, bi.added[1]);
-                self.inert_a[2] = inertia_at(b, &(r * aa * r.transpose()), bi.added[2]);
-                (b, psi, sp, cp)
+                let (b, psi, sp, cp, parent) = self.update_base(&bi, q, qd);
+                (b, psi, sp, cp, Some(parent))
             }
         };
         self.pose = BasePose { y: b.x, z: b.y, psi };
-        let added_mass = self.fluid.water && self.families.added_mass;
-        for a in 0..self.arms.len() {
-            let arm = &self.arms[a];
-            let off = self.arm_offset[a];
-            let mut phi = arm.beta + psi;
+        self.psi_trig = (spsi, cpsi);
+        self.added_mass_on = self.fluid.water && self.families.added_mass;
+        let parent = base_parent.unwrap_or(ChainParent { v: V3::zeros(), acc: V3::zeros() });
+        self.update_links(b, (spsi, cpsi), psi, parent, q, qd);
+    }
+
+    /// The planar base of [`Multibody::update`]: joint axes, velocities, the inertia of the
+    /// base body (at the base centre, rotated by psi) and the velocity-product accelerations
+    /// and forces. Returns the base centre, psi, `(sin psi, cos psi)` and the base body's
+    /// velocity and acceleration, which the arms hang from.
+    fn update_base(&mut self, bi: &BaseInertia, q: &[f64], qd: &[f64]) -> (V2, f64, f64, f64, ChainParent) {
+        let b = V2::new(q[0], q[1]);
+        let psi = q[2];
+        let s = [self.kin[0].s, self.kin[1].s, V3::new(1.0, -b.y, b.x)];
+        let v0 = s[0] * qd[0];
+        let v1 = v0 + s[1] * qd[1];
+        let v2 = v1 + s[2] * qd[2];
+        let (sp, cp) = psi.sin_cos();
+        let r = Matrix2::new(cp, sp, -sp, cp);
+        let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
+        let inert = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
+        let a0 = V3::zeros() + crm(&v0, &s[0]) * qd[0];
+        let a1 = a0 + crm(&v1, &s[1]) * qd[1];
+        let a2 = a1 + crm(&v2, &s[2]) * qd[2];
+        let iv = inert * v2;
+        self.kin[2] = BodyKin { s: s[2], rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
+        self.v[0] = v0;
+        self.v[1] = v1;
+        self.v[2] = v2;
+        self.base_inert = inert;
+        (b, psi, sp, cp, ChainParent { v: v2, acc: a2 })
+    }
+
+    /// The links of [`Multibody::update`], arm by arm: joint points, axes, velocities,
+    /// inertias and velocity products from each shoulder at `b + r (sin, cos)(beta + psi)`
+    /// (`trig_psi = (sin psi, cos psi)`), the first link hanging from `parent`.
+    fn update_links(&mut self, b: V2, trig_psi: (f64, f64), psi: f64, parent: ChainParent, q: &[f64], qd: &[f64]) {
+        let nb = self.nbase;
+        let added_mass = self.added_mass_on;
+        let (spsi, cpsi) = trig_psi;
+        let mut bodies = self
+            .links
+            .iter()
+            .zip(&q[nb..])
+            .zip(&qd[nb..])
+            .zip(&mut self.kin[nb..])
+            .zip(&mut self.v[nb..])
+            .zip(&mut self.p0[nb..])
+            .zip(&mut self.ax[nb..])
+            .zip(&mut self.nm[nb..])
+            .zip(&mut self.phi[nb..]);
+        for (arm, &(sbeta, cbeta)) in self.arms.iter().zip(&self.beta_trig) {
+            let mut phik = arm.beta + psi;
             // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
-            let (sbeta, cbeta) = self.beta_trig[a];
             let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
             let mut p = b + V2::new(sb, cb) * arm.r;
-            let mut vpar = if self.nbase == 3 { self.v[2] } else { V3::zeros() };
-            for (k, l) in arm.links.iter().enumerate() {
-                let i = off + k;
-                phi += q[i];
-                let (sn, cs) = phi.sin_cos();
-                let ax = V2::new(sn, cs);
-                let nm = V2::new(cs, -sn);
-                let s = V3::new(1.0, -p.y, p.x);
-                let v = vpar + s * qd[i];
-                let com = p + ax * l.com;
-                // inertia_at(com, m 1, j) written out: m P(c)^T P(c) + j e1 e1^T
-                let m = l.mass;
-                let mut inert = M3::new(
-                    l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x,
-                    m * com.y, m, 0.0,
-                    -m * com.x, 0.0, m,
-                );
-                let mut inert_a = M3::zeros();
-                if added_mass && l.c_a != 0.0 {
-                    // Strip-theory added mass: m_a' = C_a rho pi D^2/4 per unit length normal to
-                    // the axis; the normal velocity of the strip at s is u(s).v with
-                    // u(s) = u0 + s e1, so I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) + L^2/3 e1 e1^T].
-                    let lc = &self.consts[i];
-                    let ma = lc.added_mass;
-                    let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
-                    let h = 0.5 * l.length;
-                    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third);
-                    let a01 = ma * (u[0] + h) * u[1];
-                    let a02 = ma * (u[0] + h) * u[2];
-                    let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
-                    let ia = M3::new(a00, a01, a02, a01, a11, a12, a02, a12, a22);
-                    inert += ia;
-                    inert_a = ia;
-                }
-                self.s[i] = s;
-                self.v[i] = v;
-                self.inert[i] = inert;
-                self.inert_a[i] = inert_a;
-                self.p0[i] = p;
-                self.ax[i] = ax;
-                self.nm[i] = nm;
-                self.phi[i] = phi;
-                vpar = v;
-                p += ax * l.length;
+            let (mut vpar, mut apar) = (parent.v, parent.acc);
+            for ((((((((lb, &qk), &qdk), kin), v), p0), ax), nm), phi) in bodies.by_ref().take(arm.links.len()) {
+                let l = &lb.params;
+                phik += qk;
+                let (sn, cs) = phik.sin_cos();
+                let axk = V2::new(sn, cs);
+                let nmk = V2::new(cs, -sn);
+                let sk = V3::new(1.0, -p.y, p.x);
+                let vk = vpar + sk * qdk;
+                let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
+                let ak = apar + crm(&vk, &sk) * qdk;
+                let iv = ik.mul(&vk);
+                *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
+                *v = vk;
+                *p0 = p;
+                *ax = axk;
+                *nm = nmk;
+                *phi = phik;
+                vpar = vk;
+                apar = ak;
+                p += axk * l.length;
             }
         }
+    }
+
+    /// Added-mass spatial inertia `I_A` of body `i` at the state of the last `update` (zero
+    /// for bodies without added mass).
+    fn added_inertia(&self, i: usize) -> M3 {
+        match self.node[i] {
+            Node::BaseY | Node::BaseZ => M3::zeros(),
+            Node::BaseR => match self.base {
+                BaseDofs::Planar(bi) => {
+                    let (sp, cp) = self.psi_trig;
+                    let r = Matrix2::new(cp, sp, -sp, cp);
+                    let aa = Matrix2::new(bi.added[0], 0.0, 0.0, bi.added[1]);
+                    inertia_at(V2::new(self.pose.y, self.pose.z), &(r * aa * r.transpose()), bi.added[2])
+                }
+                BaseDofs::Fixed(_) => M3::zeros(),
+            },
+            Node::Link { .. } => {
+                let lb = &self.links[i - self.nbase];
+                if self.added_mass_on && lb.params.c_a != 0.0 {
+                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i]).to_m3()
+                } else {
+                    M3::zeros()
+                }
+            }
+        }
+    }
+
+    /// The full spatial inertia `I_i` of body `i` (last `update`).
+    fn inertia_m3(&self, i: usize) -> M3 {
+        if self.is_base_body(i) {
+            self.base_inert
+        } else {
+            self.kin[i].inert.to_m3()
+        }
+    }
+
+    /// `I_i x` with the inertia of body `i` as the RNEA uses it.
+    #[inline(always)]
+    fn inertia_mul(&self, i: usize, x: &V3) -> V3 {
+        if self.is_base_body(i) {
+            self.base_inert * x
+        } else {
+            self.kin[i].inert.mul(x)
+        }
+    }
+
+    /// True for the body of a moving base (the one carrying its inertia).
+    #[inline]
+    fn is_base_body(&self, i: usize) -> bool {
+        self.nbase == 3 && i == 2
     }
 
     /// Joint space inertia matrix by the composite-rigid-body algorithm (RBDA Table 6.2):
@@ -513,7 +769,9 @@ impl Multibody {
     /// for every ancestor j of i. Requires `update`.
     pub fn crba(&mut self) {
         let n = self.nq;
-        self.ic.copy_from_slice(&self.inert);
+        for i in 0..n {
+            self.ic[i] = self.inertia_m3(i);
+        }
         for i in (0..n).rev() {
             let p = self.parent[i];
             if p != NONE {
@@ -523,11 +781,11 @@ impl Multibody {
         }
         self.m.iter_mut().for_each(|x| *x = 0.0);
         for i in 0..n {
-            let f = self.ic[i] * self.s[i];
-            self.m[i * n + i] = self.s[i].dot(&f);
+            let f = self.ic[i] * self.kin[i].s;
+            self.m[i * n + i] = self.kin[i].s.dot(&f);
             let mut j = self.parent[i];
             while j != NONE {
-                let mij = self.s[j].dot(&f);
+                let mij = self.kin[j].s.dot(&f);
                 self.m[i * n + j] = mij;
                 self.m[j * n + i] = mij;
                 j = self.parent[j];
@@ -540,29 +798,21 @@ impl Multibody {
     /// Fails if a pivot `D_i` is not positive and finite (M + diag(d) not positive definite).
     /// Requires `update`.
     pub fn factor_articulated(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor) -> Result<(), &'static str> {
-        let n = self.nq;
-        f.s.copy_from_slice(&self.s);
-        for (ia, i) in f.ia.iter_mut().zip(&self.inert) {
-            *ia = Sym3::from_m3(i);
+        let planar = self.shape.planar();
+        let mut ia_base = if planar { self.kin[2].inert } else { Sym3::default() };
+        for r in self.shape.arms.iter().rev() {
+            let r = r.clone();
+            let kin = &self.kin[r.clone()];
+            let Some(last) = kin.last() else { continue };
+            let arm = armature.map(|d| &d[r.clone()]);
+            if let Some(c) = factor_chain(kin, last.inert, arm, &mut f.joints[r])? {
+                if planar {
+                    ia_base.add_reduced(&c.ia, &c.u, &c.w);
+                }
+            }
         }
-        for i in (0..n).rev() {
-            let ia = f.ia[i];
-            let s = &self.s[i];
-            let u = ia.mul(s);
-            let mut d = s[0] * u[0] + s[1] * u[1] + s[2] * u[2];
-            if let Some(arm) = armature {
-                d += arm[i];
-            }
-            if !(d > 0.0) || !d.is_finite() {
-                return Err("mass matrix not positive definite");
-            }
-            let dinv = 1.0 / d;
-            f.u[i] = u;
-            f.dinv[i] = dinv;
-            let p = self.parent[i];
-            if p != NONE {
-                f.ia[p].add_reduced(&ia, &u, &(u * dinv));
-            }
+        if planar {
+            factor_chain(&self.kin[..3], ia_base, armature.map(|d| &d[..3]), &mut f.joints[..3])?;
         }
         Ok(())
     }
@@ -570,29 +820,29 @@ impl Multibody {
     /// Generalised forces `Q_ext - C(q, qd) qd` into `out`: the RNEA of [`Multibody::rnea`]
     /// with `qdd = 0` and the projection of the external forces of
     /// [`Multibody::project_fext`] in one backward pass, `out_i = s_i^T sum_{j in subtree(i)}
-    /// (f^ext_j - f_j)` (RBDA Table 5.1 with the external forces, Eq. 5.20). Requires
-    /// `update`, `set_water_velocity` and the external forces.
-    pub fn generalised_forces(&mut self, qd: &[f64], out: &mut [f64]) {
-        let n = self.nq;
-        for i in 0..n {
-            let p = self.parent[i];
-            let ap = if p == NONE { V3::zeros() } else { self.acc[p] };
-            let a = ap + crm(&self.v[i], &self.s[i]) * qd[i];
-            self.acc[i] = a;
-            self.fw[i] = if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
-                self.fext[i]
-            } else {
-                let iv = self.inert[i] * self.v[i];
-                self.fext[i] - (self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i))
-            };
-        }
-        for i in (0..n).rev() {
-            let fi = self.fw[i];
-            out[i] = self.s[i].dot(&fi);
-            let p = self.parent[i];
-            if p != NONE {
-                self.fw[p] += fi;
+    /// (f^ext_j - f_j)` (RBDA Table 5.1 with the external forces, Eq. 5.20), chain by chain
+    /// from the tips. The forward pass (velocity products `f_j` at the velocities `qd`) was
+    /// done by `update(q, qd)`; `qd` must be the velocities given there. Requires `update`,
+    /// `set_water_velocity` and the external forces.
+    pub fn generalised_forces(&mut self, _qd: &[f64], out: &mut [f64]) {
+        let planar = self.nbase == 3;
+        let mut fbase = if planar { self.fext[2] - (self.kin[2].rb + self.fwd[2]) } else { V3::zeros() };
+        for r in self.shape.arms.iter().rev() {
+            let r = r.clone();
+            let (fext, kin, fwd) = (&self.fext[r.clone()], &self.kin[r.clone()], &self.fwd[r.clone()]);
+            if let Some(f) = chain_forces(fext, kin, fwd, &mut out[r]) {
+                if planar {
+                    fbase += f;
+                }
             }
+        }
+        if planar {
+            // the massless base bodies BaseZ, BaseY carry only their external forces
+            out[2] = self.kin[2].s.dot(&fbase);
+            let f1 = self.fext[1] + fbase;
+            out[1] = self.kin[1].s.dot(&f1);
+            let f0 = self.fext[0] + f1;
+            out[0] = self.kin[0].s.dot(&f0);
         }
     }
 
@@ -601,7 +851,9 @@ impl Multibody {
     /// into `out` (nq x nq). Requires `update`.
     pub fn added_mass_matrix(&mut self, out: &mut [f64]) {
         let n = self.nq;
-        self.ic.copy_from_slice(&self.inert_a);
+        for i in 0..n {
+            self.ic[i] = self.added_inertia(i);
+        }
         for i in (0..n).rev() {
             let p = self.parent[i];
             if p != NONE {
@@ -611,11 +863,11 @@ impl Multibody {
         }
         out.iter_mut().for_each(|x| *x = 0.0);
         for i in 0..n {
-            let f = self.ic[i] * self.s[i];
-            out[i * n + i] = self.s[i].dot(&f);
+            let f = self.ic[i] * self.kin[i].s;
+            out[i * n + i] = self.kin[i].s.dot(&f);
             let mut j = self.parent[i];
             while j != NONE {
-                let mij = self.s[j].dot(&f);
+                let mij = self.kin[j].s.dot(&f);
                 out[i * n + j] = mij;
                 out[j * n + i] = mij;
                 j = self.parent[j];
@@ -633,9 +885,10 @@ impl Multibody {
         let n = self.nq;
         for i in 0..n {
             let ap = if self.parent[i] == NONE { V3::zeros() } else { self.acc[self.parent[i]] };
-            let mut a = ap + crm(&self.v[i], &self.s[i]) * qd[i];
+            let s = self.kin[i].s;
+            let mut a = ap + crm(&self.v[i], &s) * qd[i];
             if let Some(qdd) = qdd {
-                a += self.s[i] * qdd[i];
+                a += s * qdd[i];
             }
             self.acc[i] = a;
             if matches!(self.node[i], Node::BaseY | Node::BaseZ) {
@@ -643,11 +896,11 @@ impl Multibody {
                 self.fw[i] = V3::zeros();
                 continue;
             }
-            let iv = self.inert[i] * self.v[i];
-            self.fw[i] = self.inert[i] * a + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
+            let iv = self.inertia_mul(i, &self.v[i]);
+            self.fw[i] = self.inertia_mul(i, &a) + crf(&self.v[i], &iv) + self.water_inertia_delta(i);
         }
         for i in (0..n).rev() {
-            out[i] = self.s[i].dot(&self.fw[i]);
+            out[i] = self.kin[i].s.dot(&self.fw[i]);
             let p = self.parent[i];
             if p != NONE {
                 let fi = self.fw[i];
@@ -671,15 +924,18 @@ impl Multibody {
                 return;
             }
             for i in 0..self.nq {
-                if self.inert_a[i] != M3::zeros() {
+                let ia = self.added_inertia(i);
+                if ia != M3::zeros() {
                     self.uw[i] = V3::new(0.0, u.x, u.y);
-                    self.fwd[i] = self.inertia_delta(i);
+                    self.fwd[i] = self.inertia_delta(i, &ia);
+                    self.water_moving = true;
                 }
             }
             return;
         }
         for i in 0..self.nq {
-            if self.inert_a[i] == M3::zeros() {
+            let ia = self.added_inertia(i);
+            if ia == M3::zeros() {
                 continue;
             }
             let p = match self.node[i] {
@@ -688,7 +944,8 @@ impl Multibody {
             };
             let u = water.velocity(t, p);
             self.uw[i] = V3::new(0.0, u.x, u.y);
-            self.fwd[i] = self.inertia_delta(i);
+            self.fwd[i] = self.inertia_delta(i, &ia);
+            self.water_moving = true;
         }
     }
 
@@ -698,14 +955,13 @@ impl Multibody {
         self.fwd[i]
     }
 
-    /// `f_A(v_r) - f_A(v)` of body `i`: `I_A (v x u) + v_r x* I_A v_r - v x* I_A v` (zero in
-    /// still water).
-    fn inertia_delta(&self, i: usize) -> V3 {
+    /// `f_A(v_r) - f_A(v)` of body `i` with added-mass inertia `ia`:
+    /// `I_A (v x u) + v_r x* I_A v_r - v x* I_A v` (zero in still water).
+    fn inertia_delta(&self, i: usize, ia: &M3) -> V3 {
         let u = self.uw[i];
         if u == V3::zeros() {
             return V3::zeros();
         }
-        let ia = &self.inert_a[i];
         let v = self.v[i];
         let vr = v - u;
         ia * crm(&v, &u) + crf(&vr, &(ia * vr)) - crf(&v, &(ia * v))
@@ -736,7 +992,7 @@ impl Multibody {
         let n = self.nq;
         self.fw.copy_from_slice(&self.fext);
         for i in (0..n).rev() {
-            out[i] += self.s[i].dot(&self.fw[i]);
+            out[i] += self.kin[i].s.dot(&self.fw[i]);
             let p = self.parent[i];
             if p != NONE {
                 let fi = self.fw[i];
@@ -753,20 +1009,22 @@ impl Multibody {
     }
 
     /// World position of arm `a`'s tip.
+    #[inline]
     pub fn tip(&self, a: usize) -> V2 {
-        let i = self.body(a, self.arms[a].links.len() - 1);
-        self.p0[i] + self.ax[i] * self.arms[a].links.last().unwrap().length
+        let (i, length) = self.tips[a].expect("arm without links");
+        self.p0[i] + self.ax[i] * length
     }
 
     /// World velocity of arm `a`'s tip.
+    #[inline]
     pub fn tip_velocity(&self, a: usize) -> V2 {
-        let i = self.body(a, self.arms[a].links.len() - 1);
-        point_velocity(&self.v[i], self.tip(a))
+        point_velocity(&self.v[self.tip_body(a)], self.tip(a))
     }
 
     /// Body index of arm `a`'s last link.
+    #[inline]
     pub(crate) fn tip_body(&self, a: usize) -> usize {
-        self.body(a, self.arms[a].links.len() - 1)
+        self.tips[a].expect("arm without links").0
     }
 
     /// Gravity at each link's COM and buoyancy `rho V g` at its centre of buoyancy (paper
@@ -774,35 +1032,33 @@ impl Multibody {
     /// accounted for in the potential energy.
     pub fn apply_gravity_buoyancy(&mut self) {
         let buoyancy = self.fluid.water && self.families.buoyancy;
-        for (a, arm) in self.arms.iter().enumerate() {
-            let off = self.arm_offset[a];
-            for (k, l) in arm.links.iter().enumerate() {
-                let i = off + k;
-                // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
-                let w = self.consts[i].weight;
-                let mut f = V3::new(-(self.p0[i].x + self.ax[i].x * l.com) * w, 0.0, w);
-                if buoyancy {
-                    let b = self.consts[i].buoyancy;
-                    f[0] -= (self.p0[i].x + self.ax[i].x * l.cob) * b;
-                    f[2] += b;
-                }
-                self.fext[i] += f;
+        let nb = self.nbase;
+        let bodies = self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]).zip(&mut self.fext[nb..]);
+        for (((lb, p0), ax), fext) in bodies {
+            let (l, c) = (&lb.params, &lb.consts);
+            // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
+            let w = c.weight;
+            let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
+            if buoyancy {
+                let b = c.buoyancy;
+                f[0] -= (p0.x + ax.x * l.cob) * b;
+                f[2] += b;
             }
+            *fext += f;
         }
     }
 
     /// Potential energy of the links' gravity and buoyancy (relative to z = 0).
     pub fn link_potential(&self) -> f64 {
-        let g = self.fluid.g;
+        let buoyancy = self.fluid.water && self.families.buoyancy;
+        let nb = self.nbase;
         let mut e = 0.0;
-        for a in 0..self.arms.len() {
-            for k in 0..self.arms[a].links.len() {
-                let i = self.body(a, k);
-                let l = &self.arms[a].links[k];
-                e += l.mass * g * (self.p0[i] + self.ax[i] * l.com).y;
-                if self.fluid.water && self.families.buoyancy {
-                    e -= self.fluid.rho * l.volume() * g * (self.p0[i] + self.ax[i] * l.cob).y;
-                }
+        for ((lb, p0), ax) in self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]) {
+            let (l, c) = (&lb.params, &lb.consts);
+            // m g = -weight exactly (negation commutes with rounding)
+            e += -c.weight * (p0 + ax * l.com).y;
+            if buoyancy {
+                e -= c.buoyancy * (p0 + ax * l.cob).y;
             }
         }
         e
@@ -819,20 +1075,18 @@ impl Multibody {
         }
         let uniform = water.uniform(t);
         let (mut pd, mut pf) = (0.0, 0.0);
-        for a in 0..self.arms.len() {
-            for k in 0..self.arms[a].links.len() {
-                let i = self.body(a, k);
-                let l = &self.arms[a].links[k];
-                let c = self.consts[i].strip;
-                let lk = StripKinematics { joint: self.p0[i], axis: self.ax[i], normal: self.nm[i], velocity: self.v[i] };
-                let s = match uniform {
-                    Some((u, du)) => strip_load(l, &c, &lk, u, du),
-                    None => strip_load_quadrature(l, &c, &lk, water, t, &self.gl_x, &self.gl_w),
-                };
-                self.fext[i] += s.wrench;
-                pd += s.drag_power;
-                pf += s.froude_krylov_power;
-            }
+        let nb = self.nbase;
+        let kinematics = self.p0[nb..].iter().zip(&self.ax[nb..]).zip(&self.nm[nb..]).zip(&self.v[nb..]);
+        for ((lb, (((&joint, &axis), &normal), &velocity)), fext) in self.links.iter().zip(kinematics).zip(&mut self.fext[nb..]) {
+            let (l, c) = (&lb.params, &lb.consts.strip);
+            let lk = StripKinematics { joint, axis, normal, velocity };
+            let s = match uniform {
+                Some((u, du)) => strip_load(l, c, &lk, u, du),
+                None => strip_load_quadrature(l, c, &lk, water, t, &self.gl_x, &self.gl_w),
+            };
+            *fext += s.wrench;
+            pd += s.drag_power;
+            pf += s.froude_krylov_power;
         }
         (pd, pf)
     }
@@ -904,7 +1158,7 @@ impl Multibody {
     /// `1/2 v_i^T I_i v_i` (`M = sum_i J_i^T I_i J_i` with `v_i = J_i qd`; RBDA Sec. 6.2),
     /// O(n). Requires `update`.
     pub fn kinetic_energy(&self) -> f64 {
-        0.5 * self.v.iter().zip(&self.inert).map(|(v, i)| v.dot(&(i * v))).sum::<f64>()
+        0.5 * (0..self.nq).map(|i| self.v[i].dot(&self.inertia_mul(i, &self.v[i]))).sum::<f64>()
     }
 
     /// Kinetic energy `1/2 qd^T M qd` from the CRBA's `M` (the reference of
