@@ -54,8 +54,8 @@ pub trait OdeSystem {
     /// Evaluate `dxdt = f(t, x)`. `x.len() == dxdt.len() == self.dim()`.
     fn rhs(&mut self, t: f64, x: &[f64], dxdt: &mut [f64]) -> Result<(), RhsError>;
     /// True if `rhs` returns an error whenever the derivative it would write is not finite;
-    /// [`Dopri5`] then does not scan each stage derivative again (the step is retried shorter
-    /// on either kind of failure). Default: false.
+    /// [`Dopri5`] then does not scan each stage derivative again, nor the first one of an
+    /// interval (the step is retried shorter on either kind of failure). Default: false.
     fn reports_non_finite(&self) -> bool {
         false
     }
@@ -193,8 +193,10 @@ const FAC_MAX: f64 = 10.0; // h_new <= 10 h
 const BETA: f64 = 0.04; // PI (Lund stabilisation) exponent
 const EXPO1: f64 = 0.2 - BETA * 0.75;
 
+/// True if no component is NaN or infinite. Scans the whole slice without an early exit, so
+/// that the comparison is vectorised.
 pub(crate) fn all_finite(v: &[f64]) -> bool {
-    v.iter().all(|x| x.is_finite())
+    v.iter().fold(true, |ok, x| ok & x.is_finite())
 }
 
 /// Per-component absolute tolerances of a `dim`-dimensional integrator, checked.
@@ -241,7 +243,7 @@ pub(crate) fn begin<S: OdeSystem + ?Sized>(
     }
     sys.rhs(t0, x, f0).map_err(|error| OdeError::Rhs { t: t0, error })?;
     stats.rhs_evals += 1;
-    if !all_finite(f0) {
+    if !sys.reports_non_finite() && !all_finite(f0) {
         return Err(OdeError::NonFiniteDerivative { t: t0 });
     }
     Ok(true)
@@ -331,9 +333,12 @@ impl Dopri5 {
 
     /// Weighted RMS norm of `v` with scale `atol_i + rtol * max(|a_i|, |b_i|)` (HNW I Eq. 4.11).
     fn norm(&self, v: &[f64], a: &[f64], b: &[f64]) -> f64 {
+        let n = self.dim;
+        let (atol, v, a, b) = (&self.atol[..n], &v[..n], &a[..n], &b[..n]);
+        let rtol = self.tol.rtol;
         let mut s = 0.0;
-        for i in 0..self.dim {
-            let sc = self.atol[i] + self.tol.rtol * a[i].abs().max(b[i].abs());
+        for i in 0..n {
+            let sc = atol[i] + rtol * a[i].abs().max(b[i].abs());
             let r = v[i] / sc;
             s += r * r;
         }
@@ -341,6 +346,31 @@ impl Dopri5 {
             0.0
         } else {
             (s / self.dim as f64).sqrt()
+        }
+    }
+
+    /// The norm of the error estimate `hs sum_i e_i k_i` of a step from `x` to `xn`, as
+    /// [`Dopri5::norm`] (HNW I Eq. 4.11) with the same operations in the same order: the
+    /// squared scaled components go into `xs` in one pass, which is summed in order.
+    fn error_norm(&mut self, hs: f64, x: &[f64]) -> f64 {
+        let n = self.dim;
+        let rtol = self.tol.rtol;
+        let (xs, atol, x, xn) = (&mut self.xs[..n], &self.atol[..n], &x[..n], &self.xn[..n]);
+        let (k1, k3, k4, k5, k6, k7) = (&self.k1[..n], &self.k3[..n], &self.k4[..n], &self.k5[..n], &self.k6[..n], &self.k7[..n]);
+        for i in 0..n {
+            let e = hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+            let sc = atol[i] + rtol * x[i].abs().max(xn[i].abs());
+            let r = e / sc;
+            xs[i] = r * r;
+        }
+        let mut s = 0.0;
+        for r2 in xs.iter() {
+            s += r2;
+        }
+        if n == 0 {
+            0.0
+        } else {
+            (s / n as f64).sqrt()
         }
     }
 
@@ -442,17 +472,7 @@ impl Dopri5 {
                 }
                 continue;
             }
-            // Error estimate into xs.
-            for i in 0..n {
-                self.xs[i] = hs
-                    * (E1 * self.k1[i]
-                        + E3 * self.k3[i]
-                        + E4 * self.k4[i]
-                        + E5 * self.k5[i]
-                        + E6 * self.k6[i]
-                        + E7 * self.k7[i]);
-            }
-            let err = self.norm(&self.xs, x, &self.xn);
+            let err = self.error_norm(hs, x);
             if !err.is_finite() {
                 stats.rejected += 1;
                 last_rejected = true;
@@ -509,39 +529,49 @@ impl Dopri5 {
                 }
             }};
         }
-        for i in 0..n {
-            self.xs[i] = x[i] + h * A21 * self.k1[i];
+        let x = &x[..n];
+        {
+            let (xs, k1) = (&mut self.xs[..n], &self.k1[..n]);
+            for i in 0..n {
+                xs[i] = x[i] + h * A21 * k1[i];
+            }
         }
         eval!(t + C2 * h, k2);
-        for i in 0..n {
-            self.xs[i] = x[i] + h * (A31 * self.k1[i] + A32 * self.k2[i]);
+        {
+            let (xs, k1, k2) = (&mut self.xs[..n], &self.k1[..n], &self.k2[..n]);
+            for i in 0..n {
+                xs[i] = x[i] + h * (A31 * k1[i] + A32 * k2[i]);
+            }
         }
         eval!(t + C3 * h, k3);
-        for i in 0..n {
-            self.xs[i] = x[i] + h * (A41 * self.k1[i] + A42 * self.k2[i] + A43 * self.k3[i]);
+        {
+            let (xs, k1, k2, k3) = (&mut self.xs[..n], &self.k1[..n], &self.k2[..n], &self.k3[..n]);
+            for i in 0..n {
+                xs[i] = x[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
+            }
         }
         eval!(t + C4 * h, k4);
-        for i in 0..n {
-            self.xs[i] = x[i]
-                + h * (A51 * self.k1[i] + A52 * self.k2[i] + A53 * self.k3[i] + A54 * self.k4[i]);
+        {
+            let (xs, k1, k2, k3, k4) = (&mut self.xs[..n], &self.k1[..n], &self.k2[..n], &self.k3[..n], &self.k4[..n]);
+            for i in 0..n {
+                xs[i] = x[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
+            }
         }
         eval!(t + C5 * h, k5);
-        for i in 0..n {
-            self.xs[i] = x[i]
-                + h * (A61 * self.k1[i]
-                    + A62 * self.k2[i]
-                    + A63 * self.k3[i]
-                    + A64 * self.k4[i]
-                    + A65 * self.k5[i]);
+        {
+            let (xs, k1, k2, k3, k4, k5) =
+                (&mut self.xs[..n], &self.k1[..n], &self.k2[..n], &self.k3[..n], &self.k4[..n], &self.k5[..n]);
+            for i in 0..n {
+                xs[i] = x[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
+            }
         }
         eval!(t + h, k6);
-        for i in 0..n {
-            self.xn[i] = x[i]
-                + h * (A71 * self.k1[i]
-                    + A73 * self.k3[i]
-                    + A74 * self.k4[i]
-                    + A75 * self.k5[i]
-                    + A76 * self.k6[i]);
+        {
+            let (xn, k1, k3, k4, k5, k6) =
+                (&mut self.xn[..n], &self.k1[..n], &self.k3[..n], &self.k4[..n], &self.k5[..n], &self.k6[..n]);
+            for i in 0..n {
+                xn[i] = x[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
+            }
         }
         if !all_finite(&self.xn) {
             return StageOutcome::NonFinite;
