@@ -494,6 +494,10 @@ struct EvalCache {
     valid: bool,
     t: f64,
     x: Vec<f64>,
+    /// True if `current` and `wrench` equal the inputs bit for bit: set when `eval` copies
+    /// them, cleared whenever the inputs may change (`Plant::inputs_mut`, `invalidate`), so
+    /// that the integrator's evaluations within a step do not compare them again.
+    inputs_same: bool,
     current: Vector2<f64>,
     wrench: Vec<Vec<ExternalWrench>>,
     /// Generalised forces of the external spatial forces (gravity, buoyancy, hydrodynamics,
@@ -581,7 +585,7 @@ impl PlantSystem {
     fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), RhsError> {
         let nq = self.nq();
         let na = self.mb.arms.len();
-        if x.iter().any(|v| !v.is_finite()) {
+        if !all_finite(x) {
             return Err(RhsError::new("non-finite state"));
         }
         if self.cached(t, x) {
@@ -679,13 +683,16 @@ impl PlantSystem {
         cache.works = pw;
         cache.t = t;
         cache.x.copy_from_slice(x);
-        cache.current = self.inputs.current;
-        if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
-            for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
-                c.copy_from_slice(w);
+        if !cache.inputs_same {
+            cache.current = self.inputs.current;
+            if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
+                for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
+                    c.copy_from_slice(w);
+                }
+            } else {
+                cache.wrench.clone_from(&self.inputs.wrench);
             }
-        } else {
-            cache.wrench.clone_from(&self.inputs.wrench);
+            cache.inputs_same = true;
         }
         cache.valid = true;
         self.finish(x, dx)
@@ -694,6 +701,12 @@ impl PlantSystem {
     /// Forget the last evaluation (the gust schedule or the whole state was replaced).
     fn invalidate(&mut self) {
         self.cache.valid = false;
+        self.cache.inputs_same = false;
+    }
+
+    /// The current or the external wrenches may have changed.
+    fn inputs_changed(&mut self) {
+        self.cache.inputs_same = false;
     }
 
     /// True if the last evaluation was at this `t` and `x` with the same current and
@@ -703,12 +716,14 @@ impl PlantSystem {
         let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
         c.valid
             && same(c.t, t)
-            && c.x.iter().zip(x).all(|(a, b)| same(*a, *b))
-            && same(c.current.x, self.inputs.current.x)
-            && same(c.current.y, self.inputs.current.y)
-            && c.wrench.iter().flatten().zip(self.inputs.wrench.iter().flatten()).all(|(a, b)| {
-                same(a.fy, b.fy) && same(a.fz, b.fz) && same(a.mx, b.mx)
-            })
+            && c.x.len() == x.len()
+            && c.x.iter().zip(x).fold(true, |eq, (a, b)| eq & same(*a, *b))
+            && (c.inputs_same
+                || (same(c.current.x, self.inputs.current.x)
+                    && same(c.current.y, self.inputs.current.y)
+                    && c.wrench.iter().flatten().zip(self.inputs.wrench.iter().flatten()).all(|(a, b)| {
+                        same(a.fy, b.fy) && same(a.fz, b.fz) && same(a.mx, b.mx)
+                    })))
     }
 
     /// The part of the right-hand side that depends on the actuator torques (and the sensor
@@ -764,11 +779,17 @@ impl PlantSystem {
         if !self.passive.is_empty() {
             works[NWORK] = p_segment_damping;
         }
-        if dx.iter().any(|v| !v.is_finite()) {
+        if !all_finite(dx) {
             return Err(RhsError::new("non-finite derivative"));
         }
         Ok(())
     }
+}
+
+/// True if no component is NaN or infinite (the whole slice, without an early exit, so that
+/// the comparison is vectorised).
+fn all_finite(v: &[f64]) -> bool {
+    v.iter().fold(true, |ok, x| ok & x.is_finite())
 }
 
 impl OdeSystem for PlantSystem {
@@ -1236,6 +1257,7 @@ impl Plant {
                 valid: false,
                 t: 0.0,
                 x: vec![0.0; dim],
+                inputs_same: false,
                 current: Vector2::zeros(),
                 wrench: p.arms.iter().map(|a| vec![ExternalWrench::default(); a.n()]).collect(),
                 generalised: vec![0.0; nq],
@@ -1349,6 +1371,7 @@ impl Plant {
 
     /// Mutable inputs (held over the next `step`).
     pub fn inputs_mut(&mut self) -> &mut PlantInputs {
+        self.sys.inputs_changed();
         &mut self.sys.inputs
     }
 
