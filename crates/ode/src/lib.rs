@@ -193,10 +193,21 @@ const FAC_MAX: f64 = 10.0; // h_new <= 10 h
 const BETA: f64 = 0.04; // PI (Lund stabilisation) exponent
 const EXPO1: f64 = 0.2 - BETA * 0.75;
 
-/// True if no component is NaN or infinite. Scans the whole slice without an early exit, so
-/// that the comparison is vectorised.
-pub(crate) fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(true, |ok, x| ok & x.is_finite())
+/// True if no component is NaN or infinite: `x * 0` is NaN exactly for those, and the sums of
+/// four lanes of such products (no early exit, lane-wise, so vectorised) stay NaN.
+pub fn all_finite(v: &[f64]) -> bool {
+    let mut acc = [0.0f64; 4];
+    let chunks = v.chunks_exact(4);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for j in 0..4 {
+            acc[j] += c[j] * 0.0;
+        }
+    }
+    for (a, x) in acc.iter_mut().zip(tail) {
+        *a += x * 0.0;
+    }
+    !(acc[0] + acc[1] + acc[2] + acc[3]).is_nan()
 }
 
 /// Per-component absolute tolerances of a `dim`-dimensional integrator, checked.

@@ -256,3 +256,25 @@ const LANDING_TOL: f64 = 5e-15; // 6.7e-16
 const ODD_TOL: f64 = 1e-10; // 1.2e-11
 const ATOL_TOL: f64 = 3e-6; // 3.5e-7 (atol 1e-9 / 1e-3 per component)
 const REFUSED_TOL: f64 = 2e-7; // 2.0e-8 relative
+
+#[test]
+fn all_finite_finds_every_nan_and_infinity() {
+    // Each length through the four-lane loop and its tail, each position, each non-finite
+    // value, among finite values whose products with 0 are +-0 (the largest, the smallest
+    // subnormal, -0).
+    let finite = [f64::MAX, -f64::MAX, 5e-324, -0.0, 1.0];
+    let mut checked = 0;
+    for n in 0..12 {
+        let base: Vec<f64> = (0..n).map(|i| finite[i % finite.len()]).collect();
+        assert!(all_finite(&base), "{base:?}");
+        for i in 0..n {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut v = base.clone();
+                v[i] = bad;
+                assert!(!all_finite(&v), "{v:?}");
+                checked += 1;
+            }
+        }
+    }
+    println!("measured: {checked} slices with one non-finite component, all found");
+}

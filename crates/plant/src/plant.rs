@@ -18,7 +18,7 @@ use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
-use hydroarm_ode::{Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
+use hydroarm_ode::{all_finite, Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 use std::fmt;
@@ -498,6 +498,8 @@ struct EvalCache {
     /// them, cleared whenever the inputs may change (`Plant::inputs_mut`, `invalidate`), so
     /// that the integrator's evaluations within a step do not compare them again.
     inputs_same: bool,
+    /// Every external wrench is zero (valid with `inputs_same`).
+    no_wrench: bool,
     current: Vector2<f64>,
     wrench: Vec<Vec<ExternalWrench>>,
     /// Generalised forces of the external spatial forces (gravity, buoyancy, hydrodynamics,
@@ -592,6 +594,7 @@ impl PlantSystem {
             return self.finish(x, dx);
         }
         self.cache.valid = false;
+        self.copy_inputs_to_cache();
         let (q, rest) = x.split_at(nq);
         let qd = &rest[..nq];
         // Water: uniform current input + gust + wave.
@@ -608,9 +611,11 @@ impl PlantSystem {
         pw[Work::FroudeKrylov as usize] += pf + self.mb.water_inertia_power();
 
         // External wrenches at mid-link.
-        for a in 0..na {
-            for (k, &(kb, s)) in self.mid[a].iter().enumerate() {
-                let w = self.inputs.wrench[a][k];
+        for (a, (mid, wrench)) in self.mid.iter().zip(&self.inputs.wrench).enumerate() {
+            if self.cache.no_wrench {
+                break;
+            }
+            for (&(kb, s), &w) in mid.iter().zip(wrench) {
                 if w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0 {
                     continue;
                 }
@@ -670,12 +675,11 @@ impl PlantSystem {
         let cache = &mut self.cache;
         self.mb.generalised_forces(qd, &mut cache.generalised);
         for a in 0..na {
-            let off = self.mb.arm_offset(a);
-            for (k, l) in self.mb.arms[a].links.iter().enumerate() {
-                let i = off + k;
-                let w = qd[i];
+            let links = &self.mb.arms[a].links;
+            let r = self.mb.arm_offset(a)..self.mb.arm_offset(a) + links.len();
+            for ((l, &w), fr_out) in links.iter().zip(&qd[r.clone()]).zip(&mut cache.friction[r]) {
                 let fr = -(l.joint_viscous * w + l.joint_coulomb * (w / l.joint_coulomb_eps).tanh());
-                cache.friction[i] = fr;
+                *fr_out = fr;
                 pw[Work::JointFriction as usize] += fr * w;
             }
         }
@@ -683,19 +687,26 @@ impl PlantSystem {
         cache.works = pw;
         cache.t = t;
         cache.x.copy_from_slice(x);
-        if !cache.inputs_same {
-            cache.current = self.inputs.current;
-            if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
-                for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
-                    c.copy_from_slice(w);
-                }
-            } else {
-                cache.wrench.clone_from(&self.inputs.wrench);
-            }
-            cache.inputs_same = true;
-        }
         cache.valid = true;
         self.finish(x, dx)
+    }
+
+    /// Unless they are known to be there, the current and external wrenches into the cache.
+    fn copy_inputs_to_cache(&mut self) {
+        let cache = &mut self.cache;
+        if cache.inputs_same {
+            return;
+        }
+        cache.current = self.inputs.current;
+        if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
+            for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
+                c.copy_from_slice(w);
+            }
+        } else {
+            cache.wrench.clone_from(&self.inputs.wrench);
+        }
+        cache.no_wrench = cache.wrench.iter().flatten().all(|w| w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0);
+        cache.inputs_same = true;
     }
 
     /// Forget the last evaluation (the gust schedule or the whole state was replaced).
@@ -784,12 +795,6 @@ impl PlantSystem {
         }
         Ok(())
     }
-}
-
-/// True if no component is NaN or infinite (the whole slice, without an early exit, so that
-/// the comparison is vectorised).
-fn all_finite(v: &[f64]) -> bool {
-    v.iter().fold(true, |ok, x| ok & x.is_finite())
 }
 
 impl OdeSystem for PlantSystem {
@@ -1258,6 +1263,7 @@ impl Plant {
                 t: 0.0,
                 x: vec![0.0; dim],
                 inputs_same: false,
+                no_wrench: true,
                 current: Vector2::zeros(),
                 wrench: p.arms.iter().map(|a| vec![ExternalWrench::default(); a.n()]).collect(),
                 generalised: vec![0.0; nq],
