@@ -457,6 +457,9 @@ struct PlantSystem {
     mid: Vec<Vec<(usize, f64)>>,
     /// Passive segment joints: (coordinate, spring N m/rad, damper N m s/rad).
     passive: Vec<(usize, f64, f64)>,
+    /// Every joint of the arms, arm by arm and link by link: (coordinate, viscous friction
+    /// N m s/rad, Coulomb friction N m, its smoothing rate rad/s).
+    joint_friction: Vec<(usize, f64, f64, f64)>,
     /// Linearly implicit step data.
     w: WMatrix,
 }
@@ -587,11 +590,12 @@ impl PlantSystem {
     fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), RhsError> {
         let nq = self.nq();
         let na = self.mb.arms.len();
-        if !all_finite(x) {
-            return Err(RhsError::new("non-finite state"));
-        }
+        // (a cached state is finite: only finite states are cached)
         if self.cached(t, x) {
             return self.finish(x, dx);
+        }
+        if !all_finite(x) {
+            return Err(RhsError::new("non-finite state"));
         }
         self.cache.valid = false;
         self.copy_inputs_to_cache();
@@ -674,14 +678,12 @@ impl PlantSystem {
         // bias, and the joint friction; the actuator torques are added in `finish`.
         let cache = &mut self.cache;
         self.mb.generalised_forces(qd, &mut cache.generalised);
-        for a in 0..na {
-            let links = &self.mb.arms[a].links;
-            let r = self.mb.arm_offset(a)..self.mb.arm_offset(a) + links.len();
-            for ((l, &w), fr_out) in links.iter().zip(&qd[r.clone()]).zip(&mut cache.friction[r]) {
-                let fr = -(l.joint_viscous * w + l.joint_coulomb * (w / l.joint_coulomb_eps).tanh());
-                *fr_out = fr;
-                pw[Work::JointFriction as usize] += fr * w;
-            }
+        let friction = &mut cache.friction[..nq];
+        for &(i, viscous, coulomb, eps) in &self.joint_friction {
+            let w = qd[i];
+            let fr = -(viscous * w + coulomb * (w / eps).tanh());
+            friction[i] = fr;
+            pw[Work::JointFriction as usize] += fr * w;
         }
         self.mb.factor_articulated(None, &mut cache.aba).map_err(RhsError::new)?;
         cache.works = pw;
@@ -751,10 +753,10 @@ impl PlantSystem {
         let (qdd, rest) = rest.split_at_mut(nq);
         dq.copy_from_slice(qd);
         qdd.copy_from_slice(&self.cache.generalised);
-        for a in 0..na {
-            for (k, &i) in self.actuated[a].iter().enumerate() {
-                let tau = self.inputs.tau[a][k];
-                qdd[i] += tau + self.cache.friction[i];
+        let friction = &self.cache.friction[..nq];
+        for (act, tau) in self.actuated.iter().zip(&self.inputs.tau) {
+            for (&i, &tau) in act.iter().zip(tau) {
+                qdd[i] += tau + friction[i];
                 pw[Work::Actuators as usize] += tau * qd[i];
             }
         }
@@ -765,9 +767,11 @@ impl PlantSystem {
             p_segment_damping += fd * qd[i];
         }
         if self.mode == BaseMode::PassiveFoundation {
+            let f = &self.foundation;
+            let (q, qd, qdd) = (&q[..3], &qd[..3], &mut qdd[..3]);
             for i in 0..3 {
-                let fs = -self.foundation.stiffness[i] * (q[i] - self.rest[i]) + self.preload[i];
-                let fd = -self.foundation.damping[i] * qd[i];
+                let fs = -f.stiffness[i] * (q[i] - self.rest[i]) + self.preload[i];
+                let fd = -f.damping[i] * qd[i];
                 qdd[i] += fs + fd;
                 pw[Work::FoundationDamping as usize] += fd * qd[i];
             }
@@ -777,20 +781,22 @@ impl PlantSystem {
         // Sensor filters.
         let (sens, works) = rest.split_at_mut(2 * na);
         let ys = &x[2 * nq..2 * nq + 2 * na];
-        for a in 0..na {
-            if self.sensor_omega > 0.0 {
-                sens[2 * a] = self.sensor_omega * (self.contact[a].f_n - ys[2 * a]);
-                sens[2 * a + 1] = self.sensor_omega * (self.contact[a].f_t - ys[2 * a + 1]);
+        let omega = self.sensor_omega;
+        for ((d, y), c) in sens.chunks_exact_mut(2).zip(ys.chunks_exact(2)).zip(&self.contact) {
+            if omega > 0.0 {
+                d[0] = omega * (c.f_n - y[0]);
+                d[1] = omega * (c.f_t - y[1]);
             } else {
-                sens[2 * a] = 0.0;
-                sens[2 * a + 1] = 0.0;
+                d[0] = 0.0;
+                d[1] = 0.0;
             }
         }
         works[..NWORK].copy_from_slice(&pw);
         if !self.passive.is_empty() {
             works[NWORK] = p_segment_damping;
         }
-        if !all_finite(dx) {
+        // (`dq = qd` is finite with the state)
+        if !all_finite(&dx[nq..]) {
             return Err(RhsError::new("non-finite derivative"));
         }
         Ok(())
@@ -1184,6 +1190,12 @@ impl Plant {
         mb.set_families(p.families);
         let nq = mb.nq();
         let na = p.arms.len();
+        let joint_friction = (0..na)
+            .flat_map(|a| {
+                let off = mb.arm_offset(a);
+                mb.arms[a].links.iter().enumerate().map(move |(k, l)| (off + k, l.joint_viscous, l.joint_coulomb, l.joint_coulomb_eps))
+            })
+            .collect();
         let mut actuated = vec![];
         let mut mid = vec![];
         let mut passive = vec![];
@@ -1274,6 +1286,7 @@ impl Plant {
             actuated,
             mid,
             passive,
+            joint_friction,
             w: WMatrix {
                 gamma: 0.0,
                 d: vec![0.0; nq],
