@@ -589,7 +589,6 @@ impl PlantSystem {
 
     fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), RhsError> {
         let nq = self.nq();
-        let na = self.mb.arms.len();
         // (a cached state is finite: only finite states are cached)
         if self.cached(t, x) {
             return self.finish(x, dx);
@@ -634,21 +633,21 @@ impl PlantSystem {
         }
 
         // Contact at each tip.
-        let frame = self.surface_frame;
+        let frame = &self.surface_frame;
         let (vs, ns, ts) = (frame.velocity, frame.normal, frame.tangent);
-        for a in 0..na {
+        let k = self.surface.stiffness;
+        for (a, contact) in self.contact.iter_mut().enumerate() {
+            let i = self.mb.tip_body(a);
             let tip = self.mb.tip(a);
-            let vt = point_velocity(&self.mb.v[self.mb.tip_body(a)], tip);
-            let c = self.surface.contact_in(&frame, t, tip, vt);
+            let vt = point_velocity(&self.mb.v[i], tip);
+            let c = self.surface.contact_in(frame, t, tip, vt);
             if c.in_contact {
-                let i = self.mb.tip_body(a);
                 self.mb.apply_point_force(i, tip, c.force);
-                let k = self.surface.stiffness;
                 pw[Work::ContactDamping as usize] += -(c.f_n - k * c.penetration) * c.penetration_rate;
                 pw[Work::ContactFriction as usize] += c.f_t * c.slip;
                 pw[Work::Surface as usize] += c.f_n * ns.dot(&vs) + c.f_t * ts.dot(&vs);
             }
-            self.contact[a] = c;
+            *contact = c;
         }
 
         // Floating-base hydrodynamics: quadratic + linear drag in the vehicle frame relative
