@@ -104,55 +104,85 @@ impl Rosenbrock23 {
     }
 
     fn norm(&self, v: &[f64], a: &[f64], b: &[f64]) -> f64 {
+        let n = self.dim;
+        let (atol, v, a, b) = (&self.atol[..n], &v[..n], &a[..n], &b[..n]);
+        let rtol = self.tol.rtol;
         let mut s = 0.0;
-        for i in 0..self.dim {
-            let sc = self.atol[i] + self.tol.rtol * a[i].abs().max(b[i].abs());
+        for i in 0..n {
+            let sc = atol[i] + rtol * a[i].abs().max(b[i].abs());
             let r = v[i] / sc;
             s += r * r;
         }
-        if self.dim == 0 {
+        if n == 0 {
             0.0
         } else {
-            (s / self.dim as f64).sqrt()
+            (s / n as f64).sqrt()
         }
     }
 
     /// One trial step of size `h` from `(t, x)` with `f0 = f(t, x)`: `xn`, `f2` and the
-    /// error norm, or `None` if the system refused a stage.
+    /// error norm, or `None` if the system refused a stage. (The stage combinations run over
+    /// slices of length `dim`, so that they are vectorised; each component's arithmetic is
+    /// the formula's, in its order.)
     fn trial<S: LinearlyImplicit + ?Sized>(&mut self, sys: &mut S, t: f64, h: f64, x: &[f64], stats: &mut Stats) -> Option<f64> {
         let n = self.dim;
+        let x = &x[..n];
+        let scan = !sys.reports_non_finite();
         sys.prepare_w(t, x, h * D).ok()?;
         self.k1.copy_from_slice(&self.f0);
         sys.solve_w(&mut self.k1);
-        for i in 0..n {
-            self.xs[i] = x[i] + 0.5 * h * self.k1[i];
+        {
+            let (xs, k1) = (&mut self.xs[..n], &self.k1[..n]);
+            for i in 0..n {
+                xs[i] = x[i] + 0.5 * h * k1[i];
+            }
         }
         stats.rhs_evals += 1;
         sys.rhs(t + 0.5 * h, &self.xs, &mut self.f1).ok()?;
-        if !all_finite(&self.f1) {
+        if scan && !all_finite(&self.f1) {
             return None;
         }
-        for i in 0..n {
-            self.k2[i] = self.f1[i] - self.k1[i];
+        {
+            let (k2, f1, k1) = (&mut self.k2[..n], &self.f1[..n], &self.k1[..n]);
+            for i in 0..n {
+                k2[i] = f1[i] - k1[i];
+            }
         }
         sys.solve_w(&mut self.k2);
-        for i in 0..n {
-            self.k2[i] += self.k1[i];
-            self.xn[i] = x[i] + h * self.k2[i];
+        {
+            let (k2, xn, k1) = (&mut self.k2[..n], &mut self.xn[..n], &self.k1[..n]);
+            for i in 0..n {
+                k2[i] += k1[i];
+                xn[i] = x[i] + h * k2[i];
+            }
         }
         stats.rhs_evals += 1;
         sys.rhs(t + h, &self.xn, &mut self.f2).ok()?;
-        if !all_finite(&self.f2) {
+        if scan && !all_finite(&self.f2) {
             return None;
         }
-        for i in 0..n {
-            self.k3[i] = self.f2[i] - E32 * (self.k2[i] - self.f1[i]) - 2.0 * (self.k1[i] - self.f0[i]);
+        {
+            let (k3, f0, f1, f2, k1, k2) = (&mut self.k3[..n], &self.f0[..n], &self.f1[..n], &self.f2[..n], &self.k1[..n], &self.k2[..n]);
+            for i in 0..n {
+                k3[i] = f2[i] - E32 * (k2[i] - f1[i]) - 2.0 * (k1[i] - f0[i]);
+            }
         }
         sys.solve_w(&mut self.k3);
+        // The error estimate `h/6 (k1 - 2 k2 + k3)` and its norm as `norm`: the squared
+        // scaled components into `xs` in one pass, summed in order.
+        let rtol = self.tol.rtol;
+        let (xs, atol, xn, k1, k2, k3) = (&mut self.xs[..n], &self.atol[..n], &self.xn[..n], &self.k1[..n], &self.k2[..n], &self.k3[..n]);
         for i in 0..n {
-            self.xs[i] = h / 6.0 * (self.k1[i] - 2.0 * self.k2[i] + self.k3[i]);
+            let e = h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
+            let sc = atol[i] + rtol * x[i].abs().max(xn[i].abs());
+            let r = e / sc;
+            xs[i] = r * r;
         }
-        let err = self.norm(&self.xs, x, &self.xn);
+        let mut s = 0.0;
+        for r2 in xs.iter() {
+            s += r2;
+        }
+        let err = if n == 0 { 0.0 } else { (s / n as f64).sqrt() };
         err.is_finite().then_some(err)
     }
 

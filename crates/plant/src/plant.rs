@@ -840,8 +840,9 @@ impl LinearlyImplicit for PlantSystem {
             let th = (x[n + i] / eps).tanh();
             w.c[i] += f / eps * (1.0 - th * th);
         }
+        let (d, c, k) = (&mut w.d[..n], &w.c[..n], &w.k[..n]);
         for i in 0..n {
-            w.d[i] = gamma * w.c[i] + gamma * gamma * w.k[i];
+            d[i] = gamma * c[i] + gamma * gamma * k[i];
         }
         self.mb.factor_articulated(Some(&w.d), &mut w.fac).map_err(RhsError::new)?;
         w.gamma = gamma;
@@ -853,13 +854,18 @@ impl LinearlyImplicit for PlantSystem {
         let w = &mut self.w;
         let (rq, rest) = r.split_at_mut(n);
         let (rqd, rest) = rest.split_at_mut(n);
-        for i in 0..n {
-            w.b[i] = w.d[i] * rqd[i] + w.gamma * w.k[i] * rq[i];
+        let gamma = w.gamma;
+        {
+            let (b, d, k) = (&mut w.b[..n], &w.d[..n], &w.k[..n]);
+            for i in 0..n {
+                b[i] = d[i] * rqd[i] + gamma * k[i] * rq[i];
+            }
         }
         w.fac.solve(&mut w.b);
+        let b = &w.b[..n];
         for i in 0..n {
-            rqd[i] -= w.b[i];
-            rq[i] += w.gamma * rqd[i];
+            rqd[i] -= b[i];
+            rq[i] += gamma * rqd[i];
         }
         let ns = 2 * self.mb.arms.len();
         for v in &mut rest[..ns] {
