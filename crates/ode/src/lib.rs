@@ -195,6 +195,7 @@ const EXPO1: f64 = 0.2 - BETA * 0.75;
 
 /// True if no component is NaN or infinite: `x * 0` is NaN exactly for those, and the sums of
 /// four lanes of such products (no early exit, lane-wise, so vectorised) stay NaN.
+#[inline]
 pub fn all_finite(v: &[f64]) -> bool {
     let mut acc = [0.0f64; 4];
     let chunks = v.chunks_exact(4);
