@@ -18,7 +18,7 @@ use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
-use hydroarm_ode::{Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
+use hydroarm_ode::{all_finite, Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
 use std::fmt;
@@ -457,6 +457,9 @@ struct PlantSystem {
     mid: Vec<Vec<(usize, f64)>>,
     /// Passive segment joints: (coordinate, spring N m/rad, damper N m s/rad).
     passive: Vec<(usize, f64, f64)>,
+    /// Every joint of the arms, arm by arm and link by link: (coordinate, viscous friction
+    /// N m s/rad, Coulomb friction N m, its smoothing rate rad/s).
+    joint_friction: Vec<(usize, f64, f64, f64)>,
     /// Linearly implicit step data.
     w: WMatrix,
 }
@@ -494,6 +497,12 @@ struct EvalCache {
     valid: bool,
     t: f64,
     x: Vec<f64>,
+    /// True if `current` and `wrench` equal the inputs bit for bit: set when `eval` copies
+    /// them, cleared whenever the inputs may change (`Plant::inputs_mut`, `invalidate`), so
+    /// that the integrator's evaluations within a step do not compare them again.
+    inputs_same: bool,
+    /// Every external wrench is zero (valid with `inputs_same`).
+    no_wrench: bool,
     current: Vector2<f64>,
     wrench: Vec<Vec<ExternalWrench>>,
     /// Generalised forces of the external spatial forces (gravity, buoyancy, hydrodynamics,
@@ -580,14 +589,15 @@ impl PlantSystem {
 
     fn eval(&mut self, t: f64, x: &[f64], dx: &mut [f64]) -> Result<(), RhsError> {
         let nq = self.nq();
-        let na = self.mb.arms.len();
-        if x.iter().any(|v| !v.is_finite()) {
-            return Err(RhsError::new("non-finite state"));
-        }
+        // (a cached state is finite: only finite states are cached)
         if self.cached(t, x) {
             return self.finish(x, dx);
         }
+        if !all_finite(x) {
+            return Err(RhsError::new("non-finite state"));
+        }
         self.cache.valid = false;
+        self.copy_inputs_to_cache();
         let (q, rest) = x.split_at(nq);
         let qd = &rest[..nq];
         // Water: uniform current input + gust + wave.
@@ -604,9 +614,11 @@ impl PlantSystem {
         pw[Work::FroudeKrylov as usize] += pf + self.mb.water_inertia_power();
 
         // External wrenches at mid-link.
-        for a in 0..na {
-            for (k, &(kb, s)) in self.mid[a].iter().enumerate() {
-                let w = self.inputs.wrench[a][k];
+        for (a, (mid, wrench)) in self.mid.iter().zip(&self.inputs.wrench).enumerate() {
+            if self.cache.no_wrench {
+                break;
+            }
+            for (&(kb, s), &w) in mid.iter().zip(wrench) {
                 if w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0 {
                     continue;
                 }
@@ -621,21 +633,21 @@ impl PlantSystem {
         }
 
         // Contact at each tip.
-        let frame = self.surface_frame;
+        let frame = &self.surface_frame;
         let (vs, ns, ts) = (frame.velocity, frame.normal, frame.tangent);
-        for a in 0..na {
+        let k = self.surface.stiffness;
+        for (a, contact) in self.contact.iter_mut().enumerate() {
+            let i = self.mb.tip_body(a);
             let tip = self.mb.tip(a);
-            let vt = point_velocity(&self.mb.v[self.mb.tip_body(a)], tip);
-            let c = self.surface.contact_in(&frame, t, tip, vt);
+            let vt = point_velocity(&self.mb.v[i], tip);
+            let c = self.surface.contact_in(frame, t, tip, vt);
             if c.in_contact {
-                let i = self.mb.tip_body(a);
                 self.mb.apply_point_force(i, tip, c.force);
-                let k = self.surface.stiffness;
                 pw[Work::ContactDamping as usize] += -(c.f_n - k * c.penetration) * c.penetration_rate;
                 pw[Work::ContactFriction as usize] += c.f_t * c.slip;
                 pw[Work::Surface as usize] += c.f_n * ns.dot(&vs) + c.f_t * ts.dot(&vs);
             }
-            self.contact[a] = c;
+            *contact = c;
         }
 
         // Floating-base hydrodynamics: quadratic + linear drag in the vehicle frame relative
@@ -665,20 +677,27 @@ impl PlantSystem {
         // bias, and the joint friction; the actuator torques are added in `finish`.
         let cache = &mut self.cache;
         self.mb.generalised_forces(qd, &mut cache.generalised);
-        for a in 0..na {
-            let off = self.mb.arm_offset(a);
-            for (k, l) in self.mb.arms[a].links.iter().enumerate() {
-                let i = off + k;
-                let w = qd[i];
-                let fr = -(l.joint_viscous * w + l.joint_coulomb * (w / l.joint_coulomb_eps).tanh());
-                cache.friction[i] = fr;
-                pw[Work::JointFriction as usize] += fr * w;
-            }
+        let friction = &mut cache.friction[..nq];
+        for &(i, viscous, coulomb, eps) in &self.joint_friction {
+            let w = qd[i];
+            let fr = -(viscous * w + coulomb * (w / eps).tanh());
+            friction[i] = fr;
+            pw[Work::JointFriction as usize] += fr * w;
         }
         self.mb.factor_articulated(None, &mut cache.aba).map_err(RhsError::new)?;
         cache.works = pw;
         cache.t = t;
         cache.x.copy_from_slice(x);
+        cache.valid = true;
+        self.finish(x, dx)
+    }
+
+    /// Unless they are known to be there, the current and external wrenches into the cache.
+    fn copy_inputs_to_cache(&mut self) {
+        let cache = &mut self.cache;
+        if cache.inputs_same {
+            return;
+        }
         cache.current = self.inputs.current;
         if cache.wrench.len() == self.inputs.wrench.len() && cache.wrench.iter().zip(&self.inputs.wrench).all(|(c, w)| c.len() == w.len()) {
             for (c, w) in cache.wrench.iter_mut().zip(&self.inputs.wrench) {
@@ -687,13 +706,19 @@ impl PlantSystem {
         } else {
             cache.wrench.clone_from(&self.inputs.wrench);
         }
-        cache.valid = true;
-        self.finish(x, dx)
+        cache.no_wrench = cache.wrench.iter().flatten().all(|w| w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0);
+        cache.inputs_same = true;
     }
 
     /// Forget the last evaluation (the gust schedule or the whole state was replaced).
     fn invalidate(&mut self) {
         self.cache.valid = false;
+        self.cache.inputs_same = false;
+    }
+
+    /// The current or the external wrenches may have changed.
+    fn inputs_changed(&mut self) {
+        self.cache.inputs_same = false;
     }
 
     /// True if the last evaluation was at this `t` and `x` with the same current and
@@ -703,12 +728,14 @@ impl PlantSystem {
         let same = |a: f64, b: f64| a.to_bits() == b.to_bits();
         c.valid
             && same(c.t, t)
-            && c.x.iter().zip(x).all(|(a, b)| same(*a, *b))
-            && same(c.current.x, self.inputs.current.x)
-            && same(c.current.y, self.inputs.current.y)
-            && c.wrench.iter().flatten().zip(self.inputs.wrench.iter().flatten()).all(|(a, b)| {
-                same(a.fy, b.fy) && same(a.fz, b.fz) && same(a.mx, b.mx)
-            })
+            && c.x.len() == x.len()
+            && c.x.iter().zip(x).fold(true, |eq, (a, b)| eq & same(*a, *b))
+            && (c.inputs_same
+                || (same(c.current.x, self.inputs.current.x)
+                    && same(c.current.y, self.inputs.current.y)
+                    && c.wrench.iter().flatten().zip(self.inputs.wrench.iter().flatten()).all(|(a, b)| {
+                        same(a.fy, b.fy) && same(a.fz, b.fz) && same(a.mx, b.mx)
+                    })))
     }
 
     /// The part of the right-hand side that depends on the actuator torques (and the sensor
@@ -725,10 +752,10 @@ impl PlantSystem {
         let (qdd, rest) = rest.split_at_mut(nq);
         dq.copy_from_slice(qd);
         qdd.copy_from_slice(&self.cache.generalised);
-        for a in 0..na {
-            for (k, &i) in self.actuated[a].iter().enumerate() {
-                let tau = self.inputs.tau[a][k];
-                qdd[i] += tau + self.cache.friction[i];
+        let friction = &self.cache.friction[..nq];
+        for (act, tau) in self.actuated.iter().zip(&self.inputs.tau) {
+            for (&i, &tau) in act.iter().zip(tau) {
+                qdd[i] += tau + friction[i];
                 pw[Work::Actuators as usize] += tau * qd[i];
             }
         }
@@ -739,9 +766,11 @@ impl PlantSystem {
             p_segment_damping += fd * qd[i];
         }
         if self.mode == BaseMode::PassiveFoundation {
+            let f = &self.foundation;
+            let (q, qd, qdd) = (&q[..3], &qd[..3], &mut qdd[..3]);
             for i in 0..3 {
-                let fs = -self.foundation.stiffness[i] * (q[i] - self.rest[i]) + self.preload[i];
-                let fd = -self.foundation.damping[i] * qd[i];
+                let fs = -f.stiffness[i] * (q[i] - self.rest[i]) + self.preload[i];
+                let fd = -f.damping[i] * qd[i];
                 qdd[i] += fs + fd;
                 pw[Work::FoundationDamping as usize] += fd * qd[i];
             }
@@ -751,20 +780,22 @@ impl PlantSystem {
         // Sensor filters.
         let (sens, works) = rest.split_at_mut(2 * na);
         let ys = &x[2 * nq..2 * nq + 2 * na];
-        for a in 0..na {
-            if self.sensor_omega > 0.0 {
-                sens[2 * a] = self.sensor_omega * (self.contact[a].f_n - ys[2 * a]);
-                sens[2 * a + 1] = self.sensor_omega * (self.contact[a].f_t - ys[2 * a + 1]);
+        let omega = self.sensor_omega;
+        for ((d, y), c) in sens.chunks_exact_mut(2).zip(ys.chunks_exact(2)).zip(&self.contact) {
+            if omega > 0.0 {
+                d[0] = omega * (c.f_n - y[0]);
+                d[1] = omega * (c.f_t - y[1]);
             } else {
-                sens[2 * a] = 0.0;
-                sens[2 * a + 1] = 0.0;
+                d[0] = 0.0;
+                d[1] = 0.0;
             }
         }
         works[..NWORK].copy_from_slice(&pw);
         if !self.passive.is_empty() {
             works[NWORK] = p_segment_damping;
         }
-        if dx.iter().any(|v| !v.is_finite()) {
+        // (`dq = qd` is finite with the state)
+        if !all_finite(&dx[nq..]) {
             return Err(RhsError::new("non-finite derivative"));
         }
         Ok(())
@@ -809,8 +840,9 @@ impl LinearlyImplicit for PlantSystem {
             let th = (x[n + i] / eps).tanh();
             w.c[i] += f / eps * (1.0 - th * th);
         }
+        let (d, c, k) = (&mut w.d[..n], &w.c[..n], &w.k[..n]);
         for i in 0..n {
-            w.d[i] = gamma * w.c[i] + gamma * gamma * w.k[i];
+            d[i] = gamma * c[i] + gamma * gamma * k[i];
         }
         self.mb.factor_articulated(Some(&w.d), &mut w.fac).map_err(RhsError::new)?;
         w.gamma = gamma;
@@ -822,13 +854,18 @@ impl LinearlyImplicit for PlantSystem {
         let w = &mut self.w;
         let (rq, rest) = r.split_at_mut(n);
         let (rqd, rest) = rest.split_at_mut(n);
-        for i in 0..n {
-            w.b[i] = w.d[i] * rqd[i] + w.gamma * w.k[i] * rq[i];
+        let gamma = w.gamma;
+        {
+            let (b, d, k) = (&mut w.b[..n], &w.d[..n], &w.k[..n]);
+            for i in 0..n {
+                b[i] = d[i] * rqd[i] + gamma * k[i] * rq[i];
+            }
         }
         w.fac.solve(&mut w.b);
+        let b = &w.b[..n];
         for i in 0..n {
-            rqd[i] -= w.b[i];
-            rq[i] += w.gamma * rqd[i];
+            rqd[i] -= b[i];
+            rq[i] += gamma * rqd[i];
         }
         let ns = 2 * self.mb.arms.len();
         for v in &mut rest[..ns] {
@@ -1158,6 +1195,12 @@ impl Plant {
         mb.set_families(p.families);
         let nq = mb.nq();
         let na = p.arms.len();
+        let joint_friction = (0..na)
+            .flat_map(|a| {
+                let off = mb.arm_offset(a);
+                mb.arms[a].links.iter().enumerate().map(move |(k, l)| (off + k, l.joint_viscous, l.joint_coulomb, l.joint_coulomb_eps))
+            })
+            .collect();
         let mut actuated = vec![];
         let mut mid = vec![];
         let mut passive = vec![];
@@ -1236,6 +1279,8 @@ impl Plant {
                 valid: false,
                 t: 0.0,
                 x: vec![0.0; dim],
+                inputs_same: false,
+                no_wrench: true,
                 current: Vector2::zeros(),
                 wrench: p.arms.iter().map(|a| vec![ExternalWrench::default(); a.n()]).collect(),
                 generalised: vec![0.0; nq],
@@ -1246,6 +1291,7 @@ impl Plant {
             actuated,
             mid,
             passive,
+            joint_friction,
             w: WMatrix {
                 gamma: 0.0,
                 d: vec![0.0; nq],
@@ -1349,6 +1395,7 @@ impl Plant {
 
     /// Mutable inputs (held over the next `step`).
     pub fn inputs_mut(&mut self) -> &mut PlantInputs {
+        self.sys.inputs_changed();
         &mut self.sys.inputs
     }
 
