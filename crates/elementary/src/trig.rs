@@ -1,0 +1,95 @@
+//! `sin_cos`: Cody-Waite reduction by pi/2 to a double-double `r = hi + lo` with
+//! |r| <= pi/4 (1 + 2^-50), then the Taylor polynomials of sin and cos about 0 and the
+//! quadrant's sign and swap (the crate docs carry the derivation and the error bounds).
+
+use crate::two_sum;
+
+/// Largest |x| reduced here; beyond it (and for non-finite x) `f64::sin_cos` is called.
+/// `k = round(x 2/pi)` stays below 2^20 so that `k PIO2_1`, `k PIO2_2`, `k PIO2_3` are exact.
+pub const REDUCTION_LIMIT: f64 = 1_048_576.0;
+
+/// Below this |x|, sin x rounds to x and cos x to 1 (x^3/6 < ulp(x)/2 and x^2/2 < 2^-55).
+const TINY: f64 = 7.450580596923828e-9; // 2^-27
+
+/// 2/pi rounded to nearest (only selects k; an off-by-one k near the quadrant boundaries
+/// leaves |r| <= pi/4 (1 + 2^-50), still inside the polynomials' range).
+const FRAC_2_PI: f64 = 0.6366197723675814;
+
+/// pi/2 = PIO2_1 + PIO2_2 + PIO2_3 + PIO2_4 + 7.4e-49: the first three are the next 33
+/// bits of pi/2 each (so their products with |k| < 2^20 are exact), the last the remainder
+/// rounded to nearest.
+const PIO2_1: f64 = 1.5707963267341256;
+const PIO2_2: f64 = 6.077100506303966e-11;
+const PIO2_3: f64 = 2.0222662487111665e-21;
+const PIO2_4: f64 = 8.4784276603689e-32;
+
+/// 1.5 * 2^52: `(v + ROUND) - ROUND` is v rounded to the nearest integer (ties to even) for
+/// |v| < 2^51, and the low mantissa bits of `v + ROUND` hold that integer modulo 2^51.
+pub(crate) const ROUND: f64 = 6_755_399_441_055_744.0;
+
+/// Taylor coefficients (-1)^n / (2n+1)! of sin x = x + x^3 (S3 + x^2 (S5 + ...)), each the
+/// quotient of exactly representable integers rounded once; truncated after x^17, the
+/// remainder is below |x|^19/19! <= 1.2e-19 |sin x| on |x| <= pi/4.
+const S3: f64 = -1.0 / 6.0;
+const S5: f64 = 1.0 / 120.0;
+const S7: f64 = -1.0 / 5_040.0;
+const S9: f64 = 1.0 / 362_880.0;
+const S11: f64 = -1.0 / 39_916_800.0;
+const S13: f64 = 1.0 / 6_227_020_800.0;
+const S15: f64 = -1.0 / 1_307_674_368_000.0;
+const S17: f64 = 1.0 / 355_687_428_096_000.0;
+
+/// Taylor coefficients (-1)^n / (2n)! of cos x = 1 - x^2/2 + x^4 (C4 + x^2 (C6 + ...));
+/// truncated after x^16, the remainder is below x^18/18! <= 2.9e-18 |cos x| on |x| <= pi/4.
+const C4: f64 = 1.0 / 24.0;
+const C6: f64 = -1.0 / 720.0;
+const C8: f64 = 1.0 / 40_320.0;
+const C10: f64 = -1.0 / 3_628_800.0;
+const C12: f64 = 1.0 / 479_001_600.0;
+const C14: f64 = -1.0 / 87_178_291_200.0;
+const C16: f64 = 1.0 / 20_922_789_888_000.0;
+
+/// `(sin x, cos x)`, like [`f64::sin_cos`], with at most 1 ulp difference from a correctly
+/// rounded result on |x| <= [`REDUCTION_LIMIT`] (crate docs), computed by the same sequence
+/// of IEEE-754 operations on every platform; larger |x|, infinities and NaN go to
+/// `f64::sin_cos` (NaN for infinities and NaN).
+#[inline]
+pub fn sin_cos(x: f64) -> (f64, f64) {
+    let a = x.abs();
+    if !(a <= REDUCTION_LIMIT) {
+        return x.sin_cos();
+    }
+    if a < TINY {
+        return (x, 1.0);
+    }
+    let shifted = x * FRAC_2_PI + ROUND;
+    let k = shifted - ROUND;
+    // x - k pi/2 = (y - k PIO2_2) - k PIO2_3 - k PIO2_4: y is exact (Sterbenz: x and
+    // k PIO2_1 are within a factor 2), the products are exact but the last.
+    let y = x - k * PIO2_1;
+    let (h, e) = two_sum(y, -(k * PIO2_2));
+    let (hi, lo) = two_sum(h, (e - k * PIO2_3) - k * PIO2_4);
+    let (s, c) = kernel(hi, lo);
+    match shifted.to_bits() & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+/// sin and cos of `hi + lo` (|lo| <= ulp(hi)/2, |hi| <= pi/4 (1 + 2^-50)):
+/// sin(hi + lo) = sin hi + lo (1 - hi^2/2) and cos(hi + lo) = cos hi - lo hi, dropping
+/// terms below lo hi^4/24 <= 2^-54 lo; the leading term of each is added last, and
+/// `1 - hi^2/2` carries its own rounding error (`(1 - w) - hz` is exact since hz <= 1/2).
+#[inline]
+fn kernel(hi: f64, lo: f64) -> (f64, f64) {
+    let z = hi * hi;
+    let ps = S3 + z * (S5 + z * (S7 + z * (S9 + z * (S11 + z * (S13 + z * (S15 + z * S17))))));
+    let s = hi + (z * (hi * ps - 0.5 * lo) + lo);
+    let pc = C4 + z * (C6 + z * (C8 + z * (C10 + z * (C12 + z * (C14 + z * C16)))));
+    let hz = 0.5 * z;
+    let w = 1.0 - hz;
+    let c = w + (((1.0 - w) - hz) + (z * z * pc - hi * lo));
+    (s, c)
+}
