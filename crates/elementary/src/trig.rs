@@ -70,12 +70,21 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let (h, e) = two_sum(y, -(k * PIO2_2));
     let (hi, lo) = two_sum(h, (e - k * PIO2_3) - k * PIO2_4);
     let (s, c) = kernel(hi, lo);
-    match shifted.to_bits() & 3 {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    quadrant(shifted.to_bits() & 3, s, c)
+}
+
+/// sin and cos of r + q pi/2 from s = sin r, c = cos r: (s, c), (c, -s), (-s, -c), (-c, s) for
+/// q = 0..3, as a swap by index and a multiplication by +-1 (exact, and -1 * 0 = -0 like a
+/// negation) from tables rather than a branch: q is as good as random on the plant's angles,
+/// and a mispredicted jump costs more than the whole kernel.
+#[inline]
+fn quadrant(q: u64, s: f64, c: f64) -> (f64, f64) {
+    const SIN_SIGN: [f64; 4] = [1.0, 1.0, -1.0, -1.0];
+    const COS_SIGN: [f64; 4] = [1.0, -1.0, -1.0, 1.0];
+    let v = [s, c];
+    let q = q as usize;
+    let odd = q & 1;
+    (v[odd] * SIN_SIGN[q], v[odd ^ 1] * COS_SIGN[q])
 }
 
 /// sin and cos of `hi + lo` (|lo| <= ulp(hi)/2, |hi| <= pi/4 (1 + 2^-50)):

@@ -117,7 +117,11 @@ fn result_bits_are_pinned() {
         let x = match i % 4 {
             0 => g.uniform(-4.0, 4.0),
             1 => g.uniform(-25.0, 25.0),
-            2 => g.log_uniform(1e-10, REDUCTION_LIMIT),
+            // sign, exponent 2^-34 ..= 2^19 and mantissa from the bits (no libm in the arguments)
+            2 => {
+                let r = g.next_u64();
+                f64::from_bits((r & (1 << 63)) | ((1023 - 34 + (r >> 52 & 63) % 54) << 52) | (r & ((1 << 52) - 1)))
+            }
             _ => g.uniform(-1.0, 1.0),
         };
         let (s, c) = sin_cos(x);
@@ -129,4 +133,4 @@ fn result_bits_are_pinned() {
     assert_eq!(h, PINNED, "digest {h:#018x}");
 }
 
-const PINNED: u64 = 0xeb0e_bdcb_5fb4_4b8a;
+const PINNED: u64 = 0xb456_928d_2e6e_9f87;
