@@ -64,11 +64,14 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     }
     let shifted = x * FRAC_2_PI + ROUND;
     let k = shifted - ROUND;
-    // x - k pi/2 = (y - k PIO2_2) - k PIO2_3 - k PIO2_4: y is exact (Sterbenz: x and
-    // k PIO2_1 are within a factor 2), the products are exact but the last.
+    // x - k pi/2 = ((y - k PIO2_2) - k PIO2_3) - k PIO2_4: y is exact (Sterbenz: x and
+    // k PIO2_1 are within a factor 2), the products are exact but the last, and each of the
+    // next two differences is split exactly into its rounded value and error (near a
+    // multiple of pi/2 the first leaves about k PIO2_3, which the second cancels).
     let y = x - k * PIO2_1;
     let (h, e) = two_sum(y, -(k * PIO2_2));
-    let (hi, lo) = two_sum(h, (e - k * PIO2_3) - k * PIO2_4);
+    let (h, f) = two_sum(h, -(k * PIO2_3));
+    let (hi, lo) = two_sum(h, (e + f) - k * PIO2_4);
     let (s, c) = kernel(hi, lo);
     quadrant(shifted.to_bits() & 3, s, c)
 }

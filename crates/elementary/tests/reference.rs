@@ -12,46 +12,64 @@ fn table(text: &str) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// At most 1 ulp from the correctly rounded sin and cos at every table point, including the
-/// hardest reductions (|x - k pi/2| down to 2^-60.5 at x = 45.553093477052, and the largest
-/// k / |x - k pi/2| at x = 321307.9594422229): a reduction by a 3-part pi/2 or without the
-/// double-double remainder fails here.
+/// Error in ulps of `v` against the table's double-double value (hi, lo).
+fn err(v: f64, hi: f64, lo: f64) -> f64 {
+    ulp_error(v, Dd(hi, lo)).abs()
+}
+
+/// Within 1 ulp of the correctly rounded sin and cos at every table point and within 0.8 ulp
+/// (measured 0.727) of the true values, including the hardest reductions (|x - k pi/2| down to
+/// 2^-60.5 at x = 45.553093477052, and the largest k / |x - k pi/2|, e.g. x =
+/// 826882.8943881015 where rounding the remainder's tail once instead of splitting it
+/// exactly loses 1.8 ulp).
 #[test]
-fn sin_cos_within_one_ulp_of_correctly_rounded() {
+fn sin_cos_against_correctly_rounded() {
     let rows = table(include_str!("reference/sin_cos.txt"));
-    let (mut ours, mut libm, mut exact) = (0, 0, 0);
+    let (mut ours, mut libm, mut exact, mut worst, mut at) = (0, 0, 0, 0.0f64, 0.0);
     for r in &rows {
-        let (x, s_ref, c_ref) = (r[0], r[1], r[2]);
+        let x = r[0];
         let (s, c) = sin_cos(x);
-        let d = ulps(s, s_ref).max(ulps(c, c_ref));
-        assert!(d <= 1, "sin_cos({x:e}) = ({s:e}, {c:e}), correctly rounded ({s_ref:e}, {c_ref:e}): {d} ulp");
+        let d = ulps(s, r[1]).max(ulps(c, r[3]));
+        let e = err(s, r[1], r[2]).max(err(c, r[3], r[4]));
+        assert!(d <= 1 && e <= 0.8, "sin_cos({x:e}) = ({s:e}, {c:e}), correctly rounded ({:e}, {:e}): {d} ulp, {e:.3} ulp from the true value", r[1], r[3]);
         ours = ours.max(d);
-        exact += (s == s_ref) as usize + (c == c_ref) as usize;
-        libm = libm.max(ulps(x.sin(), s_ref).max(ulps(x.cos(), c_ref)));
+        if e > worst {
+            (worst, at) = (e, x);
+        }
+        exact += (s == r[1]) as usize + (c == r[3]) as usize;
+        libm = libm.max(ulps(x.sin(), r[1]).max(ulps(x.cos(), r[3])));
     }
     println!(
-        "sin_cos: max {ours} ulp from correctly rounded over {} arguments ({exact} of {} values exact); f64::sin/cos: max {libm} ulp",
+        "sin_cos: max {ours} ulp from correctly rounded, {worst:.3} ulp from the true value (at {at:e}) over {} arguments ({exact} of {} values correctly rounded); f64::sin/cos: max {libm} ulp",
         rows.len(),
         2 * rows.len()
     );
 }
 
-/// At most 1 ulp from the correctly rounded tanh at every table point (glibc's tanh reaches
-/// 2 ulp on the same points, which is why tests/against_libm.rs allows 2 for tanh).
+/// Within 1 ulp of the correctly rounded tanh at every table point and within 1 ulp
+/// (measured 0.954, at x = 0.865 where 2/(e^{2x} + 1) is largest) of the true value (glibc's tanh reaches 2 ulp from correctly rounded on
+/// the same points, which is why tests/against_libm.rs allows 2 for tanh).
 #[test]
-fn tanh_within_one_ulp_of_correctly_rounded() {
+fn tanh_against_correctly_rounded() {
     let rows = table(include_str!("reference/tanh.txt"));
-    let (mut ours, mut libm, mut exact) = (0, 0, 0);
+    let (mut ours, mut libm, mut exact, mut worst, mut at) = (0, 0, 0, 0.0f64, 0.0);
     for r in &rows {
-        let (x, t_ref) = (r[0], r[1]);
+        let x = r[0];
         let t = tanh(x);
-        let d = ulps(t, t_ref);
-        assert!(d <= 1, "tanh({x:e}) = {t:e}, correctly rounded {t_ref:e}: {d} ulp");
+        let d = ulps(t, r[1]);
+        let e = err(t, r[1], r[2]);
+        assert!(d <= 1 && e <= 1.0, "tanh({x:e}) = {t:e}, correctly rounded {:e}: {d} ulp, {e:.3} ulp from the true value", r[1]);
         ours = ours.max(d);
-        exact += (t == t_ref) as usize;
-        libm = libm.max(ulps(x.tanh(), t_ref));
+        if e > worst {
+            (worst, at) = (e, x);
+        }
+        exact += (t == r[1]) as usize;
+        libm = libm.max(ulps(x.tanh(), r[1]));
     }
-    println!("tanh: max {ours} ulp from correctly rounded over {} arguments ({exact} exact); f64::tanh: max {libm} ulp", rows.len());
+    println!(
+        "tanh: max {ours} ulp from correctly rounded, {worst:.3} ulp from the true value (at {at:e}) over {} arguments ({exact} correctly rounded); f64::tanh: max {libm} ulp",
+        rows.len()
+    );
 }
 
 /// sin^2 x + cos^2 x = 1: with s and c within 1 ulp of the true values, |s^2 + c^2 - 1| (in

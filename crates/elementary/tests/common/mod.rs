@@ -46,10 +46,10 @@ pub fn ulps(a: f64, b: f64) -> u64 {
     key(a).abs_diff(key(b))
 }
 
-/// Spacing of the doubles at |v| (for |v| in [2^e, 2^(e+1)): 2^(e-52)), normal v only.
+/// Spacing of the doubles at |v| (for |v| in [2^e, 2^(e+1)): 2^(e-52); subnormals included).
 pub fn ulp_of(v: f64) -> f64 {
-    let e = ((v.to_bits() >> 52) & 0x7ff) as i32 - 1023;
-    2f64.powi(e - 52)
+    let a = v.abs();
+    f64::from_bits(a.to_bits() + 1) - a
 }
 
 /// A double-double hi + lo, |lo| <= ulp(hi)/2.

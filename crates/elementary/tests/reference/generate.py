@@ -2,8 +2,9 @@
 
 Run from this directory with mpmath 1.3.0 (`pip install mpmath==1.3.0`):
     python3 generate.py
-It rewrites sin_cos.txt and tanh.txt: one point a line, the argument and the values as
-f64 bit patterns in hex, each value mpmath's at 300 bits rounded once to nearest double.
+It rewrites sin_cos.txt and tanh.txt: one point a line, the argument and then, for each
+function, its value at 300 bits as a double-double (hi = the value rounded once to the
+nearest double, lo = the rest rounded to the nearest double), all as f64 bit patterns in hex.
 The points: the arguments |x| <= 2^20 closest to a multiple of pi/2 (relative to the
 multiple, where the reduction loses most), both sides of the branch points, and
 seeded pseudo-random arguments in every range.
@@ -30,7 +31,7 @@ def rnd(v):
         return float(+v)
 
 
-def hard_reduction_cases(limit=2**20, keep=16):
+def hard_reduction_cases(limit=2**20, keep=64):
     """Doubles nearest k pi/2 for 1 <= k <= limit 2/pi: the `keep` with the smallest
     |x - k pi/2| and the `keep` with the largest k / |x - k pi/2|."""
     scale = 250
@@ -49,6 +50,11 @@ def hard_reduction_cases(limit=2**20, keep=16):
     return sorted({x for _, _, x in by_abs + by_rel})
 
 
+def dd(v):
+    hi = rnd(v)
+    return "%016x %016x" % (bits(hi), bits(rnd(v - mpf(hi))))
+
+
 def main():
     rng = random.Random(20261213)
     xs = hard_reduction_cases()
@@ -63,7 +69,7 @@ def main():
         xs += [rng.uniform(lo, hi) for _ in range(n)]
     with open("sin_cos.txt", "w") as f:
         for x in xs:
-            f.write("%016x %016x %016x\n" % (bits(x), bits(rnd(sin(mpf(x)))), bits(rnd(cos(mpf(x))))))
+            f.write("%016x %s %s\n" % (bits(x), dd(sin(mpf(x))), dd(cos(mpf(x)))))
 
     ts = [2.0**-27, f64(bits(2.0**-27) - 1), 0.75, f64(bits(0.75) - 1), 19.0625, f64(bits(19.0625) - 1),
           19.061547465398498, 19.0615, 1e-300, 5e-324]
@@ -72,7 +78,7 @@ def main():
     ts += [-t for t in ts[::7]]
     with open("tanh.txt", "w") as f:
         for x in ts:
-            f.write("%016x %016x\n" % (bits(x), bits(rnd(tanh(mpf(x))))))
+            f.write("%016x %s\n" % (bits(x), dd(tanh(mpf(x)))))
 
 
 if __name__ == "__main__":
