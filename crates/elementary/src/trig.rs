@@ -11,6 +11,9 @@ pub const REDUCTION_LIMIT: f64 = 1_048_576.0;
 /// Below this |x|, sin x rounds to x and cos x to 1 (x^3/6 < ulp(x)/2 and x^2/2 < 2^-55).
 const TINY: f64 = 7.450580596923828e-9; // 2^-27
 
+/// Remainders |y - k PIO2_2| above this take the short path of the reduction.
+const FAR: f64 = 9.765625e-4; // 2^-10
+
 /// 2/pi rounded to nearest (only selects k; an off-by-one k near the quadrant boundaries
 /// leaves |r| <= pi/4 (1 + 2^-50), still inside the polynomials' range).
 const FRAC_2_PI: f64 = 0.6366197723675814;
@@ -65,13 +68,23 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let shifted = x * FRAC_2_PI + ROUND;
     let k = shifted - ROUND;
     // x - k pi/2 = ((y - k PIO2_2) - k PIO2_3) - k PIO2_4: y is exact (Sterbenz: x and
-    // k PIO2_1 are within a factor 2), the products are exact but the last, and each of the
-    // next two differences is split exactly into its rounded value and error (near a
-    // multiple of pi/2 the first leaves about k PIO2_3, which the second cancels).
+    // k PIO2_1 are within a factor 2) and the products are exact but the last.
     let y = x - k * PIO2_1;
-    let (h, e) = two_sum(y, -(k * PIO2_2));
-    let (h, f) = two_sum(h, -(k * PIO2_3));
-    let (hi, lo) = two_sum(h, (e + f) - k * PIO2_4);
+    let t = k * PIO2_2;
+    let h = y - t;
+    let (hi, lo) = if h.abs() > FAR {
+        // |y| > |t| (|t| < 2^-14), so Fast2Sum's `(y - h) - t` is the exact error of h; the
+        // tail (< 1.4e-15) is rounded once, 2^-53 of it being far below ulp(h) / 2^60.
+        let lo = (((y - h) - t) - k * PIO2_3) - k * PIO2_4;
+        let hi = h + lo;
+        (hi, (h - hi) + lo)
+    } else {
+        // near a multiple of pi/2: each difference is split exactly into its rounded value and
+        // error (the first leaves about k PIO2_3, which the second cancels)
+        let (h, e) = two_sum(y, -t);
+        let (h, f) = two_sum(h, -(k * PIO2_3));
+        two_sum(h, (e + f) - k * PIO2_4)
+    };
     let (s, c) = kernel(hi, lo);
     quadrant(shifted.to_bits() & 3, s, c)
 }

@@ -72,6 +72,15 @@ fn sin_cos_within_one_ulp_of_libm() {
         let (ms, mc) = sin_cos_errors(name, grid(lo, hi, 1_000_000).chain(random(11 + i as u64, lo, hi, 1_000_000)));
         assert!(ms <= 1 && mc <= 1, "sin_cos on {name}: {ms} / {mc} ulp");
     }
+    // near multiples of pi/2 (k up to 2^19), offsets log-uniform in [1e-12, 1e-1]: both paths
+    // of the reduction (|remainder| below and above 2^-10)
+    let mut g = SplitMix(4);
+    let near = (0..2_000_000).map(|_| {
+        let k = (g.next_u64() >> 45) as f64;
+        k * std::f64::consts::FRAC_PI_2 + g.log_uniform(1e-12, 1e-1)
+    });
+    let (ms, mc) = sin_cos_errors("k pi/2 + d, |d| in [1e-12, 0.1]", near);
+    assert!(ms <= 1 && mc <= 1);
     // tiny and subnormal arguments, log-uniform
     let mut g = SplitMix(5);
     let (ms, mc) = sin_cos_errors("|x| in [1e-320, 1e-3] log-uniform", (0..1_000_000).map(|_| g.log_uniform(1e-320, 1e-3)));

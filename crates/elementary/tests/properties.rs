@@ -53,9 +53,9 @@ fn odd_and_even_symmetry_bit_for_bit() {
 }
 
 /// tanh is non-decreasing on a grid over [-25, 25] and through every double of 2^12-ulp
-/// windows around each branch point (2^-27, 3/4, 19.0625), and sin is increasing through the
-/// windows around +-pi/4 (where the reduction switches from k = 0 to k = +-1) on
-/// [-pi/2, pi/2].
+/// windows around each branch point (2^-27, 3/4, 19.0625), sin and cos are monotonic through
+/// the windows around +-pi/4 (where the reduction switches from k = 0 to k = +-1) and around
+/// +-(pi/2 +- 2^-10) (where it switches between its two paths).
 #[test]
 fn monotonic_across_branch_points() {
     let n = 1_000_000;
@@ -83,6 +83,12 @@ fn monotonic_across_branch_points() {
     for b in [std::f64::consts::FRAC_PI_4, -std::f64::consts::FRAC_PI_4] {
         window(b, &|x| sin_cos(x).0);
         window(b, &|x| -sin_cos(x).1 * b.signum());
+    }
+    // cos decreasing through pi/2 and 3 pi/2 - 2 pi, where the reduction switches between its
+    // short and its exact path (|remainder| = 2^-10)
+    for b in [FRAC_PI_2 - 9.765625e-4, FRAC_PI_2 + 9.765625e-4] {
+        window(b, &|x| -sin_cos(x).1);
+        window(-b, &|x| sin_cos(x).1);
     }
 }
 
