@@ -32,9 +32,21 @@ pub fn angles() -> Vec<f64> {
 pub fn tanh_sets() -> Vec<(&'static str, Vec<f64>)> {
     let mut s = Stream(2);
     vec![
-        ("joint_friction", (0..N).map(|_| 0.5 * s.normal() / 0.01).collect()),
-        ("contact", (0..N).map(|_| 0.05 * s.normal() / 0.01).collect()),
-        ("small_0.75", (0..N).map(|_| -0.75 + 1.5 * s.unit()).collect()),
-        ("mid_0.75_19", (0..N).map(|_| 0.75 + 18.3 * s.unit()).collect()),
+        (
+            "joint_friction",
+            (0..N).map(|_| 0.5 * s.normal() / 0.01).collect(),
+        ),
+        (
+            "contact",
+            (0..N).map(|_| 0.05 * s.normal() / 0.01).collect(),
+        ),
+        (
+            "small_0.75",
+            (0..N).map(|_| -0.75 + 1.5 * s.unit()).collect(),
+        ),
+        (
+            "mid_0.75_19",
+            (0..N).map(|_| 0.75 + 18.3 * s.unit()).collect(),
+        ),
     ]
 }

@@ -7,18 +7,47 @@ mod args;
 
 fn bench(c: &mut Criterion) {
     let mut g = c.benchmark_group("sin_cos_angles");
-    g.warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(2));
+    g.warm_up_time(Duration::from_secs(1))
+        .measurement_time(Duration::from_secs(2));
     let xs = args::angles();
-    g.bench_function("std", |b| b.iter(|| black_box(&xs).iter().map(|&x| { let (s, c) = x.sin_cos(); s + c }).sum::<f64>()));
+    g.bench_function("std", |b| {
+        b.iter(|| {
+            black_box(&xs)
+                .iter()
+                .map(|&x| {
+                    let (s, c) = x.sin_cos();
+                    s + c
+                })
+                .sum::<f64>()
+        })
+    });
     g.bench_function("elementary", |b| {
-        b.iter(|| black_box(&xs).iter().map(|&x| { let (s, c) = hydroarm_elementary::sin_cos(x); s + c }).sum::<f64>())
+        b.iter(|| {
+            black_box(&xs)
+                .iter()
+                .map(|&x| {
+                    let (s, c) = hydroarm_elementary::sin_cos(x);
+                    s + c
+                })
+                .sum::<f64>()
+        })
     });
     g.finish();
     for (name, xs) in args::tanh_sets() {
         let mut g = c.benchmark_group(format!("tanh_{name}"));
-        g.warm_up_time(Duration::from_secs(1)).measurement_time(Duration::from_secs(2));
-        g.bench_function("std", |b| b.iter(|| black_box(&xs).iter().map(|&x| x.tanh()).sum::<f64>()));
-        g.bench_function("elementary", |b| b.iter(|| black_box(&xs).iter().map(|&x| hydroarm_elementary::tanh(x)).sum::<f64>()));
+        g.warm_up_time(Duration::from_secs(1))
+            .measurement_time(Duration::from_secs(2));
+        g.bench_function("std", |b| {
+            b.iter(|| black_box(&xs).iter().map(|&x| x.tanh()).sum::<f64>())
+        });
+        g.bench_function("elementary", |b| {
+            b.iter(|| {
+                black_box(&xs)
+                    .iter()
+                    .map(|&x| hydroarm_elementary::tanh(x))
+                    .sum::<f64>()
+            })
+        });
         g.finish();
     }
 }

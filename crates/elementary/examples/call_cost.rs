@@ -26,12 +26,22 @@ fn measured_loop(xs: &[f64]) -> f64 {
 
 #[inline(never)]
 fn measured_sin_cos_std(xs: &[f64]) -> f64 {
-    (0..CALLS).map(|i| { let (s, c) = black_box(xs[i % args::N]).sin_cos(); s + c }).sum()
+    (0..CALLS)
+        .map(|i| {
+            let (s, c) = black_box(xs[i % args::N]).sin_cos();
+            s + c
+        })
+        .sum()
 }
 
 #[inline(never)]
 fn measured_sin_cos_elementary(xs: &[f64]) -> f64 {
-    (0..CALLS).map(|i| { let (s, c) = hydroarm_elementary::sin_cos(black_box(xs[i % args::N])); s + c }).sum()
+    (0..CALLS)
+        .map(|i| {
+            let (s, c) = hydroarm_elementary::sin_cos(black_box(xs[i % args::N]));
+            s + c
+        })
+        .sum()
 }
 
 #[inline(never)]
@@ -41,17 +51,27 @@ fn measured_tanh_std(xs: &[f64]) -> f64 {
 
 #[inline(never)]
 fn measured_tanh_elementary(xs: &[f64]) -> f64 {
-    (0..CALLS).map(|i| hydroarm_elementary::tanh(black_box(xs[i % args::N]))).sum()
+    (0..CALLS)
+        .map(|i| hydroarm_elementary::tanh(black_box(xs[i % args::N])))
+        .sum()
 }
 
 fn main() {
     let angles = args::angles();
     println!("loop {:e}", measured_loop(&angles));
-    println!("sin_cos std {:e} elementary {:e}", measured_sin_cos_std(&angles), measured_sin_cos_elementary(&angles));
+    println!(
+        "sin_cos std {:e} elementary {:e}",
+        measured_sin_cos_std(&angles),
+        measured_sin_cos_elementary(&angles)
+    );
     for (name, xs) in args::tanh_sets() {
         // one pair of calls per set; callgrind_annotate sums them, so run one set per process
-        if std::env::args().nth(1).as_deref().is_none_or(|s| s == name) {
-            println!("tanh {name} std {:e} elementary {:e}", measured_tanh_std(&xs), measured_tanh_elementary(&xs));
+        if std::env::args().nth(1).as_deref().map_or(true, |s| s == name) {
+            println!(
+                "tanh {name} std {:e} elementary {:e}",
+                measured_tanh_std(&xs),
+                measured_tanh_elementary(&xs)
+            );
         }
     }
 }

@@ -33,7 +33,7 @@ const Q3: f64 = 13_860.0;
 const Q4: f64 = 45.0;
 
 /// 1/ln 2 rounded to nearest (only selects k).
-const FRAC_1_LN2: f64 = 1.4426950408889634;
+const FRAC_1_LN2: f64 = std::f64::consts::LOG2_E;
 /// ln 2 = LN2_1 + LN2_2 + 1.9e-31: LN2_1 its first 42 bits (k LN2_1 exact for k < 2^11),
 /// LN2_2 the remainder rounded to nearest.
 const LN2_1: f64 = 0.6931471805598903;

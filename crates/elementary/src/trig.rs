@@ -16,7 +16,7 @@ const FAR: f64 = 9.765625e-4; // 2^-10
 
 /// 2/pi rounded to nearest (only selects k; an off-by-one k near the quadrant boundaries
 /// leaves |r| <= pi/4 (1 + 2^-50), still inside the polynomials' range).
-const FRAC_2_PI: f64 = 0.6366197723675814;
+const FRAC_2_PI: f64 = std::f64::consts::FRAC_2_PI;
 
 /// pi/2 = PIO2_1 + PIO2_2 + PIO2_3 + PIO2_4 + 7.4e-49: the first three are the next 33
 /// bits of pi/2 each (so their products with |k| < 2^20 are exact), the last the remainder
@@ -59,6 +59,8 @@ const C16: f64 = 1.0 / 20_922_789_888_000.0;
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
     let a = x.abs();
+    // one unordered comparison, true for NaN too
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     if !(a <= REDUCTION_LIMIT) {
         return x.sin_cos();
     }

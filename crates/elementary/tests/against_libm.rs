@@ -43,7 +43,10 @@ fn tanh_error(name: &str, xs: impl Iterator<Item = f64>) -> u64 {
         n += 1;
         off += (d > 0) as u64;
     }
-    println!("tanh {name}: max {m} ulp (at {at:e}); {:.2} % of {n} values differ", 100.0 * off as f64 / n as f64);
+    println!(
+        "tanh {name}: max {m} ulp (at {at:e}); {:.2} % of {n} values differ",
+        100.0 * off as f64 / n as f64
+    );
     m
 }
 
@@ -69,7 +72,10 @@ fn sin_cos_within_one_ulp_of_libm() {
         ("1e5 <= |x| <= 2^20", 1e5, REDUCTION_LIMIT),
     ];
     for (i, (name, lo, hi)) in ranges.into_iter().enumerate() {
-        let (ms, mc) = sin_cos_errors(name, grid(lo, hi, 1_000_000).chain(random(11 + i as u64, lo, hi, 1_000_000)));
+        let (ms, mc) = sin_cos_errors(
+            name,
+            grid(lo, hi, 1_000_000).chain(random(11 + i as u64, lo, hi, 1_000_000)),
+        );
         assert!(ms <= 1 && mc <= 1, "sin_cos on {name}: {ms} / {mc} ulp");
     }
     // near multiples of pi/2 (k up to 2^19), offsets log-uniform in [1e-12, 1e-1]: both paths
@@ -83,11 +89,17 @@ fn sin_cos_within_one_ulp_of_libm() {
     assert!(ms <= 1 && mc <= 1);
     // tiny and subnormal arguments, log-uniform
     let mut g = SplitMix(5);
-    let (ms, mc) = sin_cos_errors("|x| in [1e-320, 1e-3] log-uniform", (0..1_000_000).map(|_| g.log_uniform(1e-320, 1e-3)));
+    let (ms, mc) = sin_cos_errors(
+        "|x| in [1e-320, 1e-3] log-uniform",
+        (0..1_000_000).map(|_| g.log_uniform(1e-320, 1e-3)),
+    );
     assert!(ms <= 1 && mc <= 1);
     // over all magnitudes the reduction handles, log-uniform
     let mut g = SplitMix(6);
-    let (ms, mc) = sin_cos_errors("|x| in [1e-3, 2^20] log-uniform", (0..2_000_000).map(|_| g.log_uniform(1e-3, REDUCTION_LIMIT)));
+    let (ms, mc) = sin_cos_errors(
+        "|x| in [1e-3, 2^20] log-uniform",
+        (0..2_000_000).map(|_| g.log_uniform(1e-3, REDUCTION_LIMIT)),
+    );
     assert!(ms <= 1 && mc <= 1);
 }
 
@@ -97,7 +109,11 @@ fn sin_cos_falls_back_to_std_beyond_the_limit() {
     let mut g = SplitMix(7);
     for x in (0..10_000).map(|_| g.log_uniform(REDUCTION_LIMIT * (1.0 + 1e-15), 1e300)) {
         let (s, c) = sin_cos(x);
-        assert_eq!((s.to_bits(), c.to_bits()), (x.sin().to_bits(), x.cos().to_bits()), "x = {x:e}");
+        assert_eq!(
+            (s.to_bits(), c.to_bits()),
+            (x.sin().to_bits(), x.cos().to_bits()),
+            "x = {x:e}"
+        );
     }
     for x in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
         let (s, c) = sin_cos(x);
@@ -117,12 +133,18 @@ fn tanh_within_two_ulp_of_libm() {
         ("19 <= |x| <= 40", 19.0, 40.0),
     ];
     for (i, (name, lo, hi)) in ranges.into_iter().enumerate() {
-        let m = tanh_error(name, grid(lo, hi, 1_000_000).chain(random(21 + i as u64, lo, hi, 1_000_000)));
+        let m = tanh_error(
+            name,
+            grid(lo, hi, 1_000_000).chain(random(21 + i as u64, lo, hi, 1_000_000)),
+        );
         let m_neg = tanh_error(name, random(31 + i as u64, -hi, -lo, 200_000));
         assert!(m <= 2 && m_neg <= 2, "tanh on {name}: {m} / {m_neg} ulp");
     }
     let mut g = SplitMix(8);
-    let m = tanh_error("|x| in [1e-320, 1e3] log-uniform", (0..2_000_000).map(|_| g.log_uniform(1e-320, 1e3)));
+    let m = tanh_error(
+        "|x| in [1e-320, 1e3] log-uniform",
+        (0..2_000_000).map(|_| g.log_uniform(1e-320, 1e3)),
+    );
     assert!(m <= 2);
 }
 
@@ -132,10 +154,19 @@ fn tanh_within_two_ulp_of_libm() {
 #[test]
 fn plant_argument_distributions() {
     let mut g = SplitMix(9);
-    let m = tanh_error("joint friction qd/0.01, qd ~ N(0, 0.5)", (0..2_000_000).map(|_| 0.5 * g.normal() / 0.01));
+    let m = tanh_error(
+        "joint friction qd/0.01, qd ~ N(0, 0.5)",
+        (0..2_000_000).map(|_| 0.5 * g.normal() / 0.01),
+    );
     assert!(m <= 2);
-    let m = tanh_error("contact slip/0.01, slip ~ N(0, 0.05)", (0..2_000_000).map(|_| 0.05 * g.normal() / 0.01));
+    let m = tanh_error(
+        "contact slip/0.01, slip ~ N(0, 0.05)",
+        (0..2_000_000).map(|_| 0.05 * g.normal() / 0.01),
+    );
     assert!(m <= 2);
-    let (ms, mc) = sin_cos_errors("link angles ~ N(0, 1.5)", (0..2_000_000).map(|_| 1.5 * g.normal()));
+    let (ms, mc) = sin_cos_errors(
+        "link angles ~ N(0, 1.5)",
+        (0..2_000_000).map(|_| 1.5 * g.normal()),
+    );
     assert!(ms <= 1 && mc <= 1);
 }

@@ -16,9 +16,15 @@ fn next_up(x: f64) -> f64 {
 #[test]
 fn exact_values_and_signed_zeros() {
     let (s, c) = sin_cos(0.0);
-    assert_eq!((s.to_bits(), c.to_bits()), (0.0f64.to_bits(), 1.0f64.to_bits()));
+    assert_eq!(
+        (s.to_bits(), c.to_bits()),
+        (0.0f64.to_bits(), 1.0f64.to_bits())
+    );
     let (s, c) = sin_cos(-0.0);
-    assert_eq!((s.to_bits(), c.to_bits()), ((-0.0f64).to_bits(), 1.0f64.to_bits()));
+    assert_eq!(
+        (s.to_bits(), c.to_bits()),
+        ((-0.0f64).to_bits(), 1.0f64.to_bits())
+    );
     assert_eq!(tanh(0.0).to_bits(), 0.0f64.to_bits());
     assert_eq!(tanh(-0.0).to_bits(), (-0.0f64).to_bits());
     // the smallest subnormal: sin x = x, tanh x = x, cos x = 1
@@ -44,10 +50,18 @@ fn exact_values_and_signed_zeros() {
 fn odd_and_even_symmetry_bit_for_bit() {
     let mut g = SplitMix(201);
     for i in 0..2_000_000 {
-        let x = if i % 2 == 0 { g.uniform(0.0, 25.0) } else { g.log_uniform(1e-300, REDUCTION_LIMIT).abs() };
+        let x = if i % 2 == 0 {
+            g.uniform(0.0, 25.0)
+        } else {
+            g.log_uniform(1e-300, REDUCTION_LIMIT).abs()
+        };
         let (s, c) = sin_cos(x);
         let (sn, cn) = sin_cos(-x);
-        assert_eq!((sn.to_bits(), cn.to_bits()), ((-s).to_bits(), c.to_bits()), "x = {x:e}");
+        assert_eq!(
+            (sn.to_bits(), cn.to_bits()),
+            ((-s).to_bits(), c.to_bits()),
+            "x = {x:e}"
+        );
         assert_eq!(tanh(-x).to_bits(), (-tanh(x)).to_bits(), "x = {x:e}");
     }
 }
@@ -126,7 +140,11 @@ fn result_bits_are_pinned() {
             // sign, exponent 2^-34 ..= 2^19 and mantissa from the bits (no libm in the arguments)
             2 => {
                 let r = g.next_u64();
-                f64::from_bits((r & (1 << 63)) | ((1023 - 34 + (r >> 52 & 63) % 54) << 52) | (r & ((1 << 52) - 1)))
+                f64::from_bits(
+                    (r & (1 << 63))
+                        | ((1023 - 34 + (r >> 52 & 63) % 54) << 52)
+                        | (r & ((1 << 52) - 1)),
+                )
             }
             _ => g.uniform(-1.0, 1.0),
         };

@@ -8,7 +8,11 @@ use hydroarm_elementary::{sin_cos, tanh, REDUCTION_LIMIT, SMALL};
 
 fn table(text: &str) -> Vec<Vec<f64>> {
     text.lines()
-        .map(|l| l.split_whitespace().map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap())).collect())
+        .map(|l| {
+            l.split_whitespace()
+                .map(|h| f64::from_bits(u64::from_str_radix(h, 16).unwrap()))
+                .collect()
+        })
         .collect()
 }
 
@@ -58,7 +62,11 @@ fn tanh_against_correctly_rounded() {
         let t = tanh(x);
         let d = ulps(t, r[1]);
         let e = err(t, r[1], r[2]);
-        assert!(d <= 1 && e <= 1.0, "tanh({x:e}) = {t:e}, correctly rounded {:e}: {d} ulp, {e:.3} ulp from the true value", r[1]);
+        assert!(
+            d <= 1 && e <= 1.0,
+            "tanh({x:e}) = {t:e}, correctly rounded {:e}: {d} ulp, {e:.3} ulp from the true value",
+            r[1]
+        );
         ours = ours.max(d);
         if e > worst {
             (worst, at) = (e, x);
@@ -81,7 +89,11 @@ fn sin_squared_plus_cos_squared_is_one() {
     let mut g = SplitMix(101);
     let (mut worst, mut at) = (0.0f64, 0.0);
     for i in 0..2_000_000 {
-        let x = if i % 2 == 0 { g.uniform(-4.0, 4.0) } else { g.log_uniform(1e-9, REDUCTION_LIMIT) };
+        let x = if i % 2 == 0 {
+            g.uniform(-4.0, 4.0)
+        } else {
+            g.log_uniform(1e-9, REDUCTION_LIMIT)
+        };
         let (s, c) = sin_cos(x);
         let sum = two_prod(s, s).add(two_prod(c, c)).add(Dd(-1.0, 0.0));
         let e = sum.value().abs() / 2f64.powi(-53);
@@ -104,7 +116,11 @@ fn tanh_matches_expm1_identity_in_double_double() {
     let mut g = SplitMix(102);
     let mut worst = [(0.0f64, 0.0f64); 2];
     for i in 0..2_000_000 {
-        let x = if i % 2 == 0 { g.uniform(-SMALL, SMALL) } else { g.uniform(SMALL, 19.0625) * if i % 4 == 1 { 1.0 } else { -1.0 } };
+        let x = if i % 2 == 0 {
+            g.uniform(-SMALL, SMALL)
+        } else {
+            g.uniform(SMALL, 19.0625) * if i % 4 == 1 { 1.0 } else { -1.0 }
+        };
         if x.abs() < 1e-8 {
             continue;
         }

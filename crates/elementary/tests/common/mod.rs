@@ -29,7 +29,11 @@ impl SplitMix {
     /// Log-uniform magnitude on [lo, hi) (lo > 0), random sign.
     pub fn log_uniform(&mut self, lo: f64, hi: f64) -> f64 {
         let m = (lo.ln() + (hi.ln() - lo.ln()) * self.unit()).exp();
-        if self.next_u64() & 1 == 0 { m } else { -m }
+        if self.next_u64() & 1 == 0 {
+            m
+        } else {
+            -m
+        }
     }
 }
 
