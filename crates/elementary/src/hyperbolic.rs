@@ -53,7 +53,8 @@ const O2: f64 = 42.0;
 
 /// tanh x, like [`f64::tanh`], with at most 1 ulp difference from a correctly rounded
 /// result (crate docs), computed by the same sequence of IEEE-754 operations on every
-/// platform, without any library call. NaN gives NaN, +-inf give +-1, the sign of zero is kept.
+/// platform, without any library call. NaN gives NaN (it fails both comparisons and propagates
+/// through the exponential branch), +-inf give +-1, the sign of zero is kept.
 #[inline]
 pub fn tanh(x: f64) -> f64 {
     let a = x.abs();
@@ -68,9 +69,6 @@ pub fn tanh(x: f64) -> f64 {
         let s = S0 + z * (S1 + z * (S2 + z * S3));
         let q = Q0 + z * (Q1 + z * (Q2 + z * (Q3 + z * Q4)));
         return x - x * (z * s / q);
-    }
-    if a.is_nan() {
-        return x + x;
     }
     let t = 1.0 - 2.0 / (exp_mid(2.0 * a) + 1.0);
     t.copysign(x)

@@ -83,8 +83,8 @@
 //! Instructions per call under callgrind (`examples/call_cost.rs`, 10^5 calls on the plant's
 //! argument distributions of `benches/args.rs`, the loop's 8 subtracted), against glibc's
 //! `sincos` and `tanh`: `sin_cos` on link angles in [-4, 4] rad 104 (glibc 137); `tanh` of
-//! joint friction qd / 0.01 with qd ~ N(0, 0.5) rad/s 22 (57), of the contact's slip / 0.01 with
-//! slip ~ N(0, 0.05) m/s 51 (121), uniform on |x| < 3/4 33 (96), uniform on [3/4, 19.05] 54 (124).
+//! joint friction qd / 0.01 with qd ~ N(0, 0.5) rad/s 21 (57), of the contact's slip / 0.01 with
+//! slip ~ N(0, 0.05) m/s 49 (121), uniform on |x| < 3/4 33 (96), uniform on [3/4, 19.05] 52 (124).
 
 mod hyperbolic;
 mod trig;

@@ -11,7 +11,9 @@ pub const REDUCTION_LIMIT: f64 = 1_048_576.0;
 /// Below this |x|, sin x rounds to x and cos x to 1 (x^3/6 < ulp(x)/2 and x^2/2 < 2^-55).
 const TINY: f64 = 7.450580596923828e-9; // 2^-27
 
-/// Remainders |y - k PIO2_2| above this take the short path of the reduction.
+/// Remainders |y - k PIO2_2| above this take the short path of the reduction. Not critical:
+/// rounding the tail once costs 2^-53 k PIO2_3 / |r| relative, below 2^-61 for |r| > 2^-40
+/// (tests cannot tell 2^-40 from 2^-10); 2^-10 keeps a wide margin.
 const FAR: f64 = 9.765625e-4; // 2^-10
 
 /// 2/pi rounded to nearest (only selects k; an off-by-one k near the quadrant boundaries
