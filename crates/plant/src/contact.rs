@@ -1,5 +1,6 @@
 //! Tip contact with a moving, tilted planar surface, and the force-sensor model.
 
+use hydroarm_elementary::{sin_cos, tanh};
 use nalgebra::Vector2;
 
 /// A planar surface (a line in the Y-Z plane) and its penalty contact law.
@@ -75,11 +76,13 @@ pub struct ContactState {
 impl Surface {
     /// Unit normal (into the water side).
     pub fn normal(&self) -> Vector2<f64> {
-        Vector2::new(-self.tilt.sin(), self.tilt.cos())
+        let (s, c) = sin_cos(self.tilt);
+        Vector2::new(-s, c)
     }
     /// Unit tangent.
     pub fn tangent(&self) -> Vector2<f64> {
-        Vector2::new(self.tilt.cos(), self.tilt.sin())
+        let (s, c) = sin_cos(self.tilt);
+        Vector2::new(c, s)
     }
     /// Surface velocity (world).
     pub fn velocity(&self) -> Vector2<f64> {
@@ -123,7 +126,7 @@ impl Surface {
         let ddelta = -vrel.dot(&n);
         let f_n = (self.stiffness * delta * (1.0 + self.hc_damping * ddelta)).max(0.0);
         let slip = vrel.dot(&tg);
-        let f_t = -self.friction * f_n * (slip / self.friction_eps).tanh();
+        let f_t = -self.friction * f_n * tanh(slip / self.friction_eps);
         ContactState {
             f_n,
             f_t,

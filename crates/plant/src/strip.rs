@@ -26,6 +26,7 @@ use crate::chain::{ForceFamilies, LinkParams};
 use crate::multibody::{moment, point_force, point_velocity, V2, V3};
 use crate::plant::ExternalWrench;
 use crate::water::WaterField;
+use hydroarm_elementary::sin_cos;
 use std::f64::consts::PI;
 
 /// Kinematics of a link at its mid-length point, where its wrench input acts (world frame,
@@ -45,7 +46,8 @@ pub struct LinkKinematics {
 impl LinkKinematics {
     /// Unit vector along the link, `(sin phi, cos phi)` (paper Eq. 11-12).
     pub fn axis(&self) -> V2 {
-        V2::new(self.phi.sin(), self.phi.cos())
+        let (s, c) = sin_cos(self.phi);
+        V2::new(s, c)
     }
 
     /// Velocity of the link point at offset `r` from the mid-length point:
@@ -73,7 +75,7 @@ impl StripKinematics {
     /// The link of length `length` whose mid-length point moves as `k`: joint
     /// `p - a L/2`, spatial velocity `(omega, v_p - omega (p_z, -p_y))`.
     pub fn from_mid_length(k: &LinkKinematics, length: f64) -> Self {
-        let (sn, cs) = k.phi.sin_cos();
+        let (sn, cs) = sin_cos(k.phi);
         let axis = V2::new(sn, cs);
         let p = k.position;
         StripKinematics {

@@ -13,6 +13,7 @@
 //!
 //! and the local accelerations are their time derivatives. Both decay like `exp(k zeta)` in deep water.
 
+use hydroarm_elementary::{sin_cos, tanh};
 use nalgebra::Vector2;
 
 /// A water velocity field (world frame, components (Y, Z)).
@@ -103,7 +104,7 @@ impl AiryWave {
         // Start from the shallow-water guess if it is smaller, which keeps Newton monotone.
         let mut k = k_deep.max(self.omega() / (self.g * d).sqrt());
         for _ in 0..60 {
-            let th = (k * d).tanh();
+            let th = tanh(k * d);
             let f = self.g * k * th - w2;
             let df = self.g * th + self.g * k * d * (1.0 - th * th);
             let dk = f / df;
@@ -149,7 +150,7 @@ impl AiryWave {
         let s = self.direction.signum() * p.x;
         let th = k * s - w * t + self.phase;
         let (ch, sh) = self.depth_factors(k, p.y - self.surface_z);
-        let (sn, cs) = th.sin_cos();
+        let (sn, cs) = sin_cos(th);
         let us = a * w * ch * cs;
         let uz = a * w * sh * sn;
         let as_ = a * w * w * ch * sn;
@@ -204,7 +205,8 @@ fn raised_cosine(s: f64, ramp: f64) -> (f64, f64) {
         (1.0, 0.0)
     } else {
         let x = std::f64::consts::PI * s / ramp;
-        (0.5 - 0.5 * x.cos(), 0.5 * std::f64::consts::PI / ramp * x.sin())
+        let (s, c) = sin_cos(x);
+        (0.5 - 0.5 * c, 0.5 * std::f64::consts::PI / ramp * s)
     }
 }
 
@@ -259,7 +261,8 @@ impl Gust {
         if w == 0.0 && dw == 0.0 {
             return (Vector2::zeros(), Vector2::zeros());
         }
-        let e = Vector2::new(self.direction.cos(), self.direction.sin());
+        let (s, c) = sin_cos(self.direction);
+        let e = Vector2::new(c, s);
         (e * (self.speed * w), e * (self.speed * dw))
     }
 
