@@ -706,7 +706,11 @@ impl PlantSystem {
         } else {
             cache.wrench.clone_from(&self.inputs.wrench);
         }
-        cache.no_wrench = cache.wrench.iter().flatten().all(|w| w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0);
+        let mut no_wrench = true;
+        for w in cache.wrench.iter().flat_map(|a| a.iter()) {
+            no_wrench &= w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0;
+        }
+        cache.no_wrench = no_wrench;
         cache.inputs_same = true;
     }
 
@@ -733,9 +737,7 @@ impl PlantSystem {
             && (c.inputs_same
                 || (same(c.current.x, self.inputs.current.x)
                     && same(c.current.y, self.inputs.current.y)
-                    && c.wrench.iter().flatten().zip(self.inputs.wrench.iter().flatten()).all(|(a, b)| {
-                        same(a.fy, b.fy) && same(a.fz, b.fz) && same(a.mx, b.mx)
-                    })))
+                    && same_wrenches(&c.wrench, &self.inputs.wrench)))
     }
 
     /// The part of the right-hand side that depends on the actuator torques (and the sensor
@@ -974,6 +976,19 @@ pub struct Plant {
     gust_backup: GustSchedule,
     /// Internal integrator steps (accepted + rejected) since construction.
     steps: u64,
+}
+
+/// True if both hold the same wrenches arm by arm, bit for bit.
+fn same_wrenches(a: &[Vec<ExternalWrench>], b: &[Vec<ExternalWrench>]) -> bool {
+    let bits = |w: &ExternalWrench| [w.fy.to_bits(), w.fz.to_bits(), w.mx.to_bits()];
+    let mut same = a.len() == b.len();
+    for (a, b) in a.iter().zip(b) {
+        same &= a.len() == b.len();
+        for (a, b) in a.iter().zip(b) {
+            same &= bits(a) == bits(b);
+        }
+    }
+    same
 }
 
 /// `*to = from.clone()` reusing `to`'s buffers.

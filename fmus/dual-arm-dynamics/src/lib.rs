@@ -668,24 +668,34 @@ impl Model {
         inputs.current.y = v.real(h.current_vz);
     }
 
-    /// Every Real output of the plant at the current time, for the finiteness check.
+    /// Every Real output of the plant at the current time, for the finiteness check: the
+    /// sum of `x * 0` over them is NaN exactly if one is NaN or infinite (one pass, no
+    /// early exit).
     fn outputs_finite(&self) -> bool {
         let o = self.plant.outputs();
         let e = &o.energy;
-        let arms_ok = o.arms.iter().all(|a| {
-            a.q.iter().chain(&a.qd).all(|x| x.is_finite())
-                && [a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]
-                    .iter()
-                    .all(|x| x.is_finite())
-                && a.links.iter().all(|l| [l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega].iter().all(|x| x.is_finite()))
-                && a.link_water_velocity.iter().all(|u| u.x.is_finite() && u.y.is_finite())
-        });
-        arms_ok
-            && [o.base_pose.y, o.base_pose.z, o.base_pose.psi].iter().chain(&o.base_velocity).all(|x| x.is_finite())
-            && [e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.work_total, e.initial_total, e.residual]
-                .iter()
-                .chain(&e.works)
-                .all(|x| x.is_finite())
+        let mut s = 0.0;
+        let mut add = |xs: &[f64]| {
+            for x in xs {
+                s += x * 0.0;
+            }
+        };
+        for a in &o.arms {
+            add(&a.q);
+            add(&a.qd);
+            add(&[a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]);
+            for l in &a.links {
+                add(&[l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega]);
+            }
+            for u in &a.link_water_velocity {
+                add(&[u.x, u.y]);
+            }
+        }
+        add(&[o.base_pose.y, o.base_pose.z, o.base_pose.psi]);
+        add(&o.base_velocity);
+        add(&[e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.work_total, e.initial_total, e.residual]);
+        add(&e.works);
+        !s.is_nan()
     }
 }
 
