@@ -978,6 +978,18 @@ pub struct Plant {
     steps: u64,
 }
 
+/// `*v = it.collect()`, in place when the length is unchanged.
+fn refill(v: &mut Vec<f64>, it: impl ExactSizeIterator<Item = f64>) {
+    if v.len() == it.len() {
+        for (o, x) in v.iter_mut().zip(it) {
+            *o = x;
+        }
+    } else {
+        v.clear();
+        v.extend(it);
+    }
+}
+
 /// True if both hold the same wrenches arm by arm, bit for bit.
 fn same_wrenches(a: &[Vec<ExternalWrench>], b: &[Vec<ExternalWrench>]) -> bool {
     let bits = |w: &ExternalWrench| [w.fy.to_bits(), w.fz.to_bits(), w.mx.to_bits()];
@@ -1414,6 +1426,12 @@ impl Plant {
         &mut self.sys.inputs
     }
 
+    /// Mutable actuator torques, arm by arm (held over the next `step`). Unlike
+    /// [`Plant::inputs_mut`] this keeps the cached evaluation, which does not depend on them.
+    pub fn torques_mut(&mut self) -> &mut [Vec<f64>] {
+        &mut self.sys.inputs.tau
+    }
+
     /// Set the joint torques of arm `a`.
     pub fn set_torques(&mut self, a: usize, tau: &[f64]) -> Result<(), PlantError> {
         let t = self.sys.inputs.tau.get_mut(a).ok_or_else(|| PlantError::InvalidInput(format!("no arm {a}")))?;
@@ -1572,19 +1590,21 @@ impl Plant {
         out.arms.resize_with(na, ArmOutputs::default);
         let ideal = self.params.sensor.is_ideal_filter();
         let sp = &self.params.sensor;
-        for a in 0..na {
-            let ao = &mut out.arms[a];
+        let mb = &self.sys.mb;
+        for (a, ao) in out.arms.iter_mut().enumerate() {
             let act = &self.sys.actuated[a];
-            ao.q.clear();
-            ao.q.extend(act.iter().map(|&i| q[i]));
-            ao.qd.clear();
-            ao.qd.extend(act.iter().map(|&i| qd[i]));
-            ao.segment_angles.clear();
-            let off = self.sys.mb.arm_offset(a);
-            let end = off + self.sys.mb.arms[a].n();
-            ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
-            ao.tip = self.sys.mb.tip(a);
-            ao.tip_velocity = self.sys.mb.tip_velocity(a);
+            refill(&mut ao.q, act.iter().map(|&i| q[i]));
+            refill(&mut ao.qd, act.iter().map(|&i| qd[i]));
+            let off = mb.arm_offset(a);
+            if self.sys.passive.is_empty() {
+                ao.segment_angles.clear();
+            } else {
+                let end = off + mb.arms[a].n();
+                ao.segment_angles.clear();
+                ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
+            }
+            ao.tip = mb.tip(a);
+            ao.tip_velocity = mb.tip_velocity(a);
             ao.contact = self.sys.contact[a];
             let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
             ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
@@ -1592,13 +1612,14 @@ impl Plant {
             let n = self.params.arms[a].n();
             ao.links.resize_with(n, LinkKinematics::default);
             ao.link_water_velocity.resize_with(n, Vector2::zeros);
-            let mb = &self.sys.mb;
             // the mid-length point of each link (of a flexible link: on the body holding it)
-            for (k, &(kb, s)) in self.sys.mid[a].iter().enumerate() {
+            let mids = self.sys.mid[a].iter().zip(ao.links.iter_mut()).zip(ao.link_water_velocity.iter_mut());
+            for ((&(kb, s), link), u) in mids {
                 let i = off + kb;
                 let pm = mb.p0[i] + mb.ax[i] * s;
-                ao.links[k] = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(&mb.v[i], pm), omega: mb.v[i][0] };
-                ao.link_water_velocity[k] = water.velocity(t, pm);
+                let v = &mb.v[i];
+                *link = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(v, pm), omega: v[0] };
+                *u = water.velocity(t, pm);
             }
         }
         out.base_pose = self.sys.mb.pose;

@@ -652,20 +652,35 @@ impl Model {
         &self.plant
     }
 
+    /// The input values into the plant; the current and the link wrenches only when one of
+    /// them changed (bit for bit), so that an unchanged set keeps the plant's cached evaluation.
     fn read_inputs(&mut self, v: &ValueStore) {
         let h = vars();
-        let inputs = self.plant.inputs_mut();
-        for (a, av) in h.arms.iter().enumerate() {
-            for k in 0..LINKS {
-                inputs.tau[a][k] = v.real(av.tau[k]);
-                let w = &mut inputs.wrench[a][k];
-                w.fy = v.real(av.wrench[k][0]);
-                w.fz = v.real(av.wrench[k][1]);
-                w.mx = v.real(av.wrench[k][2]);
+        let i = self.plant.inputs();
+        let same = |x: f64, h: Real| x.to_bits() == v.real(h).to_bits();
+        let mut unchanged = same(i.current.x, h.current_vy) && same(i.current.y, h.current_vz);
+        for (av, wrench) in h.arms.iter().zip(&i.wrench) {
+            for (hw, w) in av.wrench.iter().zip(wrench) {
+                unchanged &= same(w.fy, hw[0]) && same(w.fz, hw[1]) && same(w.mx, hw[2]);
             }
         }
-        inputs.current.x = v.real(h.current_vy);
-        inputs.current.y = v.real(h.current_vz);
+        if !unchanged {
+            let inputs = self.plant.inputs_mut();
+            for (av, wrench) in h.arms.iter().zip(inputs.wrench.iter_mut()) {
+                for (hw, w) in av.wrench.iter().zip(wrench.iter_mut()) {
+                    w.fy = v.real(hw[0]);
+                    w.fz = v.real(hw[1]);
+                    w.mx = v.real(hw[2]);
+                }
+            }
+            inputs.current.x = v.real(h.current_vy);
+            inputs.current.y = v.real(h.current_vz);
+        }
+        for (av, tau) in h.arms.iter().zip(self.plant.torques_mut()) {
+            for (ht, t) in av.tau.iter().zip(tau.iter_mut()) {
+                *t = v.real(*ht);
+            }
+        }
     }
 
     /// Every Real output of the plant at the current time, for the finiteness check: the
