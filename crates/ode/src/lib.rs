@@ -59,6 +59,13 @@ pub trait OdeSystem {
     fn reports_non_finite(&self) -> bool {
         false
     }
+    /// True if `rhs` returns an error for every state holding a NaN or infinity; the
+    /// integrators then do not scan the state at the start of an interval, nor [`Dopri5`]
+    /// the 5th-order solution before its last stage evaluates it (either is then reported
+    /// as an `Rhs` error; a step is retried shorter as for a non-finite state). Default: false.
+    fn refuses_non_finite_states(&self) -> bool {
+        false
+    }
 }
 
 /// Integration failure. The state slice passed to `integrate` then holds the last
@@ -247,7 +254,7 @@ pub(crate) fn begin<S: OdeSystem + ?Sized>(
     stats: &mut Stats,
 ) -> Result<bool, OdeError> {
     check_interval(t0, t1, tol)?;
-    if !all_finite(x) {
+    if !sys.refuses_non_finite_states() && !all_finite(x) {
         return Err(OdeError::NonFiniteState { t: t0 });
     }
     if t1 == t0 {
@@ -585,7 +592,7 @@ impl Dopri5 {
                 xn[i] = x[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
             }
         }
-        if !all_finite(&self.xn) {
+        if !sys.refuses_non_finite_states() && !all_finite(&self.xn) {
             return StageOutcome::NonFinite;
         }
         // Stage 7 at the new point (FSAL: becomes k1 of the next step).

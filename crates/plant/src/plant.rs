@@ -815,6 +815,10 @@ impl OdeSystem for PlantSystem {
     fn reports_non_finite(&self) -> bool {
         true
     }
+    /// `eval` refuses a non-finite state (a cached state is finite).
+    fn refuses_non_finite_states(&self) -> bool {
+        true
+    }
 }
 
 /// `J` keeps the springs and dampers on the generalised coordinates (segment springs `K`,
