@@ -1797,6 +1797,31 @@ mod tests {
     /// The cached evaluation (same `(t, x)`, new torques) gives the same bits as a full one,
     /// in contact, in the gust and on the floating base; a changed state, time, current or
     /// wrench is not taken from the cache.
+    /// The integrators leave the scan of the state to the plant
+    /// (`OdeSystem::refuses_non_finite_states`): `eval` refuses a NaN or an infinity in any
+    /// component of the state, also right after an evaluation at the finite state.
+    #[test]
+    fn eval_refuses_every_non_finite_state() {
+        let mut plant = Plant::new(PlantParams::default()).unwrap();
+        assert!(plant.sys.refuses_non_finite_states());
+        plant.step(0.0, 1e-3).unwrap();
+        let t = plant.time();
+        let x = plant.x.clone();
+        let mut dx = vec![0.0; x.len()];
+        let mut refused = 0;
+        for i in 0..x.len() {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                plant.sys.eval(t, &x, &mut dx).unwrap();
+                let mut y = x.clone();
+                y[i] = bad;
+                assert!(plant.sys.eval(t, &y, &mut dx).is_err(), "x[{i}] = {bad} accepted");
+                refused += 1;
+            }
+        }
+        println!("{refused} non-finite states of dimension {} refused", x.len());
+        assert_eq!(refused, 3 * x.len());
+    }
+
     #[test]
     fn cached_right_hand_side_is_bit_identical_to_a_full_evaluation() {
         for mode in [BaseMode::PassiveFoundation, BaseMode::Floating, BaseMode::Fixed] {
