@@ -706,7 +706,11 @@ impl PlantSystem {
         } else {
             cache.wrench.clone_from(&self.inputs.wrench);
         }
-        cache.no_wrench = cache.wrench.iter().flatten().all(|w| w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0);
+        let mut no_wrench = true;
+        for w in cache.wrench.iter().flat_map(|a| a.iter()) {
+            no_wrench &= w.fy == 0.0 && w.fz == 0.0 && w.mx == 0.0;
+        }
+        cache.no_wrench = no_wrench;
         cache.inputs_same = true;
     }
 
@@ -733,9 +737,7 @@ impl PlantSystem {
             && (c.inputs_same
                 || (same(c.current.x, self.inputs.current.x)
                     && same(c.current.y, self.inputs.current.y)
-                    && c.wrench.iter().flatten().zip(self.inputs.wrench.iter().flatten()).all(|(a, b)| {
-                        same(a.fy, b.fy) && same(a.fz, b.fz) && same(a.mx, b.mx)
-                    })))
+                    && same_wrenches(&c.wrench, &self.inputs.wrench)))
     }
 
     /// The part of the right-hand side that depends on the actuator torques (and the sensor
@@ -811,6 +813,10 @@ impl OdeSystem for PlantSystem {
     }
     /// `finish` refuses a non-finite derivative.
     fn reports_non_finite(&self) -> bool {
+        true
+    }
+    /// `eval` refuses a non-finite state (a cached state is finite).
+    fn refuses_non_finite_states(&self) -> bool {
         true
     }
 }
@@ -974,6 +980,31 @@ pub struct Plant {
     gust_backup: GustSchedule,
     /// Internal integrator steps (accepted + rejected) since construction.
     steps: u64,
+}
+
+/// `*v = it.collect()`, in place when the length is unchanged.
+fn refill(v: &mut Vec<f64>, it: impl ExactSizeIterator<Item = f64>) {
+    if v.len() == it.len() {
+        for (o, x) in v.iter_mut().zip(it) {
+            *o = x;
+        }
+    } else {
+        v.clear();
+        v.extend(it);
+    }
+}
+
+/// True if both hold the same wrenches arm by arm, bit for bit.
+fn same_wrenches(a: &[Vec<ExternalWrench>], b: &[Vec<ExternalWrench>]) -> bool {
+    let bits = |w: &ExternalWrench| [w.fy.to_bits(), w.fz.to_bits(), w.mx.to_bits()];
+    let mut same = a.len() == b.len();
+    for (a, b) in a.iter().zip(b) {
+        same &= a.len() == b.len();
+        for (a, b) in a.iter().zip(b) {
+            same &= bits(a) == bits(b);
+        }
+    }
+    same
 }
 
 /// `*to = from.clone()` reusing `to`'s buffers.
@@ -1399,6 +1430,12 @@ impl Plant {
         &mut self.sys.inputs
     }
 
+    /// Mutable actuator torques, arm by arm (held over the next `step`). Unlike
+    /// [`Plant::inputs_mut`] this keeps the cached evaluation, which does not depend on them.
+    pub fn torques_mut(&mut self) -> &mut [Vec<f64>] {
+        &mut self.sys.inputs.tau
+    }
+
     /// Set the joint torques of arm `a`.
     pub fn set_torques(&mut self, a: usize, tau: &[f64]) -> Result<(), PlantError> {
         let t = self.sys.inputs.tau.get_mut(a).ok_or_else(|| PlantError::InvalidInput(format!("no arm {a}")))?;
@@ -1557,19 +1594,21 @@ impl Plant {
         out.arms.resize_with(na, ArmOutputs::default);
         let ideal = self.params.sensor.is_ideal_filter();
         let sp = &self.params.sensor;
-        for a in 0..na {
-            let ao = &mut out.arms[a];
+        let mb = &self.sys.mb;
+        for (a, ao) in out.arms.iter_mut().enumerate() {
             let act = &self.sys.actuated[a];
-            ao.q.clear();
-            ao.q.extend(act.iter().map(|&i| q[i]));
-            ao.qd.clear();
-            ao.qd.extend(act.iter().map(|&i| qd[i]));
-            ao.segment_angles.clear();
-            let off = self.sys.mb.arm_offset(a);
-            let end = off + self.sys.mb.arms[a].n();
-            ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
-            ao.tip = self.sys.mb.tip(a);
-            ao.tip_velocity = self.sys.mb.tip_velocity(a);
+            refill(&mut ao.q, act.iter().map(|&i| q[i]));
+            refill(&mut ao.qd, act.iter().map(|&i| qd[i]));
+            let off = mb.arm_offset(a);
+            if self.sys.passive.is_empty() {
+                ao.segment_angles.clear();
+            } else {
+                let end = off + mb.arms[a].n();
+                ao.segment_angles.clear();
+                ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
+            }
+            ao.tip = mb.tip(a);
+            ao.tip_velocity = mb.tip_velocity(a);
             ao.contact = self.sys.contact[a];
             let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
             ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
@@ -1577,13 +1616,14 @@ impl Plant {
             let n = self.params.arms[a].n();
             ao.links.resize_with(n, LinkKinematics::default);
             ao.link_water_velocity.resize_with(n, Vector2::zeros);
-            let mb = &self.sys.mb;
             // the mid-length point of each link (of a flexible link: on the body holding it)
-            for (k, &(kb, s)) in self.sys.mid[a].iter().enumerate() {
+            let mids = self.sys.mid[a].iter().zip(ao.links.iter_mut()).zip(ao.link_water_velocity.iter_mut());
+            for ((&(kb, s), link), u) in mids {
                 let i = off + kb;
                 let pm = mb.p0[i] + mb.ax[i] * s;
-                ao.links[k] = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(&mb.v[i], pm), omega: mb.v[i][0] };
-                ao.link_water_velocity[k] = water.velocity(t, pm);
+                let v = &mb.v[i];
+                *link = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(v, pm), omega: v[0] };
+                *u = water.velocity(t, pm);
             }
         }
         out.base_pose = self.sys.mb.pose;
@@ -1757,6 +1797,31 @@ mod tests {
     /// The cached evaluation (same `(t, x)`, new torques) gives the same bits as a full one,
     /// in contact, in the gust and on the floating base; a changed state, time, current or
     /// wrench is not taken from the cache.
+    /// The integrators leave the scan of the state to the plant
+    /// (`OdeSystem::refuses_non_finite_states`): `eval` refuses a NaN or an infinity in any
+    /// component of the state, also right after an evaluation at the finite state.
+    #[test]
+    fn eval_refuses_every_non_finite_state() {
+        let mut plant = Plant::new(PlantParams::default()).unwrap();
+        assert!(plant.sys.refuses_non_finite_states());
+        plant.step(0.0, 1e-3).unwrap();
+        let t = plant.time();
+        let x = plant.x.clone();
+        let mut dx = vec![0.0; x.len()];
+        let mut refused = 0;
+        for i in 0..x.len() {
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                plant.sys.eval(t, &x, &mut dx).unwrap();
+                let mut y = x.clone();
+                y[i] = bad;
+                assert!(plant.sys.eval(t, &y, &mut dx).is_err(), "x[{i}] = {bad} accepted");
+                refused += 1;
+            }
+        }
+        println!("{refused} non-finite states of dimension {} refused", x.len());
+        assert_eq!(refused, 3 * x.len());
+    }
+
     #[test]
     fn cached_right_hand_side_is_bit_identical_to_a_full_evaluation() {
         for mode in [BaseMode::PassiveFoundation, BaseMode::Floating, BaseMode::Fixed] {

@@ -652,40 +652,65 @@ impl Model {
         &self.plant
     }
 
+    /// The input values into the plant; the current and the link wrenches only when one of
+    /// them changed (bit for bit), so that an unchanged set keeps the plant's cached evaluation.
     fn read_inputs(&mut self, v: &ValueStore) {
         let h = vars();
-        let inputs = self.plant.inputs_mut();
-        for (a, av) in h.arms.iter().enumerate() {
-            for k in 0..LINKS {
-                inputs.tau[a][k] = v.real(av.tau[k]);
-                let w = &mut inputs.wrench[a][k];
-                w.fy = v.real(av.wrench[k][0]);
-                w.fz = v.real(av.wrench[k][1]);
-                w.mx = v.real(av.wrench[k][2]);
+        let i = self.plant.inputs();
+        let same = |x: f64, h: Real| x.to_bits() == v.real(h).to_bits();
+        let mut unchanged = same(i.current.x, h.current_vy) && same(i.current.y, h.current_vz);
+        for (av, wrench) in h.arms.iter().zip(&i.wrench) {
+            for (hw, w) in av.wrench.iter().zip(wrench) {
+                unchanged &= same(w.fy, hw[0]) && same(w.fz, hw[1]) && same(w.mx, hw[2]);
             }
         }
-        inputs.current.x = v.real(h.current_vy);
-        inputs.current.y = v.real(h.current_vz);
+        if !unchanged {
+            let inputs = self.plant.inputs_mut();
+            for (av, wrench) in h.arms.iter().zip(inputs.wrench.iter_mut()) {
+                for (hw, w) in av.wrench.iter().zip(wrench.iter_mut()) {
+                    w.fy = v.real(hw[0]);
+                    w.fz = v.real(hw[1]);
+                    w.mx = v.real(hw[2]);
+                }
+            }
+            inputs.current.x = v.real(h.current_vy);
+            inputs.current.y = v.real(h.current_vz);
+        }
+        for (av, tau) in h.arms.iter().zip(self.plant.torques_mut()) {
+            for (ht, t) in av.tau.iter().zip(tau.iter_mut()) {
+                *t = v.real(*ht);
+            }
+        }
     }
 
-    /// Every Real output of the plant at the current time, for the finiteness check.
+    /// Every Real output of the plant at the current time, for the finiteness check: the
+    /// sum of `x * 0` over them is NaN exactly if one is NaN or infinite (one pass, no
+    /// early exit).
     fn outputs_finite(&self) -> bool {
         let o = self.plant.outputs();
         let e = &o.energy;
-        let arms_ok = o.arms.iter().all(|a| {
-            a.q.iter().chain(&a.qd).all(|x| x.is_finite())
-                && [a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]
-                    .iter()
-                    .all(|x| x.is_finite())
-                && a.links.iter().all(|l| [l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega].iter().all(|x| x.is_finite()))
-                && a.link_water_velocity.iter().all(|u| u.x.is_finite() && u.y.is_finite())
-        });
-        arms_ok
-            && [o.base_pose.y, o.base_pose.z, o.base_pose.psi].iter().chain(&o.base_velocity).all(|x| x.is_finite())
-            && [e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.work_total, e.initial_total, e.residual]
-                .iter()
-                .chain(&e.works)
-                .all(|x| x.is_finite())
+        let mut s = 0.0;
+        let mut add = |xs: &[f64]| {
+            for x in xs {
+                s += x * 0.0;
+            }
+        };
+        for a in &o.arms {
+            add(&a.q);
+            add(&a.qd);
+            add(&[a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]);
+            for l in &a.links {
+                add(&[l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega]);
+            }
+            for u in &a.link_water_velocity {
+                add(&[u.x, u.y]);
+            }
+        }
+        add(&[o.base_pose.y, o.base_pose.z, o.base_pose.psi]);
+        add(&o.base_velocity);
+        add(&[e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.work_total, e.initial_total, e.residual]);
+        add(&e.works);
+        !s.is_nan()
     }
 }
 
