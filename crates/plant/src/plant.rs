@@ -18,6 +18,7 @@ use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
+use hydroarm_elementary::{sin_cos, tanh};
 use hydroarm_ode::{all_finite, Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
 use nalgebra::{Matrix2, Vector2};
 use std::f64::consts::PI;
@@ -219,7 +220,7 @@ pub fn default_q0(arm: &ArmModel, left: bool) -> Vec<f64> {
 /// normal at t = 0 (bisection on the bend, which moves the tip monotonically). `None` if
 /// the arm cannot hold that gap (out of reach, or a one-link arm that cannot bend).
 pub fn posture_at_gap(arm: &ArmModel, left: bool, surface: &Surface, gap: f64) -> Option<Vec<f64>> {
-    let normal = Vector2::new(-surface.tilt.sin(), surface.tilt.cos());
+    let normal = surface.normal();
     let point = Vector2::new(0.0, surface.offset);
     let gap_of = |b: f64| (crate::chain::tip_position(arm, &BasePose::default(), &bent_posture(arm, left, b)) - point).dot(&normal);
     // bends up to 90 deg (two links); three or more links fold back within their reach and
@@ -551,7 +552,7 @@ impl PlantSystem {
     }
 
     fn base_rot(&self) -> Matrix2<f64> {
-        let (s, c) = self.mb.pose.psi.sin_cos();
+        let (s, c) = sin_cos(self.mb.pose.psi);
         Matrix2::new(c, s, -s, c)
     }
 
@@ -680,7 +681,7 @@ impl PlantSystem {
         let friction = &mut cache.friction[..nq];
         for &(i, viscous, coulomb, eps) in &self.joint_friction {
             let w = qd[i];
-            let fr = -(viscous * w + coulomb * (w / eps).tanh());
+            let fr = -(viscous * w + coulomb * tanh(w / eps));
             friction[i] = fr;
             pw[Work::JointFriction as usize] += fr * w;
         }
@@ -843,7 +844,7 @@ impl LinearlyImplicit for PlantSystem {
         let w = &mut self.w;
         w.c.copy_from_slice(&w.c0);
         for &(i, f, eps) in &w.coulomb {
-            let th = (x[n + i] / eps).tanh();
+            let th = tanh(x[n + i] / eps);
             w.c[i] += f / eps * (1.0 - th * th);
         }
         let (d, c, k) = (&mut w.d[..n], &w.c[..n], &w.k[..n]);
