@@ -120,8 +120,24 @@ type VecSignal = (&'static str, &'static str, &'static str, fn(&ArmOutputs) -> &
 /// A scalar log signal: name suffix, unit, description, accessor.
 type ScalarSignal = (&'static str, &'static str, &'static str, fn(&ArmOutputs) -> f64);
 
+/// Defines the signal table `$table` (name suffix, unit, description, accessor) and
+/// `$direct(o)`, the accessors' values for `o` in table order, computed inline rather than
+/// through the table's function pointers (the per-step encoding of the held outputs).
+macro_rules! signal_table {
+    ($(#[$m:meta])* $table:ident: $ty:ty, fn $direct:ident -> $out:ty;
+     $( ($name:literal, $unit:literal, $desc:literal, |$o:ident| $e:expr) ),* $(,)?) => {
+        $(#[$m])*
+        const $table: &[$ty] = &[ $( ($name, $unit, $desc, |$o| $e) ),* ];
+        #[inline]
+        fn $direct(o: &ArmOutputs) -> [$out; $table.len()] {
+            [ $( { let $o = o; $e } ),* ]
+        }
+    };
+}
+
+signal_table! {
 /// Per-joint outputs; the first one is the command itself.
-const VEC_SIGNALS: &[VecSignal] = &[
+VEC_SIGNALS: VecSignal, fn vec_signals -> &[f64];
     ("tau", "N.m", "Commanded joint torque (held over the step; couple to the plant's input of the same name)", |o| &o.tau),
     ("tau_IC", "N.m", "Conventional impedance part tau_IC = impedance + force feed-forward + joint damping + gravity (Eq. 9-10)", |o| &o.tau_ic),
     ("tau_PID", "N.m", "PID part tau_PID = force PID + tangential PID (Eq. 6; zero in conventional mode)", |o| &o.tau_pid),
@@ -137,9 +153,10 @@ const VEC_SIGNALS: &[VecSignal] = &[
     ("tau_H_coriolis", "N.m", "Nominal Coriolis/centrifugal compensation C(q, qd) qd", |o| &o.tau_h_coriolis),
     ("tau_H_drag", "N.m", "Nominal drag compensation D(qd, v_current)", |o| &o.tau_h_drag),
     ("tau_H_friction", "N.m", "Contact-friction feed-forward from the measured normal force", |o| &o.tau_h_friction),
-];
+}
 
-const SCALAR_SIGNALS: &[ScalarSignal] = &[
+signal_table! {
+SCALAR_SIGNALS: ScalarSignal, fn scalar_signals -> f64;
     ("tip_nominal.y", "m", "Tip position Y from the measured joint angles and the nominal kinematics", |o| o.tip[0]),
     ("tip_nominal.z", "m", "Tip position Z from the nominal kinematics", |o| o.tip[1]),
     ("tip_nominal.v_y", "m/s", "Tip velocity Y from the nominal kinematics", |o| o.tip_velocity[0]),
@@ -182,7 +199,7 @@ const SCALAR_SIGNALS: &[ScalarSignal] = &[
     ("manipulability", "m2", "Manipulability sqrt(det(J J^T)) of the nominal Jacobian", |o| o.manipulability),
     ("saturation_scale", "1", "Uniform scale applied by the torque saturation (1 = not saturated)", |o| o.saturation_scale),
     ("t_contact", "s", "Time of the first contact detection (valid while contact_latched; 0 before)", |o| o.t_contact.unwrap_or(0.0)),
-];
+}
 
 /// Parameter handles of one nominal link.
 pub struct NominalLinkVars {
@@ -291,6 +308,16 @@ pub struct Vars {
     out_reals: Vec<Real>,
     out_bools: Vec<Boolean>,
     out_ints: Vec<Integer>,
+    /// First value-store slots of the Real, Boolean and Integer outputs when each kind's
+    /// slots are consecutive in [`Held`] order (then [`Model::write`] copies whole blocks).
+    out_blocks: Option<[usize; 3]>,
+}
+
+/// The first of `slots` if they are consecutive.
+fn block_start(slots: impl IntoIterator<Item = usize>) -> Option<usize> {
+    let mut slots = slots.into_iter();
+    let first = slots.next()?;
+    slots.enumerate().all(|(k, s)| s == first + k + 1).then_some(first)
 }
 
 fn gating_code(g: Gating) -> i32 {
@@ -568,13 +595,20 @@ fn build() -> (Interface, Vars) {
             nominal_links: p.14,
         })
         .collect();
+    let out_blocks = (|| {
+        Some([
+            block_start(out_reals.iter().map(|h| h.0))?,
+            block_start(out_bools.iter().map(|h| h.0))?,
+            block_start(out_ints.iter().map(|h| h.0))?,
+        ])
+    })();
     let vars = Vars {
         mode, surface_tilt, surface_offset, surface_vn, surface_vt, kp, kv, k_fq, k_ft, position_shift_limit,
         velocity_shift_limit, force_feedforward, joint_damping, gravity_compensation, force_pid, tangential_pid, added_mass,
         coriolis, drag, friction, friction_mu, friction_v_eps, boundary_enabled, min_tip_distance, safety_distance,
         boundary_stiffness, boundary_damping, boundary_max_force, planes, torque_limit, dls_damping, rate_filter_cutoff, current_measured,
         default_vy, default_vz, nominal_rho, nominal_g, nominal_water, nominal_quadrature, nominal_base, current_vy,
-        current_vz, arms, out_reals, out_bools, out_ints,
+        current_vz, arms, out_blocks, out_reals, out_bools, out_ints,
     };
     (interface, vars)
 }
@@ -748,29 +782,34 @@ fn encode(out: &Outputs) -> Held {
     held
 }
 
+/// Held Reals per arm: every per-joint signal, then every scalar signal.
+const ARM_REALS: usize = VEC_SIGNALS.len() * LINKS + SCALAR_SIGNALS.len();
+/// Held Reals: both arms, then `tip_distance`.
+const HELD_REALS: usize = ARMS * ARM_REALS + 1;
+
 /// [`encode`] into `held`, reusing its buffers.
 fn encode_into(out: &Outputs, held: &mut Held) {
     let Held { reals, bools, ints } = held;
-    reals.clear();
+    reals.resize(HELD_REALS, 0.0);
     bools.clear();
     ints.clear();
-    for o in [&out.left, &out.right] {
-        for (_, _, _, get) in VEC_SIGNALS {
-            let x = get(o);
-            reals.extend((0..LINKS).map(|k| x.get(k).copied().unwrap_or(0.0)));
+    // Defence in depth: the controller promises finite outputs; never hand out a NaN.
+    let finite = |x: f64| if x.is_finite() { x } else { 0.0 };
+    for (o, dst) in [&out.left, &out.right].into_iter().zip(reals.chunks_exact_mut(ARM_REALS)) {
+        let (joints, scalars) = dst.split_at_mut(VEC_SIGNALS.len() * LINKS);
+        for (x, d) in vec_signals(o).into_iter().zip(joints.chunks_exact_mut(LINKS)) {
+            for (k, d) in d.iter_mut().enumerate() {
+                *d = finite(x.get(k).copied().unwrap_or(0.0));
+            }
         }
-        reals.extend(SCALAR_SIGNALS.iter().map(|(_, _, _, get)| get(o)));
+        for (d, x) in scalars.iter_mut().zip(scalar_signals(o)) {
+            *d = finite(x);
+        }
         bools.extend([o.in_contact, o.contact_latched, o.fault.is_some()]);
         ints.push(phase_code(o.phase));
     }
-    reals.push(out.tip_distance);
+    reals[HELD_REALS - 1] = finite(out.tip_distance);
     bools.push(out.current_fault);
-    // Defence in depth: the controller promises finite outputs; never hand out a NaN.
-    for x in reals.iter_mut() {
-        if !x.is_finite() {
-            *x = 0.0;
-        }
-    }
 }
 
 /// The FMU's model: the controller, the time origin, and the held outputs of the last sample.
@@ -820,14 +859,23 @@ impl Model {
 
     fn write(held: &Held, v: &mut ValueStore) {
         let h = vars();
-        for (slot, x) in h.out_reals.iter().zip(&held.reals) {
-            v.set_real(*slot, *x);
-        }
-        for (slot, x) in h.out_bools.iter().zip(&held.bools) {
-            v.set_boolean(*slot, *x);
-        }
-        for (slot, x) in h.out_ints.iter().zip(&held.ints) {
-            v.set_integer(*slot, *x);
+        match h.out_blocks {
+            Some([r, b, i]) if held.reals.len() == h.out_reals.len() && held.bools.len() == h.out_bools.len() && held.ints.len() == h.out_ints.len() => {
+                v.reals[r..r + held.reals.len()].copy_from_slice(&held.reals);
+                v.booleans[b..b + held.bools.len()].copy_from_slice(&held.bools);
+                v.integers[i..i + held.ints.len()].copy_from_slice(&held.ints);
+            }
+            _ => {
+                for (slot, x) in h.out_reals.iter().zip(&held.reals) {
+                    v.set_real(*slot, *x);
+                }
+                for (slot, x) in h.out_bools.iter().zip(&held.bools) {
+                    v.set_boolean(*slot, *x);
+                }
+                for (slot, x) in h.out_ints.iter().zip(&held.ints) {
+                    v.set_integer(*slot, *x);
+                }
+            }
         }
     }
 }
@@ -953,5 +1001,32 @@ mod tests {
         assert_eq!(held.reals.len(), h.out_reals.len());
         assert_eq!(held.bools.len(), h.out_bools.len());
         assert_eq!(held.ints.len(), h.out_ints.len());
+        // the default table lays each kind's outputs out consecutively: write copies blocks
+        assert!(h.out_blocks.is_some());
+    }
+
+    #[test]
+    fn held_encoding_follows_the_signal_tables() {
+        let values = Model::interface().table.start_values();
+        let experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None, resource_dir: None };
+        let mut m = Model::initialize(&values, &experiment).unwrap();
+        for k in 0..50 {
+            m.do_step(k as f64 * 1e-3, 1e-3, &values).unwrap();
+        }
+        let mut by_table = Vec::new();
+        for o in [&m.out.left, &m.out.right] {
+            for (_, _, _, get) in VEC_SIGNALS {
+                by_table.extend((0..LINKS).map(|k| get(o).get(k).copied().unwrap_or(0.0)));
+            }
+            by_table.extend(SCALAR_SIGNALS.iter().map(|(_, _, _, get)| get(o)));
+        }
+        by_table.push(m.out.tip_distance);
+        let held = m.held.as_ref().unwrap();
+        assert_eq!(held.reals, by_table);
+        let mut v = values.clone();
+        Model::write(held, &mut v);
+        let read: Vec<f64> = vars().out_reals.iter().map(|&r| v.real(r)).collect();
+        assert_eq!(read, by_table);
+        println!("{} held Reals, {} nonzero", read.len(), read.iter().filter(|x| **x != 0.0).count());
     }
 }

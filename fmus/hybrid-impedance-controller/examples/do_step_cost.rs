@@ -1,0 +1,61 @@
+//! The cost of the controller's `fmi2DoStep` as an instruction count, independent of the
+//! machine's load: the set-up of `benches/do_step.rs` (hybrid mode, both arms in contact,
+//! measured current, 1000 steps past contact detection and the force ramp), then `STEPS`
+//! (default 2000) steps of 1 ms through the C entry point inside `measured`, and the held
+//! outputs afterwards (an FNV-1a checksum of every Real output's bits, printed to compare builds bit for bit).
+//! Under callgrind:
+//!
+//! ```sh
+//! cargo build --release -p hybrid-impedance-controller-fmu --example do_step_cost
+//! valgrind --tool=callgrind --toggle-collect='do_step_cost::measured' \
+//!     target/release/examples/do_step_cost 2000
+//! ```
+//!
+//! gives the instructions of the `STEPS` calls (the set-up is not collected);
+//! `callgrind_annotate --inclusive=yes` on its output splits them by function.
+use hydroarm_fmi2_export::FmuModel;
+use hydroarm_fmi2_import::{Instance, Library};
+use HybridImpedanceController::{Model, MODE_HYBRID};
+
+fn vr(name: &str) -> u32 {
+    Model::interface().table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).0 .0
+}
+
+#[inline(never)]
+fn measured(inst: &Instance, from: u64, steps: u64) {
+    let h = 1e-3;
+    for k in from..from + steps {
+        inst.do_step(k as f64 * h, h).unwrap();
+    }
+}
+
+fn main() {
+    let steps: u64 = std::env::args().nth(1).map_or(2000, |s| s.parse().expect("STEPS: a number of steps"));
+    // the cdylib cargo builds beside the rlib this example links (target/release/deps)
+    let exe = std::env::current_exe().unwrap();
+    let deps = exe.parent().unwrap().parent().unwrap().join("deps");
+    let lib = Library::load(&deps.join("libHybridImpedanceController.so"), "").unwrap();
+    let inst = Instance::new(&lib.api, "cost", &Model::interface().guid, None, false).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.set_integer(&[vr("mode")], &[MODE_HYBRID]).unwrap();
+    inst.set_boolean(&[vr("water.current.measured")], &[true]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let forces = [vr("arm_left.sensor.F_n"), vr("arm_right.sensor.F_n"), vr("arm_left.sensor.F_t"), vr("arm_right.sensor.F_t")];
+    let rates = [vr("arm_left.qd[1]"), vr("arm_left.qd[2]"), vr("arm_right.qd[1]"), vr("arm_right.qd[2]"), vr("water.current.v_y")];
+    inst.set_real(&forces, &[9.5, 10.5, -2.8, -3.1]).unwrap();
+    inst.set_real(&rates, &[0.05, -0.1, -0.05, 0.1, 0.3]).unwrap();
+    let h = 1e-3;
+    for k in 0..1000u64 {
+        inst.do_step(k as f64 * h, h).unwrap();
+    }
+    measured(&inst, 1000, steps);
+    let outputs = Model::interface().table.real_outputs();
+    let values = inst.get_real(&outputs).unwrap();
+    println!("{steps} steps of fmi2DoStep from t = 1 s; {} Real outputs", outputs.len());
+    let mut hash = 0xcbf2_9ce4_8422_2325u64;
+    for b in values.iter().flat_map(|x| x.to_bits().to_le_bytes()) {
+        hash = (hash ^ b as u64).wrapping_mul(0x0100_0000_01b3);
+    }
+    println!("output checksum {hash:016x}");
+}
