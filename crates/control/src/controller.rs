@@ -678,30 +678,15 @@ fn boundary_command(bp: &BoundaryParams, i: usize, k: TipMotion, other: Option<T
     BoundaryCommand { u_bnd: [u[0] - u_cmd[0] + u_bar[0], u[1] - u_cmd[1] + u_bar[1]], u_bar, distance }
 }
 
-/// `v` becomes `J^T u` (length N).
-fn jt(v: &mut Vec<f64>, jac: &[[f64; 2]], u: [f64; 2]) {
-    v.clear();
-    v.extend(jac.iter().map(|c| c[0] * u[0] + c[1] * u[1]));
-}
-
-/// `v` becomes `src` if it has length `n` and is finite, else `n` zeros (defence in depth).
-fn copy_finite(v: &mut Vec<f64>, src: &[f64], n: usize) {
-    v.clear();
-    if src.len() == n && src.iter().all(|x| x.is_finite()) {
-        v.extend_from_slice(src);
-    } else {
-        v.resize(n, 0.0);
-    }
-}
-
-/// `v` becomes the element-wise sum of `parts` (length N).
-fn sum_into(v: &mut Vec<f64>, n: usize, parts: &[&[f64]]) {
-    v.clear();
-    v.extend((0..n).map(|j| parts.iter().map(|p| p[j]).sum::<f64>()));
+/// `src` if it has length `n` and is finite, else `None` (the term is then `n` zeros:
+/// defence in depth).
+fn finite_part(src: &[f64], n: usize) -> Option<&[f64]> {
+    (src.len() == n && src.iter().all(|x| x.is_finite())).then_some(src)
 }
 
 /// Joint-space torques of one arm (paper Eq. 4-10): `tau_IC`, `tau_PID`, `tau_H` from the
-/// nominal state, the boundary term, and the saturated command, into `o`.
+/// nominal state, the boundary term, and the saturated command, into `o`, one joint at a
+/// time. The caller guarantees `ns.jacobian.len() == a.q.len() == a.qd.len()`.
 #[allow(clippy::too_many_arguments)]
 fn joint_torques(
     prm: &ControllerParams,
@@ -715,23 +700,27 @@ fn joint_torques(
     o: &mut ArmOutputs,
 ) {
     let n = a.q.len();
-    let jac = &ns.jacobian[..];
+    let jac = &ns.jacobian[..n];
+    let qd = &a.qd[..n];
     let im = &prm.impedance;
     let hp = &prm.hybrid;
     let sf = &prm.surface;
     let hybrid = prm.mode == Mode::Hybrid;
-    jt(&mut o.tau_impedance, jac, cmd.u_imp);
-    jt(&mut o.tau_force_ff, jac, cmd.u_ff);
-    o.tau_joint_damping.clear();
-    o.tau_joint_damping.extend(a.qd.iter().map(|w| -im.joint_damping * w));
-    copy_finite(&mut o.tau_gravity, &ns.gravity_buoyancy, n);
-    jt(&mut o.tau_pid_force, jac, cmd.u_pf);
-    jt(&mut o.tau_pid_tangential, jac, cmd.u_pt);
-    jt(&mut o.tau_boundary, jac, bnd.u_bnd);
+    {
+        let ArmOutputs {
+            tau, tau_ic, tau_impedance, tau_force_ff, tau_joint_damping, tau_gravity, tau_pid, tau_pid_force,
+            tau_pid_tangential, tau_h, tau_h_added_mass, tau_h_coriolis, tau_h_drag, tau_h_friction, tau_boundary, ..
+        } = o;
+        for v in [
+            tau, tau_ic, tau_impedance, tau_force_ff, tau_joint_damping, tau_gravity, tau_pid, tau_pid_force,
+            tau_pid_tangential, tau_h, tau_h_added_mass, tau_h_coriolis, tau_h_drag, tau_h_friction, tau_boundary,
+        ] {
+            v.resize(n, 0.0);
+        }
+    }
 
     // tau_H: added mass M_A qdd_ref with qdd_ref = J^+ (a_ref - J' q') (damped least squares).
-    o.tau_h_added_mass.clear();
-    o.tau_h_added_mass.resize(n, 0.0);
+    o.tau_h_added_mass.fill(0.0);
     if hybrid && hp.added_mass && ns.added_mass.len() == n * n {
         let a_ref = sf.vec_to_world(r.an, r.as_);
         let b = ns.tip_bias_acceleration;
@@ -746,21 +735,47 @@ fn joint_torques(
             }
         }
     }
-    copy_finite(&mut o.tau_h_coriolis, &ns.coriolis, n);
-    copy_finite(&mut o.tau_h_drag, &ns.drag, n);
-    if hybrid && hp.friction {
+    let gravity = finite_part(&ns.gravity_buoyancy, n);
+    let coriolis = finite_part(&ns.coriolis, n);
+    let drag = finite_part(&ns.drag, n);
+    let friction = (hybrid && hp.friction).then(|| {
         let rel = (sf.tangential_velocity - vt) / hp.friction_velocity_scale;
         let f = -hp.friction_coefficient * f_n.max(0.0) * rel.tanh();
-        jt(&mut o.tau_h_friction, jac, sf.vec_to_world(0.0, f));
-    } else {
-        o.tau_h_friction.clear();
-        o.tau_h_friction.resize(n, 0.0);
+        sf.vec_to_world(0.0, f)
+    });
+    // one joint's row of J^T u, from its Jacobian column c
+    let jt = |c: &[f64; 2], u: [f64; 2]| c[0] * u[0] + c[1] * u[1];
+    let part = |p: Option<&[f64]>, j: usize| p.map_or(0.0, |p| p[j]);
+    for (j, (c, w)) in jac.iter().zip(qd).enumerate() {
+        let impedance = jt(c, cmd.u_imp);
+        let force_ff = jt(c, cmd.u_ff);
+        let damping = -im.joint_damping * w;
+        let grav = part(gravity, j);
+        let pid_force = jt(c, cmd.u_pf);
+        let pid_tangential = jt(c, cmd.u_pt);
+        let boundary = jt(c, bnd.u_bnd);
+        let added_mass = o.tau_h_added_mass[j];
+        let cor = part(coriolis, j);
+        let drg = part(drag, j);
+        let fric = friction.map_or(0.0, |u| jt(c, u));
+        let ic = [impedance, force_ff, damping, grav].into_iter().sum::<f64>();
+        let pid = [pid_force, pid_tangential].into_iter().sum::<f64>();
+        let h = [added_mass, cor, drg, fric].into_iter().sum::<f64>();
+        o.tau_impedance[j] = impedance;
+        o.tau_force_ff[j] = force_ff;
+        o.tau_joint_damping[j] = damping;
+        o.tau_gravity[j] = grav;
+        o.tau_pid_force[j] = pid_force;
+        o.tau_pid_tangential[j] = pid_tangential;
+        o.tau_boundary[j] = boundary;
+        o.tau_h_coriolis[j] = cor;
+        o.tau_h_drag[j] = drg;
+        o.tau_h_friction[j] = fric;
+        o.tau_ic[j] = ic;
+        o.tau_pid[j] = pid;
+        o.tau_h[j] = h;
+        o.tau[j] = [ic, pid, h, boundary].into_iter().sum::<f64>();
     }
-
-    sum_into(&mut o.tau_ic, n, &[&o.tau_impedance, &o.tau_force_ff, &o.tau_joint_damping, &o.tau_gravity]);
-    sum_into(&mut o.tau_pid, n, &[&o.tau_pid_force, &o.tau_pid_tangential]);
-    sum_into(&mut o.tau_h, n, &[&o.tau_h_added_mass, &o.tau_h_coriolis, &o.tau_h_drag, &o.tau_h_friction]);
-    sum_into(&mut o.tau, n, &[&o.tau_ic, &o.tau_pid, &o.tau_h, &o.tau_boundary]);
     if !o.tau.iter().all(|x| x.is_finite()) {
         o.tau.iter_mut().for_each(|x| *x = 0.0);
     }
