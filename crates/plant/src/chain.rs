@@ -396,9 +396,10 @@ impl ArmDynamics {
         out.iter_mut().for_each(|x| *x = -*x);
     }
 
-    /// `C(q, qd) qd` at the state (as [`ArmDynamics::bias_torques`]), into `out`.
+    /// `C(q, qd) qd` at the state (as [`ArmDynamics::bias_torques`]; `qd` the velocities given
+    /// to [`ArmDynamics::set_state`]), into `out`.
     pub fn bias_at_state(&mut self, qd: &[f64], out: &mut [f64]) {
-        self.mb.rnea(qd, None, out);
+        self.mb.bias_from_update(qd, out);
     }
 
     /// `D(q, qd)` at the state and time `t` in `water` (as [`ArmDynamics::drag_torques`]),

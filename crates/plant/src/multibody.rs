@@ -909,6 +909,30 @@ impl Multibody {
         }
     }
 
+    /// The bias `C(q, qd) qd` of [`Multibody::rnea`] with `qdd = None`, bit for bit, from the
+    /// velocity products `f_i = I_i a_i + v_i x* I_i v_i` (plus the moving-water delta) that
+    /// `update(q, qd)` left in the bodies, so only RNEA's backward pass runs (RBDA Table 5.1:
+    /// `f_parent += f_i`, `tau_i = s_i^T f_i`), chain by chain from the tips. `qd` must be the
+    /// velocities given to `update`. A moving base takes the full [`Multibody::rnea`].
+    /// Requires `update` (and `set_water_velocity` for moving water).
+    pub fn bias_from_update(&mut self, qd: &[f64], out: &mut [f64]) {
+        if self.nbase != 0 {
+            return self.rnea(qd, None, out);
+        }
+        for r in &self.shape.arms {
+            let mut child: Option<V3> = None;
+            for ((body, fw), o) in self.kin[r.clone()].iter().zip(&self.fwd[r.clone()]).zip(&mut out[r.clone()]).rev() {
+                let own = body.rb + fw;
+                let f = match child {
+                    None => own,
+                    Some(c) => own + c,
+                };
+                *o = body.s.dot(&f);
+                child = Some(f);
+            }
+        }
+    }
+
     /// Water velocity at every body with added mass, as a uniform translation of the water
     /// at the body's reference point: mid-link for a link, the centre for a moving base.
     /// Exact for a uniform flow (current, gust); for waves the flow at the reference point.
@@ -1179,5 +1203,47 @@ impl Multibody {
     /// The CRBA's joint-space inertia `M` (row-major nq x nq). Requires `crba`.
     pub fn mass_matrix(&self) -> &[f64] {
         &self.m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::water::UniformCurrent;
+
+    /// `bias_from_update` must reproduce the full RNEA's bias bit for bit (fixed bases with
+    /// one and two arms of 1 to 3 links, still water and a current; the planar base takes
+    /// the RNEA itself).
+    #[test]
+    fn bias_from_update_is_the_rnea_bias_bit_for_bit() {
+        let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
+        let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
+        let (mut compared, mut nonzero) = (0, 0);
+        for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
+            for n in 1..=3 {
+                for arms in [vec![ArmModel::default_left()], vec![ArmModel::default_left(), ArmModel::default_right()]] {
+                    let arms: Vec<ArmModel> = arms.into_iter().map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
+                    let mut mb = Multibody::new(base, arms, Fluid::default());
+                    let nq = mb.nq();
+                    for k in 0..5 {
+                        let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 2.0) + 0.1).collect();
+                        let qd: Vec<f64> = (0..nq).map(|i| 0.7 * ((i * 3 + k) as f64).sin()).collect();
+                        for current in [0.0, 0.4] {
+                            mb.update(&q, &qd);
+                            mb.set_water_velocity(0.0, &UniformCurrent(V2::new(current, -0.5 * current)));
+                            let (mut fast, mut full) = (vec![1.0; nq], vec![2.0; nq]);
+                            mb.bias_from_update(&qd, &mut fast);
+                            mb.rnea(&qd, None, &mut full);
+                            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                            assert_eq!(bits(&fast), bits(&full), "n = {n}, k = {k}, current {current}: {fast:?} vs {full:?}");
+                            compared += nq;
+                            nonzero += full.iter().filter(|x| **x != 0.0).count();
+                        }
+                    }
+                }
+            }
+        }
+        println!("{compared} bias torques ({nonzero} nonzero) bit-identical to the RNEA's");
+        assert!(nonzero > compared / 2);
     }
 }
