@@ -850,6 +850,40 @@ impl Multibody {
     /// added-mass inertias alone (`M = M_RB + M_A` is linear in the body inertias), row-major
     /// into `out` (nq x nq). Requires `update`.
     pub fn added_mass_matrix(&mut self, out: &mut [f64]) {
+        if self.nbase != 0 {
+            return self.added_mass_matrix_tree(out);
+        }
+        // fixed base: chain by chain from the tip, the composite added inertia
+        // I^c_k = I_A,k + I^c_{k+1} in the upper triangle, each row as soon as I^c_k is known
+        let n = self.nq;
+        out.iter_mut().for_each(|x| *x = 0.0);
+        for r in &self.shape.arms {
+            let mut child: Option<Sym3> = None;
+            for i in r.clone().rev() {
+                let lb = &self.links[i];
+                let own = if self.added_mass_on && lb.params.c_a != 0.0 {
+                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i])
+                } else {
+                    Sym3::default()
+                };
+                let ic = match child {
+                    None => own,
+                    Some(c) => Sym3(std::array::from_fn(|k| own.0[k] + c.0[k])),
+                };
+                let f = ic.mul(&self.kin[i].s);
+                out[i * n + i] = self.kin[i].s.dot(&f);
+                for j in (r.start..i).rev() {
+                    let mij = self.kin[j].s.dot(&f);
+                    out[i * n + j] = mij;
+                    out[j * n + i] = mij;
+                }
+                child = Some(ic);
+            }
+        }
+    }
+
+    /// [`Multibody::added_mass_matrix`] over the whole tree (any base).
+    fn added_mass_matrix_tree(&mut self, out: &mut [f64]) {
         let n = self.nq;
         for i in 0..n {
             self.ic[i] = self.added_inertia(i);
@@ -1245,5 +1279,36 @@ mod tests {
         }
         println!("{compared} bias torques ({nonzero} nonzero) bit-identical to the RNEA's");
         assert!(nonzero > compared / 2);
+    }
+
+    /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the
+    /// added-mass inertias bit for bit (one and two arms of 1 to 3 links, some links without
+    /// added mass).
+    #[test]
+    fn fixed_base_added_mass_matrix_is_the_tree_crba_bit_for_bit() {
+        let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
+        let (mut compared, mut nonzero) = (0, 0);
+        for n in 1..=3 {
+            for two in [false, true] {
+                let link = |k: usize| LinkParams { c_a: if k == 1 { 0.0 } else { 1.0 + 0.1 * k as f64 }, ..LinkParams::default() };
+                let arm = |beta: f64| ArmModel { r: 0.15, beta, links: (0..n).map(link).collect() };
+                let arms = if two { vec![arm(-1.5), arm(1.5)] } else { vec![arm(-1.5)] };
+                let mut mb = Multibody::new(BaseDofs::Fixed(pose), arms, Fluid::default());
+                let nq = mb.nq();
+                for k in 0..5 {
+                    let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 2.0) + 0.1).collect();
+                    mb.update(&q, &vec![0.0; nq]);
+                    let (mut fast, mut tree) = (vec![1.0; nq * nq], vec![2.0; nq * nq]);
+                    mb.added_mass_matrix(&mut fast);
+                    mb.added_mass_matrix_tree(&mut tree);
+                    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(&fast), bits(&tree), "n = {n}, two arms {two}, k = {k}: {fast:?} vs {tree:?}");
+                    compared += fast.len();
+                    nonzero += tree.iter().filter(|x| **x != 0.0).count();
+                }
+            }
+        }
+        println!("{compared} added-mass matrix entries ({nonzero} nonzero) bit-identical to the tree CRBA's");
+        assert!(nonzero > compared / 3);
     }
 }
