@@ -656,12 +656,12 @@ fn boundary_command(bp: &BoundaryParams, i: usize, k: TipMotion, other: Option<T
         // Each arm takes half of the closing rate.
         Constraint { n, d: len - bp.min_tip_distance, dd: 0.5 * dot(n, dv) }
     });
-    let constraints = || planes.clone().chain(tip);
-    let distance = constraints().map(|c| c.d).fold(f64::INFINITY, f64::min);
+    let mut distance = f64::INFINITY;
     let mut u = u_cmd;
     let mut u_bar = [0.0; 2];
-    if bp.enabled {
-        for c in constraints() {
+    for c in planes.chain(tip) {
+        distance = distance.min(c.d);
+        if bp.enabled {
             let w = bp.activation(c.d);
             if w > 0.0 {
                 let push = dot(c.n, u);
