@@ -1,5 +1,6 @@
 //! The sampled-data dual-arm controller.
 
+use hydroarm_elementary::tanh;
 use crate::boundary::{BoundaryParams, Constraint};
 use crate::model::{NominalModel, NominalState, Terms};
 use crate::params::{ControllerParams, Mode, ParamError};
@@ -740,7 +741,7 @@ fn joint_torques(
     let drag = finite_part(&ns.drag, n);
     let friction = (hybrid && hp.friction).then(|| {
         let rel = (sf.tangential_velocity - vt) / hp.friction_velocity_scale;
-        let f = -hp.friction_coefficient * f_n.max(0.0) * rel.tanh();
+        let f = -hp.friction_coefficient * f_n.max(0.0) * tanh(rel);
         sf.vec_to_world(0.0, f)
     });
     // one joint's row of J^T u, from its Jacobian column c

@@ -10,6 +10,7 @@
 //! left-hand side of the plant equation (paper Eq. 2)
 //! `M(q) q'' + C(q,q') q' + D(q', v_c) + G(q) + J^T F_e = tau`,
 //! so that *adding* it to the command compensates it.
+use hydroarm_elementary::sin_cos;
 
 /// Which compensation terms a sample needs; the others are left at zero.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -135,7 +136,8 @@ pub struct PlanarChain {
 impl PlanarChain {
     /// Shoulder position `[y, z]`.
     pub fn shoulder(&self) -> [f64; 2] {
-        [self.r * self.beta.sin(), self.r * self.beta.cos()]
+        let (s, c) = sin_cos(self.beta);
+        [self.r * s, self.r * c]
     }
 
     /// Absolute link angles `phi_i`.
@@ -153,8 +155,9 @@ impl PlanarChain {
     pub fn tip(&self, q: &[f64]) -> [f64; 2] {
         let mut p = self.shoulder();
         for (l, phi) in self.lengths.iter().zip(self.link_angles(q)) {
-            p[0] += l * phi.sin();
-            p[1] += l * phi.cos();
+            let (s, c) = sin_cos(phi);
+            p[0] += l * s;
+            p[1] += l * c;
         }
         p
     }
@@ -166,8 +169,9 @@ impl PlanarChain {
         let mut cols = vec![[0.0; 2]; n];
         let mut acc = [0.0; 2];
         for i in (0..n).rev() {
-            acc[0] += self.lengths[i] * phi[i].cos();
-            acc[1] -= self.lengths[i] * phi[i].sin();
+            let (s, c) = sin_cos(phi[i]);
+            acc[0] += self.lengths[i] * c;
+            acc[1] -= self.lengths[i] * s;
             cols[i] = acc;
         }
         cols
@@ -180,8 +184,9 @@ impl PlanarChain {
         let mut a = [0.0; 2];
         for i in 0..self.lengths.len().min(q.len()).min(qd.len()) {
             w += qd[i];
-            a[0] -= self.lengths[i] * w * w * phi[i].sin();
-            a[1] -= self.lengths[i] * w * w * phi[i].cos();
+            let (s, c) = sin_cos(phi[i]);
+            a[0] -= self.lengths[i] * w * w * s;
+            a[1] -= self.lengths[i] * w * w * c;
         }
         a
     }

@@ -5,6 +5,7 @@
 //! The nominal base is fixed at `base` (the controller does not measure the base motion of a
 //! compliant or floating foundation; that is part of the mismatch).
 
+use hydroarm_elementary::sin_cos;
 use crate::model::{zero, NominalModel, NominalState, Terms};
 use hydroarm_plant::chain::{self, ArmDynamics};
 use hydroarm_plant::water::UniformCurrent;
@@ -79,8 +80,9 @@ impl NominalModel for PlantNominal {
         let mut a = [0.0; 2];
         for ((l, phi), qdi) in self.arm.links.iter().zip(&fk.phi).zip(qd) {
             w += qdi;
-            a[0] -= l.length * w * w * phi.sin();
-            a[1] -= l.length * w * w * phi.cos();
+            let (s, c) = sin_cos(*phi);
+            a[0] -= l.length * w * w * s;
+            a[1] -= l.length * w * w * c;
         }
         a
     }

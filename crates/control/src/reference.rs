@@ -5,6 +5,7 @@
 //! All quantities are in task coordinates of the surface frame (see [`crate::task`]):
 //! the normal coordinate `x_n` (signed distance of the tip from the surface line, > 0 on
 //! the arm's side) and the tangential coordinate `s` (position along the tangent `t`).
+use hydroarm_elementary::sin_cos;
 
 /// Shape of the smooth transitions (0 -> 1 on `[0, 1]`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -37,9 +38,9 @@ impl RampShape {
             RampShape::RaisedCosine => {
                 let pi = std::f64::consts::PI;
                 (
-                    0.5 * (1.0 - (pi * s).cos()),
-                    0.5 * pi * (pi * s).sin(),
-                    0.5 * pi * pi * (pi * s).cos(),
+                    0.5 * (1.0 - sin_cos(pi * s).1),
+                    0.5 * pi * sin_cos(pi * s).0,
+                    0.5 * pi * pi * sin_cos(pi * s).1,
                 )
             }
         }
@@ -188,15 +189,15 @@ pub fn eq20_profile(a: f64, period: f64, t: f64) -> (f64, f64, f64) {
     }
     let w = TAU / period;
     let u = w * t;
-    let c = u.cos();
+    let (su, c) = sin_cos(u);
     // Integral of max(cos, 0) from 0 to u: lobes centred at 2 pi k contribute 2 each.
     let up = u + FRAC_PI_2;
     let k = (up / TAU).floor();
     let r = up - TAU * k;
-    let partial = if r < PI { 1.0 - r.cos() } else { 2.0 };
+    let partial = if r < PI { 1.0 - sin_cos(r).1 } else { 2.0 };
     let integral = 2.0 * k + partial - 1.0;
     if c > 0.0 {
-        (a * integral, a * w * c, -a * w * w * u.sin())
+        (a * integral, a * w * c, -a * w * w * su)
     } else {
         (a * integral, 0.0, 0.0)
     }

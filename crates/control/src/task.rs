@@ -14,6 +14,7 @@
 //! tangential `s = t.p`. Forces: `F_n >= 0` is the compressive normal force (the surface
 //! pushes the tip along +n), `F_t` the tangential component along `t` of the force of the
 //! surface on the tip, both as measured by the tip force sensor.
+use hydroarm_elementary::sin_cos;
 
 /// The contact surface as the controller knows it.
 #[derive(Debug, Clone, PartialEq)]
@@ -47,7 +48,7 @@ impl TrigCache {
         match self.0.get() {
             Some((bits, s, c)) if bits == angle.to_bits() => (s, c),
             _ => {
-                let (s, c) = angle.sin_cos();
+                let (s, c) = sin_cos(angle);
                 self.0.set(Some((angle.to_bits(), s, c)));
                 (s, c)
             }

@@ -11,6 +11,7 @@
 //! `M(q) qdd + C(q, qd) qd + D(qd) + G(q) + ... = tau`, i.e. as the joint torques the
 //! actuators must supply to balance them.
 
+use hydroarm_elementary::{sin_cos, tanh};
 use crate::multibody::{BaseDofs, Multibody, V2};
 use crate::water::WaterField;
 use nalgebra::{DMatrix, DVector, Matrix2xX, Vector2};
@@ -236,6 +237,12 @@ pub struct ArmKinematics {
     pub phi: Vec<f64>,
 }
 
+/// Unit vector along a link of absolute angle `phi`, `(sin phi, cos phi)` (paper Eq. 11-12).
+fn axis(phi: f64) -> V2 {
+    let (s, c) = sin_cos(phi);
+    V2::new(s, c)
+}
+
 fn check(arm: &ArmModel, q: &[f64]) {
     assert!(!arm.links.is_empty(), "arm needs at least one link");
     assert_eq!(q.len(), arm.links.len(), "q has {} entries for {} links", q.len(), arm.links.len());
@@ -246,11 +253,11 @@ fn check(arm: &ArmModel, q: &[f64]) {
 pub fn forward_kinematics(arm: &ArmModel, base: &BasePose, q: &[f64]) -> ArmKinematics {
     check(arm, q);
     let mut phi = arm.beta + base.psi;
-    let mut p = V2::new(base.y, base.z) + V2::new(phi.sin(), phi.cos()) * arm.r;
+    let mut p = V2::new(base.y, base.z) + axis(phi) * arm.r;
     let mut out = ArmKinematics { joints: vec![], coms: vec![], cobs: vec![], tip: p, phi: vec![] };
     for (l, qi) in arm.links.iter().zip(q) {
         phi += qi;
-        let a = V2::new(phi.sin(), phi.cos());
+        let a = axis(phi);
         out.joints.push(p);
         out.coms.push(p + a * l.com);
         out.cobs.push(p + a * l.cob);
@@ -274,7 +281,8 @@ pub fn tip_jacobian(arm: &ArmModel, base: &BasePose, q: &[f64]) -> Matrix2xX<f64
     let n = arm.n();
     let mut j = Matrix2xX::zeros(n);
     for i in (0..n).rev() {
-        let d = V2::new(fk.phi[i].cos(), -fk.phi[i].sin()) * arm.links[i].length;
+        let (s, c) = sin_cos(fk.phi[i]);
+        let d = V2::new(c, -s) * arm.links[i].length;
         for c in 0..=i {
             j[(0, c)] += d.x;
             j[(1, c)] += d.y;
@@ -469,7 +477,7 @@ pub fn drag_torques<W: WaterField + ?Sized>(
 pub fn joint_friction_torques(arm: &ArmModel, qd: &[f64]) -> DVector<f64> {
     DVector::from_iterator(
         arm.n(),
-        arm.links.iter().zip(qd).map(|(l, w)| l.joint_viscous * w + l.joint_coulomb * (w / l.joint_coulomb_eps).tanh()),
+        arm.links.iter().zip(qd).map(|(l, w)| l.joint_viscous * w + l.joint_coulomb * tanh(w / l.joint_coulomb_eps)),
     )
 }
 

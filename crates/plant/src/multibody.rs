@@ -34,6 +34,7 @@
 //! conserves energy; in moving water the difference does work, returned by
 //! [`Multibody::water_inertia_power`].
 
+use hydroarm_elementary::sin_cos;
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics};
 use crate::water::WaterField;
@@ -515,7 +516,7 @@ impl Multibody {
             BaseDofs::Fixed(p) => p,
             _ => BasePose::default(),
         };
-        let beta_trig = arms.iter().map(|a| a.beta.sin_cos()).collect();
+        let beta_trig = arms.iter().map(|a| sin_cos(a.beta)).collect();
         let mut mb = Multibody {
             base,
             beta_trig,
@@ -536,7 +537,7 @@ impl Multibody {
             v: vec![V3::zeros(); nq],
             kin: vec![BodyKin::default(); nq],
             base_inert: M3::zeros(),
-            psi_trig: pose.psi.sin_cos(),
+            psi_trig: sin_cos(pose.psi),
             added_mass_on: false,
             water_moving: false,
             uw: vec![V3::zeros(); nq],
@@ -650,7 +651,7 @@ impl Multibody {
         let v0 = s[0] * qd[0];
         let v1 = v0 + s[1] * qd[1];
         let v2 = v1 + s[2] * qd[2];
-        let (sp, cp) = psi.sin_cos();
+        let (sp, cp) = sin_cos(psi);
         let r = Matrix2::new(cp, sp, -sp, cp);
         let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
         let inert = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
@@ -693,7 +694,7 @@ impl Multibody {
             for ((((((((lb, &qk), &qdk), kin), v), p0), ax), nm), phi) in bodies.by_ref().take(arm.links.len()) {
                 let l = &lb.params;
                 phik += qk;
-                let (sn, cs) = phik.sin_cos();
+                let (sn, cs) = sin_cos(phik);
                 let axk = V2::new(sn, cs);
                 let nmk = V2::new(cs, -sn);
                 let sk = V3::new(1.0, -p.y, p.x);
