@@ -1,7 +1,7 @@
 """Correctly rounded reference values of sin, cos and tanh for tests/reference.rs.
 
-Run from this directory with mpmath 1.3.0 (`pip install mpmath==1.3.0`):
-    python3 generate.py
+Run with the Python of the test venv, which has mpmath 1.3.0 (tests/python/requirements.txt):
+    "$(scripts/venv.sh)" crates/elementary/tests/reference/generate.py
 It rewrites sin_cos.txt and tanh.txt: one point a line, the argument and then, for each
 function, its value at 300 bits as a double-double (hi = the value rounded once to the
 nearest double, lo = the rest rounded to the nearest double), all as f64 bit patterns in hex.
@@ -9,11 +9,13 @@ The points: the arguments |x| <= 2^20 closest to a multiple of pi/2 (relative to
 multiple, where the reduction loses most), both sides of the branch points, and
 seeded pseudo-random arguments in every range.
 """
+import os
 import random
 import struct
 from mpmath import mp, mpf, sin, cos, tanh, pi, ldexp
 
 mp.prec = 300
+HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 def bits(v):
@@ -67,7 +69,7 @@ def main():
     xs += [2.0**-27, f64(bits(2.0**-27) - 1), 1e-300, 5e-324, 2.0**20, f64(bits(2.0**20) - 1)]
     for lo, hi, n in [(0.0, 0.79, 600), (0.79, 4.0, 600), (4.0, 1e3, 400), (1e3, 2.0**20, 400)]:
         xs += [rng.uniform(lo, hi) for _ in range(n)]
-    with open("sin_cos.txt", "w") as f:
+    with open(os.path.join(HERE, "sin_cos.txt"), "w") as f:
         for x in xs:
             f.write("%016x %s %s\n" % (bits(x), dd(sin(mpf(x))), dd(cos(mpf(x)))))
 
@@ -76,7 +78,7 @@ def main():
     for lo, hi, n in [(0.0, 0.75, 1000), (0.75, 2.0, 800), (2.0, 19.0625, 800), (19.0625, 25.0, 100)]:
         ts += [rng.uniform(lo, hi) for _ in range(n)]
     ts += [-t for t in ts[::7]]
-    with open("tanh.txt", "w") as f:
+    with open(os.path.join(HERE, "tanh.txt"), "w") as f:
         for x in ts:
             f.write("%016x %s\n" % (bits(x), dd(tanh(mpf(x)))))
 

@@ -6,9 +6,9 @@
 //! Under callgrind:
 //!
 //! ```sh
-//! cargo build --release -p hybrid-impedance-controller-fmu --example do_step_cost
-//! valgrind --tool=callgrind --toggle-collect='do_step_cost::measured' \
-//!     target/release/examples/do_step_cost 2000
+//! cargo build --release -p hybrid-impedance-controller-fmu --example controller_step_cost
+//! valgrind --tool=callgrind --toggle-collect='controller_step_cost::measured' \
+//!     target/release/examples/controller_step_cost 2000
 //! ```
 //!
 //! gives the instructions of the `STEPS` calls (the set-up is not collected);
