@@ -15,11 +15,11 @@
 //! `callgrind_annotate --inclusive=yes` on its output splits them by function.
 use hydroarm_fmi2_export::FmuModel;
 use hydroarm_fmi2_import::{Instance, Library};
-use HybridImpedanceController::{Model, MODE_HYBRID};
+use HybridImpedanceController::Model;
 
-fn vr(name: &str) -> u32 {
-    Model::interface().table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).0 .0
-}
+#[path = "../benches/in_contact/mod.rs"]
+mod in_contact;
+use in_contact::in_contact;
 
 #[inline(never)]
 fn measured(inst: &Instance, from: u64, steps: u64) {
@@ -36,20 +36,8 @@ fn main() {
     let deps = exe.parent().unwrap().parent().unwrap().join("deps");
     let lib = Library::load(&deps.join("libHybridImpedanceController.so"), "").unwrap();
     let inst = Instance::new(&lib.api, "cost", &Model::interface().guid, None, false).unwrap();
-    inst.setup_experiment(None, 0.0, None).unwrap();
-    inst.enter_initialization_mode().unwrap();
-    inst.set_integer(&[vr("mode")], &[MODE_HYBRID]).unwrap();
-    inst.set_boolean(&[vr("water.current.measured")], &[true]).unwrap();
-    inst.exit_initialization_mode().unwrap();
-    let forces = [vr("arm_left.sensor.F_n"), vr("arm_right.sensor.F_n"), vr("arm_left.sensor.F_t"), vr("arm_right.sensor.F_t")];
-    let rates = [vr("arm_left.qd[1]"), vr("arm_left.qd[2]"), vr("arm_right.qd[1]"), vr("arm_right.qd[2]"), vr("water.current.v_y")];
-    inst.set_real(&forces, &[9.5, 10.5, -2.8, -3.1]).unwrap();
-    inst.set_real(&rates, &[0.05, -0.1, -0.05, 0.1, 0.3]).unwrap();
-    let h = 1e-3;
-    for k in 0..1000u64 {
-        inst.do_step(k as f64 * h, h).unwrap();
-    }
-    measured(&inst, 1000, steps);
+    let from = in_contact(&inst);
+    measured(&inst, from, steps);
     let outputs = Model::interface().table.real_outputs();
     let values = inst.get_real(&outputs).unwrap();
     println!("{steps} steps of fmi2DoStep from t = 1 s; {} Real outputs", outputs.len());
