@@ -43,16 +43,22 @@ impl PartialEq for TrigCache {
 }
 
 impl TrigCache {
-    /// `angle.sin_cos()`, cached.
+    /// `sin_cos(angle)`, cached: the hit inlined where it is asked for, the computation
+    /// out of line.
+    #[inline]
     pub fn sin_cos(&self, angle: f64) -> (f64, f64) {
         match self.0.get() {
             Some((bits, s, c)) if bits == angle.to_bits() => (s, c),
-            _ => {
-                let (s, c) = sin_cos(angle);
-                self.0.set(Some((angle.to_bits(), s, c)));
-                (s, c)
-            }
+            _ => self.recompute(angle),
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn recompute(&self, angle: f64) -> (f64, f64) {
+        let (s, c) = sin_cos(angle);
+        self.0.set(Some((angle.to_bits(), s, c)));
+        (s, c)
     }
 }
 
