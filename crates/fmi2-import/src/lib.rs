@@ -215,13 +215,19 @@ fn safe_relative_path(name: &str) -> Option<PathBuf> {
     (!out.as_os_str().is_empty()).then_some(out)
 }
 
-/// The FMU library `lib<model_identifier>.so` that cargo built for the running test or
-/// benchmark. Test binaries live in `target/<profile>/deps/`; `cargo test` leaves the cdylib
-/// there too, and `cargo build` copies it up to `target/<profile>/`. The one in `deps/` is
-/// the one built with the test, so it is preferred.
+/// The FMU library `lib<model_identifier>.so` that cargo built for the running test,
+/// benchmark or example. Test binaries live in `target/<profile>/deps/` and examples in
+/// `target/<profile>/examples/`; cargo leaves the cdylib in `deps/`, and `cargo build`
+/// copies it up to `target/<profile>/`. The one in `deps/` is the one built with the
+/// running binary, so it is preferred.
 pub fn built_library(model_identifier: &str) -> PathBuf {
     let exe = std::env::current_exe().expect("the path of the running executable");
-    let deps = exe.parent().expect("target/<profile>/deps/<binary>");
+    let dir = exe.parent().expect("target/<profile>/deps/<binary>");
+    let deps = match (dir.file_name(), dir.parent()) {
+        (Some(name), Some(profile)) if name == "examples" => profile.join("deps"),
+        _ => dir.to_path_buf(),
+    };
+    let deps = deps.as_path();
     let name = format!("lib{model_identifier}.so");
     let beside = deps.join(&name);
     if beside.is_file() {

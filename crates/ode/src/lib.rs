@@ -229,6 +229,48 @@ pub(crate) fn check_atol(dim: usize, atol: &[f64]) -> Result<(), OdeError> {
     Ok(())
 }
 
+/// Weighted RMS norm of `v` with scale `atol_i + rtol * max(|a_i|, |b_i|)` (HNW I Eq. 4.11).
+#[inline]
+pub(crate) fn rms_norm(v: &[f64], a: &[f64], b: &[f64], atol: &[f64], rtol: f64) -> f64 {
+    let n = atol.len();
+    let (v, a, b) = (&v[..n], &a[..n], &b[..n]);
+    let mut s = 0.0;
+    for i in 0..n {
+        let sc = atol[i] + rtol * a[i].abs().max(b[i].abs());
+        let r = v[i] / sc;
+        s += r * r;
+    }
+    if n == 0 {
+        0.0
+    } else {
+        (s / n as f64).sqrt()
+    }
+}
+
+/// [`rms_norm`] of the error estimate whose component `i` is `e(i)`, computed as a step's
+/// last pass over the stages: the squared scaled components go into `squares` (one per
+/// component) in one pass (vectorised with `e`), which is then summed in order, so the
+/// result has the bits of [`rms_norm`] of the estimate.
+#[inline]
+pub(crate) fn rms_norm_of(squares: &mut [f64], e: impl Fn(usize) -> f64, a: &[f64], b: &[f64], atol: &[f64], rtol: f64) -> f64 {
+    let n = squares.len();
+    let (atol, a, b) = (&atol[..n], &a[..n], &b[..n]);
+    for i in 0..n {
+        let sc = atol[i] + rtol * a[i].abs().max(b[i].abs());
+        let r = e(i) / sc;
+        squares[i] = r * r;
+    }
+    let mut s = 0.0;
+    for r2 in squares.iter() {
+        s += r2;
+    }
+    if n == 0 {
+        0.0
+    } else {
+        (s / n as f64).sqrt()
+    }
+}
+
 /// The interval and tolerances of an adaptive `integrate` call, checked.
 pub(crate) fn check_interval(t0: f64, t1: f64, tol: &Tolerances) -> Result<(), OdeError> {
     if !(t0.is_finite() && t1.is_finite()) || t1 < t0 {
@@ -350,47 +392,18 @@ impl Dopri5 {
         self.warm = WarmStart::default();
     }
 
-    /// Weighted RMS norm of `v` with scale `atol_i + rtol * max(|a_i|, |b_i|)` (HNW I Eq. 4.11).
+    /// [`rms_norm`] with this integrator's tolerances.
     fn norm(&self, v: &[f64], a: &[f64], b: &[f64]) -> f64 {
-        let n = self.dim;
-        let (atol, v, a, b) = (&self.atol[..n], &v[..n], &a[..n], &b[..n]);
-        let rtol = self.tol.rtol;
-        let mut s = 0.0;
-        for i in 0..n {
-            let sc = atol[i] + rtol * a[i].abs().max(b[i].abs());
-            let r = v[i] / sc;
-            s += r * r;
-        }
-        if self.dim == 0 {
-            0.0
-        } else {
-            (s / self.dim as f64).sqrt()
-        }
+        rms_norm(v, a, b, &self.atol, self.tol.rtol)
     }
 
-    /// The norm of the error estimate `hs sum_i e_i k_i` of a step from `x` to `xn`, as
-    /// [`Dopri5::norm`] (HNW I Eq. 4.11) with the same operations in the same order: the
-    /// squared scaled components go into `xs` in one pass, which is summed in order.
+    /// The norm of the error estimate `hs sum_i e_i k_i` of a step from `x` to `xn`
+    /// ([`rms_norm_of`]).
     fn error_norm(&mut self, hs: f64, x: &[f64]) -> f64 {
         let n = self.dim;
-        let rtol = self.tol.rtol;
-        let (xs, atol, x, xn) = (&mut self.xs[..n], &self.atol[..n], &x[..n], &self.xn[..n]);
         let (k1, k3, k4, k5, k6, k7) = (&self.k1[..n], &self.k3[..n], &self.k4[..n], &self.k5[..n], &self.k6[..n], &self.k7[..n]);
-        for i in 0..n {
-            let e = hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
-            let sc = atol[i] + rtol * x[i].abs().max(xn[i].abs());
-            let r = e / sc;
-            xs[i] = r * r;
-        }
-        let mut s = 0.0;
-        for r2 in xs.iter() {
-            s += r2;
-        }
-        if n == 0 {
-            0.0
-        } else {
-            (s / n as f64).sqrt()
-        }
+        let e = |i: usize| hs * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+        rms_norm_of(&mut self.xs[..n], e, x, &self.xn, &self.atol, self.tol.rtol)
     }
 
     /// Initial step-size heuristic, HNW I Sec. II.4 ("Starting step size", algorithm a-f).

@@ -26,7 +26,7 @@
 //! Step-size control: the error norm is the weighted RMS of [`crate::Dopri5`]; the next step
 //! is `h min(5, max(0.2, 0.9 err^(-1/3)))`. FSAL: `F2` is the next step's `F0`.
 
-use crate::{all_finite, begin, check_atol, OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
+use crate::{all_finite, begin, check_atol, rms_norm, rms_norm_of, OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
 
 const D: f64 = 0.292_893_218_813_452_5; // 1 / (2 + sqrt 2)
 const E32: f64 = 7.414_213_562_373_095; // 6 + sqrt 2
@@ -104,20 +104,7 @@ impl Rosenbrock23 {
     }
 
     fn norm(&self, v: &[f64], a: &[f64], b: &[f64]) -> f64 {
-        let n = self.dim;
-        let (atol, v, a, b) = (&self.atol[..n], &v[..n], &a[..n], &b[..n]);
-        let rtol = self.tol.rtol;
-        let mut s = 0.0;
-        for i in 0..n {
-            let sc = atol[i] + rtol * a[i].abs().max(b[i].abs());
-            let r = v[i] / sc;
-            s += r * r;
-        }
-        if n == 0 {
-            0.0
-        } else {
-            (s / n as f64).sqrt()
-        }
+        rms_norm(v, a, b, &self.atol, self.tol.rtol)
     }
 
     /// One trial step of size `h` from `(t, x)` with `f0 = f(t, x)`: `xn`, `f2` and the
@@ -168,21 +155,10 @@ impl Rosenbrock23 {
             }
         }
         sys.solve_w(&mut self.k3);
-        // The error estimate `h/6 (k1 - 2 k2 + k3)` and its norm as `norm`: the squared
-        // scaled components into `xs` in one pass, summed in order.
-        let rtol = self.tol.rtol;
-        let (xs, atol, xn, k1, k2, k3) = (&mut self.xs[..n], &self.atol[..n], &self.xn[..n], &self.k1[..n], &self.k2[..n], &self.k3[..n]);
-        for i in 0..n {
-            let e = h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
-            let sc = atol[i] + rtol * x[i].abs().max(xn[i].abs());
-            let r = e / sc;
-            xs[i] = r * r;
-        }
-        let mut s = 0.0;
-        for r2 in xs.iter() {
-            s += r2;
-        }
-        let err = if n == 0 { 0.0 } else { (s / n as f64).sqrt() };
+        // The error estimate `h/6 (k1 - 2 k2 + k3)` and its norm ([`rms_norm_of`]).
+        let (k1, k2, k3) = (&self.k1[..n], &self.k2[..n], &self.k3[..n]);
+        let e = |i: usize| h / 6.0 * (k1[i] - 2.0 * k2[i] + k3[i]);
+        let err = rms_norm_of(&mut self.xs[..n], e, x, &self.xn, &self.atol, self.tol.rtol);
         err.is_finite().then_some(err)
     }
 

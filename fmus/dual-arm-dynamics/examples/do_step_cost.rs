@@ -13,7 +13,7 @@
 //! `callgrind_annotate --inclusive=yes` on its output splits them into `Plant::step` and the
 //! FMU layer around it.
 use hydroarm_fmi2_export::FmuModel;
-use hydroarm_fmi2_import::{Instance, Library};
+use hydroarm_fmi2_import::{built_library, Instance, Library};
 use DualArmDynamics::Model;
 
 fn vr(name: &str) -> u32 {
@@ -30,10 +30,7 @@ fn measured(inst: &Instance, from: u64, steps: u64) {
 
 fn main() {
     let steps: u64 = std::env::args().nth(1).map_or(2000, |s| s.parse().expect("STEPS: a number of steps"));
-    // the cdylib cargo builds beside the rlib this example links (target/release/deps)
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap().parent().unwrap().join("deps");
-    let lib = Library::load(&deps.join("libDualArmDynamics.so"), "").unwrap();
+    let lib = Library::load(&built_library("DualArmDynamics"), "").unwrap();
     let inst = Instance::new(&lib.api, "cost", &Model::interface().guid, None, false).unwrap();
     inst.initialize(0.0, None).unwrap();
     let torques = [vr("arm_left.tau[1]"), vr("arm_left.tau[2]"), vr("arm_right.tau[1]"), vr("arm_right.tau[2]")];

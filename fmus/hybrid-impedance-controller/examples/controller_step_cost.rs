@@ -14,7 +14,7 @@
 //! gives the instructions of the `STEPS` calls (the set-up is not collected);
 //! `callgrind_annotate --inclusive=yes` on its output splits them by function.
 use hydroarm_fmi2_export::FmuModel;
-use hydroarm_fmi2_import::{Instance, Library};
+use hydroarm_fmi2_import::{built_library, Instance, Library};
 use HybridImpedanceController::Model;
 
 #[path = "../benches/in_contact/mod.rs"]
@@ -31,10 +31,7 @@ fn measured(inst: &Instance, from: u64, steps: u64) {
 
 fn main() {
     let steps: u64 = std::env::args().nth(1).map_or(2000, |s| s.parse().expect("STEPS: a number of steps"));
-    // the cdylib cargo builds beside the rlib this example links (target/release/deps)
-    let exe = std::env::current_exe().unwrap();
-    let deps = exe.parent().unwrap().parent().unwrap().join("deps");
-    let lib = Library::load(&deps.join("libHybridImpedanceController.so"), "").unwrap();
+    let lib = Library::load(&built_library("HybridImpedanceController"), "").unwrap();
     let inst = Instance::new(&lib.api, "cost", &Model::interface().guid, None, false).unwrap();
     let from = in_contact(&inst);
     measured(&inst, from, steps);
