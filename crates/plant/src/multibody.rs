@@ -300,11 +300,7 @@ impl ArticulatedFactor {
                 }
             }
         }
-        let mut a_base = V3::zeros();
-        if planar {
-            solve_chain_backward(&self.joints[..3], &mut b[..3], pa_base);
-            a_base = solve_chain_forward(&self.joints[..3], &mut b[..3], V3::zeros());
-        }
+        let a_base = if planar { solve_base(&self.joints[..3], &mut b[..3], pa_base) } else { V3::zeros() };
         for r in &self.shape.arms {
             solve_chain_forward(&self.joints[r.clone()], &mut b[r.clone()], a_base);
         }
@@ -377,6 +373,127 @@ fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &
         child = Some(Reduced { ia, u, w: u * dinv });
     }
     Ok(child)
+}
+
+/// The planar base's part of [`Multibody::factor_articulated`] (RBDA Table 7.1, second
+/// loop, bodies 2, 1, 0), written out for the base's axes: body 2 the revolute base body
+/// with `s_2 = (1, s_2y, s_2z)` and the accumulated `I^A_2 = ia`, bodies 1 and 0 massless
+/// (`I_1 = I_0 = 0`, so `I^A_1 = I^a_2`, `I^A_0 = I^a_1`) with `s_1 = e_3` (Z) and `s_0 =
+/// e_2` (Y), for which `U_k = I^A_k s_k` is column k of `I^A_k` and `D_k = I^A_k,kk + d_k`.
+/// The same bits as the generic [`factor_chain`] on these axes (for finite entries): its
+/// products with the axes' zeros are dropped where they are added to an entry `0 + x` of
+/// body 1's `I^A` (never `-0`), where they cannot change a bit.
+#[inline(always)]
+fn factor_base(ia: &Sym3, s2: V3, armature: Option<&[f64]>, joints: &mut [FactorJoint]) -> Result<(), &'static str> {
+    let pivot = |d: f64, k: usize| {
+        let d = match armature {
+            Some(arm) => d + arm[k],
+            None => d,
+        };
+        // positive and finite (false for NaN), in two comparisons
+        if d > 0.0 && d < f64::INFINITY {
+            Ok(1.0 / d)
+        } else {
+            Err("mass matrix not positive definite")
+        }
+    };
+    let a = &ia.0;
+    // body 2: U_2 = I^A_2 s_2 (s_2x = 1), D_2 = s_2^T U_2
+    let u2 = V3::new(a[0] + a[1] * s2[1] + a[2] * s2[2], a[1] + a[3] * s2[1] + a[4] * s2[2], a[2] + a[4] * s2[1] + a[5] * s2[2]);
+    let dinv2 = pivot(u2[0] + s2[1] * u2[1] + s2[2] * u2[2], 2)?;
+    joints[2] = FactorJoint { s: s2, u: u2, dinv: dinv2 };
+    let w2 = u2 * dinv2;
+    // body 1: I^A_1 = 0 + (I^A_2 - U_2 W_2^T) (the entries yz..zz, xy that are used),
+    // U_1 = column z, D_1 = I^A_1,zz
+    let e1 = 0.0 + (a[1] - u2[0] * w2[1]);
+    let e2 = 0.0 + (a[2] - u2[0] * w2[2]);
+    let e3 = 0.0 + (a[3] - u2[1] * w2[1]);
+    let e4 = 0.0 + (a[4] - u2[1] * w2[2]);
+    let e5 = 0.0 + (a[5] - u2[2] * w2[2]);
+    let dinv1 = pivot(e5, 1)?;
+    joints[1] = FactorJoint { s: V3::new(0.0, 0.0, 1.0), u: V3::new(e2, e4, e5), dinv: dinv1 };
+    let w1 = V3::new(e2 * dinv1, e4 * dinv1, e5 * dinv1);
+    // body 0: I^A_0 = I^A_1 - U_1 W_1^T (column y; the generic `0 + x` is dropped: `x = e - y`
+    // is never `-0` for an `e` that is not), U_0 = column y, D_0 = I^A_0,yy
+    let f1 = e1 - e2 * w1[1];
+    let f3 = e3 - e4 * w1[1];
+    let f4 = e4 - e4 * w1[2];
+    let dinv0 = pivot(f3, 0)?;
+    joints[0] = FactorJoint { s: V3::new(0.0, 1.0, 0.0), u: V3::new(f1, f3, f4), dinv: dinv0 };
+    Ok(())
+}
+
+/// The planar base's part of [`ArticulatedFactor::solve`] (RBDA Table 7.1 at rest, bodies 2,
+/// 1, 0 tip to root from the arms' accumulated `p^A_2 = pa`, then 0, 1, 2 root to tip),
+/// written out for the base's axes (`s_0 = e_2`, `s_1 = e_3`, `s_2 = (1, s_2y, s_2z)`):
+/// `u_1 = b_1 - p^A_1,z`, `u_0 = b_0 - p^A_0,y`, and only the components of `p^A` that
+/// these use. The same bits as [`solve_chain_backward`] and [`solve_chain_forward`] on
+/// these axes: the products with the axes' zeros are kept wherever they meet a value that
+/// may be `-0`. Returns the base body's `a_2`.
+#[inline(always)]
+fn solve_base(joints: &[FactorJoint], b: &mut [f64], pa: V3) -> V3 {
+    let (j0, j1, j2) = (&joints[0], &joints[1], &joints[2]);
+    let s2 = &j2.s;
+    // tip to root
+    let b2 = b[2] - (pa[0] + s2[1] * pa[1] + s2[2] * pa[2]);
+    let k2 = b2 * j2.dinv;
+    let (p1, p2) = (0.0 + (pa[1] + j2.u[1] * k2), 0.0 + (pa[2] + j2.u[2] * k2));
+    let b1 = b[1] - p2;
+    let k1 = b1 * j1.dinv;
+    // (`p1 + x` is never `-0`, as `p1` is not: the generic `0 + ` is dropped)
+    let p1 = p1 + j1.u[1] * k1;
+    let b0 = b[0] - p1;
+    // root to tip, a_0 = e_2 qdd_0, a_1 = a_0 + e_3 qdd_1
+    let u = &j0.u;
+    let x0 = (b0 - (u[0] * 0.0 + u[1] * 0.0 + u[2] * 0.0)) * j0.dinv;
+    let ay = 0.0 + x0;
+    let u = &j1.u;
+    let x1 = (b1 - (u[0] * 0.0 + u[1] * ay + u[2] * 0.0)) * j1.dinv;
+    let az = 0.0 + x1;
+    let u = &j2.u;
+    let x2 = (b2 - (u[0] * 0.0 + u[1] * ay + u[2] * az)) * j2.dinv;
+    b[0] = x0;
+    b[1] = x1;
+    b[2] = x2;
+    V3::new(0.0 + x2, ay + s2[1] * x2, az + s2[2] * x2)
+}
+
+/// The planar base's part of [`Multibody::generalised_forces`] (RBDA Table 5.1, backward
+/// pass, bodies 2, 1, 0): `out_2 = s_2^T f_2` with the base body's total force `f_2 = fbase`,
+/// then the massless bodies, which carry only their external forces `fext_1`, `fext_0`:
+/// `f_1 = fext_1 + f_2`, `out_1 = e_3^T f_1`, `f_0 = fext_0 + f_1`, `out_0 = e_2^T f_0`
+/// (`s_2 = (1, s_2y, s_2z)`). The products with the axes' zeros are kept (they meet
+/// values that may be `-0`), those with their ones dropped.
+#[inline(always)]
+fn base_forces(fext: &[V3], s2: &V3, fbase: V3, out: &mut [f64]) {
+    out[2] = fbase[0] + s2[1] * fbase[1] + s2[2] * fbase[2];
+    let f1 = fext[1] + fbase;
+    out[1] = f1[0] * 0.0 + f1[1] * 0.0 + f1[2];
+    let f0 = fext[0] + f1;
+    out[0] = f0[0] * 0.0 + f0[1] + f0[2] * 0.0;
+}
+
+/// Velocities of the planar base's bodies (RBDA Table 5.1, forward pass, `v_i = v_parent +
+/// s_i qd_i`) for `s_0 = e_2`, `s_1 = e_3` and the base body's `s_2 = (1, s_2y, s_2z)`:
+/// `v_0 = e_2 qd_0`, `v_1 = v_0 + e_3 qd_1`, `v_2 = v_1 + s_2 qd_2`. The products with the
+/// axes' zeros are kept (their signed zeros reach `v_0` and `v_1`), those with the ones
+/// dropped.
+#[inline(always)]
+fn base_velocities(s2: V3, qd: &[f64]) -> (V3, V3, V3) {
+    let (z0, z1) = (0.0 * qd[0], 0.0 * qd[1]);
+    let v0 = V3::new(z0, qd[0], z0);
+    let v1 = V3::new(z0 + z1, qd[0] + z1, z0 + qd[1]);
+    let v2 = V3::new(v1[0] + qd[2], v1[1] + s2[1] * qd[2], v1[2] + s2[2] * qd[2]);
+    (v0, v1, v2)
+}
+
+/// The velocity-product acceleration of the planar base body, `a_2 = a_1 + (v_2 x s_2) qd_2`
+/// (RBDA Table 5.1 at `qdd = 0`, [`crm`]): the prismatic bodies have `a_0 = a_1 = 0`, since
+/// `v_0 x e_2` and `v_1 x e_3` vanish (`v_0` and `v_1` have no angular part), so only body 2's
+/// term remains, added to `+0` as the generic chain does.
+#[inline(always)]
+fn base_acceleration(v2: &V3, s2: &V3, qd2: f64) -> V3 {
+    V3::new(0.0, 0.0 + (v2[0] * s2[2] - v2[2]) * qd2, 0.0 + (-v2[0] * s2[1] + v2[1]) * qd2)
 }
 
 /// Per-link constants of the right-hand side, computed from the link parameters, the fluid
@@ -647,19 +764,15 @@ impl Multibody {
     fn update_base(&mut self, bi: &BaseInertia, q: &[f64], qd: &[f64]) -> (V2, f64, f64, f64, ChainParent) {
         let b = V2::new(q[0], q[1]);
         let psi = q[2];
-        let s = [self.kin[0].s, self.kin[1].s, V3::new(1.0, -b.y, b.x)];
-        let v0 = s[0] * qd[0];
-        let v1 = v0 + s[1] * qd[1];
-        let v2 = v1 + s[2] * qd[2];
+        let s2 = V3::new(1.0, -b.y, b.x);
+        let (v0, v1, v2) = base_velocities(s2, qd);
         let (sp, cp) = sin_cos(psi);
         let r = Matrix2::new(cp, sp, -sp, cp);
         let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
         let inert = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
-        let a0 = V3::zeros() + crm(&v0, &s[0]) * qd[0];
-        let a1 = a0 + crm(&v1, &s[1]) * qd[1];
-        let a2 = a1 + crm(&v2, &s[2]) * qd[2];
+        let a2 = base_acceleration(&v2, &s2, qd[2]);
         let iv = inert * v2;
-        self.kin[2] = BodyKin { s: s[2], rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
+        self.kin[2] = BodyKin { s: s2, rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
         self.v[0] = v0;
         self.v[1] = v1;
         self.v[2] = v2;
@@ -813,7 +926,7 @@ impl Multibody {
             }
         }
         if planar {
-            factor_chain(&self.kin[..3], ia_base, armature.map(|d| &d[..3]), &mut f.joints[..3])?;
+            factor_base(&ia_base, self.kin[2].s, armature.map(|d| &d[..3]), &mut f.joints[..3])?;
         }
         Ok(())
     }
@@ -838,12 +951,7 @@ impl Multibody {
             }
         }
         if planar {
-            // the massless base bodies BaseZ, BaseY carry only their external forces
-            out[2] = self.kin[2].s.dot(&fbase);
-            let f1 = self.fext[1] + fbase;
-            out[1] = self.kin[1].s.dot(&f1);
-            let f0 = self.fext[0] + f1;
-            out[0] = self.kin[0].s.dot(&f0);
+            base_forces(&self.fext[..2], &self.kin[2].s, fbase, &mut out[..3]);
         }
     }
 
@@ -1280,6 +1388,89 @@ mod tests {
         }
         println!("{compared} bias torques ({nonzero} nonzero) bit-identical to the RNEA's");
         assert!(nonzero > compared / 2);
+    }
+
+    /// The planar base's written-out passes (`factor_base`, `solve_base`, `base_forces`,
+    /// `base_velocities`, `base_acceleration`) must give the bits of the generic chain
+    /// code on the base's axes `e_2`, `e_3`, `(1, s_2y, s_2z)`, with signed zeros among the
+    /// inputs (so a dropped `0 x` or `+ 0` that can change a zero's sign shows).
+    #[test]
+    fn planar_base_passes_are_the_generic_chain_bit_for_bit() {
+        let mut seed = 0x9e3779b97f4a7c15u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        // a value, sometimes a signed zero
+        let pick = |k: usize, x: f64| match k % 5 {
+            0 => 0.0,
+            1 => -0.0,
+            _ => x,
+        };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let (mut compared, mut zeros) = (0, 0);
+        for case in 0..400 {
+            let s2 = V3::new(1.0, pick(case / 5, rnd()), pick(case / 25, rnd()));
+            let kin: Vec<BodyKin> = [V3::new(0.0, 1.0, 0.0), V3::new(0.0, 0.0, 1.0), s2].iter().map(|&s| BodyKin { s, ..Default::default() }).collect();
+            // I^A_2 = m P^T P + j e1 e1^T + a small positive part (positive definite)
+            let (m, j) = (1.0 + rnd().abs(), 0.5 + rnd().abs());
+            let c = V2::new(pick(case, rnd()), pick(case / 3, rnd()));
+            let mut ia = Sym3::from_m3(&inertia_at(c, &(Matrix2::identity() * m), j));
+            ia.0[1] += 0.1 * rnd();
+            // and an indefinite one with signed zeros, made definite by a large armature
+            let odd = Sym3(std::array::from_fn(|k| pick(case / 2 + k, rnd())));
+            let armature = [rnd().abs(), 0.0, 2.0 * rnd().abs()];
+            let large = [10.0, 10.0, 10.0];
+            // and one whose z column is zeros of either sign (so that `I^A_1,zz` is a zero)
+            let zero = |k: usize| if k % 2 == 0 { 0.0 } else { -0.0 };
+            let sparse = Sym3([1.0 + rnd().abs(), 0.1 * rnd(), zero(case), 1.0 + rnd().abs(), zero(case / 2), zero(case / 4)]);
+            for (ia, arm) in [(ia, None), (ia, Some(&armature[..])), (odd, Some(&large[..])), (sparse, Some(&large[..]))] {
+                let (mut fast, mut generic) = (vec![FactorJoint::default(); 3], vec![FactorJoint::default(); 3]);
+                let ok = factor_base(&ia, s2, arm, &mut fast);
+                assert_eq!(ok, factor_chain(&kin, ia, arm, &mut generic).map(|_| ()), "case {case}");
+                if ok.is_err() {
+                    continue;
+                }
+                let joint_bits = |js: &[FactorJoint]| js.iter().flat_map(|j| [j.s[0], j.s[1], j.s[2], j.u[0], j.u[1], j.u[2], j.dinv]).map(f64::to_bits).collect::<Vec<_>>();
+                assert_eq!(joint_bits(&fast), joint_bits(&generic), "case {case}: {fast:?} vs {generic:?}");
+                // (every few cases all zeros, of either sign)
+                let b: Vec<f64> = (0..3).map(|k| if case % 4 == 0 { zero(case / 4 >> k) } else { pick(case / 7 + k, rnd()) }).collect();
+                let pa = if case % 4 == 0 { V3::new(zero(case / 32), zero(case / 64), zero(case / 128)) } else { V3::new(pick(case / 2, rnd()), pick(case / 11, rnd()), pick(case / 13, rnd())) };
+                let (mut xf, mut xg) = (b.clone(), b.clone());
+                let af = solve_base(&fast, &mut xf, pa);
+                solve_chain_backward(&generic, &mut xg, pa);
+                let ag = solve_chain_forward(&generic, &mut xg, V3::zeros());
+                assert_eq!(bits(&xf), bits(&xg), "case {case}: b {b:?}");
+                assert_eq!(bits(af.as_slice()), bits(ag.as_slice()), "case {case}");
+                compared += 13;
+                zeros += xf.iter().filter(|x| **x == 0.0).count();
+            }
+            let qd: Vec<f64> = (0..3).map(|k| pick(case / 3 + k, rnd())).collect();
+            let (v0, v1, v2) = base_velocities(s2, &qd);
+            let g0 = kin[0].s * qd[0];
+            let g1 = g0 + kin[1].s * qd[1];
+            let g2 = g1 + s2 * qd[2];
+            let ga = V3::zeros() + crm(&g0, &kin[0].s) * qd[0];
+            let ga = ga + crm(&g1, &kin[1].s) * qd[1];
+            let ga = ga + crm(&g2, &s2) * qd[2];
+            let a2 = base_acceleration(&v2, &s2, qd[2]);
+            for (x, y) in [(v0, g0), (v1, g1), (v2, g2), (a2, ga)] {
+                assert_eq!(bits(x.as_slice()), bits(y.as_slice()), "case {case}: qd {qd:?}");
+                zeros += x.iter().filter(|x| **x == 0.0).count();
+            }
+            let fext = [V3::new(pick(case, rnd()), pick(case / 2, rnd()), pick(case / 3, rnd())), V3::new(pick(case / 4, rnd()), pick(case / 5, rnd()), pick(case / 6, rnd()))];
+            let fbase = V3::new(pick(case / 7, rnd()), pick(case / 8, rnd()), pick(case / 9, rnd()));
+            let mut out = [0.0; 3];
+            base_forces(&fext, &s2, fbase, &mut out);
+            let f1 = fext[1] + fbase;
+            let f0 = fext[0] + f1;
+            assert_eq!(bits(&out), bits(&[kin[0].s.dot(&f0), kin[1].s.dot(&f1), s2.dot(&fbase)]), "case {case}");
+            compared += 15;
+        }
+        println!("{compared} planar-base results ({zeros} zeros among them) bit-identical to the generic chain code");
+        assert!(zeros > 400);
     }
 
     /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the
