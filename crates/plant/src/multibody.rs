@@ -190,25 +190,6 @@ fn link_added_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, nm: V2) -> Sym3
     Sym3([a00, a01, a02, a11, a12, a22])
 }
 
-/// The backward pass of [`Multibody::generalised_forces`] along one serial chain (body `k`
-/// the parent of `k + 1`): `f_k = f^ext_k - (f^v_k + f^w_k) + f_{k+1}`, `out_k = s_k^T f_k`
-/// (`f^v` the velocity products, `f^w` the moving-water delta). Returns the chain's total
-/// force at its first body (`None` for an empty chain).
-fn chain_forces(fext: &[V3], kin: &[BodyKin], fwd: &[V3], out: &mut [f64]) -> Option<V3> {
-    let mut total: Option<V3> = None;
-    for (((fe, body), fw), o) in fext.iter().zip(kin).zip(fwd).zip(out).rev() {
-        let (s, fv) = (&body.s, &body.rb);
-        let own = fe - (fv + fw);
-        let f = match total {
-            None => own,
-            Some(child) => own + child,
-        };
-        *o = s.dot(&f);
-        total = Some(f);
-    }
-    total
-}
-
 /// The articulated-body factorisation of `M + diag(d)` (`M` the joint-space inertia of the
 /// tree, `d >= 0` a joint armature) and its O(n) solve (Featherstone, RBDA Sec. 7.2-7.3,
 /// Table 7.1, in absolute coordinates, where the table's transforms `X` are identities and
@@ -342,18 +323,31 @@ fn solve_chain_forward(joints: &[FactorJoint], b: &mut [f64], a_parent: V3) -> V
     ap
 }
 
-/// Second loop of Table 7.1 on one serial chain for [`Multibody::factor_articulated`],
-/// tip to first body: `I^A_i = I_i + I^a_child`, `U_i`, `D_i = s_i^T U_i + d_i`, with `last`
-/// the accumulated `I^A` of the chain's last body. Returns what the first body passes to
-/// its parent (`None` for an empty chain).
+/// The force part of [`factor_chain`] on one serial chain: the external forces `fext`, the
+/// moving-water deltas `fwd` and the generalised forces `out` of its bodies.
+struct ChainForces<'a> {
+    fext: &'a [V3],
+    fwd: &'a [V3],
+    out: &'a mut [f64],
+}
+
+/// The backward pass of [`Multibody::generalised_forces_and_factor`] and
+/// [`Multibody::factor_articulated`] on one serial chain, tip to first body (body `k` the
+/// parent of `k + 1`). The factor (Table 7.1, second loop): `I^A_i = I_i + I^a_child`,
+/// `U_i = I^A_i s_i`, `D_i = s_i^T U_i + d_i`, with `last` the accumulated `I^A` of the
+/// chain's last body. With `forces`, in the same pass the generalised forces (RNEA at
+/// `qdd = 0` with the external forces, RBDA Table 5.1 and Eq. 5.20): `f_i = f^ext_i - (f^v_i
+/// + f^w_i) + f_child`, `out_i = s_i^T f_i` (`f^v` the velocity products of `update`, `f^w`
+/// the moving-water delta). Returns what the first body passes to its parent, with its total
+/// force `f_i` (zero without `forces`); `None` for an empty chain.
 #[inline(always)]
-fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &mut [FactorJoint]) -> Result<Option<Reduced>, &'static str> {
-    let mut child: Option<Reduced> = None;
+fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &mut [FactorJoint], mut forces: Option<ChainForces>) -> Result<Option<(Reduced, V3)>, &'static str> {
+    let mut child: Option<(Reduced, V3)> = None;
     for (k, (body, j)) in kin.iter().zip(joints.iter_mut()).enumerate().rev() {
         let sk = &body.s;
-        let ia = match child {
+        let ia = match &child {
             None => last,
-            Some(c) => {
+            Some((c, _)) => {
                 let mut ia = body.inert;
                 ia.add_reduced(&c.ia, &c.u, &c.w);
                 ia
@@ -370,7 +364,19 @@ fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &
         }
         let dinv = 1.0 / d;
         *j = FactorJoint { s: body.s, u, dinv };
-        child = Some(Reduced { ia, u, w: u * dinv });
+        let force = match forces.as_mut() {
+            Some(fs) => {
+                let own = fs.fext[k] - (body.rb + fs.fwd[k]);
+                let f = match &child {
+                    None => own,
+                    Some((_, c)) => own + c,
+                };
+                fs.out[k] = sk.dot(&f);
+                f
+            }
+            None => V3::zeros(),
+        };
+        child = Some((Reduced { ia, u, w: u * dinv }, force));
     }
     Ok(child)
 }
@@ -458,7 +464,7 @@ fn solve_base(joints: &[FactorJoint], b: &mut [f64], pa: V3) -> V3 {
     V3::new(0.0 + x2, ay + s2[1] * x2, az + s2[2] * x2)
 }
 
-/// The planar base's part of [`Multibody::generalised_forces`] (RBDA Table 5.1, backward
+/// The planar base's part of [`Multibody::generalised_forces_and_factor`]'s forces (RBDA Table 5.1, backward
 /// pass, bodies 2, 1, 0): `out_2 = s_2^T f_2` with the base body's total force `f_2 = fbase`,
 /// then the massless bodies, which carry only their external forces `fext_1`, `fext_0`:
 /// `f_1 = fext_1 + f_2`, `out_1 = e_3^T f_1`, `f_0 = fext_0 + f_1`, `out_0 = e_2^T f_0`
@@ -732,7 +738,7 @@ impl Multibody {
     /// point p, prismatic `s = (0, 1, 0)` or `(0, 0, 1)`), body spatial inertias
     /// `I_i = I_RB,i + I_A,i`, and the velocity products of the RNEA at `qdd = 0`
     /// (Table 5.1: `a_i = a_parent + (v_i x s_i) qd_i`, `I_i a_i + v_i x* I_i v_i`) that
-    /// [`Multibody::generalised_forces`] uses. Joint points follow the paper's Eq. 11-12.
+    /// [`Multibody::generalised_forces_and_factor`] uses. Joint points follow the paper's Eq. 11-12.
     /// Resets the water velocity to still water (see [`Multibody::set_water_velocity`]).
     pub fn update(&mut self, q: &[f64], qd: &[f64]) {
         if self.water_moving {
@@ -912,47 +918,53 @@ impl Multibody {
     /// Fails if a pivot `D_i` is not positive and finite (M + diag(d) not positive definite).
     /// Requires `update`.
     pub fn factor_articulated(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor) -> Result<(), &'static str> {
+        self.articulated_pass(armature, f, None)
+    }
+
+    /// Generalised forces `Q_ext - C(q, qd) qd` into `out` and the articulated-body factor of
+    /// `M` into `f`, in one backward pass over the tree ([`factor_chain`]): the forces are the
+    /// RNEA of [`Multibody::rnea`] with `qdd = 0` and the projection of the external forces of
+    /// [`Multibody::project_fext`], `out_i = s_i^T sum_{j in subtree(i)} (f^ext_j - f_j)`
+    /// (RBDA Table 5.1 with the external forces, Eq. 5.20), the factor that of
+    /// [`Multibody::factor_articulated`] without armature, the same bits as each alone. The
+    /// forward pass (velocity products `f_j`) was done by `update(q, qd)`. Fails as
+    /// [`Multibody::factor_articulated`] does (`out` then partly written). Requires `update`,
+    /// `set_water_velocity` and the external forces.
+    pub fn generalised_forces_and_factor(&self, out: &mut [f64], f: &mut ArticulatedFactor) -> Result<(), &'static str> {
+        self.articulated_pass(None, f, Some(out))
+    }
+
+    /// The backward pass of [`Multibody::factor_articulated`] (`out = None`) and
+    /// [`Multibody::generalised_forces_and_factor`]: chain by chain from the tips, the arms'
+    /// first bodies passing `I^a` and their total force to the base body, then the planar base
+    /// ([`factor_base`], [`base_forces`]).
+    #[inline(always)]
+    fn articulated_pass(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor, mut out: Option<&mut [f64]>) -> Result<(), &'static str> {
         let planar = self.shape.planar();
         let mut ia_base = if planar { self.kin[2].inert } else { Sym3::default() };
+        let mut fbase = if planar && out.is_some() { self.fext[2] - (self.kin[2].rb + self.fwd[2]) } else { V3::zeros() };
         for r in self.shape.arms.iter().rev() {
             let r = r.clone();
             let kin = &self.kin[r.clone()];
             let Some(last) = kin.last() else { continue };
             let arm = armature.map(|d| &d[r.clone()]);
-            if let Some(c) = factor_chain(kin, last.inert, arm, &mut f.joints[r])? {
+            let forces = out.as_deref_mut().map(|o| ChainForces { fext: &self.fext[r.clone()], fwd: &self.fwd[r.clone()], out: &mut o[r.clone()] });
+            if let Some((c, fc)) = factor_chain(kin, last.inert, arm, &mut f.joints[r], forces)? {
                 if planar {
                     ia_base.add_reduced(&c.ia, &c.u, &c.w);
+                    if out.is_some() {
+                        fbase += fc;
+                    }
                 }
             }
         }
         if planar {
             factor_base(&ia_base, self.kin[2].s, armature.map(|d| &d[..3]), &mut f.joints[..3])?;
-        }
-        Ok(())
-    }
-
-    /// Generalised forces `Q_ext - C(q, qd) qd` into `out`: the RNEA of [`Multibody::rnea`]
-    /// with `qdd = 0` and the projection of the external forces of
-    /// [`Multibody::project_fext`] in one backward pass, `out_i = s_i^T sum_{j in subtree(i)}
-    /// (f^ext_j - f_j)` (RBDA Table 5.1 with the external forces, Eq. 5.20), chain by chain
-    /// from the tips. The forward pass (velocity products `f_j` at the velocities `qd`) was
-    /// done by `update(q, qd)`; `qd` must be the velocities given there. Requires `update`,
-    /// `set_water_velocity` and the external forces.
-    pub fn generalised_forces(&mut self, _qd: &[f64], out: &mut [f64]) {
-        let planar = self.nbase == 3;
-        let mut fbase = if planar { self.fext[2] - (self.kin[2].rb + self.fwd[2]) } else { V3::zeros() };
-        for r in self.shape.arms.iter().rev() {
-            let r = r.clone();
-            let (fext, kin, fwd) = (&self.fext[r.clone()], &self.kin[r.clone()], &self.fwd[r.clone()]);
-            if let Some(f) = chain_forces(fext, kin, fwd, &mut out[r]) {
-                if planar {
-                    fbase += f;
-                }
+            if let Some(o) = out {
+                base_forces(&self.fext[..2], &self.kin[2].s, fbase, &mut o[..3]);
             }
         }
-        if planar {
-            base_forces(&self.fext[..2], &self.kin[2].s, fbase, &mut out[..3]);
-        }
+        Ok(())
     }
 
     /// Added-mass part `M_A` of the joint-space inertia (paper Eq. 3) by the CRBA over the
@@ -1429,7 +1441,7 @@ mod tests {
             for (ia, arm) in [(ia, None), (ia, Some(&armature[..])), (odd, Some(&large[..])), (sparse, Some(&large[..]))] {
                 let (mut fast, mut generic) = (vec![FactorJoint::default(); 3], vec![FactorJoint::default(); 3]);
                 let ok = factor_base(&ia, s2, arm, &mut fast);
-                assert_eq!(ok, factor_chain(&kin, ia, arm, &mut generic).map(|_| ()), "case {case}");
+                assert_eq!(ok, factor_chain(&kin, ia, arm, &mut generic, None).map(|_| ()), "case {case}");
                 if ok.is_err() {
                     continue;
                 }

@@ -674,10 +674,10 @@ impl PlantSystem {
             pw[Work::BaseHydro as usize] += m * w;
         }
 
-        // Generalised forces: external spatial forces projected on the joint axes minus the
-        // bias, and the joint friction; the actuator torques are added in `finish`.
+        // The joint friction, then the generalised forces (external spatial forces projected
+        // on the joint axes minus the bias) with the articulated-body factor in one pass; the
+        // actuator torques are added in `finish`.
         let cache = &mut self.cache;
-        self.mb.generalised_forces(qd, &mut cache.generalised);
         let friction = &mut cache.friction[..nq];
         for &(i, viscous, coulomb, eps) in &self.joint_friction {
             let w = qd[i];
@@ -685,7 +685,7 @@ impl PlantSystem {
             friction[i] = fr;
             pw[Work::JointFriction as usize] += fr * w;
         }
-        self.mb.factor_articulated(None, &mut cache.aba).map_err(RhsError::new)?;
+        self.mb.generalised_forces_and_factor(&mut cache.generalised, &mut cache.aba).map_err(RhsError::new)?;
         cache.works = pw;
         cache.t = t;
         cache.x.copy_from_slice(x);

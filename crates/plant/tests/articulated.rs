@@ -181,8 +181,8 @@ fn articulated_factor_refuses_a_non_positive_pivot() {
     assert!(mb.factor_articulated(Some(&d), &mut fac).is_err());
 }
 
-/// The plant's fused pass `Multibody::generalised_forces` (`Q_ext - C qd` in one backward
-/// pass) against the two passes it replaces, `project_fext` minus the RNEA bias, on random
+/// The plant's fused pass `Multibody::generalised_forces_and_factor` (`Q_ext - C qd` in one
+/// backward pass with the factor) against the two passes it replaces, `project_fext` minus the RNEA bias, on random
 /// states in a current (so the relative-velocity added-mass terms are on), with gravity,
 /// buoyancy and the strip loads as the external forces.
 #[test]
@@ -204,7 +204,16 @@ fn fused_generalised_forces_equal_the_projection_minus_the_bias() {
                 mb.apply_gravity_buoyancy();
                 mb.apply_hydrodynamics(0.0, &water);
                 let mut fused = vec![0.0; nq];
-                mb.generalised_forces(&qd, &mut fused);
+                let mut fac = ArticulatedFactor::new(&mb);
+                mb.generalised_forces_and_factor(&mut fused, &mut fac).unwrap();
+                // its factor is the one of `factor_articulated` bit for bit
+                let mut alone = ArticulatedFactor::new(&mb);
+                mb.factor_articulated(None, &mut alone).unwrap();
+                let b: Vec<f64> = (0..nq).map(|_| rng.next()).collect();
+                let (mut x, mut y) = (b.clone(), b);
+                fac.solve(&mut x);
+                alone.solve(&mut y);
+                assert_eq!(x.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), y.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), "{name}");
                 let mut bias = vec![0.0; nq];
                 mb.rnea(&qd, None, &mut bias);
                 let mut q_ext = vec![0.0; nq];
