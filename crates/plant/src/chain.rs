@@ -377,7 +377,7 @@ impl ArmDynamics {
     pub fn jacobian_at_state(&self, out: &mut [[f64; 2]]) {
         let mut acc = V2::zeros();
         for i in (0..self.n).rev() {
-            acc += self.mb.nm[i] * self.mb.arms[0].links[i].length;
+            acc += self.mb.link_pose(i).nm * self.mb.arms[0].links[i].length;
             out[i] = [acc.x, acc.y];
         }
     }
@@ -387,7 +387,7 @@ impl ArmDynamics {
     pub fn tip_bias_acceleration_at_state(&self, qd: &[f64]) -> Vector2<f64> {
         let mut w = 0.0;
         let mut a = V2::zeros();
-        for ((l, ax), qdi) in self.mb.arms[0].links.iter().zip(&self.mb.ax).zip(qd) {
+        for ((l, ax), qdi) in self.mb.arms[0].links.iter().zip(self.mb.link_poses().iter().map(|p| &p.ax)).zip(qd) {
             w += qdi;
             a.x -= l.length * w * w * ax.x;
             a.y -= l.length * w * w * ax.y;

@@ -148,6 +148,40 @@ struct BodyKin {
 struct LinkBody {
     params: LinkParams,
     consts: LinkConstants,
+    /// The shoulder of the arm this link begins (`None` for the other links).
+    shoulder: Option<Shoulder>,
+}
+
+/// An arm's shoulder placement (paper Eq. 11-12): at `r (sin, cos)(beta + psi)` from the
+/// base centre, the first link's angle starting from `beta + psi`.
+#[derive(Debug, Clone, Copy)]
+struct Shoulder {
+    r: f64,
+    beta: f64,
+    /// `(sin beta, cos beta)`.
+    trig_beta: (f64, f64),
+}
+
+/// Where a link body is at the state of the last [`Multibody::update`] (paper Eq. 11-12):
+/// what the strip, gravity, contact and output passes read, one record per link.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct LinkPose {
+    /// Joint point (arc length s = 0), world (Y, Z).
+    pub(crate) p0: V2,
+    /// Unit axis `(sin phi, cos phi)` from the joint towards the tip.
+    pub(crate) ax: V2,
+    /// Unit normal `(cos phi, -sin phi)`.
+    pub(crate) nm: V2,
+    /// Absolute link angle phi (paper Eq. 11-12).
+    pub(crate) phi: f64,
+}
+
+impl LinkPose {
+    /// The link point at arc length `s` from the joint, `p0 + s a`.
+    #[inline]
+    pub(crate) fn point(&self, s: f64) -> V2 {
+        self.p0 + self.ax * s
+    }
 }
 
 /// Velocity and velocity-product acceleration of the body an arm hangs from (zero: the root).
@@ -441,12 +475,12 @@ pub struct Multibody {
     shape: TreeShape,
     gl_x: Vec<f64>,
     gl_w: Vec<f64>,
-    /// `(sin beta, cos beta)` of each arm's shoulder angle.
-    beta_trig: Vec<(f64, f64)>,
     /// The link bodies `nbase..nq` in order (arm by arm).
     links: Vec<LinkBody>,
     /// Per arm: the body of its last link and that link's length (`None`: no links).
     tips: Vec<Option<(usize, f64)>>,
+    /// Kinematics of the link bodies `nbase..nq` (as `links`), filled by `update`.
+    poses: Vec<LinkPose>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
     pub(crate) v: Vec<V3>,
@@ -470,10 +504,6 @@ pub struct Multibody {
     acc: Vec<V3>,
     fw: Vec<V3>,
     pub(crate) fext: Vec<V3>,
-    pub(crate) p0: Vec<V2>,
-    pub(crate) ax: Vec<V2>,
-    pub(crate) nm: Vec<V2>,
-    pub(crate) phi: Vec<f64>,
     pub(crate) m: Vec<f64>,
     pub(crate) c: Vec<f64>,
     chol: Vec<f64>,
@@ -516,12 +546,11 @@ impl Multibody {
             BaseDofs::Fixed(p) => p,
             _ => BasePose::default(),
         };
-        let beta_trig = arms.iter().map(|a| sin_cos(a.beta)).collect();
         let mut mb = Multibody {
             base,
-            beta_trig,
             links: vec![],
             tips: vec![],
+            poses: vec![LinkPose::default(); nq - nbase],
             arms,
             fluid,
             families: ForceFamilies::ALL,
@@ -546,10 +575,6 @@ impl Multibody {
             acc: vec![V3::zeros(); nq],
             fw: vec![V3::zeros(); nq],
             fext: vec![V3::zeros(); nq],
-            p0: vec![V2::zeros(); nq],
-            ax: vec![V2::zeros(); nq],
-            nm: vec![V2::zeros(); nq],
-            phi: vec![0.0; nq],
             m: vec![0.0; nq * nq],
             c: vec![0.0; nq],
             chol: vec![0.0; nq * nq],
@@ -569,8 +594,12 @@ impl Multibody {
         self.links = self
             .arms
             .iter()
-            .flat_map(|arm| arm.links.iter())
-            .map(|l| LinkBody {
+            .flat_map(|arm| {
+                let shoulder = Shoulder { r: arm.r, beta: arm.beta, trig_beta: sin_cos(arm.beta) };
+                arm.links.iter().enumerate().map(move |(k, l)| (l, (k == 0).then_some(shoulder)))
+            })
+            .map(|(l, shoulder)| LinkBody {
+                shoulder,
                 params: *l,
                 consts: LinkConstants {
                     strip: StripCoefficients::new(l, rho, &families),
@@ -674,44 +703,33 @@ impl Multibody {
         let nb = self.nbase;
         let added_mass = self.added_mass_on;
         let (spsi, cpsi) = trig_psi;
-        let mut bodies = self
-            .links
-            .iter()
-            .zip(&q[nb..])
-            .zip(&qd[nb..])
-            .zip(&mut self.kin[nb..])
-            .zip(&mut self.v[nb..])
-            .zip(&mut self.p0[nb..])
-            .zip(&mut self.ax[nb..])
-            .zip(&mut self.nm[nb..])
-            .zip(&mut self.phi[nb..]);
-        for (arm, &(sbeta, cbeta)) in self.arms.iter().zip(&self.beta_trig) {
-            let mut phik = arm.beta + psi;
-            // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
-            let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
-            let mut p = b + V2::new(sb, cb) * arm.r;
-            let (mut vpar, mut apar) = (parent.v, parent.acc);
-            for ((((((((lb, &qk), &qdk), kin), v), p0), ax), nm), phi) in bodies.by_ref().take(arm.links.len()) {
-                let l = &lb.params;
-                phik += qk;
-                let (sn, cs) = sin_cos(phik);
-                let axk = V2::new(sn, cs);
-                let nmk = V2::new(cs, -sn);
-                let sk = V3::new(1.0, -p.y, p.x);
-                let vk = vpar + sk * qdk;
-                let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
-                let ak = apar + crm(&vk, &sk) * qdk;
-                let iv = ik.mul(&vk);
-                *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
-                *v = vk;
-                *p0 = p;
-                *ax = axk;
-                *nm = nmk;
-                *phi = phik;
-                vpar = vk;
-                apar = ak;
-                p += axk * l.length;
+        let bodies = self.links.iter().zip(&mut self.poses).zip(&q[nb..]).zip(&qd[nb..]).zip(&mut self.kin[nb..]).zip(&mut self.v[nb..]);
+        // the joint point and angle of the next link, and the velocity and acceleration of
+        // the body it hangs from
+        let (mut p, mut phik, mut vpar, mut apar) = (b, psi, parent.v, parent.acc);
+        for (((((lb, pose), &qk), &qdk), kin), v) in bodies {
+            if let Some(sh) = &lb.shoulder {
+                let (sbeta, cbeta) = sh.trig_beta;
+                // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
+                let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
+                (p, phik, vpar, apar) = (b + V2::new(sb, cb) * sh.r, sh.beta + psi, parent.v, parent.acc);
             }
+            let l = &lb.params;
+            phik += qk;
+            let (sn, cs) = sin_cos(phik);
+            let axk = V2::new(sn, cs);
+            let nmk = V2::new(cs, -sn);
+            let sk = V3::new(1.0, -p.y, p.x);
+            let vk = vpar + sk * qdk;
+            let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
+            let ak = apar + crm(&vk, &sk) * qdk;
+            let iv = ik.mul(&vk);
+            *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
+            *v = vk;
+            *pose = LinkPose { p0: p, ax: axk, nm: nmk, phi: phik };
+            vpar = vk;
+            apar = ak;
+            p += axk * l.length;
         }
     }
 
@@ -732,7 +750,8 @@ impl Multibody {
             Node::Link { .. } => {
                 let lb = &self.links[i - self.nbase];
                 if self.added_mass_on && lb.params.c_a != 0.0 {
-                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i]).to_m3()
+                    let pose = &self.poses[i - self.nbase];
+                    link_added_inertia(&lb.params, &lb.consts, pose.p0, pose.nm).to_m3()
                 } else {
                     M3::zeros()
                 }
@@ -863,7 +882,7 @@ impl Multibody {
             for i in r.clone().rev() {
                 let lb = &self.links[i];
                 let own = if self.added_mass_on && lb.params.c_a != 0.0 {
-                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i])
+                    link_added_inertia(&lb.params, &lb.consts, self.poses[i].p0, self.poses[i].nm)
                 } else {
                     Sym3::default()
                 };
@@ -998,7 +1017,7 @@ impl Multibody {
                 continue;
             }
             let p = match self.node[i] {
-                Node::Link { arm, k } => self.p0[i] + self.ax[i] * (0.5 * self.arms[arm].links[k].length),
+                Node::Link { .. } => self.poses[i - self.nbase].point(0.5 * self.links[i - self.nbase].params.length),
                 _ => V2::new(self.pose.y, self.pose.z),
             };
             let u = water.velocity(t, p);
@@ -1071,7 +1090,19 @@ impl Multibody {
     #[inline]
     pub fn tip(&self, a: usize) -> V2 {
         let (i, length) = self.tips[a].expect("arm without links");
-        self.p0[i] + self.ax[i] * length
+        self.poses[i - self.nbase].point(length)
+    }
+
+    /// Kinematics of the link body `i` (a body index, `nbase <= i < nq`) at the last `update`.
+    #[inline]
+    pub(crate) fn link_pose(&self, i: usize) -> &LinkPose {
+        &self.poses[i - self.nbase]
+    }
+
+    /// Kinematics of all link bodies (`nbase..nq`) at the last `update`.
+    #[inline]
+    pub(crate) fn link_poses(&self) -> &[LinkPose] {
+        &self.poses
     }
 
     /// World velocity of arm `a`'s tip.
@@ -1092,9 +1123,9 @@ impl Multibody {
     pub fn apply_gravity_buoyancy(&mut self) {
         let buoyancy = self.fluid.water && self.families.buoyancy;
         let nb = self.nbase;
-        let bodies = self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]).zip(&mut self.fext[nb..]);
-        for (((lb, p0), ax), fext) in bodies {
+        for ((lb, pose), fext) in self.links.iter().zip(&self.poses).zip(&mut self.fext[nb..]) {
             let (l, c) = (&lb.params, &lb.consts);
+            let (p0, ax) = (&pose.p0, &pose.ax);
             // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
             let w = c.weight;
             let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
@@ -1110,10 +1141,10 @@ impl Multibody {
     /// Potential energy of the links' gravity and buoyancy (relative to z = 0).
     pub fn link_potential(&self) -> f64 {
         let buoyancy = self.fluid.water && self.families.buoyancy;
-        let nb = self.nbase;
         let mut e = 0.0;
-        for ((lb, p0), ax) in self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]) {
+        for (lb, pose) in self.links.iter().zip(&self.poses) {
             let (l, c) = (&lb.params, &lb.consts);
+            let (p0, ax) = (&pose.p0, &pose.ax);
             // m g = -weight exactly (negation commutes with rounding)
             e += -c.weight * (p0 + ax * l.com).y;
             if buoyancy {
@@ -1135,10 +1166,10 @@ impl Multibody {
         let uniform = water.uniform(t);
         let (mut pd, mut pf) = (0.0, 0.0);
         let nb = self.nbase;
-        let kinematics = self.p0[nb..].iter().zip(&self.ax[nb..]).zip(&self.nm[nb..]).zip(&self.v[nb..]);
-        for ((lb, (((&joint, &axis), &normal), &velocity)), fext) in self.links.iter().zip(kinematics).zip(&mut self.fext[nb..]) {
+        let bodies = self.links.iter().zip(&self.poses).zip(&self.v[nb..]).zip(&mut self.fext[nb..]);
+        for (((lb, pose), &velocity), fext) in bodies {
             let (l, c) = (&lb.params, &lb.consts.strip);
-            let lk = StripKinematics { joint, axis, normal, velocity };
+            let lk = StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity };
             let s = match uniform {
                 Some((u, du)) => strip_load(l, c, &lk, u, du),
                 None => strip_load_quadrature(l, c, &lk, water, t, &self.gl_x, &self.gl_w),

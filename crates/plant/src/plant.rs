@@ -624,7 +624,7 @@ impl PlantSystem {
                     continue;
                 }
                 let i = self.mb.body(a, kb);
-                let pm = self.mb.p0[i] + self.mb.ax[i] * s;
+                let pm = self.mb.link_pose(i).point(s);
                 let f = V2::new(w.fy, w.fz);
                 let m_phi = -w.mx;
                 pw[Work::External as usize] += self.mb.apply_point_force(i, pm, f);
@@ -1621,9 +1621,10 @@ impl Plant {
             let mids = self.sys.mid[a].iter().zip(ao.links.iter_mut()).zip(ao.link_water_velocity.iter_mut());
             for ((&(kb, s), link), u) in mids {
                 let i = off + kb;
-                let pm = mb.p0[i] + mb.ax[i] * s;
+                let pose = mb.link_pose(i);
+                let pm = pose.point(s);
                 let v = &mb.v[i];
-                *link = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(v, pm), omega: v[0] };
+                *link = LinkKinematics { position: pm, phi: pose.phi, velocity: point_velocity(v, pm), omega: v[0] };
                 *u = water.velocity(t, pm);
             }
         }
