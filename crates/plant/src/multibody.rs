@@ -36,7 +36,7 @@
 
 use hydroarm_elementary::sin_cos;
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics};
+use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics, StripLoad};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -206,6 +206,29 @@ fn link_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, ax: V2, nm: V2, added
     } else {
         Sym3(rigid)
     }
+}
+
+/// Gravity at the COM and (with `buoyancy`) buoyancy `rho V g` at the centre of buoyancy of
+/// a link body at `pose`, as a spatial force (paper Eq. 2 term G(q)): vertical point forces
+/// `f_z` at `x`, `point_force = (-x_y f_z, 0, f_z)`.
+#[inline(always)]
+fn gravity_buoyancy(lb: &LinkBody, pose: &LinkPose, buoyancy: bool) -> V3 {
+    let (l, c) = (&lb.params, &lb.consts);
+    let (p0, ax) = (&pose.p0, &pose.ax);
+    let w = c.weight;
+    let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
+    if buoyancy {
+        let b = c.buoyancy;
+        f[0] -= (p0.x + ax.x * l.cob) * b;
+        f[2] += b;
+    }
+    f
+}
+
+/// The strip integrals' view of a link body at `pose` moving with `velocity`.
+#[inline(always)]
+fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
+    StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity: *velocity }
 }
 
 /// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
@@ -1124,18 +1147,20 @@ impl Multibody {
         let buoyancy = self.fluid.water && self.families.buoyancy;
         let nb = self.nbase;
         for ((lb, pose), fext) in self.links.iter().zip(&self.poses).zip(&mut self.fext[nb..]) {
-            let (l, c) = (&lb.params, &lb.consts);
-            let (p0, ax) = (&pose.p0, &pose.ax);
-            // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
-            let w = c.weight;
-            let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
-            if buoyancy {
-                let b = c.buoyancy;
-                f[0] -= (p0.x + ax.x * l.cob) * b;
-                f[2] += b;
-            }
-            *fext += f;
+            *fext += gravity_buoyancy(lb, pose, buoyancy);
         }
+    }
+
+    /// [`Multibody::apply_gravity_buoyancy`] and then [`Multibody::apply_hydrodynamics`] in
+    /// one pass over the links, bit for bit the two in sequence (each link's external force
+    /// takes the same two additions in the same order). Returns (drag power, Froude-Krylov
+    /// power). Requires `update`.
+    pub fn apply_link_loads<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) -> (f64, f64) {
+        if !self.fluid.water {
+            self.apply_gravity_buoyancy();
+            return (0.0, 0.0);
+        }
+        self.add_link_loads(t, water, Some(self.families.buoyancy))
     }
 
     /// Potential energy of the links' gravity and buoyancy (relative to z = 0).
@@ -1163,20 +1188,42 @@ impl Multibody {
         if !self.fluid.water {
             return (0.0, 0.0);
         }
-        let uniform = water.uniform(t);
+        self.add_link_loads(t, water, None)
+    }
+
+    /// The strip loads of [`Multibody::apply_hydrodynamics`] into the links' external forces,
+    /// each link's gravity (and buoyancy with `Some(true)`) of
+    /// [`Multibody::apply_gravity_buoyancy`] added just before them unless `gravity` is `None`,
+    /// the uniform or the quadrature law chosen once for all links. Returns (drag power,
+    /// Froude-Krylov power).
+    #[inline(always)]
+    fn add_link_loads<W: WaterField + ?Sized>(&mut self, t: f64, water: &W, gravity: Option<bool>) -> (f64, f64) {
         let (mut pd, mut pf) = (0.0, 0.0);
         let nb = self.nbase;
         let bodies = self.links.iter().zip(&self.poses).zip(&self.v[nb..]).zip(&mut self.fext[nb..]);
-        for (((lb, pose), &velocity), fext) in bodies {
-            let (l, c) = (&lb.params, &lb.consts.strip);
-            let lk = StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity };
-            let s = match uniform {
-                Some((u, du)) => strip_load(l, c, &lk, u, du),
-                None => strip_load_quadrature(l, c, &lk, water, t, &self.gl_x, &self.gl_w),
-            };
+        let mut add = |fext: &mut V3, g: Option<V3>, s: StripLoad| {
+            if let Some(g) = g {
+                *fext += g;
+            }
             *fext += s.wrench;
             pd += s.drag_power;
             pf += s.froude_krylov_power;
+        };
+        match water.uniform(t) {
+            Some((u, du)) => {
+                for (((lb, pose), velocity), fext) in bodies {
+                    let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
+                    let k = strip_kinematics(pose, velocity);
+                    add(fext, g, strip_load(&lb.params, &lb.consts.strip, &k, u, du));
+                }
+            }
+            None => {
+                for (((lb, pose), velocity), fext) in bodies {
+                    let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
+                    let k = strip_kinematics(pose, velocity);
+                    add(fext, g, strip_load_quadrature(&lb.params, &lb.consts.strip, &k, water, t, &self.gl_x, &self.gl_w));
+                }
+            }
         }
         (pd, pf)
     }
@@ -1310,6 +1357,53 @@ mod tests {
             }
         }
         println!("{compared} bias torques ({nonzero} nonzero) bit-identical to the RNEA's");
+        assert!(nonzero > compared / 2);
+    }
+
+    /// `apply_link_loads` must leave the external forces and return the powers of
+    /// `apply_gravity_buoyancy` followed by `apply_hydrodynamics` bit for bit: fixed and
+    /// planar bases with two arms of 1 to 3 links, still water, a current (closed form),
+    /// waves (quadrature), buoyancy off, and no water.
+    #[test]
+    fn fused_link_loads_are_the_two_passes_bit_for_bit() {
+        use crate::water::{AiryWave, Water};
+        let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
+        let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
+        let current = Water { current: V2::new(0.3, -0.1), ..Water::default() };
+        let wave = AiryWave { height: 1.5, period: 4.0, surface_z: 2.0, ..AiryWave::default() };
+        let waves = Water { current: V2::new(0.1, 0.0), wave, ..Water::default() };
+        let no_buoyancy = ForceFamilies { buoyancy: false, ..ForceFamilies::ALL };
+        let bits = |f: &[V3]| f.iter().flat_map(|v| v.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
+        let (mut compared, mut nonzero) = (0, 0);
+        for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
+            for n in 1..=3 {
+                let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
+                for (fluid, families) in [(Fluid::default(), ForceFamilies::ALL), (Fluid::default(), no_buoyancy), (Fluid::air(), ForceFamilies::ALL)] {
+                    let mut mb = Multibody::new(base, arms.clone(), fluid);
+                    mb.set_families(families);
+                    let nq = mb.nq();
+                    for k in 0..4 {
+                        let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 1.5) + 0.1).collect();
+                        let qd: Vec<f64> = (0..nq).map(|i| 0.9 * ((i * 3 + k) as f64).sin()).collect();
+                        mb.update(&q, &qd);
+                        for (w, water) in [&crate::water::StillWater as &dyn WaterField, &current, &waves].into_iter().enumerate() {
+                            let t = 0.3 * k as f64;
+                            mb.clear_fext();
+                            mb.apply_gravity_buoyancy();
+                            let p2 = mb.apply_hydrodynamics(t, water);
+                            let two = mb.fext.clone();
+                            mb.clear_fext();
+                            let p1 = mb.apply_link_loads(t, water);
+                            assert_eq!(bits(&mb.fext), bits(&two), "{base:?}, n = {n}, {fluid:?}, {families:?}, water {w}, k = {k}");
+                            assert_eq!((p1.0.to_bits(), p1.1.to_bits()), (p2.0.to_bits(), p2.1.to_bits()), "powers, n = {n}, water {w}, k = {k}");
+                            compared += 3 * nq + 2;
+                            nonzero += two.iter().flat_map(|v| v.iter()).filter(|x| **x != 0.0).count() + [p2.0, p2.1].iter().filter(|x| **x != 0.0).count();
+                        }
+                    }
+                }
+            }
+        }
+        println!("{compared} external-force components and powers ({nonzero} nonzero) bit-identical to the two passes");
         assert!(nonzero > compared / 2);
     }
 

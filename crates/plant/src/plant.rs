@@ -606,11 +606,11 @@ impl PlantSystem {
         self.mb.update(q, qd);
         self.mb.set_water_velocity(t, &water);
         self.mb.clear_fext();
-        self.mb.apply_gravity_buoyancy();
         self.apply_base_gravity();
         let mut pw = [0.0; NWORK];
 
-        let (pd, pf) = self.mb.apply_hydrodynamics(t, &water);
+        // gravity, buoyancy and the strip loads of the links
+        let (pd, pf) = self.mb.apply_link_loads(t, &water);
         pw[Work::HydroDrag as usize] += pd;
         pw[Work::FroudeKrylov as usize] += pf + self.mb.water_inertia_power();
 
