@@ -724,24 +724,22 @@ impl Multibody {
     /// (`trig_psi = (sin psi, cos psi)`), the first link hanging from `parent`.
     fn update_links(&mut self, b: V2, trig_psi: (f64, f64), psi: f64, parent: ChainParent, q: &[f64], qd: &[f64]) {
         let nb = self.nbase;
+        self.link_angles(psi, &q[nb..]);
         let added_mass = self.added_mass_on;
         let (spsi, cpsi) = trig_psi;
-        let bodies = self.links.iter().zip(&mut self.poses).zip(&q[nb..]).zip(&qd[nb..]).zip(&mut self.kin[nb..]).zip(&mut self.v[nb..]);
-        // the joint point and angle of the next link, and the velocity and acceleration of
-        // the body it hangs from
-        let (mut p, mut phik, mut vpar, mut apar) = (b, psi, parent.v, parent.acc);
-        for (((((lb, pose), &qk), &qdk), kin), v) in bodies {
+        let bodies = self.links.iter().zip(&mut self.poses).zip(&qd[nb..]).zip(&mut self.kin[nb..]).zip(&mut self.v[nb..]);
+        // the joint point of the next link, and the velocity and acceleration of the body it
+        // hangs from
+        let (mut p, mut vpar, mut apar) = (b, parent.v, parent.acc);
+        for ((((lb, pose), &qdk), kin), v) in bodies {
             if let Some(sh) = &lb.shoulder {
                 let (sbeta, cbeta) = sh.trig_beta;
                 // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
                 let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
-                (p, phik, vpar, apar) = (b + V2::new(sb, cb) * sh.r, sh.beta + psi, parent.v, parent.acc);
+                (p, vpar, apar) = (b + V2::new(sb, cb) * sh.r, parent.v, parent.acc);
             }
             let l = &lb.params;
-            phik += qk;
-            let (sn, cs) = sin_cos(phik);
-            let axk = V2::new(sn, cs);
-            let nmk = V2::new(cs, -sn);
+            let (axk, nmk) = (pose.ax, pose.nm);
             let sk = V3::new(1.0, -p.y, p.x);
             let vk = vpar + sk * qdk;
             let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
@@ -749,10 +747,27 @@ impl Multibody {
             let iv = ik.mul(&vk);
             *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
             *v = vk;
-            *pose = LinkPose { p0: p, ax: axk, nm: nmk, phi: phik };
+            pose.p0 = p;
             vpar = vk;
             apar = ak;
             p += axk * l.length;
+        }
+    }
+
+    /// The absolute angles `phi_k = beta + psi + q_1 + ... + q_k` of the links (paper Eq.
+    /// 11-12) with their axes `(sin, cos) phi_k` and normals `(cos, -sin) phi_k` into the
+    /// poses (`q` the links' joint angles), before [`Multibody::update_links`] needs them.
+    fn link_angles(&mut self, psi: f64, q: &[f64]) {
+        let mut phik = psi;
+        for ((lb, pose), &qk) in self.links.iter().zip(&mut self.poses).zip(q) {
+            if let Some(sh) = &lb.shoulder {
+                phik = sh.beta + psi;
+            }
+            phik += qk;
+            let (sn, cs) = sin_cos(phik);
+            pose.ax = V2::new(sn, cs);
+            pose.nm = V2::new(cs, -sn);
+            pose.phi = phik;
         }
     }
 
@@ -1072,6 +1087,10 @@ impl Multibody {
     /// `-sum_i v_i . (f_A(v_r) - f_A(v))` (module docs; zero in still water). Requires
     /// `update` and `set_water_velocity`.
     pub fn water_inertia_power(&self) -> f64 {
+        if !self.water_moving {
+            // every delta is zero: the sum below is a zero (of either sign)
+            return 0.0;
+        }
         (0..self.nq).map(|i| -self.v[i].dot(&self.water_inertia_delta(i))).sum()
     }
 

@@ -784,14 +784,13 @@ impl PlantSystem {
         let (sens, works) = rest.split_at_mut(2 * na);
         let ys = &x[2 * nq..2 * nq + 2 * na];
         let omega = self.sensor_omega;
-        for ((d, y), c) in sens.chunks_exact_mut(2).zip(ys.chunks_exact(2)).zip(&self.contact) {
-            if omega > 0.0 {
+        if omega > 0.0 {
+            for ((d, y), c) in sens.chunks_exact_mut(2).zip(ys.chunks_exact(2)).zip(&self.contact) {
                 d[0] = omega * (c.f_n - y[0]);
                 d[1] = omega * (c.f_t - y[1]);
-            } else {
-                d[0] = 0.0;
-                d[1] = 0.0;
             }
+        } else {
+            sens.fill(0.0);
         }
         works[..NWORK].copy_from_slice(&pw);
         if !self.passive.is_empty() {
