@@ -100,7 +100,8 @@ impl Surface {
     /// Unit normal, unit tangent and velocity together (constant: compute once, pass to
     /// [`Surface::contact_in`]).
     pub fn frame(&self) -> SurfaceFrame {
-        SurfaceFrame { normal: self.normal(), tangent: self.tangent(), velocity: self.velocity() }
+        let (normal, tangent, velocity) = (self.normal(), self.tangent(), self.velocity());
+        SurfaceFrame { normal, tangent, velocity, normal_speed: normal.dot(&velocity), tangential_speed: tangent.dot(&velocity) }
     }
 
     /// Contact law for a tip at `p` moving with `v` at time `t`.
@@ -145,6 +146,10 @@ pub struct SurfaceFrame {
     pub normal: Vector2<f64>,
     pub tangent: Vector2<f64>,
     pub velocity: Vector2<f64>,
+    /// `n . v_s`: the power of a unit normal contact force on the moving surface.
+    pub normal_speed: f64,
+    /// `t . v_s`: the power of a unit tangential contact force.
+    pub tangential_speed: f64,
 }
 
 /// Force sensor: first-order low-pass with cut-off `bandwidth_hz` (infinite = ideal), a

@@ -184,6 +184,17 @@ impl LinkPose {
     }
 }
 
+/// An arm's tip at the state of the last [`Multibody::update`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TipPoint {
+    /// The body of the arm's last link.
+    pub(crate) body: usize,
+    /// World position (paper Eq. 11-12).
+    pub(crate) p: V2,
+    /// World velocity.
+    pub(crate) v: V2,
+}
+
 /// Velocity and velocity-product acceleration of the body an arm hangs from (zero: the root).
 #[derive(Debug, Clone, Copy)]
 struct ChainParent {
@@ -1135,6 +1146,15 @@ impl Multibody {
         self.poses[i - self.nbase].point(length)
     }
 
+    /// Arm `a`'s tip: the body of its last link, its world position and velocity
+    /// ([`Multibody::tip`], [`Multibody::tip_velocity`]) in one look-up.
+    #[inline]
+    pub(crate) fn tip_point(&self, a: usize) -> TipPoint {
+        let (i, length) = self.tips[a].expect("arm without links");
+        let p = self.poses[i - self.nbase].point(length);
+        TipPoint { body: i, p, v: point_velocity(&self.v[i], p) }
+    }
+
     /// Kinematics of the link body `i` (a body index, `nbase <= i < nq`) at the last `update`.
     #[inline]
     pub(crate) fn link_pose(&self, i: usize) -> &LinkPose {
@@ -1150,13 +1170,7 @@ impl Multibody {
     /// World velocity of arm `a`'s tip.
     #[inline]
     pub fn tip_velocity(&self, a: usize) -> V2 {
-        point_velocity(&self.v[self.tip_body(a)], self.tip(a))
-    }
-
-    /// Body index of arm `a`'s last link.
-    #[inline]
-    pub(crate) fn tip_body(&self, a: usize) -> usize {
-        self.tips[a].expect("arm without links").0
+        self.tip_point(a).v
     }
 
     /// Gravity at each link's COM and buoyancy `rho V g` at its centre of buoyancy (paper

@@ -635,18 +635,15 @@ impl PlantSystem {
 
         // Contact at each tip.
         let frame = &self.surface_frame;
-        let (vs, ns, ts) = (frame.velocity, frame.normal, frame.tangent);
         let k = self.surface.stiffness;
         for (a, contact) in self.contact.iter_mut().enumerate() {
-            let i = self.mb.tip_body(a);
-            let tip = self.mb.tip(a);
-            let vt = point_velocity(&self.mb.v[i], tip);
-            let c = self.surface.contact_in(frame, t, tip, vt);
+            let tip = self.mb.tip_point(a);
+            let c = self.surface.contact_in(frame, t, tip.p, tip.v);
             if c.in_contact {
-                self.mb.apply_point_force(i, tip, c.force);
+                self.mb.apply_point_force(tip.body, tip.p, c.force);
                 pw[Work::ContactDamping as usize] += -(c.f_n - k * c.penetration) * c.penetration_rate;
                 pw[Work::ContactFriction as usize] += c.f_t * c.slip;
-                pw[Work::Surface as usize] += c.f_n * ns.dot(&vs) + c.f_t * ts.dot(&vs);
+                pw[Work::Surface as usize] += c.f_n * frame.normal_speed + c.f_t * frame.tangential_speed;
             }
             *contact = c;
         }
@@ -1607,8 +1604,9 @@ impl Plant {
                 ao.segment_angles.clear();
                 ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
             }
-            ao.tip = mb.tip(a);
-            ao.tip_velocity = mb.tip_velocity(a);
+            let tip = mb.tip_point(a);
+            ao.tip = tip.p;
+            ao.tip_velocity = tip.v;
             ao.contact = self.sys.contact[a];
             let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
             ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
