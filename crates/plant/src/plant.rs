@@ -747,9 +747,12 @@ impl PlantSystem {
         let na = self.mb.arms.len();
         let (q, rest) = x.split_at(nq);
         let qd = &rest[..nq];
-        let mut pw = self.cache.works;
         let (dq, rest) = dx.split_at_mut(nq);
         let (qdd, rest) = rest.split_at_mut(nq);
+        let (sens, works) = rest.split_at_mut(2 * na);
+        // the work rates: the cached ones, to which the actuators' and foundation dampers' are added
+        let pw = &mut works[..NWORK];
+        pw.copy_from_slice(&self.cache.works);
         dq.copy_from_slice(qd);
         qdd.copy_from_slice(&self.cache.generalised);
         let friction = &self.cache.friction[..nq];
@@ -778,7 +781,6 @@ impl PlantSystem {
         self.cache.aba.solve(qdd);
 
         // Sensor filters.
-        let (sens, works) = rest.split_at_mut(2 * na);
         let ys = &x[2 * nq..2 * nq + 2 * na];
         let omega = self.sensor_omega;
         if omega > 0.0 {
@@ -789,7 +791,6 @@ impl PlantSystem {
         } else {
             sens.fill(0.0);
         }
-        works[..NWORK].copy_from_slice(&pw);
         if !self.passive.is_empty() {
             works[NWORK] = p_segment_damping;
         }
