@@ -113,6 +113,7 @@ impl Surface {
     /// `delta = -(p - p_s(t)) . n`, Hunt-Crossley normal force
     /// `F_n = max(0, K_e delta (1 + c_hc delta'))`, smoothed Coulomb friction
     /// `F_t = -mu F_n tanh(slip / eps)` (the module docs).
+    #[inline]
     pub fn contact_in(&self, f: &SurfaceFrame, t: f64, p: Vector2<f64>, v: Vector2<f64>) -> ContactState {
         if !self.enabled {
             return ContactState::default();

@@ -1040,16 +1040,27 @@ impl Multibody {
     /// at the body's reference point: mid-link for a link, the centre for a moving base.
     /// Exact for a uniform flow (current, gust); for waves the flow at the reference point.
     /// Requires `update`; does nothing when water is off.
+    #[inline]
     pub fn set_water_velocity<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) {
         if !self.fluid.water {
             return;
         }
-        if let Some((u, _)) = water.uniform(t) {
+        let uniform = water.uniform(t);
+        if let Some((u, _)) = uniform {
             if u.x == 0.0 && u.y == 0.0 {
-                // still water: `update` left `uw` and `fwd` at zero, which is what the loop
-                // below would write
+                // still water: `update` left `uw` and `fwd` at zero, which is what
+                // `set_moving_water` would write
                 return;
             }
+        }
+        self.set_moving_water(t, water, uniform);
+    }
+
+    /// [`Multibody::set_water_velocity`] in moving water (`uniform`: the water's
+    /// [`WaterField::uniform`] at `t`).
+    #[inline(never)]
+    fn set_moving_water<W: WaterField + ?Sized>(&mut self, t: f64, water: &W, uniform: Option<(V2, V2)>) {
+        if let Some((u, _)) = uniform {
             for i in 0..self.nq {
                 let ia = self.added_inertia(i);
                 if ia != M3::zeros() {

@@ -537,6 +537,7 @@ impl PlantSystem {
     }
 
     /// Base weight (and for a floating base, buoyancy) as external forces on the base body.
+    #[inline(always)]
     fn apply_base_gravity(&mut self) {
         if self.mode == BaseMode::Fixed {
             return;
