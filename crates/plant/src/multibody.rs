@@ -36,7 +36,7 @@
 
 use hydroarm_elementary::sin_cos;
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics};
+use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics, StripLoad};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -148,6 +148,51 @@ struct BodyKin {
 struct LinkBody {
     params: LinkParams,
     consts: LinkConstants,
+    /// The shoulder of the arm this link begins (`None` for the other links).
+    shoulder: Option<Shoulder>,
+}
+
+/// An arm's shoulder placement (paper Eq. 11-12): at `r (sin, cos)(beta + psi)` from the
+/// base centre, the first link's angle starting from `beta + psi`.
+#[derive(Debug, Clone, Copy)]
+struct Shoulder {
+    r: f64,
+    beta: f64,
+    /// `(sin beta, cos beta)`.
+    trig_beta: (f64, f64),
+}
+
+/// Where a link body is at the state of the last [`Multibody::update`] (paper Eq. 11-12):
+/// what the strip, gravity, contact and output passes read, one record per link.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub(crate) struct LinkPose {
+    /// Joint point (arc length s = 0), world (Y, Z).
+    pub(crate) p0: V2,
+    /// Unit axis `(sin phi, cos phi)` from the joint towards the tip.
+    pub(crate) ax: V2,
+    /// Unit normal `(cos phi, -sin phi)`.
+    pub(crate) nm: V2,
+    /// Absolute link angle phi (paper Eq. 11-12).
+    pub(crate) phi: f64,
+}
+
+impl LinkPose {
+    /// The link point at arc length `s` from the joint, `p0 + s a`.
+    #[inline]
+    pub(crate) fn point(&self, s: f64) -> V2 {
+        self.p0 + self.ax * s
+    }
+}
+
+/// An arm's tip at the state of the last [`Multibody::update`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct TipPoint {
+    /// The body of the arm's last link.
+    pub(crate) body: usize,
+    /// World position (paper Eq. 11-12).
+    pub(crate) p: V2,
+    /// World velocity.
+    pub(crate) v: V2,
 }
 
 /// Velocity and velocity-product acceleration of the body an arm hangs from (zero: the root).
@@ -172,6 +217,29 @@ fn link_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, ax: V2, nm: V2, added
     } else {
         Sym3(rigid)
     }
+}
+
+/// Gravity at the COM and (with `buoyancy`) buoyancy `rho V g` at the centre of buoyancy of
+/// a link body at `pose`, as a spatial force (paper Eq. 2 term G(q)): vertical point forces
+/// `f_z` at `x`, `point_force = (-x_y f_z, 0, f_z)`.
+#[inline(always)]
+fn gravity_buoyancy(lb: &LinkBody, pose: &LinkPose, buoyancy: bool) -> V3 {
+    let (l, c) = (&lb.params, &lb.consts);
+    let (p0, ax) = (&pose.p0, &pose.ax);
+    let w = c.weight;
+    let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
+    if buoyancy {
+        let b = c.buoyancy;
+        f[0] -= (p0.x + ax.x * l.cob) * b;
+        f[2] += b;
+    }
+    f
+}
+
+/// The strip integrals' view of a link body at `pose` moving with `velocity`.
+#[inline(always)]
+fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
+    StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity: *velocity }
 }
 
 /// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
@@ -564,12 +632,12 @@ pub struct Multibody {
     shape: TreeShape,
     gl_x: Vec<f64>,
     gl_w: Vec<f64>,
-    /// `(sin beta, cos beta)` of each arm's shoulder angle.
-    beta_trig: Vec<(f64, f64)>,
     /// The link bodies `nbase..nq` in order (arm by arm).
     links: Vec<LinkBody>,
     /// Per arm: the body of its last link and that link's length (`None`: no links).
     tips: Vec<Option<(usize, f64)>>,
+    /// Kinematics of the link bodies `nbase..nq` (as `links`), filled by `update`.
+    poses: Vec<LinkPose>,
     // workspace, filled by `update`
     pub(crate) pose: BasePose,
     pub(crate) v: Vec<V3>,
@@ -593,10 +661,6 @@ pub struct Multibody {
     acc: Vec<V3>,
     fw: Vec<V3>,
     pub(crate) fext: Vec<V3>,
-    pub(crate) p0: Vec<V2>,
-    pub(crate) ax: Vec<V2>,
-    pub(crate) nm: Vec<V2>,
-    pub(crate) phi: Vec<f64>,
     pub(crate) m: Vec<f64>,
     pub(crate) c: Vec<f64>,
     chol: Vec<f64>,
@@ -639,12 +703,11 @@ impl Multibody {
             BaseDofs::Fixed(p) => p,
             _ => BasePose::default(),
         };
-        let beta_trig = arms.iter().map(|a| sin_cos(a.beta)).collect();
         let mut mb = Multibody {
             base,
-            beta_trig,
             links: vec![],
             tips: vec![],
+            poses: vec![LinkPose::default(); nq - nbase],
             arms,
             fluid,
             families: ForceFamilies::ALL,
@@ -669,10 +732,6 @@ impl Multibody {
             acc: vec![V3::zeros(); nq],
             fw: vec![V3::zeros(); nq],
             fext: vec![V3::zeros(); nq],
-            p0: vec![V2::zeros(); nq],
-            ax: vec![V2::zeros(); nq],
-            nm: vec![V2::zeros(); nq],
-            phi: vec![0.0; nq],
             m: vec![0.0; nq * nq],
             c: vec![0.0; nq],
             chol: vec![0.0; nq * nq],
@@ -692,8 +751,12 @@ impl Multibody {
         self.links = self
             .arms
             .iter()
-            .flat_map(|arm| arm.links.iter())
-            .map(|l| LinkBody {
+            .flat_map(|arm| {
+                let shoulder = Shoulder { r: arm.r, beta: arm.beta, trig_beta: sin_cos(arm.beta) };
+                arm.links.iter().enumerate().map(move |(k, l)| (l, (k == 0).then_some(shoulder)))
+            })
+            .map(|(l, shoulder)| LinkBody {
+                shoulder,
                 params: *l,
                 consts: LinkConstants {
                     strip: StripCoefficients::new(l, rho, &families),
@@ -791,46 +854,50 @@ impl Multibody {
     /// (`trig_psi = (sin psi, cos psi)`), the first link hanging from `parent`.
     fn update_links(&mut self, b: V2, trig_psi: (f64, f64), psi: f64, parent: ChainParent, q: &[f64], qd: &[f64]) {
         let nb = self.nbase;
+        self.link_angles(psi, &q[nb..]);
         let added_mass = self.added_mass_on;
         let (spsi, cpsi) = trig_psi;
-        let mut bodies = self
-            .links
-            .iter()
-            .zip(&q[nb..])
-            .zip(&qd[nb..])
-            .zip(&mut self.kin[nb..])
-            .zip(&mut self.v[nb..])
-            .zip(&mut self.p0[nb..])
-            .zip(&mut self.ax[nb..])
-            .zip(&mut self.nm[nb..])
-            .zip(&mut self.phi[nb..]);
-        for (arm, &(sbeta, cbeta)) in self.arms.iter().zip(&self.beta_trig) {
-            let mut phik = arm.beta + psi;
-            // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
-            let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
-            let mut p = b + V2::new(sb, cb) * arm.r;
-            let (mut vpar, mut apar) = (parent.v, parent.acc);
-            for ((((((((lb, &qk), &qdk), kin), v), p0), ax), nm), phi) in bodies.by_ref().take(arm.links.len()) {
-                let l = &lb.params;
-                phik += qk;
-                let (sn, cs) = sin_cos(phik);
-                let axk = V2::new(sn, cs);
-                let nmk = V2::new(cs, -sn);
-                let sk = V3::new(1.0, -p.y, p.x);
-                let vk = vpar + sk * qdk;
-                let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
-                let ak = apar + crm(&vk, &sk) * qdk;
-                let iv = ik.mul(&vk);
-                *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
-                *v = vk;
-                *p0 = p;
-                *ax = axk;
-                *nm = nmk;
-                *phi = phik;
-                vpar = vk;
-                apar = ak;
-                p += axk * l.length;
+        let bodies = self.links.iter().zip(&mut self.poses).zip(&qd[nb..]).zip(&mut self.kin[nb..]).zip(&mut self.v[nb..]);
+        // the joint point of the next link, and the velocity and acceleration of the body it
+        // hangs from
+        let (mut p, mut vpar, mut apar) = (b, parent.v, parent.acc);
+        for ((((lb, pose), &qdk), kin), v) in bodies {
+            if let Some(sh) = &lb.shoulder {
+                let (sbeta, cbeta) = sh.trig_beta;
+                // (sin, cos)(beta + psi) by the angle-sum formulas from the constant beta's
+                let (sb, cb) = (sbeta * cpsi + cbeta * spsi, cbeta * cpsi - sbeta * spsi);
+                (p, vpar, apar) = (b + V2::new(sb, cb) * sh.r, parent.v, parent.acc);
             }
+            let l = &lb.params;
+            let (axk, nmk) = (pose.ax, pose.nm);
+            let sk = V3::new(1.0, -p.y, p.x);
+            let vk = vpar + sk * qdk;
+            let ik = link_inertia(l, &lb.consts, p, axk, nmk, added_mass);
+            let ak = apar + crm(&vk, &sk) * qdk;
+            let iv = ik.mul(&vk);
+            *kin = BodyKin { s: sk, rb: ik.mul(&ak) + crf(&vk, &iv), inert: ik };
+            *v = vk;
+            pose.p0 = p;
+            vpar = vk;
+            apar = ak;
+            p += axk * l.length;
+        }
+    }
+
+    /// The absolute angles `phi_k = beta + psi + q_1 + ... + q_k` of the links (paper Eq.
+    /// 11-12) with their axes `(sin, cos) phi_k` and normals `(cos, -sin) phi_k` into the
+    /// poses (`q` the links' joint angles), before [`Multibody::update_links`] needs them.
+    fn link_angles(&mut self, psi: f64, q: &[f64]) {
+        let mut phik = psi;
+        for ((lb, pose), &qk) in self.links.iter().zip(&mut self.poses).zip(q) {
+            if let Some(sh) = &lb.shoulder {
+                phik = sh.beta + psi;
+            }
+            phik += qk;
+            let (sn, cs) = sin_cos(phik);
+            pose.ax = V2::new(sn, cs);
+            pose.nm = V2::new(cs, -sn);
+            pose.phi = phik;
         }
     }
 
@@ -851,7 +918,8 @@ impl Multibody {
             Node::Link { .. } => {
                 let lb = &self.links[i - self.nbase];
                 if self.added_mass_on && lb.params.c_a != 0.0 {
-                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i]).to_m3()
+                    let pose = &self.poses[i - self.nbase];
+                    link_added_inertia(&lb.params, &lb.consts, pose.p0, pose.nm).to_m3()
                 } else {
                     M3::zeros()
                 }
@@ -983,7 +1051,7 @@ impl Multibody {
             for i in r.clone().rev() {
                 let lb = &self.links[i];
                 let own = if self.added_mass_on && lb.params.c_a != 0.0 {
-                    link_added_inertia(&lb.params, &lb.consts, self.p0[i], self.nm[i])
+                    link_added_inertia(&lb.params, &lb.consts, self.poses[i].p0, self.poses[i].nm)
                 } else {
                     Sym3::default()
                 };
@@ -1092,16 +1160,27 @@ impl Multibody {
     /// at the body's reference point: mid-link for a link, the centre for a moving base.
     /// Exact for a uniform flow (current, gust); for waves the flow at the reference point.
     /// Requires `update`; does nothing when water is off.
+    #[inline]
     pub fn set_water_velocity<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) {
         if !self.fluid.water {
             return;
         }
-        if let Some((u, _)) = water.uniform(t) {
+        let uniform = water.uniform(t);
+        if let Some((u, _)) = uniform {
             if u.x == 0.0 && u.y == 0.0 {
-                // still water: `update` left `uw` and `fwd` at zero, which is what the loop
-                // below would write
+                // still water: `update` left `uw` and `fwd` at zero, which is what
+                // `set_moving_water` would write
                 return;
             }
+        }
+        self.set_moving_water(t, water, uniform);
+    }
+
+    /// [`Multibody::set_water_velocity`] in moving water (`uniform`: the water's
+    /// [`WaterField::uniform`] at `t`).
+    #[inline(never)]
+    fn set_moving_water<W: WaterField + ?Sized>(&mut self, t: f64, water: &W, uniform: Option<(V2, V2)>) {
+        if let Some((u, _)) = uniform {
             for i in 0..self.nq {
                 let ia = self.added_inertia(i);
                 if ia != M3::zeros() {
@@ -1118,7 +1197,7 @@ impl Multibody {
                 continue;
             }
             let p = match self.node[i] {
-                Node::Link { arm, k } => self.p0[i] + self.ax[i] * (0.5 * self.arms[arm].links[k].length),
+                Node::Link { .. } => self.poses[i - self.nbase].point(0.5 * self.links[i - self.nbase].params.length),
                 _ => V2::new(self.pose.y, self.pose.z),
             };
             let u = water.velocity(t, p);
@@ -1150,6 +1229,10 @@ impl Multibody {
     /// `-sum_i v_i . (f_A(v_r) - f_A(v))` (module docs; zero in still water). Requires
     /// `update` and `set_water_velocity`.
     pub fn water_inertia_power(&self) -> f64 {
+        if !self.water_moving {
+            // every delta is zero: the sum below is a zero (of either sign)
+            return 0.0;
+        }
         (0..self.nq).map(|i| -self.v[i].dot(&self.water_inertia_delta(i))).sum()
     }
 
@@ -1191,19 +1274,34 @@ impl Multibody {
     #[inline]
     pub fn tip(&self, a: usize) -> V2 {
         let (i, length) = self.tips[a].expect("arm without links");
-        self.p0[i] + self.ax[i] * length
+        self.poses[i - self.nbase].point(length)
+    }
+
+    /// Arm `a`'s tip: the body of its last link, its world position and velocity
+    /// ([`Multibody::tip`], [`Multibody::tip_velocity`]) in one look-up.
+    #[inline]
+    pub(crate) fn tip_point(&self, a: usize) -> TipPoint {
+        let (i, length) = self.tips[a].expect("arm without links");
+        let p = self.poses[i - self.nbase].point(length);
+        TipPoint { body: i, p, v: point_velocity(&self.v[i], p) }
+    }
+
+    /// Kinematics of the link body `i` (a body index, `nbase <= i < nq`) at the last `update`.
+    #[inline]
+    pub(crate) fn link_pose(&self, i: usize) -> &LinkPose {
+        &self.poses[i - self.nbase]
+    }
+
+    /// Kinematics of all link bodies (`nbase..nq`) at the last `update`.
+    #[inline]
+    pub(crate) fn link_poses(&self) -> &[LinkPose] {
+        &self.poses
     }
 
     /// World velocity of arm `a`'s tip.
     #[inline]
     pub fn tip_velocity(&self, a: usize) -> V2 {
-        point_velocity(&self.v[self.tip_body(a)], self.tip(a))
-    }
-
-    /// Body index of arm `a`'s last link.
-    #[inline]
-    pub(crate) fn tip_body(&self, a: usize) -> usize {
-        self.tips[a].expect("arm without links").0
+        self.tip_point(a).v
     }
 
     /// Gravity at each link's COM and buoyancy `rho V g` at its centre of buoyancy (paper
@@ -1212,28 +1310,30 @@ impl Multibody {
     pub fn apply_gravity_buoyancy(&mut self) {
         let buoyancy = self.fluid.water && self.families.buoyancy;
         let nb = self.nbase;
-        let bodies = self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]).zip(&mut self.fext[nb..]);
-        for (((lb, p0), ax), fext) in bodies {
-            let (l, c) = (&lb.params, &lb.consts);
-            // vertical point forces f_z at x: point_force = (-x_y f_z, 0, f_z)
-            let w = c.weight;
-            let mut f = V3::new(-(p0.x + ax.x * l.com) * w, 0.0, w);
-            if buoyancy {
-                let b = c.buoyancy;
-                f[0] -= (p0.x + ax.x * l.cob) * b;
-                f[2] += b;
-            }
-            *fext += f;
+        for ((lb, pose), fext) in self.links.iter().zip(&self.poses).zip(&mut self.fext[nb..]) {
+            *fext += gravity_buoyancy(lb, pose, buoyancy);
         }
+    }
+
+    /// [`Multibody::apply_gravity_buoyancy`] and then [`Multibody::apply_hydrodynamics`] in
+    /// one pass over the links, bit for bit the two in sequence (each link's external force
+    /// takes the same two additions in the same order). Returns (drag power, Froude-Krylov
+    /// power). Requires `update`.
+    pub fn apply_link_loads<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) -> (f64, f64) {
+        if !self.fluid.water {
+            self.apply_gravity_buoyancy();
+            return (0.0, 0.0);
+        }
+        self.add_link_loads(t, water, Some(self.families.buoyancy))
     }
 
     /// Potential energy of the links' gravity and buoyancy (relative to z = 0).
     pub fn link_potential(&self) -> f64 {
         let buoyancy = self.fluid.water && self.families.buoyancy;
-        let nb = self.nbase;
         let mut e = 0.0;
-        for ((lb, p0), ax) in self.links.iter().zip(&self.p0[nb..]).zip(&self.ax[nb..]) {
+        for (lb, pose) in self.links.iter().zip(&self.poses) {
             let (l, c) = (&lb.params, &lb.consts);
+            let (p0, ax) = (&pose.p0, &pose.ax);
             // m g = -weight exactly (negation commutes with rounding)
             e += -c.weight * (p0 + ax * l.com).y;
             if buoyancy {
@@ -1252,20 +1352,42 @@ impl Multibody {
         if !self.fluid.water {
             return (0.0, 0.0);
         }
-        let uniform = water.uniform(t);
+        self.add_link_loads(t, water, None)
+    }
+
+    /// The strip loads of [`Multibody::apply_hydrodynamics`] into the links' external forces,
+    /// each link's gravity (and buoyancy with `Some(true)`) of
+    /// [`Multibody::apply_gravity_buoyancy`] added just before them unless `gravity` is `None`,
+    /// the uniform or the quadrature law chosen once for all links. Returns (drag power,
+    /// Froude-Krylov power).
+    #[inline(always)]
+    fn add_link_loads<W: WaterField + ?Sized>(&mut self, t: f64, water: &W, gravity: Option<bool>) -> (f64, f64) {
         let (mut pd, mut pf) = (0.0, 0.0);
         let nb = self.nbase;
-        let kinematics = self.p0[nb..].iter().zip(&self.ax[nb..]).zip(&self.nm[nb..]).zip(&self.v[nb..]);
-        for ((lb, (((&joint, &axis), &normal), &velocity)), fext) in self.links.iter().zip(kinematics).zip(&mut self.fext[nb..]) {
-            let (l, c) = (&lb.params, &lb.consts.strip);
-            let lk = StripKinematics { joint, axis, normal, velocity };
-            let s = match uniform {
-                Some((u, du)) => strip_load(l, c, &lk, u, du),
-                None => strip_load_quadrature(l, c, &lk, water, t, &self.gl_x, &self.gl_w),
-            };
+        let bodies = self.links.iter().zip(&self.poses).zip(&self.v[nb..]).zip(&mut self.fext[nb..]);
+        let mut add = |fext: &mut V3, g: Option<V3>, s: StripLoad| {
+            if let Some(g) = g {
+                *fext += g;
+            }
             *fext += s.wrench;
             pd += s.drag_power;
             pf += s.froude_krylov_power;
+        };
+        match water.uniform(t) {
+            Some((u, du)) => {
+                for (((lb, pose), velocity), fext) in bodies {
+                    let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
+                    let k = strip_kinematics(pose, velocity);
+                    add(fext, g, strip_load(&lb.params, &lb.consts.strip, &k, u, du));
+                }
+            }
+            None => {
+                for (((lb, pose), velocity), fext) in bodies {
+                    let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
+                    let k = strip_kinematics(pose, velocity);
+                    add(fext, g, strip_load_quadrature(&lb.params, &lb.consts.strip, &k, water, t, &self.gl_x, &self.gl_w));
+                }
+            }
         }
         (pd, pf)
     }
@@ -1483,6 +1605,53 @@ mod tests {
         }
         println!("{compared} planar-base results ({zeros} zeros among them) bit-identical to the generic chain code");
         assert!(zeros > 400);
+    }
+
+    /// `apply_link_loads` must leave the external forces and return the powers of
+    /// `apply_gravity_buoyancy` followed by `apply_hydrodynamics` bit for bit: fixed and
+    /// planar bases with two arms of 1 to 3 links, still water, a current (closed form),
+    /// waves (quadrature), buoyancy off, and no water.
+    #[test]
+    fn fused_link_loads_are_the_two_passes_bit_for_bit() {
+        use crate::water::{AiryWave, Water};
+        let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
+        let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
+        let current = Water { current: V2::new(0.3, -0.1), ..Water::default() };
+        let wave = AiryWave { height: 1.5, period: 4.0, surface_z: 2.0, ..AiryWave::default() };
+        let waves = Water { current: V2::new(0.1, 0.0), wave, ..Water::default() };
+        let no_buoyancy = ForceFamilies { buoyancy: false, ..ForceFamilies::ALL };
+        let bits = |f: &[V3]| f.iter().flat_map(|v| v.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
+        let (mut compared, mut nonzero) = (0, 0);
+        for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
+            for n in 1..=3 {
+                let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
+                for (fluid, families) in [(Fluid::default(), ForceFamilies::ALL), (Fluid::default(), no_buoyancy), (Fluid::air(), ForceFamilies::ALL)] {
+                    let mut mb = Multibody::new(base, arms.clone(), fluid);
+                    mb.set_families(families);
+                    let nq = mb.nq();
+                    for k in 0..4 {
+                        let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 1.5) + 0.1).collect();
+                        let qd: Vec<f64> = (0..nq).map(|i| 0.9 * ((i * 3 + k) as f64).sin()).collect();
+                        mb.update(&q, &qd);
+                        for (w, water) in [&crate::water::StillWater as &dyn WaterField, &current, &waves].into_iter().enumerate() {
+                            let t = 0.3 * k as f64;
+                            mb.clear_fext();
+                            mb.apply_gravity_buoyancy();
+                            let p2 = mb.apply_hydrodynamics(t, water);
+                            let two = mb.fext.clone();
+                            mb.clear_fext();
+                            let p1 = mb.apply_link_loads(t, water);
+                            assert_eq!(bits(&mb.fext), bits(&two), "{base:?}, n = {n}, {fluid:?}, {families:?}, water {w}, k = {k}");
+                            assert_eq!((p1.0.to_bits(), p1.1.to_bits()), (p2.0.to_bits(), p2.1.to_bits()), "powers, n = {n}, water {w}, k = {k}");
+                            compared += 3 * nq + 2;
+                            nonzero += two.iter().flat_map(|v| v.iter()).filter(|x| **x != 0.0).count() + [p2.0, p2.1].iter().filter(|x| **x != 0.0).count();
+                        }
+                    }
+                }
+            }
+        }
+        println!("{compared} external-force components and powers ({nonzero} nonzero) bit-identical to the two passes");
+        assert!(nonzero > compared / 2);
     }
 
     /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the

@@ -537,6 +537,7 @@ impl PlantSystem {
     }
 
     /// Base weight (and for a floating base, buoyancy) as external forces on the base body.
+    #[inline(always)]
     fn apply_base_gravity(&mut self) {
         if self.mode == BaseMode::Fixed {
             return;
@@ -606,11 +607,11 @@ impl PlantSystem {
         self.mb.update(q, qd);
         self.mb.set_water_velocity(t, &water);
         self.mb.clear_fext();
-        self.mb.apply_gravity_buoyancy();
         self.apply_base_gravity();
         let mut pw = [0.0; NWORK];
 
-        let (pd, pf) = self.mb.apply_hydrodynamics(t, &water);
+        // gravity, buoyancy and the strip loads of the links
+        let (pd, pf) = self.mb.apply_link_loads(t, &water);
         pw[Work::HydroDrag as usize] += pd;
         pw[Work::FroudeKrylov as usize] += pf + self.mb.water_inertia_power();
 
@@ -624,7 +625,7 @@ impl PlantSystem {
                     continue;
                 }
                 let i = self.mb.body(a, kb);
-                let pm = self.mb.p0[i] + self.mb.ax[i] * s;
+                let pm = self.mb.link_pose(i).point(s);
                 let f = V2::new(w.fy, w.fz);
                 let m_phi = -w.mx;
                 pw[Work::External as usize] += self.mb.apply_point_force(i, pm, f);
@@ -635,18 +636,15 @@ impl PlantSystem {
 
         // Contact at each tip.
         let frame = &self.surface_frame;
-        let (vs, ns, ts) = (frame.velocity, frame.normal, frame.tangent);
         let k = self.surface.stiffness;
         for (a, contact) in self.contact.iter_mut().enumerate() {
-            let i = self.mb.tip_body(a);
-            let tip = self.mb.tip(a);
-            let vt = point_velocity(&self.mb.v[i], tip);
-            let c = self.surface.contact_in(frame, t, tip, vt);
+            let tip = self.mb.tip_point(a);
+            let c = self.surface.contact_in(frame, t, tip.p, tip.v);
             if c.in_contact {
-                self.mb.apply_point_force(i, tip, c.force);
+                self.mb.apply_point_force(tip.body, tip.p, c.force);
                 pw[Work::ContactDamping as usize] += -(c.f_n - k * c.penetration) * c.penetration_rate;
                 pw[Work::ContactFriction as usize] += c.f_t * c.slip;
-                pw[Work::Surface as usize] += c.f_n * ns.dot(&vs) + c.f_t * ts.dot(&vs);
+                pw[Work::Surface as usize] += c.f_n * frame.normal_speed + c.f_t * frame.tangential_speed;
             }
             *contact = c;
         }
@@ -750,9 +748,12 @@ impl PlantSystem {
         let na = self.mb.arms.len();
         let (q, rest) = x.split_at(nq);
         let qd = &rest[..nq];
-        let mut pw = self.cache.works;
         let (dq, rest) = dx.split_at_mut(nq);
         let (qdd, rest) = rest.split_at_mut(nq);
+        let (sens, works) = rest.split_at_mut(2 * na);
+        // the work rates: the cached ones, to which the actuators' and foundation dampers' are added
+        let pw = &mut works[..NWORK];
+        pw.copy_from_slice(&self.cache.works);
         dq.copy_from_slice(qd);
         qdd.copy_from_slice(&self.cache.generalised);
         let friction = &self.cache.friction[..nq];
@@ -781,19 +782,16 @@ impl PlantSystem {
         self.cache.aba.solve(qdd);
 
         // Sensor filters.
-        let (sens, works) = rest.split_at_mut(2 * na);
         let ys = &x[2 * nq..2 * nq + 2 * na];
         let omega = self.sensor_omega;
-        for ((d, y), c) in sens.chunks_exact_mut(2).zip(ys.chunks_exact(2)).zip(&self.contact) {
-            if omega > 0.0 {
+        if omega > 0.0 {
+            for ((d, y), c) in sens.chunks_exact_mut(2).zip(ys.chunks_exact(2)).zip(&self.contact) {
                 d[0] = omega * (c.f_n - y[0]);
                 d[1] = omega * (c.f_t - y[1]);
-            } else {
-                d[0] = 0.0;
-                d[1] = 0.0;
             }
+        } else {
+            sens.fill(0.0);
         }
-        works[..NWORK].copy_from_slice(&pw);
         if !self.passive.is_empty() {
             works[NWORK] = p_segment_damping;
         }
@@ -1608,8 +1606,9 @@ impl Plant {
                 ao.segment_angles.clear();
                 ao.segment_angles.extend(self.sys.passive.iter().filter(|p| p.0 >= off && p.0 < end).map(|p| q[p.0]));
             }
-            ao.tip = mb.tip(a);
-            ao.tip_velocity = mb.tip_velocity(a);
+            let tip = mb.tip_point(a);
+            ao.tip = tip.p;
+            ao.tip_velocity = tip.v;
             ao.contact = self.sys.contact[a];
             let (fn_, ft) = if ideal { (ao.contact.f_n, ao.contact.f_t) } else { (sens[2 * a], sens[2 * a + 1]) };
             ao.sensor_f_n = fn_ + sp.bias_n + sp.noise_std * self.noise[2 * a];
@@ -1621,9 +1620,10 @@ impl Plant {
             let mids = self.sys.mid[a].iter().zip(ao.links.iter_mut()).zip(ao.link_water_velocity.iter_mut());
             for ((&(kb, s), link), u) in mids {
                 let i = off + kb;
-                let pm = mb.p0[i] + mb.ax[i] * s;
+                let pose = mb.link_pose(i);
+                let pm = pose.point(s);
                 let v = &mb.v[i];
-                *link = LinkKinematics { position: pm, phi: mb.phi[i], velocity: point_velocity(v, pm), omega: v[0] };
+                *link = LinkKinematics { position: pm, phi: pose.phi, velocity: point_velocity(v, pm), omega: v[0] };
                 *u = water.velocity(t, pm);
             }
         }
