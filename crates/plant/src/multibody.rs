@@ -214,17 +214,79 @@ fn link_added_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, nm: V2) -> Sym3
 #[derive(Debug, Clone, Default)]
 pub struct ArticulatedFactor {
     shape: TreeShape,
-    joints: Vec<FactorJoint>,
+    /// The planar base's joints (unused with a fixed base).
+    base: BaseFactor,
+    /// The link joints, body `nbase + k` at `links[k]`.
+    links: Vec<FactorJoint>,
 }
 
-/// One joint of the [`ArticulatedFactor`].
+/// The axis of a revolute joint at the world origin, `s = (1, s_y, s_z)` (the joint at `p`
+/// has `s = (1, -p_z, p_y)`, RBDA Sec. 2.16; [`Multibody::update`]): only `s_y` and `s_z`
+/// are stored, and the passes use `s_x = 1` exactly, dropping the products `1 x` (which are
+/// `x` bit for bit for every `x`).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct RevoluteAxis {
+    y: f64,
+    z: f64,
+}
+
+impl RevoluteAxis {
+    /// The axis `s` of a revolute joint (`s_x = 1`).
+    #[inline(always)]
+    fn of(s: &V3) -> Self {
+        debug_assert!(s[0] == 1.0, "not a revolute axis: {s:?}");
+        RevoluteAxis { y: s[1], z: s[2] }
+    }
+
+    /// `s^T x = 1 x_0 + s_y x_1 + s_z x_2`.
+    #[inline(always)]
+    fn dot(&self, x: &V3) -> f64 {
+        x[0] + self.y * x[1] + self.z * x[2]
+    }
+
+    /// `a + s q`.
+    #[inline(always)]
+    fn add_scaled(&self, a: &V3, q: f64) -> V3 {
+        V3::new(a[0] + q, a[1] + self.y * q, a[2] + self.z * q)
+    }
+}
+
+impl Sym3 {
+    /// `self s` for a revolute axis `s` ([`RevoluteAxis`], `s_x = 1`).
+    #[inline(always)]
+    fn mul_revolute(&self, s: &RevoluteAxis) -> V3 {
+        let a = &self.0;
+        V3::new(a[0] + a[1] * s.y + a[2] * s.z, a[1] + a[3] * s.y + a[4] * s.z, a[2] + a[4] * s.y + a[5] * s.z)
+    }
+}
+
+/// One revolute joint of the [`ArticulatedFactor`].
 #[derive(Debug, Clone, Copy, Default)]
 struct FactorJoint {
-    s: V3,
+    s: RevoluteAxis,
     /// `U_i = I^A_i s_i`.
     u: V3,
     /// `1 / D_i`.
     dinv: f64,
+}
+
+/// One prismatic joint of the planar base in the [`ArticulatedFactor`] (its axis, `e_2` or
+/// `e_3`, is implied by the body).
+#[derive(Debug, Clone, Copy, Default)]
+struct PrismaticJoint {
+    /// `U_i = I^A_i s_i`.
+    u: V3,
+    /// `1 / D_i`.
+    dinv: f64,
+}
+
+/// The planar base's joints in the [`ArticulatedFactor`]: bodies 0 (prismatic along
+/// `e_2`), 1 (prismatic along `e_3`) and 2 (revolute).
+#[derive(Debug, Clone, Copy, Default)]
+struct BaseFactor {
+    y: PrismaticJoint,
+    z: PrismaticJoint,
+    psi: FactorJoint,
 }
 
 /// The articulated inertia `I^a_i = I^A_i - U_i U_i^T / D_i` a body passes to its parent,
@@ -256,34 +318,38 @@ impl TreeShape {
 impl ArticulatedFactor {
     /// Workspace for the tree `mb` (allocates; factorise with [`Multibody::factor_articulated`]).
     pub fn new(mb: &Multibody) -> Self {
-        ArticulatedFactor { shape: mb.shape.clone(), joints: vec![FactorJoint::default(); mb.nq] }
+        ArticulatedFactor { shape: mb.shape.clone(), base: BaseFactor::default(), links: vec![FactorJoint::default(); mb.nq - mb.nbase] }
     }
 
     /// Number of joints.
     pub fn len(&self) -> usize {
-        self.joints.len()
+        self.shape.nbase + self.links.len()
     }
 
     /// True for an empty tree.
     pub fn is_empty(&self) -> bool {
-        self.joints.is_empty()
+        self.len() == 0
     }
 
     /// Overwrite `b` with `(M + diag(d))^-1 b` (type docs), chain by chain: tips to root,
     /// then root to tips. No allocation.
     pub fn solve(&mut self, b: &mut [f64]) {
+        let nb = self.shape.nbase;
         let planar = self.shape.planar();
+        let (bb, bl) = b.split_at_mut(nb);
         let mut pa_base = V3::zeros();
         for r in self.shape.arms.iter().rev() {
-            if let Some(p) = solve_chain_backward(&self.joints[r.clone()], &mut b[r.clone()], V3::zeros()) {
+            let r = r.start - nb..r.end - nb;
+            if let Some(p) = solve_chain_backward(&self.links[r.clone()], &mut bl[r], V3::zeros()) {
                 if planar {
                     pa_base += p;
                 }
             }
         }
-        let a_base = if planar { solve_base(&self.joints[..3], &mut b[..3], pa_base) } else { V3::zeros() };
+        let a_base = if planar { solve_base(&self.base, bb, pa_base) } else { V3::zeros() };
         for r in &self.shape.arms {
-            solve_chain_forward(&self.joints[r.clone()], &mut b[r.clone()], a_base);
+            let r = r.start - nb..r.end - nb;
+            solve_chain_forward(&self.links[r.clone()], &mut bl[r], a_base);
         }
     }
 }
@@ -292,33 +358,40 @@ impl ArticulatedFactor {
 /// `u_i = b_i - s_i^T p^A_i` into `b`, `p^A_parent = 0 + (p^A_i + U_i u_i / D_i)`, with
 /// `pa_last` the accumulated `p^A` of the chain's last body. Returns the first body's
 /// contribution `p^A_i + U_i u_i / D_i` to its parent (`None` for an empty chain).
+#[inline(always)]
 fn solve_chain_backward(joints: &[FactorJoint], b: &mut [f64], pa_last: V3) -> Option<V3> {
-    let mut up: Option<V3> = None;
-    for (j, bi) in joints.iter().zip(b).rev() {
-        let pa = match up {
-            None => pa_last,
-            Some(c) => V3::zeros() + c,
-        };
-        let s = &j.s;
-        let ui = *bi - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
-        *bi = ui;
-        let k = ui * j.dinv;
+    let n = joints.len();
+    let b = &mut b[..n];
+    let mut k = n.checked_sub(1)?;
+    let mut pa = pa_last;
+    loop {
+        let j = &joints[k];
+        let ui = b[k] - j.s.dot(&pa);
+        b[k] = ui;
+        let c = ui * j.dinv;
         let u = &j.u;
-        up = Some(V3::new(pa[0] + u[0] * k, pa[1] + u[1] * k, pa[2] + u[2] * k));
+        let up = V3::new(pa[0] + u[0] * c, pa[1] + u[1] * c, pa[2] + u[2] * c);
+        if k == 0 {
+            return Some(up);
+        }
+        k -= 1;
+        pa = V3::zeros() + up;
     }
-    up
 }
 
 /// Second loop of [`ArticulatedFactor::solve`] on one serial chain, first body to tip:
 /// `qdd_i = (u_i - U_i^T a_parent) / D_i` into `b`, `a_i = a_parent + s_i qdd_i`, from
 /// the parent's `a_parent`. Returns the last body's `a_i`.
+#[inline(always)]
 fn solve_chain_forward(joints: &[FactorJoint], b: &mut [f64], a_parent: V3) -> V3 {
+    let b = &mut b[..joints.len()];
     let mut ap = a_parent;
-    for (j, bi) in joints.iter().zip(b) {
+    for k in 0..joints.len() {
+        let j = &joints[k];
         let u = &j.u;
-        let x = (*bi - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * j.dinv;
-        *bi = x;
-        ap += j.s * x;
+        let x = (b[k] - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * j.dinv;
+        b[k] = x;
+        ap = j.s.add_scaled(&ap, x);
     }
     ap
 }
@@ -332,29 +405,28 @@ struct ChainForces<'a> {
 }
 
 /// The backward pass of [`Multibody::generalised_forces_and_factor`] and
-/// [`Multibody::factor_articulated`] on one serial chain, tip to first body (body `k` the
-/// parent of `k + 1`). The factor (Table 7.1, second loop): `I^A_i = I_i + I^a_child`,
-/// `U_i = I^A_i s_i`, `D_i = s_i^T U_i + d_i`, with `last` the accumulated `I^A` of the
-/// chain's last body. With `forces`, in the same pass the generalised forces (RNEA at
-/// `qdd = 0` with the external forces, RBDA Table 5.1 and Eq. 5.20): `f_i = f^ext_i - (f^v_i
-/// + f^w_i) + f_child`, `out_i = s_i^T f_i` (`f^v` the velocity products of `update`, `f^w`
-/// the moving-water delta). Returns what the first body passes to its parent, with its total
-/// force `f_i` (zero without `forces`); `None` for an empty chain.
+/// [`Multibody::factor_articulated`] on one serial chain of revolute joints, tip to first
+/// body (body `k` the parent of `k + 1`). The factor (Table 7.1, second loop): `I^A_i = I_i
+/// + I^a_child`, `U_i = I^A_i s_i`, `D_i = s_i^T U_i + d_i`, with `last` the accumulated
+/// `I^A` of the chain's last body. With `forces`, in the same pass the generalised forces
+/// (RNEA at `qdd = 0` with the external forces, RBDA Table 5.1 and Eq. 5.20): `f_i = f^ext_i
+/// - (f^v_i + f^w_i) + f_child`, `out_i = s_i^T f_i` (`f^v` the velocity products of
+/// `update`, `f^w` the moving-water delta). Returns what the first body passes to its
+/// parent, with its total force `f_i` (zero without `forces`); `None` for an empty chain.
 #[inline(always)]
-fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &mut [FactorJoint], mut forces: Option<ChainForces>) -> Result<Option<(Reduced, V3)>, &'static str> {
-    let mut child: Option<(Reduced, V3)> = None;
-    for (k, (body, j)) in kin.iter().zip(joints.iter_mut()).enumerate().rev() {
-        let sk = &body.s;
-        let ia = match &child {
-            None => last,
-            Some((c, _)) => {
-                let mut ia = body.inert;
-                ia.add_reduced(&c.ia, &c.u, &c.w);
-                ia
-            }
-        };
-        let u = ia.mul(sk);
-        let mut d = sk[0] * u[0] + sk[1] * u[1] + sk[2] * u[2];
+fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &mut [FactorJoint], forces: Option<ChainForces>) -> Result<Option<(Reduced, V3)>, &'static str> {
+    let n = kin.len();
+    let joints = &mut joints[..n];
+    let armature = armature.map(|a| &a[..n]);
+    let mut forces = forces.map(|f| ChainForces { fext: &f.fext[..n], fwd: &f.fwd[..n], out: &mut f.out[..n] });
+    let Some(mut k) = n.checked_sub(1) else { return Ok(None) };
+    let mut ia = last;
+    let mut child_force: Option<V3> = None;
+    loop {
+        let body = &kin[k];
+        let s = RevoluteAxis::of(&body.s);
+        let u = ia.mul_revolute(&s);
+        let mut d = s.dot(&u);
         if let Some(arm) = armature {
             d += arm[k];
         }
@@ -363,22 +435,29 @@ fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &
             return Err("mass matrix not positive definite");
         }
         let dinv = 1.0 / d;
-        *j = FactorJoint { s: body.s, u, dinv };
+        joints[k] = FactorJoint { s, u, dinv };
+        let w = u * dinv;
         let force = match forces.as_mut() {
             Some(fs) => {
                 let own = fs.fext[k] - (body.rb + fs.fwd[k]);
-                let f = match &child {
+                let f = match child_force {
                     None => own,
-                    Some((_, c)) => own + c,
+                    Some(c) => own + c,
                 };
-                fs.out[k] = sk.dot(&f);
+                fs.out[k] = s.dot(&f);
                 f
             }
             None => V3::zeros(),
         };
-        child = Some((Reduced { ia, u, w: u * dinv }, force));
+        if k == 0 {
+            return Ok(Some((Reduced { ia, u, w }, force)));
+        }
+        k -= 1;
+        let mut parent = kin[k].inert;
+        parent.add_reduced(&ia, &u, &w);
+        ia = parent;
+        child_force = Some(force);
     }
-    Ok(child)
 }
 
 /// The planar base's part of [`Multibody::factor_articulated`] (RBDA Table 7.1, second
@@ -386,11 +465,11 @@ fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &
 /// with `s_2 = (1, s_2y, s_2z)` and the accumulated `I^A_2 = ia`, bodies 1 and 0 massless
 /// (`I_1 = I_0 = 0`, so `I^A_1 = I^a_2`, `I^A_0 = I^a_1`) with `s_1 = e_3` (Z) and `s_0 =
 /// e_2` (Y), for which `U_k = I^A_k s_k` is column k of `I^A_k` and `D_k = I^A_k,kk + d_k`.
-/// The same bits as the generic [`factor_chain`] on these axes (for finite entries): its
+/// The same bits as the generic chain code on these axes (for finite entries): its
 /// products with the axes' zeros are dropped where they are added to an entry `0 + x` of
 /// body 1's `I^A` (never `-0`), where they cannot change a bit.
 #[inline(always)]
-fn factor_base(ia: &Sym3, s2: V3, armature: Option<&[f64]>, joints: &mut [FactorJoint]) -> Result<(), &'static str> {
+fn factor_base(ia: &Sym3, s2: RevoluteAxis, armature: Option<&[f64]>, base: &mut BaseFactor) -> Result<(), &'static str> {
     let pivot = |d: f64, k: usize| {
         let d = match armature {
             Some(arm) => d + arm[k],
@@ -405,9 +484,9 @@ fn factor_base(ia: &Sym3, s2: V3, armature: Option<&[f64]>, joints: &mut [Factor
     };
     let a = &ia.0;
     // body 2: U_2 = I^A_2 s_2 (s_2x = 1), D_2 = s_2^T U_2
-    let u2 = V3::new(a[0] + a[1] * s2[1] + a[2] * s2[2], a[1] + a[3] * s2[1] + a[4] * s2[2], a[2] + a[4] * s2[1] + a[5] * s2[2]);
-    let dinv2 = pivot(u2[0] + s2[1] * u2[1] + s2[2] * u2[2], 2)?;
-    joints[2] = FactorJoint { s: s2, u: u2, dinv: dinv2 };
+    let u2 = ia.mul_revolute(&s2);
+    let dinv2 = pivot(s2.dot(&u2), 2)?;
+    base.psi = FactorJoint { s: s2, u: u2, dinv: dinv2 };
     let w2 = u2 * dinv2;
     // body 1: I^A_1 = 0 + (I^A_2 - U_2 W_2^T) (the entries yz..zz, xy that are used),
     // U_1 = column z, D_1 = I^A_1,zz
@@ -417,7 +496,7 @@ fn factor_base(ia: &Sym3, s2: V3, armature: Option<&[f64]>, joints: &mut [Factor
     let e4 = 0.0 + (a[4] - u2[1] * w2[2]);
     let e5 = 0.0 + (a[5] - u2[2] * w2[2]);
     let dinv1 = pivot(e5, 1)?;
-    joints[1] = FactorJoint { s: V3::new(0.0, 0.0, 1.0), u: V3::new(e2, e4, e5), dinv: dinv1 };
+    base.z = PrismaticJoint { u: V3::new(e2, e4, e5), dinv: dinv1 };
     let w1 = V3::new(e2 * dinv1, e4 * dinv1, e5 * dinv1);
     // body 0: I^A_0 = I^A_1 - U_1 W_1^T (column y; the generic `0 + x` is dropped: `x = e - y`
     // is never `-0` for an `e` that is not), U_0 = column y, D_0 = I^A_0,yy
@@ -425,7 +504,7 @@ fn factor_base(ia: &Sym3, s2: V3, armature: Option<&[f64]>, joints: &mut [Factor
     let f3 = e3 - e4 * w1[1];
     let f4 = e4 - e4 * w1[2];
     let dinv0 = pivot(f3, 0)?;
-    joints[0] = FactorJoint { s: V3::new(0.0, 1.0, 0.0), u: V3::new(f1, f3, f4), dinv: dinv0 };
+    base.y = PrismaticJoint { u: V3::new(f1, f3, f4), dinv: dinv0 };
     Ok(())
 }
 
@@ -433,15 +512,15 @@ fn factor_base(ia: &Sym3, s2: V3, armature: Option<&[f64]>, joints: &mut [Factor
 /// 1, 0 tip to root from the arms' accumulated `p^A_2 = pa`, then 0, 1, 2 root to tip),
 /// written out for the base's axes (`s_0 = e_2`, `s_1 = e_3`, `s_2 = (1, s_2y, s_2z)`):
 /// `u_1 = b_1 - p^A_1,z`, `u_0 = b_0 - p^A_0,y`, and only the components of `p^A` that
-/// these use. The same bits as [`solve_chain_backward`] and [`solve_chain_forward`] on
-/// these axes: the products with the axes' zeros are kept wherever they meet a value that
-/// may be `-0`. Returns the base body's `a_2`.
+/// these use. The same bits as the generic chain code on these axes: the products with
+/// the axes' zeros are kept wherever they meet a value that may be `-0`. Returns the base
+/// body's `a_2`.
 #[inline(always)]
-fn solve_base(joints: &[FactorJoint], b: &mut [f64], pa: V3) -> V3 {
-    let (j0, j1, j2) = (&joints[0], &joints[1], &joints[2]);
+fn solve_base(base: &BaseFactor, b: &mut [f64], pa: V3) -> V3 {
+    let (j0, j1, j2) = (&base.y, &base.z, &base.psi);
     let s2 = &j2.s;
     // tip to root
-    let b2 = b[2] - (pa[0] + s2[1] * pa[1] + s2[2] * pa[2]);
+    let b2 = b[2] - s2.dot(&pa);
     let k2 = b2 * j2.dinv;
     let (p1, p2) = (0.0 + (pa[1] + j2.u[1] * k2), 0.0 + (pa[2] + j2.u[2] * k2));
     let b1 = b[1] - p2;
@@ -461,7 +540,7 @@ fn solve_base(joints: &[FactorJoint], b: &mut [f64], pa: V3) -> V3 {
     b[0] = x0;
     b[1] = x1;
     b[2] = x2;
-    V3::new(0.0 + x2, ay + s2[1] * x2, az + s2[2] * x2)
+    V3::new(0.0 + x2, ay + s2.y * x2, az + s2.z * x2)
 }
 
 /// The planar base's part of [`Multibody::generalised_forces_and_factor`]'s forces (RBDA Table 5.1, backward
@@ -471,8 +550,8 @@ fn solve_base(joints: &[FactorJoint], b: &mut [f64], pa: V3) -> V3 {
 /// (`s_2 = (1, s_2y, s_2z)`). The products with the axes' zeros are kept (they meet
 /// values that may be `-0`), those with their ones dropped.
 #[inline(always)]
-fn base_forces(fext: &[V3], s2: &V3, fbase: V3, out: &mut [f64]) {
-    out[2] = fbase[0] + s2[1] * fbase[1] + s2[2] * fbase[2];
+fn base_forces(fext: &[V3], s2: &RevoluteAxis, fbase: V3, out: &mut [f64]) {
+    out[2] = s2.dot(&fbase);
     let f1 = fext[1] + fbase;
     out[1] = f1[0] * 0.0 + f1[1] * 0.0 + f1[2];
     let f0 = fext[0] + f1;
@@ -949,7 +1028,8 @@ impl Multibody {
             let Some(last) = kin.last() else { continue };
             let arm = armature.map(|d| &d[r.clone()]);
             let forces = out.as_deref_mut().map(|o| ChainForces { fext: &self.fext[r.clone()], fwd: &self.fwd[r.clone()], out: &mut o[r.clone()] });
-            if let Some((c, fc)) = factor_chain(kin, last.inert, arm, &mut f.joints[r], forces)? {
+            let joints = &mut f.links[r.start - self.nbase..r.end - self.nbase];
+            if let Some((c, fc)) = factor_chain(kin, last.inert, arm, joints, forces)? {
                 if planar {
                     ia_base.add_reduced(&c.ia, &c.u, &c.w);
                     if out.is_some() {
@@ -959,9 +1039,10 @@ impl Multibody {
             }
         }
         if planar {
-            factor_base(&ia_base, self.kin[2].s, armature.map(|d| &d[..3]), &mut f.joints[..3])?;
+            let s2 = RevoluteAxis::of(&self.kin[2].s);
+            factor_base(&ia_base, s2, armature.map(|d| &d[..3]), &mut f.base)?;
             if let Some(o) = out {
-                base_forces(&self.fext[..2], &self.kin[2].s, fbase, &mut o[..3]);
+                base_forces(&self.fext[..2], &s2, fbase, &mut o[..3]);
             }
         }
         Ok(())
@@ -1366,6 +1447,197 @@ mod tests {
     use super::*;
     use crate::water::UniformCurrent;
 
+    /// A joint of the generic reference passes: any axis `s`.
+    #[derive(Debug, Clone, Copy, Default)]
+    struct GenericJoint {
+        s: V3,
+        u: V3,
+        dinv: f64,
+    }
+
+    /// The plain reference of [`factor_chain`]: RBDA Table 7.1's second loop (and the RNEA's
+    /// backward pass) with the 3-component formulas for any axes, `U = I^A s`, `D = s^T U +
+    /// d`, `out = s^T f`. Returns the joints and what the first body passes on (`(I^A, U,
+    /// U / D, f)`).
+    #[allow(clippy::type_complexity)]
+    fn generic_factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, forces: Option<(&[V3], &[V3], &mut [f64])>) -> Result<(Vec<GenericJoint>, Option<(Sym3, V3, V3, V3)>), &'static str> {
+        let n = kin.len();
+        let mut joints = vec![GenericJoint::default(); n];
+        let mut forces = forces;
+        let mut child: Option<(Sym3, V3, V3, V3)> = None;
+        for k in (0..n).rev() {
+            let s = kin[k].s;
+            let ia = match &child {
+                None => last,
+                Some((cia, cu, cw, _)) => {
+                    let mut ia = kin[k].inert;
+                    ia.add_reduced(cia, cu, cw);
+                    ia
+                }
+            };
+            let u = ia.mul(&s);
+            let mut d = s[0] * u[0] + s[1] * u[1] + s[2] * u[2];
+            if let Some(arm) = armature {
+                d += arm[k];
+            }
+            if !(d > 0.0 && d < f64::INFINITY) {
+                return Err("mass matrix not positive definite");
+            }
+            let dinv = 1.0 / d;
+            joints[k] = GenericJoint { s, u, dinv };
+            let force = match forces.as_mut() {
+                Some((fext, fwd, out)) => {
+                    let own = fext[k] - (kin[k].rb + fwd[k]);
+                    let f = match &child {
+                        None => own,
+                        Some((.., c)) => own + c,
+                    };
+                    out[k] = s.dot(&f);
+                    f
+                }
+                None => V3::zeros(),
+            };
+            child = Some((ia, u, u * dinv, force));
+        }
+        Ok((joints, child))
+    }
+
+    /// The plain reference of [`solve_chain_backward`] (any axes).
+    fn generic_solve_backward(joints: &[GenericJoint], b: &mut [f64], pa_last: V3) -> Option<V3> {
+        let mut up: Option<V3> = None;
+        for k in (0..joints.len()).rev() {
+            let pa = match up {
+                None => pa_last,
+                Some(c) => V3::zeros() + c,
+            };
+            let (s, u) = (&joints[k].s, &joints[k].u);
+            let ui = b[k] - (s[0] * pa[0] + s[1] * pa[1] + s[2] * pa[2]);
+            b[k] = ui;
+            let c = ui * joints[k].dinv;
+            up = Some(V3::new(pa[0] + u[0] * c, pa[1] + u[1] * c, pa[2] + u[2] * c));
+        }
+        up
+    }
+
+    /// The plain reference of [`solve_chain_forward`] (any axes).
+    fn generic_solve_forward(joints: &[GenericJoint], b: &mut [f64], a_parent: V3) -> V3 {
+        let mut ap = a_parent;
+        for (j, bi) in joints.iter().zip(b) {
+            let u = &j.u;
+            let x = (*bi - (u[0] * ap[0] + u[1] * ap[1] + u[2] * ap[2])) * j.dinv;
+            *bi = x;
+            ap += j.s * x;
+        }
+        ap
+    }
+
+    /// Xorshift random numbers in [-1, 1).
+    fn uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut seed = seed;
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        }
+    }
+
+    /// The chain passes for revolute axes (`factor_chain` with and without forces and
+    /// armature, `solve_chain_backward`, `solve_chain_forward`, which use `s_x = 1` and
+    /// store only `s_y`, `s_z`) must give the bits of the generic 3-component formulas on
+    /// random chains of 1 to 5 bodies with axes `(1, s_y, s_z)`, with signed zeros among
+    /// the axes, inertias, forces and right-hand sides.
+    #[test]
+    fn revolute_chain_passes_are_the_generic_formulas_bit_for_bit() {
+        let mut rnd = uniform(0x2545f4914f6cdd1d);
+        // a value, sometimes a signed zero; in every 8th case mostly signed zeros (so that
+        // zeros of either sign reach the sums of whole chains)
+        let zeros_mode = std::cell::Cell::new(false);
+        let zm = &zeros_mode;
+        let mut pick = move |k: usize| {
+            let x = rnd();
+            match (k % if zm.get() { 3 } else { 5 }, zm.get()) {
+                (0, _) => 0.0,
+                (1, _) => -0.0,
+                (2, true) if x < 0.5 => [0.0, -0.0][(x < 0.0) as usize],
+                _ => x,
+            }
+        };
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        let v3bits = |v: &V3| bits(v.as_slice());
+        let (mut compared, mut zeros, mut failed) = (0, 0, 0);
+        for case in 0..3000usize {
+            zeros_mode.set(case % 8 == 7);
+            let n = 1 + case % 5;
+            let h = |k: usize| case / 5 + 7 * k;
+            let kin: Vec<BodyKin> = (0..n)
+                .map(|k| {
+                    let s = V3::new(1.0, pick(h(k)), pick(h(k) / 3 + 1));
+                    // m P^T P + j e1 e1^T at a random centre, or (every 4th case) any
+                    // entries, some signed zeros (then the pivots may fail)
+                    let inert = if case % 4 == 3 {
+                        Sym3(std::array::from_fn(|i| pick(h(k) + i)))
+                    } else {
+                        let c = V2::new(pick(h(k) + 2), pick(h(k) + 3));
+                        let (m, j) = (0.5 + pick(1).abs(), 0.1 + pick(1).abs());
+                        Sym3::from_m3(&inertia_at(c, &(Matrix2::identity() * m), j))
+                    };
+                    let rb = V3::new(pick(h(k) + 4), pick(h(k) + 5), pick(h(k) + 6));
+                    BodyKin { s, rb, inert }
+                })
+                .collect();
+            let fext: Vec<V3> = (0..n).map(|k| V3::new(pick(h(k) + 1), pick(h(k) + 3), pick(h(k) + 4))).collect();
+            let fwd: Vec<V3> = (0..n).map(|k| if case % 3 == 0 { V3::zeros() } else { V3::new(pick(h(k)), pick(h(k) + 2), pick(h(k) + 5)) }).collect();
+            let armature: Vec<f64> = (0..n).map(|k| if case % 4 == 3 { 3.0 + pick(2) } else { pick(h(k)).abs() }).collect();
+            let arm = (case % 2 == 1).then_some(&armature[..]);
+            let with_forces = case % 3 != 2;
+            let last = kin[n - 1].inert;
+            let (mut out, mut out_ref) = (vec![7.0; n], vec![7.0; n]);
+            let mut joints = vec![FactorJoint::default(); n];
+            let forces = with_forces.then(|| ChainForces { fext: &fext, fwd: &fwd, out: &mut out });
+            let fast = factor_chain(&kin, last, arm, &mut joints, forces);
+            let generic = generic_factor_chain(&kin, last, arm, with_forces.then(|| (&fext[..], &fwd[..], &mut out_ref[..])));
+            let (gj, gc) = match (fast, generic) {
+                (Err(a), Err(b)) => {
+                    assert_eq!(a, b);
+                    failed += 1;
+                    continue;
+                }
+                (Ok(Some((c, f))), Ok((gj, Some((gia, gu, gw, gf))))) => {
+                    assert_eq!(bits(&c.ia.0), bits(&gia.0), "case {case}: I^A");
+                    assert_eq!((v3bits(&c.u), v3bits(&c.w), v3bits(&f)), (v3bits(&gu), v3bits(&gw), v3bits(&gf)), "case {case}: U, W, f");
+                    (gj, (c, f))
+                }
+                (a, b) => panic!("case {case}: {a:?} vs {b:?}"),
+            };
+            let _ = gc;
+            for (k, (j, g)) in joints.iter().zip(&gj).enumerate() {
+                let s = V3::new(1.0, j.s.y, j.s.z);
+                assert_eq!((v3bits(&s), v3bits(&j.u), j.dinv.to_bits()), (v3bits(&g.s), v3bits(&g.u), g.dinv.to_bits()), "case {case}, body {k}");
+            }
+            assert_eq!(bits(&out), bits(&out_ref), "case {case}: generalised forces");
+            zeros += out.iter().filter(|x| **x == 0.0).count();
+            // the solve, from zero and from random p^A / a_parent
+            for start in [false, true] {
+                let b: Vec<f64> = (0..n).map(|k| pick(case + 3 * k)).collect();
+                let pa = if start { V3::new(pick(case), pick(case / 2), pick(case / 3)) } else { V3::zeros() };
+                let ap = if start { V3::new(pick(case / 4), pick(case / 5), pick(case / 6)) } else { V3::new(0.0, pick(case), pick(case + 1)) };
+                let (mut x, mut xg) = (b.clone(), b.clone());
+                let p = solve_chain_backward(&joints, &mut x, pa).unwrap();
+                let pg = generic_solve_backward(&gj, &mut xg, pa).unwrap();
+                assert_eq!((bits(&x), v3bits(&p)), (bits(&xg), v3bits(&pg)), "case {case}: backward, b {b:?}");
+                let a = solve_chain_forward(&joints, &mut x, ap);
+                let ag = generic_solve_forward(&gj, &mut xg, ap);
+                assert_eq!((bits(&x), v3bits(&a)), (bits(&xg), v3bits(&ag)), "case {case}: forward, b {b:?}");
+                compared += 2 * n + 6;
+                zeros += x.iter().chain(a.iter()).filter(|x| **x == 0.0).count();
+            }
+            compared += 7 * n + 12;
+        }
+        println!("{compared} revolute-chain results ({zeros} zeros among them; {failed} of 3000 factors failing alike) bit-identical to the generic formulas");
+        assert!(zeros > 3000 && failed > 20 && failed < 1000);
+    }
+
     /// `bias_from_update` must reproduce the full RNEA's bias bit for bit (fixed bases with
     /// one and two arms of 1 to 3 links, still water and a current; the planar base takes
     /// the RNEA itself).
@@ -1439,21 +1711,23 @@ mod tests {
             let zero = |k: usize| if k % 2 == 0 { 0.0 } else { -0.0 };
             let sparse = Sym3([1.0 + rnd().abs(), 0.1 * rnd(), zero(case), 1.0 + rnd().abs(), zero(case / 2), zero(case / 4)]);
             for (ia, arm) in [(ia, None), (ia, Some(&armature[..])), (odd, Some(&large[..])), (sparse, Some(&large[..]))] {
-                let (mut fast, mut generic) = (vec![FactorJoint::default(); 3], vec![FactorJoint::default(); 3]);
-                let ok = factor_base(&ia, s2, arm, &mut fast);
-                assert_eq!(ok, factor_chain(&kin, ia, arm, &mut generic, None).map(|_| ()), "case {case}");
-                if ok.is_err() {
-                    continue;
-                }
-                let joint_bits = |js: &[FactorJoint]| js.iter().flat_map(|j| [j.s[0], j.s[1], j.s[2], j.u[0], j.u[1], j.u[2], j.dinv]).map(f64::to_bits).collect::<Vec<_>>();
-                assert_eq!(joint_bits(&fast), joint_bits(&generic), "case {case}: {fast:?} vs {generic:?}");
+                let mut fast = BaseFactor::default();
+                let ok = factor_base(&ia, RevoluteAxis::of(&s2), arm, &mut fast);
+                let generic = generic_factor_chain(&kin, ia, arm, None);
+                assert_eq!(ok, generic.as_ref().map(|_| ()).map_err(|e| *e), "case {case}");
+                let Ok((generic, _)) = generic else { continue };
+                let joint_bits = |js: &[GenericJoint]| js.iter().flat_map(|j| [j.s[0], j.s[1], j.s[2], j.u[0], j.u[1], j.u[2], j.dinv]).map(f64::to_bits).collect::<Vec<_>>();
+                let prismatic = |j: &PrismaticJoint, s: &BodyKin| GenericJoint { s: s.s, u: j.u, dinv: j.dinv };
+                let psi = GenericJoint { s: V3::new(1.0, fast.psi.s.y, fast.psi.s.z), u: fast.psi.u, dinv: fast.psi.dinv };
+                let fast_joints = [prismatic(&fast.y, &kin[0]), prismatic(&fast.z, &kin[1]), psi];
+                assert_eq!(joint_bits(&fast_joints), joint_bits(&generic), "case {case}: {fast:?} vs {generic:?}");
                 // (every few cases all zeros, of either sign)
                 let b: Vec<f64> = (0..3).map(|k| if case % 4 == 0 { zero(case / 4 >> k) } else { pick(case / 7 + k, rnd()) }).collect();
                 let pa = if case % 4 == 0 { V3::new(zero(case / 32), zero(case / 64), zero(case / 128)) } else { V3::new(pick(case / 2, rnd()), pick(case / 11, rnd()), pick(case / 13, rnd())) };
                 let (mut xf, mut xg) = (b.clone(), b.clone());
                 let af = solve_base(&fast, &mut xf, pa);
-                solve_chain_backward(&generic, &mut xg, pa);
-                let ag = solve_chain_forward(&generic, &mut xg, V3::zeros());
+                generic_solve_backward(&generic, &mut xg, pa);
+                let ag = generic_solve_forward(&generic, &mut xg, V3::zeros());
                 assert_eq!(bits(&xf), bits(&xg), "case {case}: b {b:?}");
                 assert_eq!(bits(af.as_slice()), bits(ag.as_slice()), "case {case}");
                 compared += 13;
@@ -1475,7 +1749,7 @@ mod tests {
             let fext = [V3::new(pick(case, rnd()), pick(case / 2, rnd()), pick(case / 3, rnd())), V3::new(pick(case / 4, rnd()), pick(case / 5, rnd()), pick(case / 6, rnd()))];
             let fbase = V3::new(pick(case / 7, rnd()), pick(case / 8, rnd()), pick(case / 9, rnd()));
             let mut out = [0.0; 3];
-            base_forces(&fext, &s2, fbase, &mut out);
+            base_forces(&fext, &RevoluteAxis::of(&s2), fbase, &mut out);
             let f1 = fext[1] + fbase;
             let f0 = fext[0] + f1;
             assert_eq!(bits(&out), bits(&[kin[0].s.dot(&f0), kin[1].s.dot(&f1), s2.dot(&fbase)]), "case {case}");
