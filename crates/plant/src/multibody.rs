@@ -396,6 +396,15 @@ fn solve_chain_forward(joints: &[FactorJoint], b: &mut [f64], a_parent: V3) -> V
     ap
 }
 
+/// True when the pivot `d` is positive and finite (false for NaN), given `dinv = 1 / d`:
+/// `d > 0` and `1 / d > 0` (`1 / +inf = +0`; a positive subnormal `d` has `1 / d = +inf >
+/// 0`). Two floating-point comparisons, where `d > 0 && d < inf` compiles into a bitwise
+/// class test of about 17 instructions.
+#[inline(always)]
+fn pivot_ok(d: f64, dinv: f64) -> bool {
+    d > 0.0 && dinv > 0.0
+}
+
 /// The force part of [`factor_chain`] on one serial chain: the external forces `fext`, the
 /// moving-water deltas `fwd` and the generalised forces `out` of its bodies.
 struct ChainForces<'a> {
@@ -430,11 +439,10 @@ fn factor_chain(kin: &[BodyKin], last: Sym3, armature: Option<&[f64]>, joints: &
         if let Some(arm) = armature {
             d += arm[k];
         }
-        // positive and finite (false for NaN), in two comparisons
-        if !(d > 0.0 && d < f64::INFINITY) {
+        let dinv = 1.0 / d;
+        if !pivot_ok(d, dinv) {
             return Err("mass matrix not positive definite");
         }
-        let dinv = 1.0 / d;
         joints[k] = FactorJoint { s, u, dinv };
         let w = u * dinv;
         let force = match forces.as_mut() {
@@ -475,9 +483,9 @@ fn factor_base(ia: &Sym3, s2: RevoluteAxis, armature: Option<&[f64]>, base: &mut
             Some(arm) => d + arm[k],
             None => d,
         };
-        // positive and finite (false for NaN), in two comparisons
-        if d > 0.0 && d < f64::INFINITY {
-            Ok(1.0 / d)
+        let dinv = 1.0 / d;
+        if pivot_ok(d, dinv) {
+            Ok(dinv)
         } else {
             Err("mass matrix not positive definite")
         }
@@ -1542,6 +1550,16 @@ mod tests {
         }
     }
 
+    /// `pivot_ok(d, 1 / d)` must be `d > 0 && d < inf` on the edge cases.
+    #[test]
+    fn pivot_test_is_positive_and_finite() {
+        let cases = [0.0, -0.0, 1.0, -1.0, f64::INFINITY, f64::NEG_INFINITY, f64::NAN, -f64::NAN, f64::MAX, f64::MIN, f64::MIN_POSITIVE, 5e-324, -5e-324, 1e-310, 1e308];
+        for d in cases {
+            assert_eq!(pivot_ok(d, 1.0 / d), d > 0.0 && d < f64::INFINITY, "d = {d:e}");
+        }
+        println!("{} edge cases agree", cases.len());
+    }
+
     /// The chain passes for revolute axes (`factor_chain` with and without forces and
     /// armature, `solve_chain_backward`, `solve_chain_forward`, which use `s_x = 1` and
     /// store only `s_y`, `s_z`) must give the bits of the generic 3-component formulas on
@@ -1588,7 +1606,11 @@ mod tests {
                 .collect();
             let fext: Vec<V3> = (0..n).map(|k| V3::new(pick(h(k) + 1), pick(h(k) + 3), pick(h(k) + 4))).collect();
             let fwd: Vec<V3> = (0..n).map(|k| if case % 3 == 0 { V3::zeros() } else { V3::new(pick(h(k)), pick(h(k) + 2), pick(h(k) + 5)) }).collect();
-            let armature: Vec<f64> = (0..n).map(|k| if case % 4 == 3 { 3.0 + pick(2) } else { pick(h(k)).abs() }).collect();
+            let mut armature: Vec<f64> = (0..n).map(|k| if case % 4 == 3 { 3.0 + pick(2) } else { pick(h(k)).abs() }).collect();
+            // (now and then an infinite or NaN one, which no pivot may pass)
+            if case % 50 == 1 {
+                armature[case / 50 % n] = [f64::INFINITY, f64::NAN][case / 100 % 2];
+            }
             let arm = (case % 2 == 1).then_some(&armature[..]);
             let with_forces = case % 3 != 2;
             let last = kin[n - 1].inert;
