@@ -305,9 +305,16 @@ struct Reduced {
 struct TreeShape {
     nbase: usize,
     arms: Vec<std::ops::Range<usize>>,
+    /// Each arm's links as a range of link numbers (`arms` less `nbase`).
+    links: Vec<std::ops::Range<usize>>,
 }
 
 impl TreeShape {
+    fn new(nbase: usize, arms: Vec<std::ops::Range<usize>>) -> Self {
+        let links = arms.iter().map(|r| r.start - nbase..r.end - nbase).collect();
+        TreeShape { nbase, arms, links }
+    }
+
     /// True with a moving base (body 2 carries the arms).
     #[inline]
     fn planar(&self) -> bool {
@@ -337,19 +344,19 @@ impl ArticulatedFactor {
         let nb = self.shape.nbase;
         let planar = self.shape.planar();
         let (bb, bl) = b.split_at_mut(nb);
+        // (one length for the link slices, so that their bounds checks coincide)
+        let (links, bl) = (&self.links[..], &mut bl[..self.links.len()]);
         let mut pa_base = V3::zeros();
-        for r in self.shape.arms.iter().rev() {
-            let r = r.start - nb..r.end - nb;
-            if let Some(p) = solve_chain_backward(&self.links[r.clone()], &mut bl[r], V3::zeros()) {
+        for r in self.shape.links.iter().rev() {
+            if let Some(p) = solve_chain_backward(&links[r.clone()], &mut bl[r.clone()], V3::zeros()) {
                 if planar {
                     pa_base += p;
                 }
             }
         }
         let a_base = if planar { solve_base(&self.base, bb, pa_base) } else { V3::zeros() };
-        for r in &self.shape.arms {
-            let r = r.start - nb..r.end - nb;
-            solve_chain_forward(&self.links[r.clone()], &mut bl[r], a_base);
+        for r in &self.shape.links {
+            solve_chain_forward(&links[r.clone()], &mut bl[r.clone()], a_base);
         }
     }
 }
@@ -720,7 +727,7 @@ impl Multibody {
             }
         }
         let nq = parent.len();
-        let shape = TreeShape { nbase, arms: arms.iter().zip(&arm_offset).map(|(a, &o)| o..o + a.links.len()).collect() };
+        let shape = TreeShape::new(nbase, arms.iter().zip(&arm_offset).map(|(a, &o)| o..o + a.links.len()).collect());
         let (gl_x, gl_w) = crate::quadrature::gauss_legendre(fluid.quadrature_points.max(1));
         let pose = match base {
             BaseDofs::Fixed(p) => p,
@@ -1029,18 +1036,25 @@ impl Multibody {
     fn articulated_pass(&self, armature: Option<&[f64]>, f: &mut ArticulatedFactor, mut out: Option<&mut [f64]>) -> Result<(), &'static str> {
         let planar = self.shape.planar();
         let mut ia_base = if planar { self.kin[2].inert } else { Sym3::default() };
-        let mut fbase = if planar && out.is_some() { self.fext[2] - (self.kin[2].rb + self.fwd[2]) } else { V3::zeros() };
-        for r in self.shape.arms.iter().rev() {
+        let with_forces = out.is_some();
+        let mut fbase = if planar && with_forces { self.fext[2] - (self.kin[2].rb + self.fwd[2]) } else { V3::zeros() };
+        // the links' parts of the per-body slices, of one length, so that the chains' bounds
+        // checks coincide
+        let (nb, nl) = (self.nbase, f.links.len());
+        let (kin, fext, fwd) = (&self.kin[nb..][..nl], &self.fext[nb..][..nl], &self.fwd[nb..][..nl]);
+        let arm_links = armature.map(|d| &d[nb..][..nl]);
+        let mut out_links = out.as_deref_mut().map(|o| &mut o[nb..][..nl]);
+        for r in self.shape.links.iter().rev() {
             let r = r.clone();
-            let kin = &self.kin[r.clone()];
+            let kin = &kin[r.clone()];
             let Some(last) = kin.last() else { continue };
-            let arm = armature.map(|d| &d[r.clone()]);
-            let forces = out.as_deref_mut().map(|o| ChainForces { fext: &self.fext[r.clone()], fwd: &self.fwd[r.clone()], out: &mut o[r.clone()] });
-            let joints = &mut f.links[r.start - self.nbase..r.end - self.nbase];
+            let arm = arm_links.map(|d| &d[r.clone()]);
+            let forces = out_links.as_deref_mut().map(|o| ChainForces { fext: &fext[r.clone()], fwd: &fwd[r.clone()], out: &mut o[r.clone()] });
+            let joints = &mut f.links[r];
             if let Some((c, fc)) = factor_chain(kin, last.inert, arm, joints, forces)? {
                 if planar {
                     ia_base.add_reduced(&c.ia, &c.u, &c.w);
-                    if out.is_some() {
+                    if with_forces {
                         fbase += fc;
                     }
                 }
