@@ -446,6 +446,9 @@ struct PlantSystem {
     wave: AiryWave,
     k_wave: f64,
     gust: GustSchedule,
+    /// The gust's kinematics on an interval where they are constant (set by
+    /// [`PlantSystem::refresh_gust_span`], emptied by [`PlantSystem::invalidate`]).
+    gust_span: GustSpan,
     inputs: PlantInputs,
     preload: [f64; 3],
     rest: [f64; 3],
@@ -463,6 +466,20 @@ struct PlantSystem {
     joint_friction: Vec<(usize, f64, f64, f64)>,
     /// Linearly implicit step data.
     w: WMatrix,
+}
+
+/// [`GustSchedule::kinematics`] on the closed interval `[lo, hi]` of
+/// [`GustSchedule::constant_span`], where it takes the one value `(u, a)` (empty: `lo > hi`).
+#[derive(Debug, Clone, Copy)]
+struct GustSpan {
+    lo: f64,
+    hi: f64,
+    u: V2,
+    a: V2,
+}
+
+impl GustSpan {
+    const EMPTY: GustSpan = GustSpan { lo: f64::INFINITY, hi: f64::NEG_INFINITY, u: V2::new(0.0, 0.0), a: V2::new(0.0, 0.0) };
 }
 
 /// `W = I - gamma J` of the Rosenbrock step in the reduced form of
@@ -524,7 +541,8 @@ impl PlantSystem {
 
     /// The water field at time `t` (uniform current input and gust evaluated once).
     fn water(&self, t: f64) -> WaterEval {
-        let (gv, ga) = self.gust.kinematics(t);
+        let s = &self.gust_span;
+        let (gv, ga) = if s.lo <= t && t <= s.hi { (s.u, s.a) } else { self.gust.kinematics(t) };
         WaterEval { uniform_v: self.inputs.current + gv, uniform_a: ga, wave: self.wave, k: self.k_wave }
     }
 
@@ -717,6 +735,24 @@ impl PlantSystem {
     fn invalidate(&mut self) {
         self.cache.valid = false;
         self.cache.inputs_same = false;
+        self.gust_span = GustSpan::EMPTY;
+    }
+
+    /// The gust's constant span containing `t` and its kinematics there, unless `t` is in
+    /// the present span (the schedule is unchanged since it was set: every change of it
+    /// calls [`PlantSystem::invalidate`]).
+    fn refresh_gust_span(&mut self, t: f64) {
+        let s = &self.gust_span;
+        if s.lo <= t && t <= s.hi {
+            return;
+        }
+        self.gust_span = match self.gust.constant_span(t) {
+            Some((lo, hi)) => {
+                let (u, a) = self.gust.kinematics(t);
+                GustSpan { lo, hi, u, a }
+            }
+            None => GustSpan::EMPTY,
+        };
     }
 
     /// The current or the external wrenches may have changed.
@@ -1300,6 +1336,7 @@ impl Plant {
             wave: p.wave,
             k_wave: if p.wave.height != 0.0 { AiryWave { g: p.fluid.g, ..p.wave }.wave_number() } else { 0.0 },
             gust: GustSchedule::new(p.gust),
+            gust_span: GustSpan::EMPTY,
             inputs,
             preload: [0.0; 3],
             rest: [0.0; 3],
@@ -1505,6 +1542,7 @@ impl Plant {
             return Err(PlantError::InvalidInput(format!("need finite t and h > 0 (t = {t}, h = {h})")));
         }
         self.check_inputs()?;
+        self.sys.refresh_gust_span(t);
         self.x_backup.copy_from_slice(&self.x);
         let warm = self.ode.warm_start();
         let t1 = t + h;
@@ -1785,6 +1823,42 @@ mod tests {
             // measured: accelerations 1.2e-15 to 2.4e-15, power 3.1e-14 to 7.5e-14
             assert!(worst < 2e-14 && worst_power < 5e-13, "{mode:?}: accelerations {worst:e}, power {worst_power:e}");
         }
+    }
+
+    /// The water of an evaluation takes the gust from its constant span where it has one:
+    /// bit for bit the schedule's kinematics at every evaluation time of a run through a
+    /// gust (down and back, so its zero components are signed) that is changed halfway, and
+    /// right after the change.
+    #[test]
+    fn the_gust_span_gives_the_schedules_kinematics_bit_for_bit() {
+        let mut p = PlantParams::default();
+        p.gust = Gust { onset: 0.01, duration: 0.05, speed: 0.6, direction: -2.0, ramp: 0.01 };
+        let mut plant = Plant::new(p).unwrap();
+        let bits = |v: V2| [v.x.to_bits(), v.y.to_bits()];
+        let (mut spans, mut points) = (0, 0);
+        for k in 0..120 {
+            let t = plant.time();
+            if k == 40 {
+                plant.set_gust(Gust { onset: 0.05, duration: 0.04, speed: 0.3, direction: 1.0, ramp: 0.005 }).unwrap();
+            }
+            if k > 40 {
+                plant.step(t, 1e-3).unwrap();
+            }
+            let s = plant.sys.gust_span;
+            spans += usize::from(s.lo <= s.hi);
+            for tt in [t, t + 1e-3 / 3.0, t + 0.5e-3, plant.time()] {
+                let w = plant.sys.water(tt);
+                let (gu, ga) = plant.sys.gust.kinematics(tt);
+                assert_eq!(bits(w.uniform_v), bits(plant.sys.inputs.current + gu), "k = {k}, t = {tt}");
+                assert_eq!(bits(w.uniform_a), bits(ga), "k = {k}, t = {tt}");
+                points += 1;
+            }
+            if k <= 40 {
+                plant.step(t, 1e-3).unwrap();
+            }
+        }
+        println!("{points} evaluation times compared, {spans} of 120 steps in a constant span");
+        assert!(spans > 40 && spans < 120);
     }
 
     /// Right-hand side at `(t, x)` with the evaluation cache cleared first.

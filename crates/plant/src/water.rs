@@ -266,6 +266,26 @@ impl Gust {
         (e * (self.speed * w), e * (self.speed * dw))
     }
 
+    /// The closed interval `[lo, hi]` containing `t` on which [`Gust::kinematics`] takes one
+    /// value (the branches of [`Gust::shape`] without a ramp: before the onset, after the end,
+    /// the hold at `w = 1`), or `None` inside a ramp.
+    pub fn constant_span(&self, t: f64) -> Option<(f64, f64)> {
+        if self.speed == 0.0 || self.duration <= 0.0 {
+            return Some((f64::NEG_INFINITY, f64::INFINITY));
+        }
+        let (t0, t3) = (self.onset, self.onset + self.duration);
+        if t <= t0 {
+            return Some((f64::NEG_INFINITY, t0));
+        }
+        if t >= t3 {
+            return Some((t3, f64::INFINITY));
+        }
+        let tr = self.effective_ramp();
+        // the hold: `t > t0`, `t < t3`, `t >= t0 + tr`, `t <= t3 - tr`
+        let (lo, hi) = (t0 + tr, t3 - tr);
+        (tr > 0.0 && lo > t0 && hi < t3 && lo <= t && t <= hi).then_some((lo, hi))
+    }
+
     /// Times at which the flow acceleration has a kink, appended to `out`: onset, end of the
     /// up-ramp, start of the down-ramp, end (none without a gust).
     pub fn breakpoints(&self, out: &mut Vec<f64>) {
@@ -341,6 +361,17 @@ impl GustSchedule {
             u += (g - u) * w;
         }
         (u, a)
+    }
+
+    /// The closed interval `[lo, hi]` containing `t` on which [`GustSchedule::kinematics`]
+    /// takes one value ([`Gust::constant_span`] of the initial gust; `None` with changes or
+    /// inside a ramp).
+    pub fn constant_span(&self, t: f64) -> Option<(f64, f64)> {
+        if self.changes.is_empty() {
+            self.initial.constant_span(t)
+        } else {
+            None
+        }
     }
 
     /// Every time at which the flow acceleration has a kink.

@@ -8,7 +8,7 @@
 //! joint friction) contribute O(tau); the impulsive one is the flow-acceleration load, whose
 //! moment about the joint is `int_0^L s (1 + C_a) rho A (dU . n) ds = (1 + C_a) rho A U_n L^2/2`,
 //! so the joint rate jumps by `(1 + C_a) rho A U_n L^2 / 2 / (I_G + m l_c^2 + C_a rho A L^3/3)`.
-use hydroarm_plant::{ArmModel, BaseMode, Gust, LinkParams, Plant, PlantError, PlantParams, MIN_GUST_RAMP};
+use hydroarm_plant::{ArmModel, BaseMode, Gust, GustSchedule, LinkParams, Plant, PlantError, PlantParams, MIN_GUST_RAMP};
 use std::f64::consts::PI;
 
 fn hanging_link(gust: Gust) -> Result<Plant, PlantError> {
@@ -124,4 +124,54 @@ fn a_ramp_inside_a_long_step_is_resolved() {
     println!("joint rate at 20 ms: one 20 ms step {c:.12} rad/s, steps on the ramp's ends {f:.12} rad/s, relative difference {:.2e}", (c - f).abs() / f.abs());
     // the same integration intervals: equal to rounding (without the split: 1.4e-6 relative)
     assert!((c - f).abs() <= 1e-12 * f.abs(), "one step {c} vs steps on the ramp {f}");
+}
+
+fn kinematics_bits(s: &GustSchedule, t: f64) -> [u64; 4] {
+    let (u, a) = s.kinematics(t);
+    [u.x.to_bits(), u.y.to_bits(), a.x.to_bits(), a.y.to_bits()]
+}
+
+/// Where `GustSchedule::constant_span` gives an interval, the schedule's kinematics take one
+/// value on it bit for bit (the plant uses that value for every evaluation inside it): at
+/// every point of a grid across the gust, at its kinks and at the floats beside them, for a
+/// gust with a hold, one whose ramps are clamped (no hold), one blowing down and back (its
+/// zero acceleration components are signed), none, and a schedule with a change (no span).
+#[test]
+fn the_gust_takes_one_value_bit_for_bit_on_each_constant_span() {
+    let gusts = [
+        Gust { onset: 0.3, duration: 1.0, speed: 0.5, direction: 0.0, ramp: 0.2 },
+        Gust { onset: 0.3, duration: 0.6, speed: 0.5, direction: 0.0, ramp: 1.0 },
+        Gust { onset: 0.1, duration: 0.9, speed: 0.7, direction: -2.5, ramp: 0.15 },
+        Gust { speed: 0.0, ..Gust::default() },
+    ];
+    for g in gusts {
+        let s = GustSchedule::new(g);
+        let (t0, t3) = (g.onset, g.onset + g.duration);
+        let tr = g.ramp.min(0.5 * g.duration);
+        let mut grid: Vec<f64> = (0..=800).map(|k| t0 - 0.5 + k as f64 * (g.duration + 1.0) / 800.0).collect();
+        for kink in [t0, t0 + tr, t3 - tr, t3] {
+            grid.extend([kink.next_down(), kink, kink.next_up()]);
+        }
+        let (mut inside, mut outside) = (0usize, 0usize);
+        for &t in &grid {
+            let Some((lo, hi)) = s.constant_span(t) else {
+                outside += 1;
+                // only a ramp has no span
+                assert!(t > t0 && t < t3 && (t < t0 + tr || t > t3 - tr), "{g:?}: no span at t = {t}");
+                continue;
+            };
+            assert!(lo <= t && t <= hi, "{g:?}: span [{lo}, {hi}] misses t = {t}");
+            let v = kinematics_bits(&s, t);
+            for &r in grid.iter().filter(|&&r| lo <= r && r <= hi) {
+                assert_eq!(kinematics_bits(&s, r), v, "{g:?}: kinematics at {r} differ from those at {t} in span [{lo}, {hi}]");
+                inside += 1;
+            }
+        }
+        println!("{g:?}: {inside} pairs compared inside spans, {} of {} points in a ramp", outside, grid.len());
+        assert!(inside > grid.len());
+        assert_eq!(outside == 0, g.speed == 0.0, "{g:?}: ramp points {outside}");
+    }
+    let mut s = GustSchedule::new(Gust::default());
+    s.change(1.0, Gust { speed: 0.2, ..Gust::default() }).unwrap();
+    assert_eq!(s.constant_span(0.0), None, "a schedule with changes has no constant span");
 }
