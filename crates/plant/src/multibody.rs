@@ -36,7 +36,7 @@
 
 use hydroarm_elementary::sin_cos;
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{strip_load, strip_load_quadrature, StripCoefficients, StripKinematics, StripLoad};
+use crate::strip::{strip_load_quadrature, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -577,6 +577,8 @@ fn base_acceleration(v2: &V3, s2: &V3, qd2: f64) -> V3 {
 struct LinkConstants {
     /// Strip-law coefficients ([`StripCoefficients::new`]).
     strip: StripCoefficients,
+    /// The powers of the length in the closed-form strip law ([`StripLengths::new`]).
+    lengths: StripLengths,
     /// Added mass `C_a rho V` ([`crate::chain::LinkParams::added_mass`]).
     added_mass: f64,
     /// `L^2 / 3` of the strip added-mass inertia.
@@ -760,6 +762,7 @@ impl Multibody {
                 params: *l,
                 consts: LinkConstants {
                     strip: StripCoefficients::new(l, rho, &families),
+                    lengths: StripLengths::new(l.length),
                     added_mass: l.added_mass(rho),
                     length_sq_third: l.length * l.length / 3.0,
                     weight: -l.mass * g,
@@ -1378,7 +1381,7 @@ impl Multibody {
                 for (((lb, pose), velocity), fext) in bodies {
                     let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
                     let k = strip_kinematics(pose, velocity);
-                    add(fext, g, strip_load(&lb.params, &lb.consts.strip, &k, u, du));
+                    add(fext, g, strip_load_with(&lb.consts.lengths, &lb.consts.strip, &k, u, du));
                 }
             }
             None => {

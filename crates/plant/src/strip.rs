@@ -122,12 +122,38 @@ pub struct StripLoad {
     pub froude_krylov_power: f64,
 }
 
+/// The powers of a link length `L` in the closed-form strip law, computed once per link by
+/// the expressions the law evaluated them with: `L^2 = L L`, `L^3 = L L L`, `L^4 = L^2 L^2`,
+/// `L/2` and `L^2/2 = (L/2) L`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StripLengths {
+    pub l: f64,
+    pub l2: f64,
+    pub l3: f64,
+    pub l4: f64,
+    pub half: f64,
+    pub half_sq: f64,
+}
+
+impl StripLengths {
+    /// The powers of `length`.
+    pub fn new(length: f64) -> Self {
+        let (l2, l3) = (length * length, length * length * length);
+        StripLengths { l: length, l2, l3, l4: l2 * l2, half: 0.5 * length, half_sq: 0.5 * length * length }
+    }
+}
+
 /// Antiderivatives from 0 of `(a + b s)^2`, `s (a + b s)^2` and `(a + b s)^3`, at `s`.
 #[inline]
 fn antiderivatives(a: f64, b: f64, s: f64) -> [f64; 3] {
-    let (aa, ab, bb) = (a * a, a * b, b * b);
     let (s2, s3) = (s * s, s * s * s);
-    let s4 = s2 * s2;
+    antiderivatives_with(a, b, s, s2, s3, s2 * s2)
+}
+
+/// [`antiderivatives`] with the powers `s^2`, `s^3`, `s^4` of `s` given.
+#[inline(always)]
+fn antiderivatives_with(a: f64, b: f64, s: f64, s2: f64, s3: f64, s4: f64) -> [f64; 3] {
+    let (aa, ab, bb) = (a * a, a * b, b * b);
     [aa * s + ab * s2 + bb * s3 / 3.0, 0.5 * aa * s2 + 2.0 / 3.0 * ab * s3 + 0.25 * bb * s4, a * aa * s + 1.5 * aa * b * s2 + a * bb * s3 + 0.25 * b * bb * s4]
 }
 
@@ -136,16 +162,22 @@ fn antiderivatives(a: f64, b: f64, s: f64) -> [f64; 3] {
 /// `sigma_1 F(s*) + sigma_2 (F(L) - F(s*))` with a root `s*` inside (`sigma_2 = -sigma_1`).
 #[inline]
 pub fn normal_drag_integrals(a: f64, b: f64, length: f64) -> (f64, f64, f64) {
+    normal_drag_integrals_with(a, b, &StripLengths::new(length))
+}
+
+/// [`normal_drag_integrals`] on a link with the length powers `len`.
+#[inline(always)]
+fn normal_drag_integrals_with(a: f64, b: f64, len: &StripLengths) -> (f64, f64, f64) {
     let sign = |x: f64| if x > 0.0 { 1.0 } else if x < 0.0 { -1.0 } else { 0.0 };
     // b = 0 gives an infinite or NaN root, never inside the link
     let root = -a / b;
-    let fl = antiderivatives(a, b, length);
-    if root > 0.0 && root < length {
+    let fl = antiderivatives_with(a, b, len.l, len.l2, len.l3, len.l4);
+    if root > 0.0 && root < len.l {
         let (s1, fr) = (sign(a), antiderivatives(a, b, root));
         let j = |k: usize| 2.0 * s1 * fr[k] - s1 * fl[k];
         (j(0), j(1), j(2))
     } else {
-        let s = sign(a + b * (0.5 * length));
+        let s = sign(a + b * len.half);
         (s * fl[0], s * fl[1], s * fl[2])
     }
 }
@@ -157,18 +189,25 @@ pub fn normal_drag_integrals(a: f64, b: f64, length: f64) -> (f64, f64, f64) {
 /// `f_FK . (v(0) L + omega n L^2/2)`, with `f_FK = c_fk du + c_am (du . n) n`.
 #[inline]
 pub fn strip_load(l: &LinkParams, c: &StripCoefficients, k: &StripKinematics, u: V2, du: V2) -> StripLoad {
+    strip_load_with(&StripLengths::new(l.length), c, k, u, du)
+}
+
+/// [`strip_load`] of a link with the length powers `len` ([`StripLengths::new`] of its
+/// length).
+#[inline(always)]
+pub fn strip_load_with(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, u: V2, du: V2) -> StripLoad {
     let (ax, nm, v) = (k.axis, k.normal, k.velocity);
-    let ll = l.length;
+    let ll = len.l;
     let (cn, ct) = (c.c_n, c.c_t);
     let v0 = point_velocity(&v, k.joint);
     let vr0 = v0 - u;
     let vt = ax.dot(&vr0);
-    let (j0, j1, j3) = normal_drag_integrals(nm.dot(&vr0), v[0], ll);
+    let (j0, j1, j3) = normal_drag_integrals_with(nm.dot(&vr0), v[0], len);
     let ft = -ct * vt.abs() * vt * ll;
     let fdrag = nm * (-cn * j0) + ax * ft;
     let ff = du * c.c_fk + nm * (c.c_am * du.dot(&nm));
     let f = fdrag + ff * ll;
-    let n_o = moment(k.joint, f) + moment(ax, nm) * (-cn * j1) + moment(ax, ff) * (0.5 * ll * ll);
+    let n_o = moment(k.joint, f) + moment(ax, nm) * (-cn * j1) + moment(ax, ff) * len.half_sq;
     StripLoad {
         wrench: V3::new(n_o, f.x, f.y),
         drag_power: -cn * j3 - ct * vt.abs() * vt * vt * ll + fdrag.dot(&u),
@@ -257,5 +296,39 @@ impl StripDrag {
         };
         let force = V2::new(s.wrench[1], s.wrench[2]);
         ExternalWrench { fy: force.x, fz: force.y, mx: -(s.wrench[0] - moment(k.position, force)) }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The per-link length powers give the antiderivatives and the strip law's `L/2`,
+    /// `L^2/2` bit for bit as computed from the length at each call, over lengths and
+    /// velocities spanning many binades (a SplitMix64 sequence).
+    #[test]
+    fn precomputed_length_powers_are_bit_identical_to_the_inline_ones() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            (z ^ (z >> 31)) as f64 / u64::MAX as f64
+        };
+        let bits = |f: [f64; 3]| f.map(f64::to_bits);
+        let mut differ_naive = 0;
+        for _ in 0..20_000 {
+            let length = 10f64.powf(4.0 * next() - 3.0);
+            let (a, b) = (10f64.powf(6.0 * next() - 3.0) * (next() - 0.5), 10f64.powf(6.0 * next() - 3.0) * (next() - 0.5));
+            let len = StripLengths::new(length);
+            assert_eq!(bits(antiderivatives_with(a, b, len.l, len.l2, len.l3, len.l4)), bits(antiderivatives(a, b, length)), "a {a}, b {b}, L {length}");
+            assert_eq!(len.half.to_bits(), (0.5 * length).to_bits());
+            assert_eq!(len.half_sq.to_bits(), (0.5 * length * length).to_bits());
+            // (a differently rounded L^4 would be caught: L L^3 differs from L^2 L^2 here)
+            differ_naive += usize::from((length * len.l3).to_bits() != len.l4.to_bits());
+        }
+        println!("{differ_naive} of 20000 lengths with L L^3 != L^2 L^2");
+        assert!(differ_naive > 0);
     }
 }
