@@ -36,7 +36,7 @@
 
 use hydroarm_elementary::sin_cos;
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{strip_load_quadrature, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
+use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -579,6 +579,9 @@ struct LinkConstants {
     strip: StripCoefficients,
     /// The powers of the length in the closed-form strip law ([`StripLengths::new`]).
     lengths: StripLengths,
+    /// The strip law in water that does not accelerate may drop the flow-acceleration terms
+    /// ([`crate::strip::strip_load_steady`]).
+    steady_exact: bool,
     /// Added mass `C_a rho V` ([`crate::chain::LinkParams::added_mass`]).
     added_mass: f64,
     /// `L^2 / 3` of the strip added-mass inertia.
@@ -763,6 +766,7 @@ impl Multibody {
                 consts: LinkConstants {
                     strip: StripCoefficients::new(l, rho, &families),
                     lengths: StripLengths::new(l.length),
+                    steady_exact: steady_flow_exact(&StripCoefficients::new(l, rho, &families), &StripLengths::new(l.length)),
                     added_mass: l.added_mass(rho),
                     length_sq_third: l.length * l.length / 3.0,
                     weight: -l.mass * g,
@@ -1378,10 +1382,13 @@ impl Multibody {
         };
         match water.uniform(t) {
             Some((u, du)) => {
+                let steady = du.x.to_bits() == 0 && du.y.to_bits() == 0;
                 for (((lb, pose), velocity), fext) in bodies {
                     let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
                     let k = strip_kinematics(pose, velocity);
-                    add(fext, g, strip_load_with(&lb.consts.lengths, &lb.consts.strip, &k, u, du));
+                    let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
+                    let s = if steady && lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
+                    add(fext, g, s);
                 }
             }
             None => {

@@ -196,6 +196,32 @@ pub fn strip_load(l: &LinkParams, c: &StripCoefficients, k: &StripKinematics, u:
 /// length).
 #[inline(always)]
 pub fn strip_load_with(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, u: V2, du: V2) -> StripLoad {
+    strip_load_in(len, c, k, u, du, false)
+}
+
+/// True if [`strip_load_steady`] may stand for [`strip_load_with`] on a link with these
+/// coefficients and length: `c_fk` not negative (its sign bit clear), `c_fk`, `c_am` finite,
+/// `L > 0` finite.
+pub(crate) fn steady_flow_exact(c: &StripCoefficients, len: &StripLengths) -> bool {
+    c.c_fk.is_sign_positive() && c.c_fk.is_finite() && c.c_am.is_finite() && len.l > 0.0 && len.l.is_finite()
+}
+
+/// [`strip_load_with`] in water that does not accelerate, `du = (+0, +0)` bit for bit, on a
+/// link of [`steady_flow_exact`]: the same wrench and drag power bit for bit, and a
+/// Froude-Krylov power of -0 that adds like the true one into a sum that is never -0.
+/// Proof: `c_fk du` is `(+0, +0)` (`+0` times a coefficient whose sign bit is clear) and
+/// `c_am (du . n) n` a signed zero each, so `f_FK = (+0, +0)` exactly and `f_FK L = (+0, +0)`;
+/// the force `F_drag + (+0, +0)` and the moment of `f_FK` (a signed zero depending on the
+/// axis) are kept as they are; the true power is a signed zero, and `x + (+-0) = x` unless
+/// `x = -0`, which a sum started at `+0` never is (`x + y = -0` needs `x = y = -0`).
+#[inline(always)]
+pub(crate) fn strip_load_steady(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, u: V2) -> StripLoad {
+    strip_load_in(len, c, k, u, V2::zeros(), true)
+}
+
+/// [`strip_load_with`], or with `steady` [`strip_load_steady`] (`du` then unused).
+#[inline(always)]
+fn strip_load_in(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, u: V2, du: V2, steady: bool) -> StripLoad {
     let (ax, nm, v) = (k.axis, k.normal, k.velocity);
     let ll = len.l;
     let (cn, ct) = (c.c_n, c.c_t);
@@ -205,6 +231,15 @@ pub fn strip_load_with(len: &StripLengths, c: &StripCoefficients, k: &StripKinem
     let (j0, j1, j3) = normal_drag_integrals_with(nm.dot(&vr0), v[0], len);
     let ft = -ct * vt.abs() * vt * ll;
     let fdrag = nm * (-cn * j0) + ax * ft;
+    if steady {
+        let f = fdrag + V2::zeros();
+        let n_o = moment(k.joint, f) + moment(ax, nm) * (-cn * j1) + moment(ax, V2::zeros()) * len.half_sq;
+        return StripLoad {
+            wrench: V3::new(n_o, f.x, f.y),
+            drag_power: -cn * j3 - ct * vt.abs() * vt * vt * ll + fdrag.dot(&u),
+            froude_krylov_power: -0.0,
+        };
+    }
     let ff = du * c.c_fk + nm * (c.c_am * du.dot(&nm));
     let f = fdrag + ff * ll;
     let n_o = moment(k.joint, f) + moment(ax, nm) * (-cn * j1) + moment(ax, ff) * len.half_sq;
@@ -330,5 +365,67 @@ mod tests {
         }
         println!("{differ_naive} of 20000 lengths with L L^3 != L^2 L^2");
         assert!(differ_naive > 0);
+    }
+
+    /// In water that does not accelerate, the strip law without the flow-acceleration terms
+    /// gives the wrench and the drag power of the full law bit for bit, and its power adds
+    /// into every sum that is not -0 as the full law's does: over random links and
+    /// kinematics mixed with signed zeros (links at rest, axes along the frame's axes, still
+    /// water), where the full law's zero terms meet the drag's own signed zeros.
+    #[test]
+    fn steady_flow_strip_law_is_bit_identical_to_the_full_one() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            (z ^ (z >> 31)) as f64 / u64::MAX as f64
+        };
+        let zeros = [0.0, -0.0];
+        let mut pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
+            let r = next();
+            if r < 0.4 {
+                zeros[usize::from(r < 0.2)]
+            } else {
+                scale * (2.0 * next() - 1.0)
+            }
+        };
+        let (mut cases, mut negative_zeros) = (0, 0);
+        for _ in 0..50_000 {
+            let l = LinkParams { length: 0.1 + next(), diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
+            let c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
+            let len = StripLengths::new(l.length);
+            assert!(steady_flow_exact(&c, &len));
+            let axis = match (next() * 6.0) as usize {
+                0 => V2::new(0.0, 1.0),
+                1 => V2::new(-0.0, -1.0),
+                2 => V2::new(1.0, -0.0),
+                3 => V2::new(-1.0, 0.0),
+                _ => {
+                    let (s, c) = sin_cos(7.0 * next());
+                    V2::new(s, c)
+                }
+            };
+            let k = StripKinematics {
+                joint: V2::new(pick(&mut next, 1.0), pick(&mut next, 1.0)),
+                axis,
+                normal: V2::new(axis.y, -axis.x),
+                velocity: V3::new(pick(&mut next, 2.0), pick(&mut next, 1.0), pick(&mut next, 1.0)),
+            };
+            let u = V2::new(pick(&mut next, 0.5), pick(&mut next, 0.5));
+            let full = strip_load_with(&len, &c, &k, u, V2::zeros());
+            let steady = strip_load_steady(&len, &c, &k, u);
+            let bits = |s: &StripLoad| [s.wrench[0].to_bits(), s.wrench[1].to_bits(), s.wrench[2].to_bits(), s.drag_power.to_bits()];
+            assert_eq!(bits(&steady), bits(&full), "{k:?}, u {u:?}");
+            assert_eq!(full.froude_krylov_power, 0.0);
+            for x in [0.0, 1.5, -2.0e-300, f64::MIN_POSITIVE] {
+                assert_eq!((x + steady.froude_krylov_power).to_bits(), (x + full.froude_krylov_power).to_bits());
+            }
+            negative_zeros += full.wrench.iter().filter(|w| w.to_bits() == (-0.0f64).to_bits()).count();
+            cases += 1;
+        }
+        println!("{cases} cases, {negative_zeros} wrench components -0");
+        assert!(negative_zeros > 0);
     }
 }
