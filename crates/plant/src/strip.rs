@@ -383,7 +383,7 @@ mod tests {
             (z ^ (z >> 31)) as f64 / u64::MAX as f64
         };
         let zeros = [0.0, -0.0];
-        let mut pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
             let r = next();
             if r < 0.4 {
                 zeros[usize::from(r < 0.2)]
