@@ -338,19 +338,24 @@ impl StripDrag {
 mod tests {
     use super::*;
 
-    /// The per-link length powers give the antiderivatives and the strip law's `L/2`,
-    /// `L^2/2` bit for bit as computed from the length at each call, over lengths and
-    /// velocities spanning many binades (a SplitMix64 sequence).
-    #[test]
-    fn precomputed_length_powers_are_bit_identical_to_the_inline_ones() {
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next = || {
+    /// Uniform numbers in [0, 1] from the SplitMix64 sequence started at `seed`.
+    fn split_mix(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
             state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
             let mut z = state;
             z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
             z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
             (z ^ (z >> 31)) as f64 / u64::MAX as f64
-        };
+        }
+    }
+
+    /// The per-link length powers give the antiderivatives and the strip law's `L/2`,
+    /// `L^2/2` bit for bit as computed from the length at each call, over lengths and
+    /// velocities spanning many binades (a SplitMix64 sequence).
+    #[test]
+    fn precomputed_length_powers_are_bit_identical_to_the_inline_ones() {
+        let mut next = split_mix(0x9e37_79b9_7f4a_7c15);
         let bits = |f: [f64; 3]| f.map(f64::to_bits);
         let mut differ_naive = 0;
         for _ in 0..20_000 {
@@ -374,14 +379,7 @@ mod tests {
     /// water), where the full law's zero terms meet the drag's own signed zeros.
     #[test]
     fn steady_flow_strip_law_is_bit_identical_to_the_full_one() {
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-            let mut z = state;
-            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-            (z ^ (z >> 31)) as f64 / u64::MAX as f64
-        };
+        let mut next = split_mix(0x2545_f491_4f6c_dd1d);
         let zeros = [0.0, -0.0];
         let pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
             let r = next();
