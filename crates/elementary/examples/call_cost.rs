@@ -1,4 +1,4 @@
-//! Instructions per call of `sin_cos` and `tanh` against std, independent of the machine's
+//! Instructions per call of `sin_cos`, `sin_cos_pair` and `tanh` against std, independent of the machine's
 //! load: each `measured_*` function makes 10^5 calls on the bench's argument distributions
 //! (`benches/args.rs`, 1024 arguments cycled). Under callgrind:
 //!
@@ -44,6 +44,19 @@ fn measured_sin_cos_elementary(xs: &[f64]) -> f64 {
         .sum()
 }
 
+/// `CALLS` angles, two per call of `sin_cos_pair` (the loop's own instructions per angle
+/// are those of `measured_loop`).
+#[inline(never)]
+fn measured_sin_cos_pair(xs: &[f64]) -> f64 {
+    (0..CALLS / 2)
+        .map(|i| {
+            let x = [black_box(xs[(2 * i) % args::N]), black_box(xs[(2 * i + 1) % args::N])];
+            let [(s0, c0), (s1, c1)] = hydroarm_elementary::sin_cos_pair(x);
+            (s0 + c0) + (s1 + c1)
+        })
+        .sum()
+}
+
 #[inline(never)]
 fn measured_tanh_std(xs: &[f64]) -> f64 {
     (0..CALLS).map(|i| black_box(xs[i % args::N]).tanh()).sum()
@@ -64,6 +77,7 @@ fn main() {
         measured_sin_cos_std(&angles),
         measured_sin_cos_elementary(&angles)
     );
+    println!("sin_cos_pair {:e}", measured_sin_cos_pair(&angles));
     for (name, xs) in args::tanh_sets() {
         // one pair of calls per set; callgrind_annotate sums them, so run one set per process
         if std::env::args().nth(1).as_deref().map_or(true, |s| s == name) {

@@ -122,3 +122,131 @@ fn kernel(hi: f64, lo: f64) -> (f64, f64) {
     let c = w + (((1.0 - w) - hz) + (z * z * pc - hi * lo));
     (s, c)
 }
+
+/// `[sin_cos(x[0]), sin_cos(x[1])]`, bit for bit: on x86_64 both lanes of one SSE2 register
+/// run [`sin_cos`]'s operations in its usual case (2^-27 <= |x| <= [`REDUCTION_LIMIT`], x
+/// not within 2^-10 of a multiple of pi/2), which halves the instructions and the latency
+/// per angle; when either lane is outside it (tiny, large, non-finite or near a multiple of
+/// pi/2, about 0.1 % of random angles), both go through [`sin_cos`]. Elsewhere it is two
+/// calls of [`sin_cos`].
+#[inline]
+pub fn sin_cos_pair(x: [f64; 2]) -> [(f64, f64); 2] {
+    // SAFETY: SSE2 is part of the x86_64 baseline, enabled on every x86_64 target.
+    #[cfg(target_arch = "x86_64")]
+    if let Some(r) = unsafe { pair::sin_cos_usual(x) } {
+        return r;
+    }
+    [sin_cos(x[0]), sin_cos(x[1])]
+}
+
+/// [`sin_cos`]'s usual case on the two lanes of an SSE2 register (part of the x86_64
+/// baseline): the same IEEE-754 operations in the same order, lane by lane. The quadrant's
+/// multiplication by +-1 becomes an exclusive or of the sign bit, the same bits for the
+/// finite kernel values (`-1 x == -x`, `-1 * 0 == -0`).
+#[cfg(target_arch = "x86_64")]
+mod pair {
+    use super::*;
+    use std::arch::x86_64::*;
+
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn splat(v: f64) -> __m128d {
+        _mm_set1_pd(v)
+    }
+
+    /// `a + b`, `a - b`, `a * b` lane by lane.
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn add(a: __m128d, b: __m128d) -> __m128d {
+        _mm_add_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn sub(a: __m128d, b: __m128d) -> __m128d {
+        _mm_sub_pd(a, b)
+    }
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn mul(a: __m128d, b: __m128d) -> __m128d {
+        _mm_mul_pd(a, b)
+    }
+
+    /// Every lane's sign bit moved to bit 63 of an all-zero or all-one mask: `bit` is bit
+    /// 63 of each 64-bit lane.
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn spread_sign(bit: __m128i) -> __m128i {
+        // the arithmetic shift fills each high 32-bit half with its sign; the shuffle copies
+        // it into the low half (dwords 1, 1, 3, 3)
+        _mm_shuffle_epi32::<0b11_11_01_01>(_mm_srai_epi32::<31>(bit))
+    }
+
+    /// `Some([(sin, cos); 2])` when both lanes are in [`sin_cos`]'s usual case, else `None`.
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    pub(super) fn sin_cos_usual(x: [f64; 2]) -> Option<[(f64, f64); 2]> {
+        let sign_bit = _mm_castsi128_pd(_mm_set1_epi64x(i64::MIN));
+        let v = _mm_set_pd(x[1], x[0]);
+        let a = _mm_andnot_pd(sign_bit, v);
+        // `a <= REDUCTION_LIMIT` is false for NaN, as in the scalar test
+        let usual = _mm_and_pd(_mm_cmple_pd(a, splat(REDUCTION_LIMIT)), _mm_cmpge_pd(a, splat(TINY)));
+        if _mm_movemask_pd(usual) != 0b11 {
+            return None;
+        }
+        let shifted = add(mul(v, splat(FRAC_2_PI)), splat(ROUND));
+        let k = sub(shifted, splat(ROUND));
+        let y = sub(v, mul(k, splat(PIO2_1)));
+        let t = mul(k, splat(PIO2_2));
+        let h = sub(y, t);
+        let far = _mm_cmpgt_pd(_mm_andnot_pd(sign_bit, h), splat(FAR));
+        if _mm_movemask_pd(far) != 0b11 {
+            return None;
+        }
+        let lo = sub(sub(sub(sub(y, h), t), mul(k, splat(PIO2_3))), mul(k, splat(PIO2_4)));
+        let hi = add(h, lo);
+        let lo = add(sub(h, hi), lo);
+        let (s, c) = kernel(hi, lo);
+        // quadrant q = k mod 4 from the shifted sum's low bits: (s, c) swapped for odd q,
+        // sin negated for q = 2, 3 (bit 1) and cos for q = 1, 2 (bit 0 xor bit 1)
+        let q = _mm_castpd_si128(shifted);
+        let bit0 = _mm_slli_epi64::<63>(q);
+        let bit1 = _mm_slli_epi64::<62>(q);
+        let odd = _mm_castsi128_pd(spread_sign(bit0));
+        let sin_r = _mm_or_pd(_mm_and_pd(odd, c), _mm_andnot_pd(odd, s));
+        let cos_r = _mm_or_pd(_mm_and_pd(odd, s), _mm_andnot_pd(odd, c));
+        let sin_neg = _mm_and_pd(_mm_castsi128_pd(bit1), sign_bit);
+        let cos_neg = _mm_and_pd(_mm_castsi128_pd(_mm_xor_si128(bit0, bit1)), sign_bit);
+        let sn = _mm_xor_pd(sin_r, sin_neg);
+        let cs = _mm_xor_pd(cos_r, cos_neg);
+        let lane = |v: __m128d| -> (f64, f64) {
+            let mut out = [0.0; 2];
+            // SAFETY: `out` holds the two doubles stored
+            unsafe { _mm_storeu_pd(out.as_mut_ptr(), v) };
+            (out[0], out[1])
+        };
+        // (sin x0, cos x0) and (sin x1, cos x1)
+        Some([lane(_mm_unpacklo_pd(sn, cs)), lane(_mm_unpackhi_pd(sn, cs))])
+    }
+
+    /// `c[0] + z (c[1] + z (... + z c[n-1]))`, innermost first.
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn horner(z: __m128d, c: &[f64]) -> __m128d {
+        let (last, rest) = c.split_last().expect("a coefficient");
+        rest.iter().rev().fold(splat(*last), |p, &ci| add(splat(ci), mul(z, p)))
+    }
+
+    /// [`super::kernel`] lane by lane.
+    #[inline]
+    #[target_feature(enable = "sse2")]
+    fn kernel(hi: __m128d, lo: __m128d) -> (__m128d, __m128d) {
+        let z = mul(hi, hi);
+        let ps = horner(z, &[S3, S5, S7, S9, S11, S13, S15, S17]);
+        let s = add(hi, add(mul(z, sub(mul(hi, ps), mul(splat(0.5), lo))), lo));
+        let pc = horner(z, &[C4, C6, C8, C10, C12, C14, C16]);
+        let hz = mul(splat(0.5), z);
+        let w = sub(splat(1.0), hz);
+        let c = add(w, add(sub(sub(splat(1.0), w), hz), sub(mul(mul(z, z), pc), mul(hi, lo))));
+        (s, c)
+    }
+}

@@ -34,7 +34,7 @@
 //! conserves energy; in moving water the difference does work, returned by
 //! [`Multibody::water_inertia_power`].
 
-use hydroarm_elementary::sin_cos;
+use hydroarm_elementary::{sin_cos, sin_cos_pair};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
 use crate::water::WaterField;
@@ -995,10 +995,16 @@ impl Multibody {
                 phik = sh.beta + psi;
             }
             phik += qk;
-            let (sn, cs) = sin_cos(phik);
-            pose.ax = V2::new(sn, cs);
-            pose.nm = V2::new(cs, -sn);
             pose.phi = phik;
+        }
+        // two angles per call (an odd last one twice)
+        for pair in self.poses.chunks_mut(2) {
+            let last = pair[pair.len() - 1].phi;
+            let trig = sin_cos_pair([pair[0].phi, last]);
+            for (pose, (sn, cs)) in pair.iter_mut().zip(trig) {
+                pose.ax = V2::new(sn, cs);
+                pose.nm = V2::new(cs, -sn);
+            }
         }
     }
 
