@@ -37,6 +37,15 @@
 //! Tiny |x| < 2^-27 return (x, 1), the correctly rounded values (x^3/6 < ulp(x)/2,
 //! x^2/2 < 2^-55), which keeps -0 and subnormals.
 //!
+//! `sin_cos_pair` computes two angles in the two lanes of one SSE2 register on x86_64 (SSE2
+//! is part of that target's baseline): lane by lane the same operations in the same order,
+//! so each lane equals `sin_cos` bit for bit (`tests/pair.rs`: 400,000 pairs mixing every
+//! kind of argument, and every pair of quadrants). Only the usual case runs there (2^-27 <=
+//! |x| <= 2^20, |x - k pi/2| > 2^-10 after the first two reduction steps); a pair with a lane
+//! outside it is computed by two calls of `sin_cos`, and so is every pair on other targets.
+//! The quadrant's multiplication by +-1 becomes an exclusive or of the sign bit, the same
+//! bits on the finite kernel values.
+//!
 //! # `tanh`
 //!
 //! - |x| >= [`SATURATION`] = 19.0625: +-1 exactly. 1 - tanh x = 2/(e^{2x} + 1) < 2 e^{-2x},
@@ -81,10 +90,11 @@
 //! # Cost
 //!
 //! Instructions per call under callgrind (`examples/call_cost.rs`, 10^5 calls on the plant's
-//! argument distributions of `benches/args.rs`, the loop's 8 subtracted), against glibc's
-//! `sincos` and `tanh`: `sin_cos` on link angles in [-4, 4] rad 104 (glibc 137); `tanh` of
-//! joint friction qd / 0.01 with qd ~ N(0, 0.5) rad/s 21 (57), of the contact's slip / 0.01 with
-//! slip ~ N(0, 0.05) m/s 49 (121), uniform on |x| < 3/4 33 (96), uniform on [3/4, 19.05] 52 (124).
+//! argument distributions of `benches/args.rs`, the loop's 10 per argument subtracted; rustc
+//! 1.95), against glibc's `sincos` and `tanh`: `sin_cos` on link angles in [-4, 4] rad 109
+//! (glibc 137), `sin_cos_pair` on the same angles 115 per pair; `tanh` of joint friction
+//! qd / 0.01 with qd ~ N(0, 0.5) rad/s 19 (55), of the contact's slip / 0.01 with
+//! slip ~ N(0, 0.05) m/s 47 (119), uniform on |x| < 3/4 31 (94), uniform on [3/4, 19.05] 50 (122).
 
 mod hyperbolic;
 mod trig;
