@@ -100,7 +100,7 @@ mod hyperbolic;
 mod trig;
 
 pub use hyperbolic::{tanh, SATURATION, SMALL};
-pub use trig::{sin_cos, sin_cos_pair, REDUCTION_LIMIT};
+pub use trig::{sin_cos, sin_cos_pair, sin_cos_small, REDUCTION_LIMIT};
 
 /// Knuth's two-sum: `s + e == a + b` exactly, `s` the rounded sum (any magnitudes).
 #[inline]

@@ -93,6 +93,24 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     quadrant(shifted.to_bits() & 3, s, c)
 }
 
+/// Below this |x|, `k = round(x 2/pi)` is 0: |x 2/pi| < 0.4966 before its rounding.
+const QUARTER: f64 = 0.78;
+
+/// [`sin_cos`] bit for bit, for an angle that is usually in (-0.78, 0.78) (a small base
+/// rotation): there `k = 0`, so the reduction gives `hi = x`, `lo = +0` exactly and the
+/// quadrant is 0, and only the kernel runs (about 40 instructions and the reduction's latency
+/// fewer); any other x goes to [`sin_cos`]. For angles spread over several quadrants the extra
+/// comparison would be a poorly predicted branch: use [`sin_cos`] there.
+#[inline]
+pub fn sin_cos_small(x: f64) -> (f64, f64) {
+    let a = x.abs();
+    if (TINY..QUARTER).contains(&a) {
+        kernel(x, 0.0)
+    } else {
+        sin_cos(x)
+    }
+}
+
 /// sin and cos of r + q pi/2 from s = sin r, c = cos r: (s, c), (c, -s), (-s, -c), (-c, s) for
 /// q = 0..3, as a swap by index and a multiplication by +-1 (exact, and -1 * 0 = -0 like a
 /// negation) from tables rather than a branch: q is as good as random on the plant's angles,

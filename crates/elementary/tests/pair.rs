@@ -1,9 +1,9 @@
-//! `sin_cos_pair` against two calls of `sin_cos`, bit for bit: every lane of every pair
+//! `sin_cos_pair` and `sin_cos_small` against `sin_cos`, bit for bit: every lane of every pair
 //! drawn from the plant's ranges, the branch points of the scalar code (tiny, near a
 //! multiple of pi/2, the reduction limit, non-finite) and pairs mixing them.
 mod common;
 use common::SplitMix;
-use hydroarm_elementary::{sin_cos, sin_cos_pair, REDUCTION_LIMIT};
+use hydroarm_elementary::{sin_cos, sin_cos_pair, sin_cos_small, REDUCTION_LIMIT};
 use std::f64::consts::FRAC_PI_2;
 
 fn bits(v: (f64, f64)) -> (u64, u64) {
@@ -54,5 +54,28 @@ fn pair_of_link_angles_in_every_quadrant() {
                 assert_eq!(bits(pair[1]), bits(sin_cos(x[1])), "{x:?}");
             }
         }
+    }
+}
+
+#[test]
+fn small_angle_path_is_the_scalar_sin_cos_bit_for_bit() {
+    let mut rng = SplitMix(0x5a11_a4c1e);
+    let check = |x: f64| assert_eq!(bits(sin_cos_small(x)), bits(sin_cos(x)), "sin_cos_small({x:e})");
+    for _ in 0..400_000 {
+        check(rng.uniform(-0.8, 0.8));
+        check(rng.log_uniform(1e-12, 0.8));
+        check(argument(&mut rng));
+    }
+    // around the threshold 0.78 and the tiny bound 2^-27, both signs
+    for base in [0.78f64, 7.450580596923828e-9, std::f64::consts::FRAC_PI_4] {
+        let mut x = base;
+        for _ in 0..2000 {
+            check(x);
+            check(-x);
+            x = f64::from_bits(x.to_bits() - 1);
+        }
+    }
+    for x in [0.0, -0.0, f64::NAN, f64::INFINITY, f64::MIN_POSITIVE] {
+        check(x);
     }
 }
