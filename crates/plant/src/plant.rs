@@ -1008,6 +1008,8 @@ pub struct Plant {
     time: f64,
     rng: SplitMix64,
     noise: Vec<f64>,
+    /// The noise before the step in progress (a buffer reused by every step).
+    noise_backup: Vec<f64>,
     e0: f64,
     out: PlantOutputs,
     breaks: Vec<f64>,
@@ -1015,6 +1017,9 @@ pub struct Plant {
     gust_backup: GustSchedule,
     /// Internal integrator steps (accepted + rejected) since construction.
     steps: u64,
+    /// A time at which `evaluate` fails (tests of the roll-back; NaN: never).
+    #[cfg(test)]
+    refuse_evaluation_at: f64,
 }
 
 /// `*v = it.collect()`, in place when the length is unchanged.
@@ -1425,11 +1430,14 @@ impl Plant {
             time: 0.0,
             rng: SplitMix64::new(p.sensor.seed),
             noise: vec![0.0; 2 * na],
+            noise_backup: vec![0.0; 2 * na],
             e0: 0.0,
             out: PlantOutputs::default(),
             breaks: Vec::with_capacity(16),
             gust_backup: GustSchedule::new(p.gust),
             steps: 0,
+            #[cfg(test)]
+            refuse_evaluation_at: f64::NAN,
             params,
         };
         // Initial contact and sensor state.
@@ -1538,6 +1546,15 @@ impl Plant {
     /// Advance from `t` to `t + h` with the inputs held constant. On error the state is left
     /// unchanged (at `t`).
     pub fn step(&mut self, t: f64, h: f64) -> Result<(), PlantError> {
+        self.step_if(t, h, |_| true).map(|_| ())
+    }
+
+    /// As [`Plant::step`], then `accept` judges the outputs at `t + h`: if it refuses them,
+    /// the step is undone and `Ok(false)` returned. Whenever the step is not kept (an error
+    /// or a refusal) everything it changed is as it was at `t`: the state, the integrator's
+    /// warm start, the time, the gust schedule, the sensor noise and its random generator,
+    /// and the outputs.
+    pub fn step_if(&mut self, t: f64, h: f64, accept: impl FnOnce(&PlantOutputs) -> bool) -> Result<bool, PlantError> {
         if !(t.is_finite() && h.is_finite() && h > 0.0) {
             return Err(PlantError::InvalidInput(format!("need finite t and h > 0 (t = {t}, h = {h})")));
         }
@@ -1584,17 +1601,23 @@ impl Plant {
         if self.sys.gust.changes.len() != self.gust_backup.changes.len() {
             self.sys.invalidate();
         }
+        let rng = self.rng.state;
+        self.noise_backup.copy_from_slice(&self.noise);
         self.draw_noise();
-        if let Err(e) = self.evaluate() {
-            self.x.copy_from_slice(&self.x_backup);
-            self.ode.set_warm_start(warm);
-            self.time = t_old;
-            copy_gust(&mut self.sys.gust, &self.gust_backup);
-            self.sys.invalidate();
-            let _ = self.evaluate();
-            return Err(PlantError::Integration(OdeError::Rhs { t: t1, error: RhsError::new(e.to_string()) }));
-        }
-        Ok(())
+        let outcome = match self.evaluate() {
+            Ok(()) if accept(&self.out) => return Ok(true),
+            Ok(()) => Ok(false),
+            Err(e) => Err(PlantError::Integration(OdeError::Rhs { t: t1, error: RhsError::new(e.to_string()) })),
+        };
+        self.x.copy_from_slice(&self.x_backup);
+        self.ode.set_warm_start(warm);
+        self.time = t_old;
+        copy_gust(&mut self.sys.gust, &self.gust_backup);
+        self.sys.invalidate();
+        self.rng.state = rng;
+        self.noise.copy_from_slice(&self.noise_backup);
+        let _ = self.evaluate();
+        outcome
     }
 
     fn draw_noise(&mut self) {
@@ -1610,9 +1633,19 @@ impl Plant {
         }
     }
 
+    /// Recompute the outputs at the current state and inputs (after a change of the inputs
+    /// that is to show in them, e.g. the current in the link water velocities).
+    pub fn refresh_outputs(&mut self) -> Result<(), PlantError> {
+        self.evaluate()
+    }
+
     /// Recompute the outputs from the state at `self.time`.
     fn evaluate(&mut self) -> Result<(), PlantError> {
         let t = self.time;
+        #[cfg(test)]
+        if t == self.refuse_evaluation_at {
+            return Err(PlantError::Integration(OdeError::Rhs { t, error: RhsError::new("evaluation refused by the test") }));
+        }
         // The outputs need the evaluation's kinematics and contact, not the derivative. A
         // cached evaluation at this point (the integrator's last stage, with these torques)
         // has already succeeded with its derivative: only an uncached point is evaluated.
@@ -1976,6 +2009,63 @@ mod tests {
             println!("{mode:?}: 400 steps, outputs bit-identical, {contacts} arm-steps in contact");
             assert!(contacts > 0, "{mode:?}: the run should press on the surface");
         }
+    }
+
+    /// The saved state as bits (`-0` and `+0` differ, NaN equals itself).
+    fn state_bits(p: &Plant) -> (Vec<u64>, Vec<u64>) {
+        let (f, u) = p.save().to_vecs();
+        (f.iter().map(|x| x.to_bits()).collect(), u)
+    }
+
+    /// A step that is not kept leaves the plant as it was: after a failed evaluation at the
+    /// step's end (after the sensor noise is drawn) and after a refusal of `step_if`, the
+    /// saved state (x, time, warm start, rng state, noise, gust schedule with a change whose
+    /// blend completes in the step) is the one before, bit for bit, the outputs too, and the
+    /// run continues bit-identically to a twin plant that never tried the step.
+    #[test]
+    fn a_step_not_kept_restores_the_noise_rng_and_gust() {
+        let mut p = PlantParams::default();
+        p.sensor.noise_std = 0.05;
+        p.sensor.bandwidth_hz = 50.0;
+        let mut plant = Plant::new(p.clone()).unwrap();
+        let mut twin = Plant::new(p).unwrap();
+        let gust = Gust { onset: 0.0, duration: 1.0, speed: 0.3, direction: 0.4, ramp: crate::water::MIN_GUST_RAMP };
+        let h = 1e-3;
+        let mut refused = 0;
+        for k in 0..60 {
+            for pl in [&mut plant, &mut twin] {
+                pl.set_torques(0, &[0.5, 0.5]).unwrap();
+                pl.set_torques(1, &[-0.5, -0.5]).unwrap();
+                if k == 20 {
+                    pl.set_gust(gust).unwrap();
+                }
+            }
+            let t = plant.time();
+            if k == 20 || k == 40 {
+                assert_eq!(plant.sys.gust.changes.len(), usize::from(k == 20), "the change is pending before step {k}");
+                let before = state_bits(&plant);
+                let outputs = plant.outputs().clone();
+                if k == 20 {
+                    plant.refuse_evaluation_at = t + h;
+                    let e = plant.step(t, h).expect_err("the evaluation at the step's end fails");
+                    plant.refuse_evaluation_at = f64::NAN;
+                    println!("failed evaluation: {e}");
+                } else {
+                    assert_eq!(plant.step_if(t, h, |_| false).unwrap(), false);
+                }
+                let after = state_bits(&plant);
+                assert!(before == after, "step {k}: the state changed: {before:?} -> {after:?}");
+                assert!(outputs == *plant.outputs(), "step {k}: the outputs changed");
+                refused += 1;
+            }
+            plant.step(t, h).unwrap();
+            twin.step(t, h).unwrap();
+            let (a, b) = (plant.outputs(), twin.outputs());
+            let sensor = |o: &PlantOutputs| o.arms.iter().map(|a| [a.sensor_f_n.to_bits(), a.sensor_f_t.to_bits()]).collect::<Vec<_>>();
+            assert!(sensor(a) == sensor(b) && a == b, "step {k}: outputs differ from the twin's");
+            assert!(state_bits(&plant) == state_bits(&twin), "step {k}: the state differs from the twin's");
+        }
+        println!("{refused} steps not kept; 60 steps bit-identical to the twin, sensor {:?}", plant.outputs().arms[0].sensor_f_n);
     }
 
     /// The O(n) Rosenbrock-W solve (`z_qd = r_qd - (M + D)^-1 (D r_qd + gamma K r_q)` with the
