@@ -51,7 +51,7 @@ use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
 use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
-use hydroarm_plant::{BaseMode, Gust, GustChange, GustSchedule, Plant, PlantParams, PlantSnapshot, Work, MIN_GUST_RAMP, NWORK};
+use hydroarm_plant::{BaseMode, Gust, GustChange, GustSchedule, Plant, PlantOutputs, PlantParams, PlantSnapshot, Work, MIN_GUST_RAMP, NWORK};
 use std::sync::OnceLock;
 
 /// Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
@@ -226,6 +226,38 @@ pub struct Vars {
     families: [Boolean; 5],
     #[cfg(feature = "flexible")]
     flex: flexible::FlexVars,
+    /// The Real slots of [`Inputs`] in their flat order, as runs of consecutive slots.
+    input_runs: Vec<SlotRun>,
+    /// The Real slots of [`Outputs`] in their flat order, as runs of consecutive slots.
+    output_runs: Vec<SlotRun>,
+}
+
+/// The Real inputs in one array: per arm the torques, then the link wrenches (F_y, F_z,
+/// M_x per link); then the current (v_y, v_z).
+const NIN: usize = ARMS * 4 * LINKS + 2;
+type Inputs = [f64; NIN];
+/// The Real outputs of [`gather_outputs`] in one array.
+const NOUT: usize = ARMS * (2 * LINKS + 10) + 6 + 6 + NWORK + 2 + ARMS * 8 * LINKS;
+type Outputs = [f64; NOUT];
+
+/// `len` consecutive value-store slots from `slot` holding the flat values from `at`.
+#[derive(Clone, Copy, Debug)]
+struct SlotRun {
+    slot: usize,
+    at: usize,
+    len: usize,
+}
+
+/// The runs of consecutive slots in `slots` (listed in flat order).
+fn slot_runs(slots: &[Real]) -> Vec<SlotRun> {
+    let mut runs: Vec<SlotRun> = Vec::new();
+    for (at, r) in slots.iter().enumerate() {
+        match runs.last_mut() {
+            Some(run) if run.slot + run.len == r.0 => run.len += 1,
+            _ => runs.push(SlotRun { slot: r.0, at, len: 1 }),
+        }
+    }
+    runs
 }
 
 /// The link force-family switches (`water.<family>.enabled`) and what each switches.
@@ -520,7 +552,31 @@ fn build() -> (Interface, Vars) {
         base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual, families,
         #[cfg(feature = "flexible")]
         flex,
+        input_runs: Vec::new(),
+        output_runs: Vec::new(),
     };
+    let mut vars = vars;
+    let mut inputs = Vec::with_capacity(NIN);
+    for av in &vars.arms {
+        inputs.extend(&av.tau);
+        inputs.extend(av.wrench.iter().flatten());
+    }
+    inputs.extend([vars.current_vy, vars.current_vz]);
+    let mut outputs = Vec::with_capacity(NOUT);
+    for av in &vars.arms {
+        outputs.extend(av.q.iter().chain(&av.qd));
+        outputs.extend([av.tip_y, av.tip_z, av.tip_vy, av.tip_vz, av.f_n, av.f_t, av.penetration, av.slip, av.sensor_f_n, av.sensor_f_t]);
+    }
+    outputs.extend([vars.base_y, vars.base_z, vars.base_psi, vars.base_vy, vars.base_vz, vars.base_omega]);
+    outputs.extend([vars.e_kin, vars.e_pot, vars.e_contact, vars.e_foundation, vars.e_total, vars.e_initial]);
+    outputs.extend(&vars.works);
+    outputs.extend([vars.work_total, vars.residual]);
+    for av in &vars.arms {
+        outputs.extend(av.link_out.iter().flatten());
+    }
+    assert_eq!((inputs.len(), outputs.len()), (NIN, NOUT), "the flat input and output layouts");
+    vars.input_runs = slot_runs(&inputs);
+    vars.output_runs = slot_runs(&outputs);
     (interface, vars)
 }
 
@@ -642,8 +698,117 @@ pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
 pub struct Model {
     plant: Plant,
     start_time: f64,
-    /// The plant state before the step in progress (a buffer reused by every step).
-    before: PlantSnapshot,
+    /// The plant's held inputs (always what it holds, in the flat order of [`Inputs`]).
+    held: Inputs,
+    /// The held inputs before the step in progress, restored if it is not kept.
+    before: Inputs,
+    /// The outputs of the last successful step ([`gather_outputs`]), if `fresh`.
+    outputs: Outputs,
+    fresh: bool,
+}
+
+/// The plant's held inputs in the flat order of [`Inputs`].
+fn held_inputs(plant: &Plant) -> Inputs {
+    let i = plant.inputs();
+    let mut f = [0.0; NIN];
+    let mut k = 0;
+    for (tau, wrench) in i.tau.iter().zip(&i.wrench) {
+        for x in tau.iter().copied().chain(wrench.iter().flat_map(|w| [w.fy, w.fz, w.mx])) {
+            f[k] = x;
+            k += 1;
+        }
+    }
+    f[NIN - 2] = i.current.x;
+    f[NIN - 1] = i.current.y;
+    f
+}
+
+/// Hand the inputs `f` to the plant: the torques, and the current and the link wrenches
+/// only if `all` (so that unchanged ones keep the plant's cached evaluation).
+fn put_inputs(plant: &mut Plant, f: &Inputs, all: bool) {
+    let per_arm = 4 * LINKS;
+    for (tau, f) in plant.torques_mut().iter_mut().zip(f.chunks_exact(per_arm)) {
+        tau.copy_from_slice(&f[..LINKS]);
+    }
+    if all {
+        let inputs = plant.inputs_mut();
+        for (wrench, f) in inputs.wrench.iter_mut().zip(f.chunks_exact(per_arm)) {
+            for (w, f) in wrench.iter_mut().zip(f[LINKS..].chunks_exact(3)) {
+                w.fy = f[0];
+                w.fz = f[1];
+                w.mx = f[2];
+            }
+        }
+        inputs.current.x = f[NIN - 2];
+        inputs.current.y = f[NIN - 1];
+    }
+}
+
+/// True if `a` and `b` hold the same current and link wrenches, bit for bit (the torques
+/// are not compared).
+fn same_environment(a: &Inputs, b: &Inputs) -> bool {
+    let per_arm = 4 * LINKS;
+    let mut same = true;
+    for (k, (x, y)) in a.iter().zip(b).enumerate() {
+        if k >= ARMS * per_arm || k % per_arm >= LINKS {
+            same &= x.to_bits() == y.to_bits();
+        }
+    }
+    same
+}
+
+/// Every Real output of the plant (the `Real` outputs of the table but the flexible
+/// variant's own), in the order of [`Vars::output_runs`].
+fn gather_outputs(o: &PlantOutputs, f: &mut Outputs) {
+    let mut k = 0;
+    let mut put = |x: f64| {
+        f[k] = x;
+        k += 1;
+    };
+    for a in &o.arms {
+        for &x in a.q.iter().take(LINKS).chain(a.qd.iter().take(LINKS)) {
+            put(x);
+        }
+        for x in [a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t] {
+            put(x);
+        }
+    }
+    for x in [o.base_pose.y, o.base_pose.z, o.base_pose.psi, o.base_velocity[0], o.base_velocity[1], o.base_velocity[2]] {
+        put(x);
+    }
+    let e = &o.energy;
+    for x in [e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.initial_total] {
+        put(x);
+    }
+    for &x in &e.works {
+        put(x);
+    }
+    put(e.work_total);
+    put(e.residual);
+    for a in &o.arms {
+        for (l, u) in a.links.iter().zip(&a.link_water_velocity).take(LINKS) {
+            for x in [l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega, u.x, u.y] {
+                put(x);
+            }
+        }
+    }
+}
+
+/// True if every value is finite: a sum of `x * 0` is NaN exactly if one `x` is NaN or
+/// infinite, whatever the order of the sum (here four independent sums, one pass, no early
+/// exit).
+fn all_finite(f: &[f64]) -> bool {
+    let mut s = [0.0; 4];
+    let chunks = f.chunks_exact(4);
+    for x in chunks.remainder() {
+        s[0] += x * 0.0;
+    }
+    for c in chunks {
+        for (s, x) in s.iter_mut().zip(c) {
+            *s += x * 0.0;
+        }
+    }
+    !(s[0] + s[1] + s[2] + s[3]).is_nan()
 }
 
 impl Model {
@@ -653,64 +818,16 @@ impl Model {
     }
 
     /// The input values into the plant; the current and the link wrenches only when one of
-    /// them changed (bit for bit), so that an unchanged set keeps the plant's cached evaluation.
+    /// them changed (bit for bit), so that an unchanged set keeps the plant's cached
+    /// evaluation. The inputs held before are kept in `before`.
     fn read_inputs(&mut self, v: &ValueStore) {
-        let h = vars();
-        let i = self.plant.inputs();
-        let same = |x: f64, h: Real| x.to_bits() == v.real(h).to_bits();
-        let mut unchanged = same(i.current.x, h.current_vy) && same(i.current.y, h.current_vz);
-        for (av, wrench) in h.arms.iter().zip(&i.wrench) {
-            for (hw, w) in av.wrench.iter().zip(wrench) {
-                unchanged &= same(w.fy, hw[0]) && same(w.fz, hw[1]) && same(w.mx, hw[2]);
-            }
+        let mut f = [0.0; NIN];
+        for r in &vars().input_runs {
+            f[r.at..r.at + r.len].copy_from_slice(&v.reals[r.slot..r.slot + r.len]);
         }
-        if !unchanged {
-            let inputs = self.plant.inputs_mut();
-            for (av, wrench) in h.arms.iter().zip(inputs.wrench.iter_mut()) {
-                for (hw, w) in av.wrench.iter().zip(wrench.iter_mut()) {
-                    w.fy = v.real(hw[0]);
-                    w.fz = v.real(hw[1]);
-                    w.mx = v.real(hw[2]);
-                }
-            }
-            inputs.current.x = v.real(h.current_vy);
-            inputs.current.y = v.real(h.current_vz);
-        }
-        for (av, tau) in h.arms.iter().zip(self.plant.torques_mut()) {
-            for (ht, t) in av.tau.iter().zip(tau.iter_mut()) {
-                *t = v.real(*ht);
-            }
-        }
-    }
-
-    /// Every Real output of the plant at the current time, for the finiteness check: the
-    /// sum of `x * 0` over them is NaN exactly if one is NaN or infinite (one pass, no
-    /// early exit).
-    fn outputs_finite(&self) -> bool {
-        let o = self.plant.outputs();
-        let e = &o.energy;
-        let mut s = 0.0;
-        let mut add = |xs: &[f64]| {
-            for x in xs {
-                s += x * 0.0;
-            }
-        };
-        for a in &o.arms {
-            add(&a.q);
-            add(&a.qd);
-            add(&[a.tip.x, a.tip.y, a.tip_velocity.x, a.tip_velocity.y, a.contact.f_n, a.contact.f_t, a.contact.penetration, a.contact.slip, a.sensor_f_n, a.sensor_f_t]);
-            for l in &a.links {
-                add(&[l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega]);
-            }
-            for u in &a.link_water_velocity {
-                add(&[u.x, u.y]);
-            }
-        }
-        add(&[o.base_pose.y, o.base_pose.z, o.base_pose.psi]);
-        add(&o.base_velocity);
-        add(&[e.kinetic, e.potential_gravity_buoyancy, e.spring_contact, e.spring_foundation, e.total, e.work_total, e.initial_total, e.residual]);
-        add(&e.works);
-        !s.is_nan()
+        self.before = self.held;
+        put_inputs(&mut self.plant, &f, !same_environment(&f, &self.held));
+        self.held = f;
     }
 }
 
@@ -721,8 +838,8 @@ impl FmuModel for Model {
 
     fn initialize(values: &ValueStore, experiment: &Experiment) -> Result<Self, String> {
         let plant = Plant::new(plant_params(values)?).map_err(|e| e.to_string())?;
-        let before = plant.save();
-        let mut m = Model { plant, start_time: experiment.start_time, before };
+        let held = held_inputs(&plant);
+        let mut m = Model { plant, start_time: experiment.start_time, held, before: held, outputs: [0.0; NOUT], fresh: false };
         m.read_inputs(values);
         Ok(m)
     }
@@ -730,80 +847,52 @@ impl FmuModel for Model {
     fn compute_outputs(&self, _time: f64, v: &mut ValueStore) {
         let h = vars();
         let o = self.plant.outputs();
+        let mut gathered = [0.0; NOUT];
+        let f = if self.fresh {
+            &self.outputs
+        } else {
+            gather_outputs(o, &mut gathered);
+            &gathered
+        };
+        for r in &h.output_runs {
+            v.reals[r.slot..r.slot + r.len].copy_from_slice(&f[r.at..r.at + r.len]);
+        }
         for (av, ao) in h.arms.iter().zip(&o.arms) {
-            for k in 0..LINKS {
-                v.set_real(av.q[k], ao.q[k]);
-                v.set_real(av.qd[k], ao.qd[k]);
-            }
-            v.set_real(av.tip_y, ao.tip.x);
-            v.set_real(av.tip_z, ao.tip.y);
-            v.set_real(av.tip_vy, ao.tip_velocity.x);
-            v.set_real(av.tip_vz, ao.tip_velocity.y);
-            v.set_real(av.f_n, ao.contact.f_n);
-            v.set_real(av.f_t, ao.contact.f_t);
             v.set_boolean(av.contact, ao.contact.in_contact);
-            v.set_real(av.penetration, ao.contact.penetration);
-            v.set_real(av.slip, ao.contact.slip);
-            v.set_real(av.sensor_f_n, ao.sensor_f_n);
-            v.set_real(av.sensor_f_t, ao.sensor_f_t);
-            for ((h, l), u) in av.link_out.iter().zip(&ao.links).zip(&ao.link_water_velocity) {
-                let values = [l.position.x, l.position.y, l.phi, l.velocity.x, l.velocity.y, l.omega, u.x, u.y];
-                for (vr, x) in h.iter().zip(values) {
-                    v.set_real(*vr, x);
-                }
-            }
         }
-        v.set_real(h.base_y, o.base_pose.y);
-        v.set_real(h.base_z, o.base_pose.z);
-        v.set_real(h.base_psi, o.base_pose.psi);
-        v.set_real(h.base_vy, o.base_velocity[0]);
-        v.set_real(h.base_vz, o.base_velocity[1]);
-        v.set_real(h.base_omega, o.base_velocity[2]);
-        let e = &o.energy;
-        v.set_real(h.e_kin, e.kinetic);
-        v.set_real(h.e_pot, e.potential_gravity_buoyancy);
-        v.set_real(h.e_contact, e.spring_contact);
-        v.set_real(h.e_foundation, e.spring_foundation);
-        v.set_real(h.e_total, e.total);
-        v.set_real(h.e_initial, e.initial_total);
-        for (hw, w) in h.works.iter().zip(&e.works) {
-            v.set_real(*hw, *w);
-        }
-        v.set_real(h.work_total, e.work_total);
-        v.set_real(h.residual, e.residual);
         #[cfg(feature = "flexible")]
         flexible::outputs(&h.flex, o, v);
     }
 
     fn do_step(&mut self, time: f64, step: f64, values: &ValueStore) -> Result<(), StepFailure> {
-        self.plant.save_into(&mut self.before);
         self.read_inputs(values);
         // The plant's own time when the master's agrees with it (to the export layer's
         // tolerance): the step then starts exactly where the last one ended, and the plant
         // reuses the evaluation of its outputs there.
         let t = time - self.start_time;
         let t = if (t - self.plant.time()).abs() <= 1e-12 * t.abs().max(1.0) { self.plant.time() } else { t };
-        let result = self.plant.step(t, step).map_err(|e| e.to_string());
-        let result = result.and_then(|()| {
-            if self.outputs_finite() {
-                Ok(())
-            } else {
-                Err(format!("the state diverged: non-finite outputs at t = {}", time + step))
-            }
+        let outputs = &mut self.outputs;
+        let kept = self.plant.step_if(t, step, |o| {
+            gather_outputs(o, outputs);
+            all_finite(outputs)
         });
-        if let Err(e) = result {
-            // Leave the model exactly as it was (state and held inputs).
-            self.plant.restore(&self.before).map_err(|r| StepFailure::Error(format!("{e}; restoring the state failed: {r}")))?;
-            return Err(StepFailure::Discard(format!(
-                "{e} (step of {step} s; reduce the step, the torques or solver.h_max, or restore an FMU state)"
-            )));
-        }
-        Ok(())
+        self.fresh = matches!(kept, Ok(true));
+        let e = match kept {
+            Ok(true) => return Ok(()),
+            Ok(false) => format!("the state diverged: non-finite outputs at t = {}", time + step),
+            Err(e) => e.to_string(),
+        };
+        // The plant is as it was before the step; so are the held inputs and the outputs.
+        self.held = self.before;
+        put_inputs(&mut self.plant, &self.held, true);
+        self.plant.refresh_outputs().map_err(|r| StepFailure::Error(format!("{e}; restoring the state failed: {r}")))?;
+        Err(StepFailure::Discard(format!("{e} (step of {step} s; reduce the step, the torques or solver.h_max, or restore an FMU state)")))
     }
 
     fn parameters_changed(&mut self, values: &ValueStore) -> Result<(), String> {
         // Only the gust is tunable: the plant blends the water velocity to the new gust.
         let p = plant_params(values)?;
+        self.fresh = false;
         if p == *self.plant.params() {
             return Ok(());
         }
@@ -880,6 +969,8 @@ impl FmuModel for Model {
         let gust = GustSchedule { initial, changes };
         let snap = PlantSnapshot { time, x, warm_start, rng_state, noise, initial_energy, inputs, gust };
         m.plant.restore(&snap).map_err(|e| StateError(e.to_string()))?;
+        m.held = held_inputs(&m.plant);
+        m.before = m.held;
         m.start_time = start_time;
         Ok(m)
     }
