@@ -1570,9 +1570,11 @@ impl Plant {
         } else {
             self.breaks.clear();
         }
-        let sliver = 1e-6 * h;
-        self.breaks.retain(|&b| b > t + sliver && b < t1 - sliver);
-        self.breaks.sort_by(f64::total_cmp);
+        if !self.breaks.is_empty() {
+            let sliver = 1e-6 * h;
+            self.breaks.retain(|&b| b > t + sliver && b < t1 - sliver);
+            self.breaks.sort_by(f64::total_cmp);
+        }
         self.breaks.push(t1);
         let mut ta = t;
         let mut result = Ok(());
@@ -1595,14 +1597,22 @@ impl Plant {
             return Err(PlantError::Integration(e));
         }
         let t_old = self.time;
-        copy_gust(&mut self.gust_backup, &self.sys.gust);
-        self.time = t1;
-        self.sys.gust.prune(t1);
-        if self.sys.gust.changes.len() != self.gust_backup.changes.len() {
-            self.sys.invalidate();
+        // (without changes `prune` leaves the schedule as it is)
+        let changes = self.sys.gust.changes.len();
+        if changes != 0 {
+            copy_gust(&mut self.gust_backup, &self.sys.gust);
+            self.sys.gust.prune(t1);
+            if self.sys.gust.changes.len() != changes {
+                self.sys.invalidate();
+            }
         }
+        self.time = t1;
         let rng = self.rng.state;
-        self.noise_backup.copy_from_slice(&self.noise);
+        // (without noise `draw_noise` leaves it as it is)
+        let noisy = self.params.sensor.noise_std != 0.0;
+        if noisy {
+            self.noise_backup.copy_from_slice(&self.noise);
+        }
         self.draw_noise();
         let outcome = match self.evaluate() {
             Ok(()) if accept(&self.out) => return Ok(true),
@@ -1612,10 +1622,14 @@ impl Plant {
         self.x.copy_from_slice(&self.x_backup);
         self.ode.set_warm_start(warm);
         self.time = t_old;
-        copy_gust(&mut self.sys.gust, &self.gust_backup);
+        if changes != 0 {
+            copy_gust(&mut self.sys.gust, &self.gust_backup);
+        }
         self.sys.invalidate();
         self.rng.state = rng;
-        self.noise.copy_from_slice(&self.noise_backup);
+        if noisy {
+            self.noise.copy_from_slice(&self.noise_backup);
+        }
         let _ = self.evaluate();
         outcome
     }
