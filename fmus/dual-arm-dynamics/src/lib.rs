@@ -1008,4 +1008,57 @@ mod tests {
         let p = plant_params(&values).unwrap();
         assert_eq!(p, default_params());
     }
+
+    /// A discarded step (absurd torques the integrator cannot take) leaves the model as it
+    /// was: the plant's state, its held inputs (torques, current, wrenches) and outputs, and
+    /// the outputs it writes, bit for bit; the steps after it are those of a twin model that
+    /// never tried the failing step.
+    #[test]
+    fn a_discarded_step_keeps_the_state_the_held_inputs_and_the_outputs() {
+        let experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None, resource_dir: None };
+        let slot = |name: &str| Real(Model::interface().table.by_name(name).unwrap().1.slot);
+        let mut values = Model::interface().table.start_values();
+        for (n, x) in [("arm_left.tau[1]", 0.5), ("arm_right.tau[2]", -0.5), ("water.current.v_y", 0.1), ("arm_left.link[2].wrench.F_z", -20.0)] {
+            values.set_real(slot(n), x);
+        }
+        let mut m = Model::initialize(&values, &experiment).unwrap();
+        let mut twin = Model::initialize(&values, &experiment).unwrap();
+        let h = 1e-3;
+        for k in 0..10 {
+            m.do_step(k as f64 * h, h, &values).unwrap();
+            twin.do_step(k as f64 * h, h, &values).unwrap();
+        }
+        let bits = |m: &Model| {
+            let s = m.plant().state_ref();
+            let i = s.inputs;
+            let mut f: Vec<f64> = [s.time].into_iter().chain(s.x.iter().copied()).chain(i.tau.iter().flatten().copied()).collect();
+            f.extend([i.current.x, i.current.y]);
+            f.extend(i.wrench.iter().flatten().flat_map(|w| [w.fy, w.fz, w.mx]));
+            f.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
+        };
+        let written = |m: &Model| {
+            let mut v = Model::interface().table.start_values();
+            m.compute_outputs(0.0, &mut v);
+            v
+        };
+        let (state, outputs, store) = (bits(&m), m.plant().outputs().clone(), written(&m));
+        let mut absurd = values.clone();
+        absurd.set_real(slot("arm_left.tau[1]"), 1e12);
+        absurd.set_real(slot("arm_right.tau[2]"), -1e12);
+        absurd.set_real(slot("water.current.v_y"), 0.3);
+        absurd.set_real(slot("arm_right.link[1].wrench.M_x"), 5.0);
+        match m.do_step(10.0 * h, h, &absurd) {
+            Err(StepFailure::Discard(e)) => println!("discarded: {e}"),
+            r => panic!("the step should be discarded, got {r:?}"),
+        }
+        assert!(bits(&m) == state, "the state or the held inputs changed");
+        assert!(*m.plant().outputs() == outputs, "the plant's outputs changed");
+        assert!(written(&m) == store, "the outputs written changed");
+        for k in 10..20 {
+            m.do_step(k as f64 * h, h, &values).unwrap();
+            twin.do_step(k as f64 * h, h, &values).unwrap();
+            assert!(bits(&m) == bits(&twin) && written(&m) == written(&twin), "step {k} differs from the twin's");
+        }
+        println!("20 steps bit-identical to the twin after the discard, left tip y {}", m.plant().outputs().arms[0].tip.x);
+    }
 }
