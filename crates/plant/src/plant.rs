@@ -1572,8 +1572,13 @@ impl Plant {
         }
         if !self.breaks.is_empty() {
             let sliver = 1e-6 * h;
-            self.breaks.retain(|&b| b > t + sliver && b < t1 - sliver);
-            self.breaks.sort_by(f64::total_cmp);
+            let inside = |b: f64| b > t + sliver && b < t1 - sliver;
+            if self.breaks.iter().any(|&b| inside(b)) {
+                self.breaks.retain(|&b| inside(b));
+                self.breaks.sort_by(f64::total_cmp);
+            } else {
+                self.breaks.clear();
+            }
         }
         self.breaks.push(t1);
         let mut ta = t;

@@ -794,21 +794,23 @@ fn gather_outputs(o: &PlantOutputs, f: &mut Outputs) {
     }
 }
 
-/// True if every value is finite: a sum of `x * 0` is NaN exactly if one `x` is NaN or
-/// infinite, whatever the order of the sum (here four independent sums, one pass, no early
-/// exit).
+/// True if every value is finite. A sum of the values is finite only if each is (an infinite
+/// or NaN term makes it infinite or NaN), whatever the order of the sum: here four
+/// independent sums. Only if it is not (a non-finite value, or an overflow of the sum) are
+/// the values tested one by one: a sum of `x * 0` is NaN exactly if one `x` is NaN or
+/// infinite.
 fn all_finite(f: &[f64]) -> bool {
     let mut s = [0.0; 4];
     let chunks = f.chunks_exact(4);
     for x in chunks.remainder() {
-        s[0] += x * 0.0;
+        s[0] += x;
     }
     for c in chunks {
         for (s, x) in s.iter_mut().zip(c) {
-            *s += x * 0.0;
+            *s += x;
         }
     }
-    !(s[0] + s[1] + s[2] + s[3]).is_nan()
+    (s[0] + s[1] + s[2] + s[3]).is_finite() || !f.iter().fold(0.0, |s, x| s + x * 0.0).is_nan()
 }
 
 impl Model {
@@ -1007,6 +1009,28 @@ mod tests {
         let values = Model::interface().table.start_values();
         let p = plant_params(&values).unwrap();
         assert_eq!(p, default_params());
+    }
+
+    /// The finiteness check against `is_finite` value by value: one NaN, +inf or -inf at
+    /// any place, and finite values whose sum overflows (still all finite).
+    #[test]
+    fn all_finite_is_each_value_finite() {
+        let mut cases = 0;
+        for len in [0, 1, 3, 4, 5, 8, 9, NOUT] {
+            for base in [0.0, -0.0, 1.5, 1e308, -1e308] {
+                let mut f = vec![base; len];
+                assert!(all_finite(&f), "{len} x {base}");
+                for k in 0..len {
+                    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                        f[k] = bad;
+                        assert!(!all_finite(&f), "{len} x {base}, {bad} at {k}");
+                        cases += 1;
+                    }
+                    f[k] = base;
+                }
+            }
+        }
+        println!("{cases} arrays with a non-finite value refused");
     }
 
     /// A discarded step (absurd torques the integrator cannot take) leaves the model as it
