@@ -199,6 +199,98 @@ const FAC_MIN: f64 = 0.2; // h_new >= 0.2 h
 const FAC_MAX: f64 = 10.0; // h_new <= 10 h
 const BETA: f64 = 0.04; // PI (Lund stabilisation) exponent
 const EXPO1: f64 = 0.2 - BETA * 0.75;
+const FAC_LO: f64 = 1.0 / FAC_MAX;
+const FAC_HI: f64 = 1.0 / FAC_MIN;
+// Domain of [`pi_proposal_reaches`]'s bound: `err` raised to 2^-40, `err_old` in [2^-64, 2^64].
+const PI_ERR_FLOOR: f64 = 9.094947017729282e-13; // 2^-40
+const PI_ERR_OLD_FLOOR: f64 = 5.421010862427522e-20; // 2^-64
+const PI_ERR_OLD_CEIL: f64 = 1.8446744073709552e19; // 2^64
+const PI_MARGIN: f64 = 1.0 - 9.313225746154785e-10; // 1 - 2^-30
+
+/// The PI controller's proposal after an accepted step of size `hs` (HNW I, DOPRI5 code):
+/// `hs / clamp(err^EXPO1 / err_old^BETA / SAFETY, 1/FAC_MAX, 1/FAC_MIN)`.
+#[inline]
+fn pi_proposal(err: f64, err_old: f64, hs: f64) -> f64 {
+    let fac = err.powf(EXPO1) / err_old.powf(BETA);
+    hs / (fac / SAFETY).clamp(FAC_LO, FAC_HI)
+}
+
+/// True only if [`pi_proposal`]`(err, err_old, hs) >= h_max` (for `err <= 1`), decided
+/// without `pow`; false when that cannot be shown this way.
+///
+/// With `c = clamp(q, FAC_LO, FAC_HI)`, `q` the rounded `err^EXPO1 / err_old^BETA / SAFETY`,
+/// the proposal `hs / c` is at least `hs / FAC_HI`, tested first (rounding is monotonic);
+/// if `q < FAC_LO`, `c = FAC_LO` and the proposal is `hs / FAC_LO`, tested as such; otherwise
+/// `c <= q`, and `q <= hs / h_max` gives `hs / c >= h_max`, hence its rounding too. With
+/// `EXPO1 ~ 17/100` and `BETA ~ 4/100`, `q <= R = max(hs / h_max, FAC_LO)` is shown on the
+/// 100th powers: `e^17 <= (SAFETY R)^100 o^4 (1 - 2^-30)`, with `e = max(err, 2^-40) >= err`
+/// (q grows with err), `o = min(err_old, 2^64) <= err_old` (q falls with err_old), all
+/// products normal (`e^17 >= 2^-680`, `SAFETY R >= 0.09`, `o >= 2^-64`; an overflow to
+/// infinity is true on the exact values as well). The factor `1 - 2^-30` covers every
+/// rounding, relative to the exact 100th powers: the test's 17 rounded operations and
+/// `hs / h_max` (each within 2^-53, amplified by the powers to at most 320 x 2^-53 < 4e-14);
+/// the float exponents against 17/100 and 4/100 (`100 EXPO1 - 17 = +1.2e-15` with `e <= 1`
+/// only lowers `e^(100 EXPO1)`; `100 BETA - 4 = +8e-17` over at most 64 binary orders of
+/// `o`: < 4e-15); and `q`'s own two divisions and two `pow` calls, the latter assumed within
+/// a relative 2^-40 (glibc's are within 1 ulp = 2^-52): 100 (2 2^-40 + 2 2^-53) < 1.9e-10.
+/// In all below 2^-30 = 9.3e-10.
+#[doc(hidden)]
+#[inline]
+pub fn pi_proposal_reaches(err: f64, err_old: f64, hs: f64, h_max: f64) -> bool {
+    if hs / FAC_HI >= h_max {
+        return true;
+    }
+    if !(hs / FAC_LO >= h_max && err_old >= PI_ERR_OLD_FLOOR) {
+        return false;
+    }
+    let e = err.max(PI_ERR_FLOOR);
+    let e2 = e * e;
+    let e4 = e2 * e2;
+    let e8 = e4 * e4;
+    let e17 = (e8 * e8) * e;
+    let w = SAFETY * (hs / h_max).max(FAC_LO);
+    let w2 = w * w;
+    let w4 = w2 * w2;
+    let w8 = w4 * w4;
+    let w25 = (w8 * w8) * w8 * w;
+    let v = w25 * err_old.min(PI_ERR_OLD_CEIL);
+    let v2 = v * v;
+    e17 <= (v2 * v2) * PI_MARGIN
+}
+
+/// The step size after an accepted step (HNW I, DOPRI5 code): the PI proposal, not above
+/// `hs` after a rejection, then at most `h_max`; for the call's last step (`last`, clipped
+/// from `h_unclipped` to `hs`) the warm-start step, the unclipped proposal unless the error
+/// asks for smaller steps. Every use of the proposal `p` is `min(p, hs)` (when
+/// `last_rejected`), a comparison `p >= hs` that only selects `max(p, h_unclipped)` or `p`,
+/// and a final `min(., h_max)`: any `p >= h_max`, and a NaN, give the same result as
+/// `p = +inf`, which is what is used when [`pi_proposal_reaches`] shows `p >= h_max` (no
+/// `pow` then).
+#[doc(hidden)]
+#[inline]
+pub fn accepted_step_size(
+    err: f64,
+    err_old: f64,
+    hs: f64,
+    h_unclipped: f64,
+    h_max: f64,
+    last: bool,
+    last_rejected: bool,
+) -> f64 {
+    let mut h_new =
+        if pi_proposal_reaches(err, err_old, hs, h_max) { f64::INFINITY } else { pi_proposal(err, err_old, hs) };
+    if last_rejected {
+        h_new = h_new.min(hs);
+    }
+    if last {
+        // A clipped step says little about the natural step size: keep the unclipped
+        // proposal unless the error says smaller steps are needed.
+        let warm_h = if hs < h_unclipped && h_new >= hs { h_new.max(h_unclipped) } else { h_new };
+        warm_h.min(h_max)
+    } else {
+        h_new.min(h_max)
+    }
+}
 
 /// True if no component is NaN or infinite: `x * 0` is NaN exactly for those, and the sums of
 /// four lanes of such products (no early exit, lane-wise, so vectorised) stay NaN.
@@ -512,14 +604,8 @@ impl Dopri5 {
                 continue;
             }
             // PI controller (HNW I, DOPRI5 code).
-            let fac11 = err.powf(EXPO1);
             if err <= 1.0 {
-                let mut fac = fac11 / err_old.powf(BETA);
-                fac = (fac / SAFETY).clamp(1.0 / FAC_MAX, 1.0 / FAC_MIN);
-                let mut h_new = hs / fac;
-                if last_rejected {
-                    h_new = h_new.min(hs);
-                }
+                let h_next = accepted_step_size(err, err_old, hs, h_unclipped, tol.h_max, last, last_rejected);
                 err_old = err.max(1e-4);
                 // Accept: x <- xn, k1 <- k7 (FSAL).
                 x.copy_from_slice(&self.xn);
@@ -527,20 +613,16 @@ impl Dopri5 {
                 stats.accepted += 1;
                 last_rejected = false;
                 if last {
-                    // A clipped step says little about the natural step size: keep the
-                    // unclipped proposal unless the error says smaller steps are needed.
-                    let warm_h = if hs < h_unclipped && h_new >= hs { h_new.max(h_unclipped) } else { h_new };
-                    let warm_h = warm_h.min(tol.h_max);
-                    self.warm = WarmStart { h: warm_h, err_old };
-                    stats.h_next = warm_h;
+                    self.warm = WarmStart { h: h_next, err_old };
+                    stats.h_next = h_next;
                     return Ok(stats);
                 }
                 t += hs;
-                h = h_new.min(tol.h_max);
+                h = h_next;
             } else {
                 stats.rejected += 1;
                 last_rejected = true;
-                h = hs / (fac11 / SAFETY).min(1.0 / FAC_MIN);
+                h = hs / (err.powf(EXPO1) / SAFETY).min(FAC_HI);
             }
         }
     }
