@@ -219,15 +219,15 @@ fn pi_proposal(err: f64, err_old: f64, hs: f64) -> f64 {
 /// without `pow`; false when that cannot be shown this way.
 ///
 /// With `c = clamp(q, FAC_LO, FAC_HI)`, `q` the rounded `err^EXPO1 / err_old^BETA / SAFETY`,
-/// the proposal `hs / c` is at least `hs / FAC_HI`, tested first (rounding is monotonic);
-/// if `q < FAC_LO`, `c = FAC_LO` and the proposal is `hs / FAC_LO`, tested as such; otherwise
+/// the proposal `hs / c` lies between `hs / FAC_HI` and `hs / FAC_LO` (rounding is monotonic),
+/// both tested as such; if `q < FAC_LO`, `c = FAC_LO` and the proposal is `hs / FAC_LO`; otherwise
 /// `c <= q`, and `q <= hs / h_max` gives `hs / c >= h_max`, hence its rounding too. With
 /// `EXPO1 ~ 17/100` and `BETA ~ 4/100`, `q <= R = max(hs / h_max, FAC_LO)` is shown on the
 /// 100th powers: `e^17 <= (SAFETY R)^100 o^4 (1 - 2^-30)`, with `e = max(err, 2^-40) >= err`
 /// (q grows with err), `o = min(err_old, 2^64) <= err_old` (q falls with err_old), all
 /// products normal (`e^17 >= 2^-680`, `SAFETY R >= 0.09`, `o >= 2^-64`; an overflow to
 /// infinity is true on the exact values as well). The factor `1 - 2^-30` covers every
-/// rounding, relative to the exact 100th powers: the test's 17 rounded operations and
+/// rounding, relative to the exact 100th powers: the test's 16 rounded operations and
 /// `hs / h_max` (each within 2^-53, amplified by the powers to at most 320 x 2^-53 < 4e-14);
 /// the float exponents against 17/100 and 4/100 (`100 EXPO1 - 17 = +1.2e-15` with `e <= 1`
 /// only lowers `e^(100 EXPO1)`; `100 BETA - 4 = +8e-17` over at most 64 binary orders of
@@ -237,18 +237,25 @@ fn pi_proposal(err: f64, err_old: f64, hs: f64) -> f64 {
 #[doc(hidden)]
 #[inline]
 pub fn pi_proposal_reaches(err: f64, err_old: f64, hs: f64, h_max: f64) -> bool {
-    if hs / FAC_HI >= h_max {
-        return true;
-    }
-    if !(hs / FAC_LO >= h_max && err_old >= PI_ERR_OLD_FLOOR) {
+    if !(hs / FAC_LO >= h_max) {
         return false;
     }
+    if err_old >= PI_ERR_OLD_FLOOR && pi_factor_within(err, err_old, (hs / h_max).max(FAC_LO)) {
+        return true;
+    }
+    hs / FAC_HI >= h_max
+}
+
+/// True only if the rounded factor `err^EXPO1 / err_old^BETA / SAFETY` is at most `r`
+/// (see [`pi_proposal_reaches`]; `r >= FAC_LO`, `2^-64 <= err_old`, `err <= 1`).
+#[inline]
+fn pi_factor_within(err: f64, err_old: f64, r: f64) -> bool {
     let e = err.max(PI_ERR_FLOOR);
     let e2 = e * e;
     let e4 = e2 * e2;
     let e8 = e4 * e4;
     let e17 = (e8 * e8) * e;
-    let w = SAFETY * (hs / h_max).max(FAC_LO);
+    let w = SAFETY * r;
     let w2 = w * w;
     let w4 = w2 * w2;
     let w8 = w4 * w4;
