@@ -222,10 +222,10 @@ fn pi_proposal(err: f64, err_old: f64, hs: f64) -> f64 {
 /// the proposal `hs / c` lies between `hs / FAC_HI` and `hs / FAC_LO` (rounding is monotonic),
 /// both tested as such; if `q < FAC_LO`, `c = FAC_LO` and the proposal is `hs / FAC_LO`; otherwise
 /// `c <= q`, and `q <= hs / h_max` gives `hs / c >= h_max`, hence its rounding too. With
-/// `EXPO1 ~ 17/100` and `BETA ~ 4/100`, `q <= R = max(hs / h_max, FAC_LO)` is shown on the
-/// 100th powers: `e^17 <= (SAFETY R)^100 o^4 (1 - 2^-30)`, with `e = max(err, 2^-40) >= err`
-/// (q grows with err), `o = min(err_old, 2^64) <= err_old` (q falls with err_old), all
-/// products normal (`e^17 >= 2^-680`, `SAFETY R >= 0.09`, `o >= 2^-64`; an overflow to
+/// `EXPO1 ~ 17/100` and `BETA ~ 4/100`, `q <= R = hs / h_max` is shown on the 100th powers:
+/// `e^17 <= (SAFETY R)^100 o^4 (1 - 2^-30)`, with `e = max(err, 2^-40) >= err` (q grows with
+/// err), `o = min(err_old, 2^64) <= err_old` (q falls with err_old), all products normal
+/// (`e^17 >= 2^-680`, `SAFETY R >= 0.0899` after the `hs / FAC_LO` test, `o >= 2^-64`; an overflow to
 /// infinity is true on the exact values as well). The factor `1 - 2^-30` covers every
 /// rounding, relative to the exact 100th powers: the test's 16 rounded operations and
 /// `hs / h_max` (each within 2^-53, amplified by the powers to at most 320 x 2^-53 < 4e-14);
@@ -240,14 +240,14 @@ pub fn pi_proposal_reaches(err: f64, err_old: f64, hs: f64, h_max: f64) -> bool 
     if !(hs / FAC_LO >= h_max) {
         return false;
     }
-    if err_old >= PI_ERR_OLD_FLOOR && pi_factor_within(err, err_old, (hs / h_max).max(FAC_LO)) {
+    if err_old >= PI_ERR_OLD_FLOOR && pi_factor_within(err, err_old, hs / h_max) {
         return true;
     }
     hs / FAC_HI >= h_max
 }
 
 /// True only if the rounded factor `err^EXPO1 / err_old^BETA / SAFETY` is at most `r`
-/// (see [`pi_proposal_reaches`]; `r >= FAC_LO`, `2^-64 <= err_old`, `err <= 1`).
+/// (see [`pi_proposal_reaches`]; `r >= 0.0999`, `2^-64 <= err_old`, `err <= 1`).
 #[inline]
 fn pi_factor_within(err: f64, err_old: f64, r: f64) -> bool {
     let e = err.max(PI_ERR_FLOOR);
