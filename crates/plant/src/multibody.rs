@@ -36,7 +36,7 @@
 
 use hydroarm_elementary::{sin_cos, sin_cos_pair};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
+use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -240,6 +240,52 @@ fn gravity_buoyancy(lb: &LinkBody, pose: &LinkPose, buoyancy: bool) -> V3 {
 #[inline(always)]
 fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
     StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity: *velocity }
+}
+
+/// The closed-form strip loads in water of uniform velocity `u` that does not accelerate
+/// (`du = (+0, +0)` bit for bit) into the external forces `fext` of the link bodies `links`
+/// at `poses` moving with `v`, each link's [`gravity_buoyancy`] added just before (with
+/// `Some(buoyancy)`), as [`Multibody::add_link_loads`] does link by link: two links at a time
+/// through [`strip_load_steady_pair`] when both are [`steady_flow_exact`], otherwise (and an
+/// odd last link) [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`; the powers
+/// summed in link order. Returns (drag power, Froude-Krylov power).
+#[inline(always)]
+fn steady_link_loads(links: &[LinkBody], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
+    let (mut pd, mut pf) = (0.0, 0.0);
+    let scalar = |lb: &LinkBody, k: &StripKinematics| {
+        let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
+        if lb.consts.steady_exact {
+            strip_load_steady(len, c, k, u)
+        } else {
+            strip_load_with(len, c, k, u, V2::zeros())
+        }
+    };
+    let mut add = |lb: &LinkBody, pose: &LinkPose, fext: &mut V3, s: &StripLoad| {
+        if let Some(buoyancy) = gravity {
+            *fext += gravity_buoyancy(lb, pose, buoyancy);
+        }
+        *fext += s.wrench;
+        pd += s.drag_power;
+        pf += s.froude_krylov_power;
+    };
+    let (lc, pc, vc, mut fc) = (links.chunks_exact(2), poses.chunks_exact(2), v.chunks_exact(2), fext.chunks_exact_mut(2));
+    let (lr, pr, vr) = (lc.remainder(), pc.remainder(), vc.remainder());
+    for (((lb, pose), v), f) in lc.zip(pc).zip(vc).zip(&mut fc) {
+        let kinematics = |j: usize| strip_kinematics(&pose[j], &v[j]);
+        let s = if lb[0].consts.steady_exact && lb[1].consts.steady_exact {
+            let (c0, c1) = (&lb[0].consts, &lb[1].consts);
+            strip_load_steady_pair([&c0.lengths, &c1.lengths], [&c0.strip, &c1.strip], [&kinematics(0), &kinematics(1)], u)
+        } else {
+            [scalar(&lb[0], &kinematics(0)), scalar(&lb[1], &kinematics(1))]
+        };
+        add(&lb[0], &pose[0], &mut f[0], &s[0]);
+        add(&lb[1], &pose[1], &mut f[1], &s[1]);
+    }
+    for (((lb, pose), v), f) in lr.iter().zip(pr).zip(vr).zip(fc.into_remainder()) {
+        let s = scalar(lb, &strip_kinematics(pose, v));
+        add(lb, pose, f, &s);
+    }
+    (pd, pf)
 }
 
 /// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
@@ -1490,14 +1536,15 @@ impl Multibody {
             pf += s.froude_krylov_power;
         };
         match water.uniform(t) {
+            Some((u, du)) if du.x.to_bits() == 0 && du.y.to_bits() == 0 => {
+                let (links, poses, v, fext) = (&self.links[..], &self.poses[..], &self.v[nb..], &mut self.fext[nb..]);
+                return steady_link_loads(links, poses, v, fext, u, gravity);
+            }
             Some((u, du)) => {
-                let steady = du.x.to_bits() == 0 && du.y.to_bits() == 0;
                 for (((lb, pose), velocity), fext) in bodies {
                     let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
                     let k = strip_kinematics(pose, velocity);
-                    let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
-                    let s = if steady && lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
-                    add(fext, g, s);
+                    add(fext, g, strip_load_with(&lb.consts.lengths, &lb.consts.strip, &k, u, du));
                 }
             }
             None => {
@@ -1978,6 +2025,70 @@ mod tests {
         }
         println!("{compared} external-force components and powers ({nonzero} nonzero) bit-identical to the two passes");
         assert!(nonzero > compared / 2);
+    }
+
+    /// In water that does not accelerate, `apply_link_loads` (two links at a time through
+    /// the paired strip law) must leave the external forces and return the powers of the
+    /// link-by-link law bit for bit: each link's gravity and buoyancy, then its scalar
+    /// `strip_load_steady` (`strip_load_with` at `du = (+0, +0)` for a link that is not
+    /// `steady_flow_exact`), the powers summed in link order; fixed and planar bases with two
+    /// arms of 1 to 5 links (odd counts leave a last link out of the pairs), buoyancy on and
+    /// off, still water and a current, joint rates that put the normal velocity's root inside
+    /// some links, and a link made not `steady_flow_exact` (a negative `c_fk`).
+    #[test]
+    fn paired_steady_link_loads_are_the_link_by_link_law_bit_for_bit() {
+        use crate::water::UniformCurrent;
+        let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
+        let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
+        let no_buoyancy = ForceFamilies { buoyancy: false, ..ForceFamilies::ALL };
+        let bits = |f: &[V3]| f.iter().flat_map(|v| v.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
+        let (mut compared, mut nonzero, mut not_exact) = (0, 0, 0);
+        for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
+            for n in 1..=5 {
+                let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
+                for families in [ForceFamilies::ALL, no_buoyancy] {
+                    let mut mb = Multibody::new(base, arms.clone(), Fluid::default());
+                    mb.set_families(families);
+                    if n >= 2 {
+                        // one link in a pair (n even) or the odd last one (n = 3, 5) not exact
+                        let c = &mut mb.links[n - 1].consts;
+                        c.strip.c_fk = -c.strip.c_fk;
+                        c.steady_exact = steady_flow_exact(&c.strip, &c.lengths);
+                        assert!(!c.steady_exact);
+                    }
+                    let (nq, nb) = (mb.nq(), mb.nbase);
+                    for k in 0..6 {
+                        let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 2.5) + 0.1).collect();
+                        let qd: Vec<f64> = (0..nq).map(|i| if k == 0 { 0.0 } else { 2.0 * ((i * 5 + k) as f64).sin() }).collect();
+                        mb.update(&q, &qd);
+                        for water in [&crate::water::StillWater as &dyn WaterField, &UniformCurrent(V2::new(0.3, -0.1)), &UniformCurrent(V2::new(-0.0, 0.0))] {
+                            let (u, du) = water.uniform(0.0).expect("uniform water");
+                            assert_eq!((du.x.to_bits(), du.y.to_bits()), (0, 0));
+                            let mut fext = vec![V3::zeros(); nq];
+                            let (mut pd, mut pf) = (0.0, 0.0);
+                            for (i, (lb, pose)) in mb.links.iter().zip(&mb.poses).enumerate() {
+                                fext[nb + i] += gravity_buoyancy(lb, pose, families.buoyancy);
+                                let k = strip_kinematics(pose, &mb.v[nb + i]);
+                                let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
+                                let s = if lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
+                                fext[nb + i] += s.wrench;
+                                pd += s.drag_power;
+                                pf += s.froude_krylov_power;
+                                not_exact += usize::from(!lb.consts.steady_exact);
+                            }
+                            mb.clear_fext();
+                            let p = mb.apply_link_loads(0.0, water);
+                            assert_eq!(bits(&mb.fext), bits(&fext), "{base:?}, n = {n}, {families:?}, u {u:?}, k = {k}");
+                            assert_eq!((p.0.to_bits(), p.1.to_bits()), (pd.to_bits(), pf.to_bits()), "powers, n = {n}, u {u:?}, k = {k}");
+                            compared += 3 * nq + 2;
+                            nonzero += fext.iter().flat_map(|v| v.iter()).filter(|x| **x != 0.0).count();
+                        }
+                    }
+                }
+            }
+        }
+        println!("{compared} external-force components and powers ({nonzero} nonzero, {not_exact} links not steady-exact) bit-identical to the link-by-link law");
+        assert!(nonzero > compared / 2 && not_exact > 0);
     }
 
     /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the

@@ -250,6 +250,154 @@ fn strip_load_in(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics,
     }
 }
 
+/// [`strip_load_steady`] of two links at once, `[strip_load_steady(len[0], c[0], k[0], u),
+/// strip_load_steady(len[1], c[1], k[1], u)]` bit for bit: on x86_64 the two links run in
+/// the two lanes of SSE2 registers, each lane doing the scalar law's IEEE-754 operations in
+/// the same order; the root-inside-the-link branch of [`normal_drag_integrals`] becomes both
+/// branches computed and a select by the lanes' masks, `sign` a select of `1`, `-1` and `+0`
+/// by the lanes' comparisons. Elsewhere it is two calls of [`strip_load_steady`].
+#[inline(always)]
+pub(crate) fn strip_load_steady_pair(len: [&StripLengths; 2], c: [&StripCoefficients; 2], k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    return pair::strip_load_steady(len, c, k, u);
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    [strip_load_steady(len[0], c[0], k[0], u), strip_load_steady(len[1], c[1], k[1], u)]
+}
+
+/// [`strip_load_steady`] on the two lanes of SSE2 registers (part of the x86_64 baseline),
+/// lane `i` for link `i`: the operations of [`strip_load_in`], [`normal_drag_integrals_with`]
+/// and [`antiderivatives_with`] in their order, lane by lane. Every `unsafe` block below
+/// calls SSE2 intrinsics, sound since the module is compiled only with SSE2 enabled; the
+/// functions are plain `#[inline(always)]` ones rather than `#[target_feature]` ones so that
+/// the law inlines into the plant's loop (a `#[target_feature]` function cannot be forced
+/// inline, and out of line the call and its memory-passed arguments cost more than the
+/// lanes save).
+#[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+mod pair {
+    use super::{StripCoefficients, StripKinematics, StripLengths, StripLoad};
+    use crate::multibody::{V2, V3};
+    use std::arch::x86_64::*;
+
+    type F = __m128d;
+
+    #[inline(always)]
+    fn splat(v: f64) -> F {
+        unsafe { _mm_set1_pd(v) }
+    }
+
+    /// `(x0, x1)` in lanes 0 and 1.
+    #[inline(always)]
+    fn lanes(x0: f64, x1: f64) -> F {
+        unsafe { _mm_set_pd(x1, x0) }
+    }
+
+    /// Lanes 0 and 1.
+    #[inline(always)]
+    fn split(v: F) -> [f64; 2] {
+        let mut out = [0.0; 2];
+        // SAFETY: `out` holds the two doubles stored
+        unsafe { _mm_storeu_pd(out.as_mut_ptr(), v) };
+        out
+    }
+
+    /// `a + b`, `a - b`, `a * b`, `a / b` lane by lane.
+    #[inline(always)]
+    fn add(a: F, b: F) -> F {
+        unsafe { _mm_add_pd(a, b) }
+    }
+    #[inline(always)]
+    fn sub(a: F, b: F) -> F {
+        unsafe { _mm_sub_pd(a, b) }
+    }
+    #[inline(always)]
+    fn mul(a: F, b: F) -> F {
+        unsafe { _mm_mul_pd(a, b) }
+    }
+    #[inline(always)]
+    fn div(a: F, b: F) -> F {
+        unsafe { _mm_div_pd(a, b) }
+    }
+
+    /// `-x` and `|x|`: the sign bit flipped or cleared, as the scalar negation and `abs`.
+    #[inline(always)]
+    fn neg(x: F) -> F {
+        unsafe { _mm_xor_pd(x, splat(-0.0)) }
+    }
+    #[inline(always)]
+    fn abs(x: F) -> F {
+        unsafe { _mm_andnot_pd(splat(-0.0), x) }
+    }
+
+    /// `if m { a } else { b }` lane by lane (`m` all ones or all zeros per lane).
+    #[inline(always)]
+    fn select(m: F, a: F, b: F) -> F {
+        unsafe { _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)) }
+    }
+
+    /// The scalar law's `sign`: `1` for `x > 0`, `-1` for `x < 0`, `+0` otherwise (`+-0`, NaN).
+    #[inline(always)]
+    fn sign(x: F) -> F {
+        let (zero, one, minus_one) = (splat(0.0), splat(1.0), splat(-1.0));
+        unsafe { _mm_or_pd(_mm_and_pd(_mm_cmpgt_pd(x, zero), one), _mm_and_pd(_mm_cmplt_pd(x, zero), minus_one)) }
+    }
+
+    /// [`super::antiderivatives_with`] lane by lane.
+    #[inline(always)]
+    fn antiderivatives(a: F, b: F, s: F, s2: F, s3: F, s4: F) -> [F; 3] {
+        let (aa, ab, bb) = (mul(a, a), mul(a, b), mul(b, b));
+        [
+            add(add(mul(aa, s), mul(ab, s2)), div(mul(bb, s3), splat(3.0))),
+            add(add(mul(mul(splat(0.5), aa), s2), mul(mul(splat(2.0 / 3.0), ab), s3)), mul(mul(splat(0.25), bb), s4)),
+            add(add(add(mul(mul(a, aa), s), mul(mul(mul(splat(1.5), aa), b), s2)), mul(mul(a, bb), s3)), mul(mul(mul(splat(0.25), b), bb), s4)),
+        ]
+    }
+
+    /// [`super::strip_load_steady`] of links 0 and 1 in lanes 0 and 1.
+    #[inline(always)]
+    pub(super) fn strip_load_steady(len: [&StripLengths; 2], c: [&StripCoefficients; 2], k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
+        let ([l0, l1], [c0, c1], [k0, k1]) = (len, c, k);
+        let (px, py) = (lanes(k0.joint.x, k1.joint.x), lanes(k0.joint.y, k1.joint.y));
+        let (axx, axy) = (lanes(k0.axis.x, k1.axis.x), lanes(k0.axis.y, k1.axis.y));
+        let (nmx, nmy) = (lanes(k0.normal.x, k1.normal.x), lanes(k0.normal.y, k1.normal.y));
+        let (w, vy, vz) = (lanes(k0.velocity[0], k1.velocity[0]), lanes(k0.velocity[1], k1.velocity[1]), lanes(k0.velocity[2], k1.velocity[2]));
+        let (ll, l2, l3, l4) = (lanes(l0.l, l1.l), lanes(l0.l2, l1.l2), lanes(l0.l3, l1.l3), lanes(l0.l4, l1.l4));
+        let (half, half_sq) = (lanes(l0.half, l1.half), lanes(l0.half_sq, l1.half_sq));
+        let (cn, ct) = (lanes(c0.c_n, c1.c_n), lanes(c0.c_t, c1.c_t));
+        let (ux, uy) = (splat(u.x), splat(u.y));
+        // point_velocity(v, joint) - u, its axial and normal components
+        let rx = sub(add(vy, mul(w, py)), ux);
+        let ry = sub(sub(vz, mul(w, px)), uy);
+        let vt = add(mul(axx, rx), mul(axy, ry));
+        let a = add(mul(nmx, rx), mul(nmy, ry));
+        // normal_drag_integrals_with(a, b = omega): both branches, selected by `inside`
+        let b = w;
+        let root = div(neg(a), b);
+        let fl = antiderivatives(a, b, ll, l2, l3, l4);
+        let zero = splat(0.0);
+        let inside = unsafe { _mm_and_pd(_mm_cmpgt_pd(root, zero), _mm_cmplt_pd(root, ll)) };
+        let r2 = mul(root, root);
+        let fr = antiderivatives(a, b, root, r2, mul(r2, root), mul(r2, r2));
+        let s1 = sign(a);
+        let s = sign(add(a, mul(b, half)));
+        let j = |i: usize| select(inside, sub(mul(mul(splat(2.0), s1), fr[i]), mul(s1, fl[i])), mul(s, fl[i]));
+        let (j0, j1, j3) = (j(0), j(1), j(2));
+        // strip_load_in's steady case
+        let ft = mul(mul(mul(neg(ct), abs(vt)), vt), ll);
+        let cnj0 = mul(neg(cn), j0);
+        let fdx = add(mul(nmx, cnj0), mul(axx, ft));
+        let fdy = add(mul(nmy, cnj0), mul(axy, ft));
+        let (fx, fy) = (add(fdx, zero), add(fdy, zero));
+        let joint_moment = sub(mul(py, fx), mul(px, fy));
+        let axis_moment = sub(mul(axy, nmx), mul(axx, nmy));
+        let zero_moment = sub(mul(axy, zero), mul(axx, zero));
+        let n_o = add(add(joint_moment, mul(axis_moment, mul(neg(cn), j1))), mul(zero_moment, half_sq));
+        let friction_power = mul(mul(mul(mul(ct, abs(vt)), vt), vt), ll);
+        let power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
+        let (n_o, fx, fy, power) = (split(n_o), split(fx), split(fy), split(power));
+        std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: -0.0 })
+    }
+}
+
 /// Strip load of link `l` in any water field at time `t` by Gauss-Legendre quadrature with
 /// nodes `x` and weights `w` on [-1, 1] (exact for uniform water while `v_n` keeps its sign
 /// along the link; the kink of `|v_n| v_n` at a sign change limits its accuracy).
@@ -425,5 +573,87 @@ mod tests {
         }
         println!("{cases} cases, {negative_zeros} wrench components -0");
         assert!(negative_zeros > 0);
+    }
+
+    /// The paired strip law gives each lane's scalar [`strip_load_steady`] bit for bit (the
+    /// whole load, its -0 Froude-Krylov power included), and the wrench and drag power of
+    /// [`strip_load_with`] at `du = (+0, +0)`: random link kinematics with both signs of
+    /// `v_n`, the root of `v_n` inside and outside the link, at its ends, `omega = +-0`,
+    /// axes along the frame's axes, signed zeros in every input and zero coefficients, the
+    /// two lanes drawn independently.
+    #[test]
+    fn paired_steady_strip_law_is_the_scalar_one_bit_for_bit() {
+        let mut next = split_mix(0x6a09_e667_f3bc_c908);
+        let zeros = [0.0, -0.0];
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
+            let r = next();
+            if r < 0.2 {
+                zeros[usize::from(r < 0.1)]
+            } else {
+                scale * (2.0 * next() - 1.0)
+            }
+        };
+        let link = |next: &mut dyn FnMut() -> f64| {
+            let length = 0.1 + next();
+            let len = StripLengths::new(length);
+            let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
+            let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
+            match (next() * 8.0) as usize {
+                0 => c.c_n = zeros[usize::from(next() < 0.5)],
+                1 => c.c_t = zeros[usize::from(next() < 0.5)],
+                2 => (c.c_n, c.c_t) = (0.0, 0.0),
+                _ => {}
+            }
+            let axis = match (next() * 6.0) as usize {
+                0 => V2::new(0.0, 1.0),
+                1 => V2::new(-0.0, -1.0),
+                2 => V2::new(1.0, -0.0),
+                3 => V2::new(-1.0, 0.0),
+                _ => {
+                    let (s, c) = sin_cos(7.0 * next());
+                    V2::new(s, c)
+                }
+            };
+            let normal = V2::new(axis.y, -axis.x);
+            let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
+            let omega = pick(next, 3.0);
+            // v_n at the joint `a`: random, or with its root at a chosen arc length s* (a =
+            // -omega s*) inside the link, at its ends or beyond them
+            let a = match (next() * 4.0) as usize {
+                0 | 1 => pick(next, 2.0),
+                2 => -omega * length * (1.5 * next() - 0.25),
+                _ => -omega * [0.0, length, -0.0, 2.0 * length][(next() * 4.0) as usize],
+            };
+            let vt = pick(next, 1.0);
+            // the velocity of the joint `vt a + a n`, as the spatial velocity's v_O
+            let v0 = axis * vt + normal * a;
+            let velocity = V3::new(omega, v0.x - omega * joint.y, v0.y + omega * joint.x);
+            (len, c, StripKinematics { joint, axis, normal, velocity })
+        };
+        let bits = |s: &StripLoad| [s.wrench[0].to_bits(), s.wrench[1].to_bits(), s.wrench[2].to_bits(), s.drag_power.to_bits(), s.froude_krylov_power.to_bits()];
+        let (mut inside, mut outside, mut zero_wrench, mut cases) = (0, 0, 0, 0);
+        for _ in 0..100_000 {
+            let (l0, c0, k0) = link(&mut next);
+            let (l1, c1, k1) = link(&mut next);
+            let u = V2::new(pick(&mut next, 0.5), pick(&mut next, 0.5));
+            let pair = strip_load_steady_pair([&l0, &l1], [&c0, &c1], [&k0, &k1], u);
+            for (lane, (len, c, k)) in [(l0, c0, k0), (l1, c1, k1)].iter().enumerate() {
+                let steady = strip_load_steady(len, c, k, u);
+                assert_eq!(bits(&pair[lane]), bits(&steady), "lane {lane}: {len:?}, {c:?}, {k:?}, u {u:?}");
+                let full = strip_load_with(len, c, k, u, V2::zeros());
+                assert_eq!(bits(&pair[lane])[..4], bits(&full)[..4], "lane {lane}: {len:?}, {c:?}, {k:?}, u {u:?}");
+                let vr = point_velocity(&k.velocity, k.joint) - u;
+                let root = -k.normal.dot(&vr) / k.velocity[0];
+                if root > 0.0 && root < len.l {
+                    inside += 1;
+                } else {
+                    outside += 1;
+                }
+                zero_wrench += pair[lane].wrench.iter().filter(|w| **w == 0.0).count();
+                cases += 1;
+            }
+        }
+        println!("{cases} links: root inside {inside}, outside {outside}; {zero_wrench} wrench components +-0");
+        assert!(inside > cases / 10 && outside > cases / 10 && zero_wrench > cases / 20);
     }
 }
