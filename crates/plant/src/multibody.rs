@@ -36,7 +36,7 @@
 
 use hydroarm_elementary::{sin_cos, sin_cos_pair};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
+use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -250,7 +250,7 @@ fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
 /// odd last link) [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`; the powers
 /// summed in link order. Returns (drag power, Froude-Krylov power).
 #[inline(always)]
-fn steady_link_loads(links: &[LinkBody], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
+fn steady_link_loads(links: &[LinkBody], pairs: &[(StripPairConstants, bool)], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
     let (mut pd, mut pf) = (0.0, 0.0);
     let scalar = |lb: &LinkBody, k: &StripKinematics| {
         let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
@@ -270,11 +270,10 @@ fn steady_link_loads(links: &[LinkBody], poses: &[LinkPose], v: &[V3], fext: &mu
     };
     let (lc, pc, vc, mut fc) = (links.chunks_exact(2), poses.chunks_exact(2), v.chunks_exact(2), fext.chunks_exact_mut(2));
     let (lr, pr, vr) = (lc.remainder(), pc.remainder(), vc.remainder());
-    for (((lb, pose), v), f) in lc.zip(pc).zip(vc).zip(&mut fc) {
+    for ((((lb, (pair, exact)), pose), v), f) in lc.zip(pairs).zip(pc).zip(vc).zip(&mut fc) {
         let kinematics = |j: usize| strip_kinematics(&pose[j], &v[j]);
-        let s = if lb[0].consts.steady_exact && lb[1].consts.steady_exact {
-            let (c0, c1) = (&lb[0].consts, &lb[1].consts);
-            strip_load_steady_pair([&c0.lengths, &c1.lengths], [&c0.strip, &c1.strip], [&kinematics(0), &kinematics(1)], u)
+        let s = if *exact {
+            strip_load_steady_pair(pair, [&kinematics(0), &kinematics(1)], u)
         } else {
             [scalar(&lb[0], &kinematics(0)), scalar(&lb[1], &kinematics(1))]
         };
@@ -779,6 +778,9 @@ pub struct Multibody {
     gl_w: Vec<f64>,
     /// The link bodies `nbase..nq` in order (arm by arm).
     links: Vec<LinkBody>,
+    /// The strip-law constants of the links `2j` and `2j + 1` side by side, with whether
+    /// both are `steady_flow_exact` ([`steady_link_loads`]), kept with `links`.
+    strip_pairs: Vec<(StripPairConstants, bool)>,
     /// Per arm: the body of its last link and that link's length (`None`: no links).
     tips: Vec<Option<(usize, f64)>>,
     /// Kinematics of the link bodies `nbase..nq` (as `links`), filled by `update`.
@@ -851,6 +853,7 @@ impl Multibody {
         let mut mb = Multibody {
             base,
             links: vec![],
+            strip_pairs: vec![],
             tips: vec![],
             poses: vec![LinkPose::default(); nq - nbase],
             arms,
@@ -914,6 +917,16 @@ impl Multibody {
                 },
             })
             .collect();
+        self.set_strip_pairs();
+    }
+
+    /// `strip_pairs` from `links`.
+    fn set_strip_pairs(&mut self) {
+        let pair = |p: &[LinkBody]| {
+            let (c0, c1) = (&p[0].consts, &p[1].consts);
+            (StripPairConstants::new([&c0.lengths, &c1.lengths], [&c0.strip, &c1.strip]), c0.steady_exact && c1.steady_exact)
+        };
+        self.strip_pairs = self.links.chunks_exact(2).map(pair).collect();
     }
 
     /// Switch the link force families on or off one by one (takes effect at the next `update`).
@@ -1538,7 +1551,7 @@ impl Multibody {
         match water.uniform(t) {
             Some((u, du)) if du.x.to_bits() == 0 && du.y.to_bits() == 0 => {
                 let (links, poses, v, fext) = (&self.links[..], &self.poses[..], &self.v[nb..], &mut self.fext[nb..]);
-                return steady_link_loads(links, poses, v, fext, u, gravity);
+                return steady_link_loads(links, &self.strip_pairs, poses, v, fext, u, gravity);
             }
             Some((u, du)) => {
                 for (((lb, pose), velocity), fext) in bodies {
@@ -2055,6 +2068,7 @@ mod tests {
                         c.strip.c_fk = -c.strip.c_fk;
                         c.steady_exact = steady_flow_exact(&c.strip, &c.lengths);
                         assert!(!c.steady_exact);
+                        mb.set_strip_pairs();
                     }
                     let (nq, nb) = (mb.nq(), mb.nbase);
                     for k in 0..6 {

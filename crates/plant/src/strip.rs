@@ -250,18 +250,60 @@ fn strip_load_in(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics,
     }
 }
 
+/// Two values side by side, aligned for one SSE2 load (lane 0 first).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[repr(C, align(16))]
+pub(crate) struct Lanes(pub [f64; 2]);
+
+/// The constants of two links' closed-form strip law side by side (link `i` in lane `i`),
+/// as [`strip_load_steady_pair`] reads them: the length powers of [`StripLengths`] and the
+/// drag coefficients of [`StripCoefficients`], copied.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct StripPairConstants {
+    l: Lanes,
+    l2: Lanes,
+    l3: Lanes,
+    l4: Lanes,
+    half: Lanes,
+    half_sq: Lanes,
+    c_n: Lanes,
+    c_t: Lanes,
+}
+
+impl StripPairConstants {
+    /// The constants of the links with the length powers `len` and the coefficients `c`.
+    pub(crate) fn new(len: [&StripLengths; 2], c: [&StripCoefficients; 2]) -> Self {
+        let two = |f: &dyn Fn(usize) -> f64| Lanes([f(0), f(1)]);
+        StripPairConstants {
+            l: two(&|i| len[i].l),
+            l2: two(&|i| len[i].l2),
+            l3: two(&|i| len[i].l3),
+            l4: two(&|i| len[i].l4),
+            half: two(&|i| len[i].half),
+            half_sq: two(&|i| len[i].half_sq),
+            c_n: two(&|i| c[i].c_n),
+            c_t: two(&|i| c[i].c_t),
+        }
+    }
+}
+
 /// [`strip_load_steady`] of two links at once, `[strip_load_steady(len[0], c[0], k[0], u),
-/// strip_load_steady(len[1], c[1], k[1], u)]` bit for bit: on x86_64 the two links run in
-/// the two lanes of SSE2 registers, each lane doing the scalar law's IEEE-754 operations in
-/// the same order; the root-inside-the-link branch of [`normal_drag_integrals`] becomes both
-/// branches computed and a select by the lanes' masks, `sign` a select of `1`, `-1` and `+0`
-/// by the lanes' comparisons. Elsewhere it is two calls of [`strip_load_steady`].
+/// strip_load_steady(len[1], c[1], k[1], u)]` bit for bit for the links' constants
+/// `StripPairConstants::new(len, c)`: on x86_64 the two links run in the two lanes of SSE2
+/// registers, each lane doing the scalar law's IEEE-754 operations in the same order; the
+/// root-inside-the-link branch of [`normal_drag_integrals`] becomes both branches computed
+/// and a select by the lanes' masks, `sign` a select of `1`, `-1` and `+0` by the lanes'
+/// comparisons. Elsewhere it is the scalar law twice.
 #[inline(always)]
-pub(crate) fn strip_load_steady_pair(len: [&StripLengths; 2], c: [&StripCoefficients; 2], k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
+pub(crate) fn strip_load_steady_pair(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
     #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
-    return pair::strip_load_steady(len, c, k, u);
+    return pair::strip_load_steady(p, k, u);
     #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
-    [strip_load_steady(len[0], c[0], k[0], u), strip_load_steady(len[1], c[1], k[1], u)]
+    std::array::from_fn(|i| {
+        let len = StripLengths { l: p.l.0[i], l2: p.l2.0[i], l3: p.l3.0[i], l4: p.l4.0[i], half: p.half.0[i], half_sq: p.half_sq.0[i] };
+        let c = StripCoefficients { c_n: p.c_n.0[i], c_t: p.c_t.0[i], c_fk: 0.0, c_am: 0.0 };
+        strip_load_steady(&len, &c, k[i], u)
+    })
 }
 
 /// [`strip_load_steady`] on the two lanes of SSE2 registers (part of the x86_64 baseline),
@@ -274,7 +316,7 @@ pub(crate) fn strip_load_steady_pair(len: [&StripLengths; 2], c: [&StripCoeffici
 /// lanes save).
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
 mod pair {
-    use super::{StripCoefficients, StripKinematics, StripLengths, StripLoad};
+    use super::{Lanes, StripKinematics, StripLoad, StripPairConstants};
     use crate::multibody::{V2, V3};
     use std::arch::x86_64::*;
 
@@ -289,6 +331,13 @@ mod pair {
     #[inline(always)]
     fn lanes(x0: f64, x1: f64) -> F {
         unsafe { _mm_set_pd(x1, x0) }
+    }
+
+    /// The two lanes of `x`.
+    #[inline(always)]
+    fn load(x: &Lanes) -> F {
+        // SAFETY: `Lanes` holds two doubles, 16-byte aligned
+        unsafe { _mm_load_pd(x.0.as_ptr()) }
     }
 
     /// Lanes 0 and 1.
@@ -354,15 +403,15 @@ mod pair {
 
     /// [`super::strip_load_steady`] of links 0 and 1 in lanes 0 and 1.
     #[inline(always)]
-    pub(super) fn strip_load_steady(len: [&StripLengths; 2], c: [&StripCoefficients; 2], k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
-        let ([l0, l1], [c0, c1], [k0, k1]) = (len, c, k);
+    pub(super) fn strip_load_steady(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
+        let [k0, k1] = k;
         let (px, py) = (lanes(k0.joint.x, k1.joint.x), lanes(k0.joint.y, k1.joint.y));
         let (axx, axy) = (lanes(k0.axis.x, k1.axis.x), lanes(k0.axis.y, k1.axis.y));
         let (nmx, nmy) = (lanes(k0.normal.x, k1.normal.x), lanes(k0.normal.y, k1.normal.y));
         let (w, vy, vz) = (lanes(k0.velocity[0], k1.velocity[0]), lanes(k0.velocity[1], k1.velocity[1]), lanes(k0.velocity[2], k1.velocity[2]));
-        let (ll, l2, l3, l4) = (lanes(l0.l, l1.l), lanes(l0.l2, l1.l2), lanes(l0.l3, l1.l3), lanes(l0.l4, l1.l4));
-        let (half, half_sq) = (lanes(l0.half, l1.half), lanes(l0.half_sq, l1.half_sq));
-        let (cn, ct) = (lanes(c0.c_n, c1.c_n), lanes(c0.c_t, c1.c_t));
+        let (ll, l2, l3, l4) = (load(&p.l), load(&p.l2), load(&p.l3), load(&p.l4));
+        let (half, half_sq) = (load(&p.half), load(&p.half_sq));
+        let (cn, ct) = (load(&p.c_n), load(&p.c_t));
         let (ux, uy) = (splat(u.x), splat(u.y));
         // point_velocity(v, joint) - u, its axial and normal components
         let rx = sub(add(vy, mul(w, py)), ux);
@@ -636,7 +685,7 @@ mod tests {
             let (l0, c0, k0) = link(&mut next);
             let (l1, c1, k1) = link(&mut next);
             let u = V2::new(pick(&mut next, 0.5), pick(&mut next, 0.5));
-            let pair = strip_load_steady_pair([&l0, &l1], [&c0, &c1], [&k0, &k1], u);
+            let pair = strip_load_steady_pair(&StripPairConstants::new([&l0, &l1], [&c0, &c1]), [&k0, &k1], u);
             for (lane, (len, c, k)) in [(l0, c0, k0), (l1, c1, k1)].iter().enumerate() {
                 let steady = strip_load_steady(len, c, k, u);
                 assert_eq!(bits(&pair[lane]), bits(&steady), "lane {lane}: {len:?}, {c:?}, {k:?}, u {u:?}");
