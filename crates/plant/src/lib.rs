@@ -30,6 +30,7 @@
 pub mod beam;
 pub mod chain;
 pub mod contact;
+mod lanes;
 pub mod multibody;
 pub mod plant;
 pub mod quadrature;

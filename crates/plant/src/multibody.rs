@@ -36,6 +36,7 @@
 
 use hydroarm_elementary::{sin_cos, sin_cos_pair};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
+use crate::lanes::Lanes;
 use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
@@ -236,6 +237,56 @@ fn gravity_buoyancy(lb: &LinkBody, pose: &LinkPose, buoyancy: bool) -> V3 {
     f
 }
 
+/// The constants of two link bodies side by side (link `i` in lane `i`) for
+/// [`steady_link_loads`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct LinkPair {
+    /// Their strip-law constants.
+    strip: StripPairConstants,
+    /// Their gravity and buoyancy constants.
+    gravity: GravityPair,
+    /// Both are [`steady_flow_exact`].
+    steady_exact: bool,
+}
+
+/// The constants of [`gravity_buoyancy`] of two link bodies side by side: COM and centre of
+/// buoyancy along the axis, weight, buoyancy.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct GravityPair {
+    com: Lanes,
+    cob: Lanes,
+    weight: Lanes,
+    buoyancy: Lanes,
+}
+
+/// `[gravity_buoyancy(&lb[0], &pose[0], buoyancy), gravity_buoyancy(&lb[1], &pose[1],
+/// buoyancy)]` bit for bit, for the links' constants `g`: on x86_64 the two links in the two
+/// lanes of SSE2 registers ([`crate::lanes`]), each lane doing the scalar operations in their
+/// order.
+#[inline(always)]
+fn gravity_buoyancy_pair(g: &GravityPair, lb: &[LinkBody], pose: &[LinkPose], buoyancy: bool) -> [V3; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use crate::lanes::{add, lanes, load, mul, neg, split, sub};
+        let _ = lb;
+        let (px, axx) = (lanes(pose[0].p0.x, pose[1].p0.x), lanes(pose[0].ax.x, pose[1].ax.x));
+        let w = load(&g.weight);
+        let (mut f0, mut f2) = (mul(neg(add(px, mul(axx, load(&g.com)))), w), w);
+        if buoyancy {
+            let b = load(&g.buoyancy);
+            f0 = sub(f0, mul(add(px, mul(axx, load(&g.cob))), b));
+            f2 = add(f2, b);
+        }
+        let (f0, f2) = (split(f0), split(f2));
+        [V3::new(f0[0], 0.0, f2[0]), V3::new(f0[1], 0.0, f2[1])]
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let _ = g;
+        [gravity_buoyancy(&lb[0], &pose[0], buoyancy), gravity_buoyancy(&lb[1], &pose[1], buoyancy)]
+    }
+}
+
 /// The strip integrals' view of a link body at `pose` moving with `velocity`.
 #[inline(always)]
 fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
@@ -250,7 +301,7 @@ fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
 /// odd last link) [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`; the powers
 /// summed in link order. Returns (drag power, Froude-Krylov power).
 #[inline(always)]
-fn steady_link_loads(links: &[LinkBody], pairs: &[(StripPairConstants, bool)], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
+fn steady_link_loads(links: &[LinkBody], pairs: &[LinkPair], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
     let (mut pd, mut pf) = (0.0, 0.0);
     let scalar = |lb: &LinkBody, k: &StripKinematics| {
         let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
@@ -260,9 +311,9 @@ fn steady_link_loads(links: &[LinkBody], pairs: &[(StripPairConstants, bool)], p
             strip_load_with(len, c, k, u, V2::zeros())
         }
     };
-    let mut add = |lb: &LinkBody, pose: &LinkPose, fext: &mut V3, s: &StripLoad| {
-        if let Some(buoyancy) = gravity {
-            *fext += gravity_buoyancy(lb, pose, buoyancy);
+    let mut add = |g: Option<V3>, fext: &mut V3, s: &StripLoad| {
+        if let Some(g) = g {
+            *fext += g;
         }
         *fext += s.wrench;
         pd += s.drag_power;
@@ -270,19 +321,20 @@ fn steady_link_loads(links: &[LinkBody], pairs: &[(StripPairConstants, bool)], p
     };
     let (lc, pc, vc, mut fc) = (links.chunks_exact(2), poses.chunks_exact(2), v.chunks_exact(2), fext.chunks_exact_mut(2));
     let (lr, pr, vr) = (lc.remainder(), pc.remainder(), vc.remainder());
-    for ((((lb, (pair, exact)), pose), v), f) in lc.zip(pairs).zip(pc).zip(vc).zip(&mut fc) {
+    for ((((lb, pair), pose), v), f) in lc.zip(pairs).zip(pc).zip(vc).zip(&mut fc) {
         let kinematics = |j: usize| strip_kinematics(&pose[j], &v[j]);
-        let s = if *exact {
-            strip_load_steady_pair(pair, [&kinematics(0), &kinematics(1)], u)
+        let g = gravity.map(|buoyancy| gravity_buoyancy_pair(&pair.gravity, lb, pose, buoyancy));
+        let s = if pair.steady_exact {
+            strip_load_steady_pair(&pair.strip, [&kinematics(0), &kinematics(1)], u)
         } else {
             [scalar(&lb[0], &kinematics(0)), scalar(&lb[1], &kinematics(1))]
         };
-        add(&lb[0], &pose[0], &mut f[0], &s[0]);
-        add(&lb[1], &pose[1], &mut f[1], &s[1]);
+        add(g.map(|g| g[0]), &mut f[0], &s[0]);
+        add(g.map(|g| g[1]), &mut f[1], &s[1]);
     }
     for (((lb, pose), v), f) in lr.iter().zip(pr).zip(vr).zip(fc.into_remainder()) {
         let s = scalar(lb, &strip_kinematics(pose, v));
-        add(lb, pose, f, &s);
+        add(gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy)), f, &s);
     }
     (pd, pf)
 }
@@ -778,9 +830,9 @@ pub struct Multibody {
     gl_w: Vec<f64>,
     /// The link bodies `nbase..nq` in order (arm by arm).
     links: Vec<LinkBody>,
-    /// The strip-law constants of the links `2j` and `2j + 1` side by side, with whether
-    /// both are `steady_flow_exact` ([`steady_link_loads`]), kept with `links`.
-    strip_pairs: Vec<(StripPairConstants, bool)>,
+    /// The constants of the links `2j` and `2j + 1` side by side ([`steady_link_loads`]),
+    /// kept with `links`.
+    strip_pairs: Vec<LinkPair>,
     /// Per arm: the body of its last link and that link's length (`None`: no links).
     tips: Vec<Option<(usize, f64)>>,
     /// Kinematics of the link bodies `nbase..nq` (as `links`), filled by `update`.
@@ -924,7 +976,12 @@ impl Multibody {
     fn set_strip_pairs(&mut self) {
         let pair = |p: &[LinkBody]| {
             let (c0, c1) = (&p[0].consts, &p[1].consts);
-            (StripPairConstants::new([&c0.lengths, &c1.lengths], [&c0.strip, &c1.strip]), c0.steady_exact && c1.steady_exact)
+            let two = |f: &dyn Fn(&LinkBody) -> f64| Lanes([f(&p[0]), f(&p[1])]);
+            LinkPair {
+                strip: StripPairConstants::new([&c0.lengths, &c1.lengths], [&c0.strip, &c1.strip]),
+                gravity: GravityPair { com: two(&|l| l.params.com), cob: two(&|l| l.params.cob), weight: two(&|l| l.consts.weight), buoyancy: two(&|l| l.consts.buoyancy) },
+                steady_exact: c0.steady_exact && c1.steady_exact,
+            }
         };
         self.strip_pairs = self.links.chunks_exact(2).map(pair).collect();
     }

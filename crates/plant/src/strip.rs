@@ -23,6 +23,7 @@
 //! `sigma int (a + b s)^k s^m ds` integrated exactly.
 
 use crate::chain::{ForceFamilies, LinkParams};
+use crate::lanes::Lanes;
 use crate::multibody::{moment, point_force, point_velocity, V2, V3};
 use crate::plant::ExternalWrench;
 use crate::water::WaterField;
@@ -250,11 +251,6 @@ fn strip_load_in(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics,
     }
 }
 
-/// Two values side by side, aligned for one SSE2 load (lane 0 first).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-#[repr(C, align(16))]
-pub(crate) struct Lanes(pub [f64; 2]);
-
 /// The constants of two links' closed-form strip law side by side (link `i` in lane `i`),
 /// as [`strip_load_steady_pair`] reads them: the length powers of [`StripLengths`] and the
 /// drag coefficients of [`StripCoefficients`], copied.
@@ -308,87 +304,13 @@ pub(crate) fn strip_load_steady_pair(p: &StripPairConstants, k: [&StripKinematic
 
 /// [`strip_load_steady`] on the two lanes of SSE2 registers (part of the x86_64 baseline),
 /// lane `i` for link `i`: the operations of [`strip_load_in`], [`normal_drag_integrals_with`]
-/// and [`antiderivatives_with`] in their order, lane by lane. Every `unsafe` block below
-/// calls SSE2 intrinsics, sound since the module is compiled only with SSE2 enabled; the
-/// functions are plain `#[inline(always)]` ones rather than `#[target_feature]` ones so that
-/// the law inlines into the plant's loop (a `#[target_feature]` function cannot be forced
-/// inline, and out of line the call and its memory-passed arguments cost more than the
-/// lanes save).
+/// and [`antiderivatives_with`] in their order, lane by lane ([`crate::lanes`]).
 #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
 mod pair {
-    use super::{Lanes, StripKinematics, StripLoad, StripPairConstants};
+    use super::{StripKinematics, StripLoad, StripPairConstants};
     use crate::multibody::{V2, V3};
+    use crate::lanes::*;
     use std::arch::x86_64::*;
-
-    type F = __m128d;
-
-    #[inline(always)]
-    fn splat(v: f64) -> F {
-        unsafe { _mm_set1_pd(v) }
-    }
-
-    /// `(x0, x1)` in lanes 0 and 1.
-    #[inline(always)]
-    fn lanes(x0: f64, x1: f64) -> F {
-        unsafe { _mm_set_pd(x1, x0) }
-    }
-
-    /// The two lanes of `x`.
-    #[inline(always)]
-    fn load(x: &Lanes) -> F {
-        // SAFETY: `Lanes` holds two doubles, 16-byte aligned
-        unsafe { _mm_load_pd(x.0.as_ptr()) }
-    }
-
-    /// Lanes 0 and 1.
-    #[inline(always)]
-    fn split(v: F) -> [f64; 2] {
-        let mut out = [0.0; 2];
-        // SAFETY: `out` holds the two doubles stored
-        unsafe { _mm_storeu_pd(out.as_mut_ptr(), v) };
-        out
-    }
-
-    /// `a + b`, `a - b`, `a * b`, `a / b` lane by lane.
-    #[inline(always)]
-    fn add(a: F, b: F) -> F {
-        unsafe { _mm_add_pd(a, b) }
-    }
-    #[inline(always)]
-    fn sub(a: F, b: F) -> F {
-        unsafe { _mm_sub_pd(a, b) }
-    }
-    #[inline(always)]
-    fn mul(a: F, b: F) -> F {
-        unsafe { _mm_mul_pd(a, b) }
-    }
-    #[inline(always)]
-    fn div(a: F, b: F) -> F {
-        unsafe { _mm_div_pd(a, b) }
-    }
-
-    /// `-x` and `|x|`: the sign bit flipped or cleared, as the scalar negation and `abs`.
-    #[inline(always)]
-    fn neg(x: F) -> F {
-        unsafe { _mm_xor_pd(x, splat(-0.0)) }
-    }
-    #[inline(always)]
-    fn abs(x: F) -> F {
-        unsafe { _mm_andnot_pd(splat(-0.0), x) }
-    }
-
-    /// `if m { a } else { b }` lane by lane (`m` all ones or all zeros per lane).
-    #[inline(always)]
-    fn select(m: F, a: F, b: F) -> F {
-        unsafe { _mm_or_pd(_mm_and_pd(m, a), _mm_andnot_pd(m, b)) }
-    }
-
-    /// The scalar law's `sign`: `1` for `x > 0`, `-1` for `x < 0`, `+0` otherwise (`+-0`, NaN).
-    #[inline(always)]
-    fn sign(x: F) -> F {
-        let (zero, one, minus_one) = (splat(0.0), splat(1.0), splat(-1.0));
-        unsafe { _mm_or_pd(_mm_and_pd(_mm_cmpgt_pd(x, zero), one), _mm_and_pd(_mm_cmplt_pd(x, zero), minus_one)) }
-    }
 
     /// [`super::antiderivatives_with`] lane by lane.
     #[inline(always)]
