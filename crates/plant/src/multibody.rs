@@ -2101,10 +2101,12 @@ mod tests {
     /// the paired strip law) must leave the external forces and return the powers of the
     /// link-by-link law bit for bit: each link's gravity and buoyancy, then its scalar
     /// `strip_load_steady` (`strip_load_with` at `du = (+0, +0)` for a link that is not
-    /// `steady_flow_exact`), the powers summed in link order; fixed and planar bases with two
-    /// arms of 1 to 5 links (odd counts leave a last link out of the pairs), buoyancy on and
+    /// `steady_flow_exact`), the powers summed in link order; fixed and planar bases with one
+    /// or two arms of 1 to 5 links (an odd count leaves a last link out of the pairs, and a
+    /// pair may span the two arms), buoyancy on and
     /// off, still water and a current, joint rates that put the normal velocity's root inside
-    /// some links, and a link made not `steady_flow_exact` (a negative `c_fk`).
+    /// some links, and a link made not `steady_flow_exact` (a negative `c_fk` or an infinite
+    /// `c_am`).
     #[test]
     fn paired_steady_link_loads_are_the_link_by_link_law_bit_for_bit() {
         use crate::water::UniformCurrent;
@@ -2112,17 +2114,23 @@ mod tests {
         let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
         let no_buoyancy = ForceFamilies { buoyancy: false, ..ForceFamilies::ALL };
         let bits = |f: &[V3]| f.iter().flat_map(|v| v.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
-        let (mut compared, mut nonzero, mut not_exact) = (0, 0, 0);
+        let (mut compared, mut nonzero, mut not_exact, mut odd) = (0, 0, 0, 0);
         for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
-            for n in 1..=5 {
-                let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
+            for (n, two_arms) in (1..=5).flat_map(|n| [(n, false), (n, true)]) {
+                let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().take(1 + usize::from(two_arms)).map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
                 for families in [ForceFamilies::ALL, no_buoyancy] {
                     let mut mb = Multibody::new(base, arms.clone(), Fluid::default());
+                    odd += usize::from(mb.links.len() % 2 == 1);
                     mb.set_families(families);
                     if n >= 2 {
-                        // one link in a pair (n even) or the odd last one (n = 3, 5) not exact
+                        // the first arm's last link: in a pair, or (one arm of 3 or 5) the odd last link
+                        // (an infinite c_am makes the full law's f_FK NaN, unlike the steady one)
                         let c = &mut mb.links[n - 1].consts;
-                        c.strip.c_fk = -c.strip.c_fk;
+                        if families.buoyancy {
+                            c.strip.c_am = f64::INFINITY;
+                        } else {
+                            c.strip.c_fk = -c.strip.c_fk;
+                        }
                         c.steady_exact = steady_flow_exact(&c.strip, &c.lengths);
                         assert!(!c.steady_exact);
                         mb.set_strip_pairs();
@@ -2158,8 +2166,8 @@ mod tests {
                 }
             }
         }
-        println!("{compared} external-force components and powers ({nonzero} nonzero, {not_exact} links not steady-exact) bit-identical to the link-by-link law");
-        assert!(nonzero > compared / 2 && not_exact > 0);
+        println!("{compared} external-force components and powers ({nonzero} nonzero, {not_exact} links not steady-exact, {odd} trees with an odd number of links) bit-identical to the link-by-link law");
+        assert!(nonzero > compared / 2 && not_exact > 0 && odd > 0);
     }
 
     /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the
