@@ -297,9 +297,10 @@ fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
 /// (`du = (+0, +0)` bit for bit) into the external forces `fext` of the link bodies `links`
 /// at `poses` moving with `v`, each link's [`gravity_buoyancy`] added just before (with
 /// `Some(buoyancy)`), as [`Multibody::add_link_loads`] does link by link: two links at a time
-/// through [`strip_load_steady_pair`] when both are [`steady_flow_exact`], otherwise (and an
-/// odd last link) [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`; the powers
-/// summed in link order. Returns (drag power, Froude-Krylov power).
+/// (the constants of `pairs`) through [`gravity_buoyancy_pair`] and, when both are
+/// [`steady_flow_exact`], [`strip_load_steady_pair`]; otherwise (and for an odd last link)
+/// [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`. The powers are summed in
+/// link order. Returns (drag power, Froude-Krylov power).
 #[inline(always)]
 fn steady_link_loads(links: &[LinkBody], pairs: &[LinkPair], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
     let (mut pd, mut pf) = (0.0, 0.0);
@@ -2103,10 +2104,9 @@ mod tests {
     /// `strip_load_steady` (`strip_load_with` at `du = (+0, +0)` for a link that is not
     /// `steady_flow_exact`), the powers summed in link order; fixed and planar bases with one
     /// or two arms of 1 to 5 links (an odd count leaves a last link out of the pairs, and a
-    /// pair may span the two arms), buoyancy on and
-    /// off, still water and a current, joint rates that put the normal velocity's root inside
-    /// some links, and a link made not `steady_flow_exact` (a negative `c_fk` or an infinite
-    /// `c_am`).
+    /// pair may span the two arms), buoyancy on and off, still water and a current, joint
+    /// rates that put the normal velocity's root inside some links, and a link made not
+    /// `steady_flow_exact` (a negative `c_fk` or an infinite `c_am`).
     #[test]
     fn paired_steady_link_loads_are_the_link_by_link_law_bit_for_bit() {
         use crate::water::UniformCurrent;

@@ -345,6 +345,7 @@ mod pair {
         let root = div(neg(a), b);
         let fl = antiderivatives(a, b, ll, l2, l3, l4);
         let zero = splat(0.0);
+        // SAFETY: SSE2 intrinsics, enabled (the module's cfg)
         let inside = unsafe { _mm_and_pd(_mm_cmpgt_pd(root, zero), _mm_cmplt_pd(root, ll)) };
         let r2 = mul(root, root);
         let fr = antiderivatives(a, b, root, r2, mul(r2, root), mul(r2, r2));
