@@ -36,7 +36,8 @@
 
 use hydroarm_elementary::{sin_cos, sin_cos_pair};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
-use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad};
+use crate::lanes::Lanes;
+use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -236,10 +237,107 @@ fn gravity_buoyancy(lb: &LinkBody, pose: &LinkPose, buoyancy: bool) -> V3 {
     f
 }
 
+/// The constants of two link bodies side by side (link `i` in lane `i`) for
+/// [`steady_link_loads`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct LinkPair {
+    /// Their strip-law constants.
+    strip: StripPairConstants,
+    /// Their gravity and buoyancy constants.
+    gravity: GravityPair,
+    /// Both are [`steady_flow_exact`].
+    steady_exact: bool,
+}
+
+/// The constants of [`gravity_buoyancy`] of two link bodies side by side: COM and centre of
+/// buoyancy along the axis, weight, buoyancy.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct GravityPair {
+    com: Lanes,
+    cob: Lanes,
+    weight: Lanes,
+    buoyancy: Lanes,
+}
+
+/// `[gravity_buoyancy(&lb[0], &pose[0], buoyancy), gravity_buoyancy(&lb[1], &pose[1],
+/// buoyancy)]` bit for bit, for the links' constants `g`: on x86_64 the two links in the two
+/// lanes of SSE2 registers ([`crate::lanes`]), each lane doing the scalar operations in their
+/// order.
+#[inline(always)]
+fn gravity_buoyancy_pair(g: &GravityPair, lb: &[LinkBody], pose: &[LinkPose], buoyancy: bool) -> [V3; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    {
+        use crate::lanes::{add, lanes, load, mul, neg, split, sub};
+        let _ = lb;
+        let (px, axx) = (lanes(pose[0].p0.x, pose[1].p0.x), lanes(pose[0].ax.x, pose[1].ax.x));
+        let w = load(&g.weight);
+        let (mut f0, mut f2) = (mul(neg(add(px, mul(axx, load(&g.com)))), w), w);
+        if buoyancy {
+            let b = load(&g.buoyancy);
+            f0 = sub(f0, mul(add(px, mul(axx, load(&g.cob))), b));
+            f2 = add(f2, b);
+        }
+        let (f0, f2) = (split(f0), split(f2));
+        [V3::new(f0[0], 0.0, f2[0]), V3::new(f0[1], 0.0, f2[1])]
+    }
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    {
+        let _ = g;
+        [gravity_buoyancy(&lb[0], &pose[0], buoyancy), gravity_buoyancy(&lb[1], &pose[1], buoyancy)]
+    }
+}
+
 /// The strip integrals' view of a link body at `pose` moving with `velocity`.
 #[inline(always)]
 fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
     StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity: *velocity }
+}
+
+/// The closed-form strip loads in water of uniform velocity `u` that does not accelerate
+/// (`du = (+0, +0)` bit for bit) into the external forces `fext` of the link bodies `links`
+/// at `poses` moving with `v`, each link's [`gravity_buoyancy`] added just before (with
+/// `Some(buoyancy)`), as [`Multibody::add_link_loads`] does link by link: two links at a time
+/// (the constants of `pairs`) through [`gravity_buoyancy_pair`] and, when both are
+/// [`steady_flow_exact`], [`strip_load_steady_pair`]; otherwise (and for an odd last link)
+/// [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`. The powers are summed in
+/// link order. Returns (drag power, Froude-Krylov power).
+#[inline(always)]
+fn steady_link_loads(links: &[LinkBody], pairs: &[LinkPair], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
+    let (mut pd, mut pf) = (0.0, 0.0);
+    let scalar = |lb: &LinkBody, k: &StripKinematics| {
+        let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
+        if lb.consts.steady_exact {
+            strip_load_steady(len, c, k, u)
+        } else {
+            strip_load_with(len, c, k, u, V2::zeros())
+        }
+    };
+    let mut add = |g: Option<V3>, fext: &mut V3, s: &StripLoad| {
+        if let Some(g) = g {
+            *fext += g;
+        }
+        *fext += s.wrench;
+        pd += s.drag_power;
+        pf += s.froude_krylov_power;
+    };
+    let (lc, pc, vc, mut fc) = (links.chunks_exact(2), poses.chunks_exact(2), v.chunks_exact(2), fext.chunks_exact_mut(2));
+    let (lr, pr, vr) = (lc.remainder(), pc.remainder(), vc.remainder());
+    for ((((lb, pair), pose), v), f) in lc.zip(pairs).zip(pc).zip(vc).zip(&mut fc) {
+        let kinematics = |j: usize| strip_kinematics(&pose[j], &v[j]);
+        let g = gravity.map(|buoyancy| gravity_buoyancy_pair(&pair.gravity, lb, pose, buoyancy));
+        let s = if pair.steady_exact {
+            strip_load_steady_pair(&pair.strip, [&kinematics(0), &kinematics(1)], u)
+        } else {
+            [scalar(&lb[0], &kinematics(0)), scalar(&lb[1], &kinematics(1))]
+        };
+        add(g.map(|g| g[0]), &mut f[0], &s[0]);
+        add(g.map(|g| g[1]), &mut f[1], &s[1]);
+    }
+    for (((lb, pose), v), f) in lr.iter().zip(pr).zip(vr).zip(fc.into_remainder()) {
+        let s = scalar(lb, &strip_kinematics(pose, v));
+        add(gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy)), f, &s);
+    }
+    (pd, pf)
 }
 
 /// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
@@ -733,6 +831,9 @@ pub struct Multibody {
     gl_w: Vec<f64>,
     /// The link bodies `nbase..nq` in order (arm by arm).
     links: Vec<LinkBody>,
+    /// The constants of the links `2j` and `2j + 1` side by side ([`steady_link_loads`]),
+    /// kept with `links`.
+    strip_pairs: Vec<LinkPair>,
     /// Per arm: the body of its last link and that link's length (`None`: no links).
     tips: Vec<Option<(usize, f64)>>,
     /// Kinematics of the link bodies `nbase..nq` (as `links`), filled by `update`.
@@ -805,6 +906,7 @@ impl Multibody {
         let mut mb = Multibody {
             base,
             links: vec![],
+            strip_pairs: vec![],
             tips: vec![],
             poses: vec![LinkPose::default(); nq - nbase],
             arms,
@@ -868,6 +970,21 @@ impl Multibody {
                 },
             })
             .collect();
+        self.set_strip_pairs();
+    }
+
+    /// `strip_pairs` from `links`.
+    fn set_strip_pairs(&mut self) {
+        let pair = |p: &[LinkBody]| {
+            let (c0, c1) = (&p[0].consts, &p[1].consts);
+            let two = |f: &dyn Fn(&LinkBody) -> f64| Lanes([f(&p[0]), f(&p[1])]);
+            LinkPair {
+                strip: StripPairConstants::new([&c0.lengths, &c1.lengths], [&c0.strip, &c1.strip]),
+                gravity: GravityPair { com: two(&|l| l.params.com), cob: two(&|l| l.params.cob), weight: two(&|l| l.consts.weight), buoyancy: two(&|l| l.consts.buoyancy) },
+                steady_exact: c0.steady_exact && c1.steady_exact,
+            }
+        };
+        self.strip_pairs = self.links.chunks_exact(2).map(pair).collect();
     }
 
     /// Switch the link force families on or off one by one (takes effect at the next `update`).
@@ -1490,14 +1607,15 @@ impl Multibody {
             pf += s.froude_krylov_power;
         };
         match water.uniform(t) {
+            Some((u, du)) if du.x.to_bits() == 0 && du.y.to_bits() == 0 => {
+                let (links, poses, v, fext) = (&self.links[..], &self.poses[..], &self.v[nb..], &mut self.fext[nb..]);
+                return steady_link_loads(links, &self.strip_pairs, poses, v, fext, u, gravity);
+            }
             Some((u, du)) => {
-                let steady = du.x.to_bits() == 0 && du.y.to_bits() == 0;
                 for (((lb, pose), velocity), fext) in bodies {
                     let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
                     let k = strip_kinematics(pose, velocity);
-                    let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
-                    let s = if steady && lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
-                    add(fext, g, s);
+                    add(fext, g, strip_load_with(&lb.consts.lengths, &lb.consts.strip, &k, u, du));
                 }
             }
             None => {
@@ -1978,6 +2096,78 @@ mod tests {
         }
         println!("{compared} external-force components and powers ({nonzero} nonzero) bit-identical to the two passes");
         assert!(nonzero > compared / 2);
+    }
+
+    /// In water that does not accelerate, `apply_link_loads` (two links at a time through
+    /// the paired strip law) must leave the external forces and return the powers of the
+    /// link-by-link law bit for bit: each link's gravity and buoyancy, then its scalar
+    /// `strip_load_steady` (`strip_load_with` at `du = (+0, +0)` for a link that is not
+    /// `steady_flow_exact`), the powers summed in link order; fixed and planar bases with one
+    /// or two arms of 1 to 5 links (an odd count leaves a last link out of the pairs, and a
+    /// pair may span the two arms), buoyancy on and off, still water and a current, joint
+    /// rates that put the normal velocity's root inside some links, and a link made not
+    /// `steady_flow_exact` (a negative `c_fk` or an infinite `c_am`).
+    #[test]
+    fn paired_steady_link_loads_are_the_link_by_link_law_bit_for_bit() {
+        use crate::water::UniformCurrent;
+        let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
+        let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
+        let no_buoyancy = ForceFamilies { buoyancy: false, ..ForceFamilies::ALL };
+        let bits = |f: &[V3]| f.iter().flat_map(|v| v.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
+        let (mut compared, mut nonzero, mut not_exact, mut odd) = (0, 0, 0, 0);
+        for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
+            for (n, two_arms) in (1..=5).flat_map(|n| [(n, false), (n, true)]) {
+                let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().take(1 + usize::from(two_arms)).map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
+                for families in [ForceFamilies::ALL, no_buoyancy] {
+                    let mut mb = Multibody::new(base, arms.clone(), Fluid::default());
+                    odd += usize::from(mb.links.len() % 2 == 1);
+                    mb.set_families(families);
+                    if n >= 2 {
+                        // the first arm's last link: in a pair, or (one arm of 3 or 5) the odd last link
+                        // (an infinite c_am makes the full law's f_FK NaN, unlike the steady one)
+                        let c = &mut mb.links[n - 1].consts;
+                        if families.buoyancy {
+                            c.strip.c_am = f64::INFINITY;
+                        } else {
+                            c.strip.c_fk = -c.strip.c_fk;
+                        }
+                        c.steady_exact = steady_flow_exact(&c.strip, &c.lengths);
+                        assert!(!c.steady_exact);
+                        mb.set_strip_pairs();
+                    }
+                    let (nq, nb) = (mb.nq(), mb.nbase);
+                    for k in 0..6 {
+                        let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 2.5) + 0.1).collect();
+                        let qd: Vec<f64> = (0..nq).map(|i| if k == 0 { 0.0 } else { 2.0 * ((i * 5 + k) as f64).sin() }).collect();
+                        mb.update(&q, &qd);
+                        for water in [&crate::water::StillWater as &dyn WaterField, &UniformCurrent(V2::new(0.3, -0.1)), &UniformCurrent(V2::new(-0.0, 0.0))] {
+                            let (u, du) = water.uniform(0.0).expect("uniform water");
+                            assert_eq!((du.x.to_bits(), du.y.to_bits()), (0, 0));
+                            let mut fext = vec![V3::zeros(); nq];
+                            let (mut pd, mut pf) = (0.0, 0.0);
+                            for (i, (lb, pose)) in mb.links.iter().zip(&mb.poses).enumerate() {
+                                fext[nb + i] += gravity_buoyancy(lb, pose, families.buoyancy);
+                                let k = strip_kinematics(pose, &mb.v[nb + i]);
+                                let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
+                                let s = if lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
+                                fext[nb + i] += s.wrench;
+                                pd += s.drag_power;
+                                pf += s.froude_krylov_power;
+                                not_exact += usize::from(!lb.consts.steady_exact);
+                            }
+                            mb.clear_fext();
+                            let p = mb.apply_link_loads(0.0, water);
+                            assert_eq!(bits(&mb.fext), bits(&fext), "{base:?}, n = {n}, {families:?}, u {u:?}, k = {k}");
+                            assert_eq!((p.0.to_bits(), p.1.to_bits()), (pd.to_bits(), pf.to_bits()), "powers, n = {n}, u {u:?}, k = {k}");
+                            compared += 3 * nq + 2;
+                            nonzero += fext.iter().flat_map(|v| v.iter()).filter(|x| **x != 0.0).count();
+                        }
+                    }
+                }
+            }
+        }
+        println!("{compared} external-force components and powers ({nonzero} nonzero, {not_exact} links not steady-exact, {odd} trees with an odd number of links) bit-identical to the link-by-link law");
+        assert!(nonzero > compared / 2 && not_exact > 0 && odd > 0);
     }
 
     /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the
