@@ -88,6 +88,64 @@ pub(crate) fn inertia_at(c: V2, a: &Matrix2<f64>, j: f64) -> M3 {
     m
 }
 
+/// The planar base body's spatial inertia at the base centre `c` rotated by psi (`(sp, cp)
+/// = (sin, cos) psi`): `inertia_at(c, R A R^T, j)` with `R = [[cp, sp], [-sp, cp]]`, `A =
+/// diag(m + m_a,y', m + m_a,z')`, `j = I + I_a` (RBDA Eq. 2.62 planar, the added mass in
+/// the base frame), as [`base_inertia_generic`] computes it, bit for bit.
+///
+/// Written out when `A`'s diagonal lies in `[2^-200, 2^200]` and `|sp|`, `|cp|` in
+/// `[2^-200, 2]`: then the products `cp a_0`, `sp a_1`, `sp a_0`, `cp a_1` and the four
+/// products of `M = (R A) R^T` are normal numbers, so the diagonal's zeros add `+-0` to
+/// nonzero values (`R A` is `(cp a_0, sp a_1; -sp a_0, cp a_1)`), `M_00`, `M_11 > 0` and
+/// `M_01`, `M_10` are nonzero or `+0` (a difference of nonzero terms). Then `P^T M`'s rows
+/// 1 and 2 are `M`'s rows (`M_0j + 0 M_1j = M_0j`, `0 M_0j + M_1j = M_1j`) and the inertia's
+/// rows 1 and 2 are `(M_00 c_z - M_01 c_y, M_00, M_01)` and `(M_10 c_z - M_11 c_y, M_10,
+/// M_11)`; row 0, whose `T_00`, `T_01` may be zeros of either sign (the base at the
+/// origin), keeps its products with `P`'s zeros. Otherwise (psi a multiple of pi/2 to the
+/// last bits, a zero or extreme mass, NaN) the generic products.
+#[inline(always)]
+fn base_inertia(c: V2, sp: f64, cp: f64, bi: &BaseInertia, masses_regular: bool) -> M3 {
+    let (a0, a1, j) = (bi.mass + bi.added[0], bi.mass + bi.added[1], bi.inertia + bi.added[2]);
+    // |x| in [2^-200, 2] (not NaN) by the ordered bits of |x|
+    let in_range = |x: f64| (x.to_bits() & !(1 << 63)).wrapping_sub(BASE_LO.to_bits()) <= 2f64.to_bits() - BASE_LO.to_bits();
+    let regular = masses_regular & in_range(sp) & in_range(cp);
+    if !regular {
+        return base_inertia_generic(c, sp, cp, bi);
+    }
+    let (ra00, ra01, ra10, ra11) = (cp * a0, sp * a1, -sp * a0, cp * a1);
+    let m00 = ra00 * cp + ra01 * sp;
+    let m01 = ra00 * -sp + ra01 * cp;
+    let m10 = ra10 * cp + ra11 * sp;
+    let m11 = ra10 * -sp + ra11 * cp;
+    let (cy, cz) = (c.x, c.y);
+    let t00 = cz * m00 + -cy * m10;
+    let t01 = cz * m01 + -cy * m11;
+    let i00 = t00 * cz + t01 * -cy + j;
+    let (i01, i02) = (t00 + t01 * 0.0, t00 * 0.0 + t01);
+    let i10 = m00 * cz + m01 * -cy;
+    let i20 = m10 * cz + m11 * -cy;
+    M3::new(i00, i01, i02, i10, m00, m01, i20, m10, m11)
+}
+
+/// `2^-200` and `2^200`, the bounds of [`base_inertia`]'s written-out case.
+const BASE_LO: f64 = 6.223015277861142e-61;
+const BASE_HI: f64 = 1.6069380442589903e60;
+
+/// Whether the base's translational inertias `m + m_a` lie in `[2^-200, 2^200]`
+/// ([`base_inertia`]'s written-out case; false for NaN).
+fn base_masses_regular(bi: &BaseInertia) -> bool {
+    let (a0, a1) = (bi.mass + bi.added[0], bi.mass + bi.added[1]);
+    (BASE_LO..=BASE_HI).contains(&a0) && (BASE_LO..=BASE_HI).contains(&a1)
+}
+
+/// The generic form of [`base_inertia`]: `inertia_at(c, R A R^T, j)` with nalgebra's
+/// products.
+fn base_inertia_generic(c: V2, sp: f64, cp: f64, bi: &BaseInertia) -> M3 {
+    let r = Matrix2::new(cp, sp, -sp, cp);
+    let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
+    inertia_at(c, &(r * a * r.transpose()), bi.inertia + bi.added[2])
+}
+
 /// Symmetric 3x3 matrix (a planar spatial or articulated inertia), upper triangle
 /// `[xx, xy, xz, yy, yz, zz]`, with the few operations of the articulated-body passes
 /// written out (6 stored entries instead of 9).
@@ -212,7 +270,7 @@ fn link_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, ax: V2, nm: V2, added
     let m = l.mass;
     let rigid = [l.inertia + m * (com.x * com.x + com.y * com.y), m * com.y, -m * com.x, m, 0.0, m];
     if added_mass && l.c_a != 0.0 {
-        let a = link_added_inertia(l, lc, p, nm).0;
+        let a = link_added_inertia(lc, p, nm).0;
         Sym3(std::array::from_fn(|k| rigid[k] + a[k]))
     } else {
         Sym3(rigid)
@@ -242,16 +300,16 @@ fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
     StripKinematics { joint: pose.p0, axis: pose.ax, normal: pose.nm, velocity: *velocity }
 }
 
-/// Strip-theory added mass of link `l` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
+/// Strip-theory added mass of a link with constants `lc` (joint at `p`, normal `nm`): `m_a' = C_a rho pi
 /// D^2/4` per unit length normal to the axis; the normal velocity of the strip at s is
 /// `u(s).v` with `u(s) = u0 + s e1`, so `I_A = m_a [u0 u0^T + L/2 (u0 e1^T + e1 u0^T) +
 /// L^2/3 e1 e1^T]` (Newman Sec. 4.13-4.17).
 #[inline]
-fn link_added_inertia(l: &LinkParams, lc: &LinkConstants, p: V2, nm: V2) -> Sym3 {
+fn link_added_inertia(lc: &LinkConstants, p: V2, nm: V2) -> Sym3 {
     let ma = lc.added_mass;
     let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
-    let h = 0.5 * l.length;
-    let a00 = ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third);
+    let h = lc.half_length;
+    let a00 = ma * (u[0] * u[0] + lc.twice_half_length * u[0] + lc.length_sq_third);
     let a01 = ma * (u[0] + h) * u[1];
     let a02 = ma * (u[0] + h) * u[2];
     let (a11, a12, a22) = (ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]);
@@ -680,6 +738,9 @@ struct LinkConstants {
     added_mass: f64,
     /// `L^2 / 3` of the strip added-mass inertia.
     length_sq_third: f64,
+    /// `h = L / 2` (as `0.5 L`) and `2 h` of the strip added-mass inertia.
+    half_length: f64,
+    twice_half_length: f64,
     /// Weight `-m g` (vertical force).
     weight: f64,
     /// Buoyancy `rho V g`.
@@ -745,6 +806,8 @@ pub struct Multibody {
     /// The moving base's spatial inertia as computed (`inertia_at`, whose two triangles may
     /// differ in the last bit), which the RNEA and CRBA use for that body.
     base_inert: M3,
+    /// [`base_masses_regular`] of a planar base (set with `base`).
+    base_masses_regular: bool,
     /// `(sin psi, cos psi)` of the base pose of the last `update` (of the fixed pose from
     /// the start).
     psi_trig: (f64, f64),
@@ -822,6 +885,10 @@ impl Multibody {
             v: vec![V3::zeros(); nq],
             kin: vec![BodyKin::default(); nq],
             base_inert: M3::zeros(),
+            base_masses_regular: match base {
+                BaseDofs::Planar(bi) => base_masses_regular(&bi),
+                BaseDofs::Fixed(_) => false,
+            },
             psi_trig: sin_cos(pose.psi),
             added_mass_on: false,
             water_moving: false,
@@ -863,6 +930,8 @@ impl Multibody {
                     steady_exact: steady_flow_exact(&StripCoefficients::new(l, rho, &families), &StripLengths::new(l.length)),
                     added_mass: l.added_mass(rho),
                     length_sq_third: l.length * l.length / 3.0,
+                    half_length: 0.5 * l.length,
+                    twice_half_length: 2.0 * (0.5 * l.length),
                     weight: -l.mass * g,
                     buoyancy: rho * l.volume() * g,
                 },
@@ -937,9 +1006,7 @@ impl Multibody {
         let s2 = V3::new(1.0, -b.y, b.x);
         let (v0, v1, v2) = base_velocities(s2, qd);
         let (sp, cp) = sin_cos(psi);
-        let r = Matrix2::new(cp, sp, -sp, cp);
-        let a = Matrix2::new(bi.mass + bi.added[0], 0.0, 0.0, bi.mass + bi.added[1]);
-        let inert = inertia_at(b, &(r * a * r.transpose()), bi.inertia + bi.added[2]);
+        let inert = base_inertia(b, sp, cp, bi, self.base_masses_regular);
         let a2 = base_acceleration(&v2, &s2, qd[2]);
         let iv = inert * v2;
         self.kin[2] = BodyKin { s: s2, rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
@@ -1026,7 +1093,7 @@ impl Multibody {
                 let lb = &self.links[i - self.nbase];
                 if self.added_mass_on && lb.params.c_a != 0.0 {
                     let pose = &self.poses[i - self.nbase];
-                    link_added_inertia(&lb.params, &lb.consts, pose.p0, pose.nm).to_m3()
+                    link_added_inertia(&lb.consts, pose.p0, pose.nm).to_m3()
                 } else {
                     M3::zeros()
                 }
@@ -1167,7 +1234,7 @@ impl Multibody {
             for i in r.clone().rev() {
                 let lb = &self.links[i];
                 let own = if self.added_mass_on && lb.params.c_a != 0.0 {
-                    link_added_inertia(&lb.params, &lb.consts, self.poses[i].p0, self.poses[i].nm)
+                    link_added_inertia(&lb.consts, self.poses[i].p0, self.poses[i].nm)
                 } else {
                     Sym3::default()
                 };
@@ -1931,6 +1998,93 @@ mod tests {
         }
         println!("{compared} planar-base results ({zeros} zeros among them) bit-identical to the generic chain code");
         assert!(zeros > 400);
+    }
+
+    /// [`base_inertia`] (written out when the masses and `|sin psi|`, `|cos psi|` are
+    /// regular) must give the bits of the generic `inertia_at(c, R A R^T, j)` on random
+    /// base states and inertias: signed zeros in the base position (the base at the origin),
+    /// psi = +-0, tiny, near multiples of pi/2, large and non-finite, `(sin, cos)` pairs at
+    /// and beside the bounds `2^-200` and 2, zero masses and zero added mass, masses at the
+    /// bounds `2^-200`, `2^200` and beyond, NaN. Non-finite results compare as NaN or the
+    /// same bits.
+    #[test]
+    fn base_inertia_is_the_generic_product_bit_for_bit() {
+        let mut rnd = uniform(0x2545f4914f6cdd1d);
+        let pick = |k: usize, x: f64| match k % 6 {
+            0 => 0.0,
+            1 => -0.0,
+            _ => x,
+        };
+        let same = |x: f64, y: f64| x.to_bits() == y.to_bits() || (x.is_nan() && y.is_nan());
+        let lo = BASE_LO;
+        let near = |x: f64, k: i64| f64::from_bits((x.to_bits() as i64 + k) as u64);
+        let masses = [30.0, 0.0, -0.0, 1.0, lo, near(lo, -1), near(lo, 1), BASE_HI, near(BASE_HI, 1), 1e-300, 5e-324, f64::NAN, f64::INFINITY];
+        let mut angles = vec![0.0, -0.0, 1e-300, -1e-300, 5e-324, 1e-61, 1e-59, std::f64::consts::FRAC_PI_2, std::f64::consts::PI, -std::f64::consts::FRAC_PI_2, 3.0 * std::f64::consts::FRAC_PI_2, 1e22, -1e300, f64::NAN, f64::INFINITY, f64::NEG_INFINITY];
+        angles.extend((0..40).map(|_| 4.0 * rnd()));
+        // (sin, cos) pairs not from sin_cos: the guard's edges
+        let edges = [0.0, -0.0, lo, -lo, near(lo, -1), -near(lo, -1), near(lo, 1), 2.0, -2.0, near(2.0, 1), 3.0, 1.0, -1.0, 0.6, -0.8, f64::NAN, f64::INFINITY];
+        let (mut compared, mut fast, mut zeros) = (0usize, 0usize, 0usize);
+        for case in 0..3000 {
+            let mass = if case % 3 == 0 { masses[case / 3 % masses.len()] } else { 1.0 + 50.0 * rnd().abs() };
+            let added = match case % 4 {
+                0 => [0.0; 3],
+                1 => [pick(case / 4, 10.0 * rnd().abs()), pick(case / 8, 12.0 * rnd().abs()), pick(case / 16, rnd().abs())],
+                _ => [10.0 * rnd().abs(), 12.0 * rnd().abs(), rnd().abs()],
+            };
+            let bi = BaseInertia { mass, inertia: pick(case / 5, 2.0 + rnd()), added };
+            let c = V2::new(pick(case / 2, rnd()), pick(case / 7, rnd()));
+            let (sp, cp) = if case % 5 == 4 {
+                (edges[case / 5 % edges.len()], edges[case / 85 % edges.len()])
+            } else {
+                sin_cos(angles[case % angles.len()])
+            };
+            let regular = base_masses_regular(&bi);
+            let got = base_inertia(c, sp, cp, &bi, regular);
+            let want = base_inertia_generic(c, sp, cp, &bi);
+            for (x, y) in got.iter().zip(want.iter()) {
+                assert!(same(*x, *y), "case {case}: c {c:?} sp {sp:e} cp {cp:e} {bi:?}: {got} vs {want}");
+                zeros += (*x == 0.0) as usize;
+            }
+            compared += 9;
+            let in_range = |x: f64| (lo..=2.0).contains(&x.abs());
+            fast += (regular && in_range(sp) && in_range(cp)) as usize;
+        }
+        println!("{compared} base-inertia entries ({fast} of 3000 cases written out, {zeros} zeros among the entries) bit-identical to the generic products");
+        assert!(fast > 1000 && zeros > 1000);
+    }
+
+    /// The link constants `h = 0.5 L` and `2 h` must be the expressions computed inline
+    /// before (`0.5 * l.length`, `2.0 * h`), also for a subnormal length whose half rounds,
+    /// and give [`link_added_inertia`] the bits of its inline form.
+    #[test]
+    fn link_added_inertia_constants_are_the_inline_expressions_bit_for_bit() {
+        let mut rnd = uniform(0x853c49e6748fea9b);
+        let fluid = Fluid::default();
+        let mut compared = 0;
+        for case in 0..500 {
+            let length = match case % 5 {
+                0 => 5e-324 * (1 + case % 7) as f64,
+                1 => 1e-310 * (1.0 + rnd().abs()),
+                _ => 0.1 + rnd().abs(),
+            };
+            let mut mb = Multibody::new(BaseDofs::Fixed(BasePose::default()), vec![ArmModel { r: 0.1, beta: 0.0, links: vec![LinkParams { length, c_a: 1.0, ..LinkParams::default() }] }], fluid);
+            mb.set_families(ForceFamilies::ALL);
+            let (l, lc) = (&mb.links[0].params, &mb.links[0].consts);
+            let p = V2::new(rnd(), rnd());
+            let phi = 4.0 * rnd();
+            let nm = V2::new(phi.cos(), -phi.sin());
+            let got = link_added_inertia(lc, p, nm);
+            // (the constants themselves: a subnormal length's half rounds, which the entries
+            // cannot show, since 2 h u0 only matters beside u0^2 where both underflow)
+            assert_eq!([lc.half_length, lc.twice_half_length].map(f64::to_bits), [0.5 * l.length, 2.0 * (0.5 * l.length)].map(f64::to_bits), "case {case}: length {length:e}");
+            let ma = lc.added_mass;
+            let u = [nm.x * p.y - nm.y * p.x, nm.x, nm.y];
+            let h = 0.5 * l.length;
+            let want = [ma * (u[0] * u[0] + 2.0 * h * u[0] + lc.length_sq_third), ma * (u[0] + h) * u[1], ma * (u[0] + h) * u[2], ma * u[1] * u[1], ma * u[1] * u[2], ma * u[2] * u[2]];
+            assert_eq!(got.0.map(f64::to_bits), want.map(f64::to_bits), "case {case}: length {length:e}");
+            compared += 6;
+        }
+        println!("{compared} added-inertia entries bit-identical to the inline expressions");
     }
 
     /// `apply_link_loads` must leave the external forces and return the powers of
