@@ -1001,6 +1001,8 @@ impl Multibody {
     /// and forces. Returns the base centre, psi, `(sin psi, cos psi)` and the base body's
     /// velocity and acceleration, which the arms hang from.
     fn update_base(&mut self, bi: &BaseInertia, q: &[f64], qd: &[f64]) -> (V2, f64, f64, f64, ChainParent) {
+        // (one bounds check per slice)
+        let (q, qd) = (&q[..3], &qd[..3]);
         let b = V2::new(q[0], q[1]);
         let psi = q[2];
         let s2 = V3::new(1.0, -b.y, b.x);
@@ -1009,10 +1011,8 @@ impl Multibody {
         let inert = base_inertia(b, sp, cp, bi, self.base_masses_regular);
         let a2 = base_acceleration(&v2, &s2, qd[2]);
         let iv = inert * v2;
-        self.kin[2] = BodyKin { s: s2, rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
-        self.v[0] = v0;
-        self.v[1] = v1;
-        self.v[2] = v2;
+        self.kin[..3][2] = BodyKin { s: s2, rb: inert * a2 + crf(&v2, &iv), inert: Sym3::from_m3(&inert) };
+        self.v[..3].copy_from_slice(&[v0, v1, v2]);
         self.base_inert = inert;
         (b, psi, sp, cp, ChainParent { v: v2, acc: a2 })
     }
