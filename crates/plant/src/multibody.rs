@@ -34,7 +34,7 @@
 //! conserves energy; in moving water the difference does work, returned by
 //! [`Multibody::water_inertia_power`].
 
-use hydroarm_elementary::{sin_cos, sin_cos_pair};
+use hydroarm_elementary::{sin_cos, sin_cos_pair, sin_cos_small};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::lanes::Lanes;
 use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
@@ -1124,7 +1124,7 @@ impl Multibody {
         let psi = q[2];
         let s2 = V3::new(1.0, -b.y, b.x);
         let (v0, v1, v2) = base_velocities(s2, qd);
-        let (sp, cp) = sin_cos(psi);
+        let (sp, cp) = sin_cos_small(psi);
         let inert = base_inertia(b, sp, cp, bi, self.base_masses_regular);
         let a2 = base_acceleration(&v2, &s2, qd[2]);
         let iv = inert * v2;
