@@ -16,7 +16,7 @@ use crate::beam::{segment_arm, BeamParams, JointKind};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
-use crate::multibody::{point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2};
+use crate::multibody::{point_force, point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2, V3};
 use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
 use hydroarm_elementary::{sin_cos, tanh};
 use hydroarm_ode::{all_finite, Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
@@ -554,7 +554,10 @@ impl PlantSystem {
         }
     }
 
-    /// Base weight (and for a floating base, buoyancy) as external forces on the base body.
+    /// Base weight (and for a floating base, buoyancy) as external forces on the base body,
+    /// whose external force has just been cleared: the weight's `0 + F` is written without
+    /// reading the cleared value back (the bits of `fext_2 += F` on `+0`; the load would wait
+    /// for the clearing stores).
     #[inline(always)]
     fn apply_base_gravity(&mut self) {
         if self.mode == BaseMode::Fixed {
@@ -563,7 +566,7 @@ impl PlantSystem {
         let g = self.mb.fluid.g;
         let b = V2::new(self.mb.pose.y, self.mb.pose.z);
         let w = self.base_mass() * g;
-        self.mb.apply_point_force(2, b, V2::new(0.0, -w));
+        self.mb.fext[2] = V3::zeros() + point_force(b, V2::new(0.0, -w));
         if self.mode == BaseMode::Floating && self.mb.fluid.water {
             let cob = self.base_cob();
             self.mb.apply_point_force(2, cob, V2::new(0.0, self.mb.fluid.rho * self.floating_volume * g));
