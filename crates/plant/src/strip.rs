@@ -470,6 +470,17 @@ mod tests {
         }
     }
 
+    /// A signed zero with probability `zero_share` (+0 and -0 alike), otherwise uniform on
+    /// (-scale, scale): one or two draws of `next`.
+    fn signed_zero_or_uniform(next: &mut dyn FnMut() -> f64, scale: f64, zero_share: f64) -> f64 {
+        let r = next();
+        if r < zero_share {
+            [0.0, -0.0][usize::from(r < 0.5 * zero_share)]
+        } else {
+            scale * (2.0 * next() - 1.0)
+        }
+    }
+
     /// The per-link length powers give the antiderivatives and the strip law's `L/2`,
     /// `L^2/2` bit for bit as computed from the length at each call, over lengths and
     /// velocities spanning many binades (a SplitMix64 sequence).
@@ -500,15 +511,7 @@ mod tests {
     #[test]
     fn steady_flow_strip_law_is_bit_identical_to_the_full_one() {
         let mut next = split_mix(0x2545_f491_4f6c_dd1d);
-        let zeros = [0.0, -0.0];
-        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
-            let r = next();
-            if r < 0.4 {
-                zeros[usize::from(r < 0.2)]
-            } else {
-                scale * (2.0 * next() - 1.0)
-            }
-        };
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.4);
         let (mut cases, mut negative_zeros) = (0, 0);
         for _ in 0..50_000 {
             let l = LinkParams { length: 0.1 + next(), diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
@@ -556,23 +559,15 @@ mod tests {
     #[test]
     fn paired_steady_strip_law_is_the_scalar_one_bit_for_bit() {
         let mut next = split_mix(0x6a09_e667_f3bc_c908);
-        let zeros = [0.0, -0.0];
-        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| {
-            let r = next();
-            if r < 0.2 {
-                zeros[usize::from(r < 0.1)]
-            } else {
-                scale * (2.0 * next() - 1.0)
-            }
-        };
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.2);
         let link = |next: &mut dyn FnMut() -> f64| {
             let length = 0.1 + next();
             let len = StripLengths::new(length);
             let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
             let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
             match (next() * 8.0) as usize {
-                0 => c.c_n = zeros[usize::from(next() < 0.5)],
-                1 => c.c_t = zeros[usize::from(next() < 0.5)],
+                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
+                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
                 2 => (c.c_n, c.c_t) = (0.0, 0.0),
                 _ => {}
             }
