@@ -8,6 +8,10 @@
 # loop driven by fmpy's FMU2Slave (tests/python/bench_fmpy_loop.py, five runs each: the
 # couplings only, and the harness's whole work per step) right after it and prints the
 # ratios of the medians.
+# Every group but "harness" (which runs on two threads) and its MuJoCo runs are pinned to one
+# processor, BENCH_CPU (default 0), when `taskset` exists: on the shared 2-core virtual machine
+# the two processors run at different and changing speeds, and a benchmark that migrates
+# between them mixes the two in its samples.
 # Usage: scripts/bench.sh [group...]   groups: dual-arm controller coupled plant control ode
 #                                      passive hydro harness (default: all)
 set -euo pipefail
@@ -40,13 +44,18 @@ if [[ " ${groups[*]} " == *" harness "* ]]; then
 fi
 out="target/bench"
 mkdir -p "$out"
+cpu="${BENCH_CPU:-0}"
+pin=()
+command -v taskset >/dev/null && pin=(taskset -c "$cpu")
 : > "$out/runs.tsv"
 for g in "${groups[@]}"; do
     [ -n "${target[$g]:-}" ] || { echo "unknown group $g" >&2; exit 2; }
-    before="$("$py" benches/mujoco/mujoco_dualarm.py)"
+    on=("${pin[@]}")
+    [ "$g" = harness ] && on=()
+    before="$("${on[@]}" "$py" benches/mujoco/mujoco_dualarm.py)"
     started="$(date +%s.%N)"
     # shellcheck disable=SC2086
-    cargo bench ${target[$g]} >&2
+    "${on[@]}" cargo bench ${target[$g]} >&2
     if [ "$g" = harness ]; then
         target/release/hydroarm run -p hybrid --starts-json "$out/starts.json" --csv "$out/run.csv" >/dev/null
         for _ in 1 2 3 4 5; do
@@ -54,7 +63,7 @@ for g in "${groups[@]}"; do
             "$py" tests/python/bench_fmpy_loop.py "$out/starts.json" --like "$out/run.csv"
         done > "$out/fmpy.txt"
     fi
-    after="$("$py" benches/mujoco/mujoco_dualarm.py)"
+    after="$("${on[@]}" "$py" benches/mujoco/mujoco_dualarm.py)"
     printf '%s\t%s\t%s\t%s\n' "$g" "$started" "$before" "$after" >> "$out/runs.tsv"
 done
 "$py" - "$out/runs.tsv" <<'PY'
