@@ -481,6 +481,21 @@ mod tests {
         }
     }
 
+    /// A link axis along one of the frame's axes (with signed zeros) in 4 of 6 draws, at a
+    /// random angle otherwise: one or two draws of `next`.
+    fn random_axis(next: &mut dyn FnMut() -> f64) -> V2 {
+        match (next() * 6.0) as usize {
+            0 => V2::new(0.0, 1.0),
+            1 => V2::new(-0.0, -1.0),
+            2 => V2::new(1.0, -0.0),
+            3 => V2::new(-1.0, 0.0),
+            _ => {
+                let (s, c) = sin_cos(7.0 * next());
+                V2::new(s, c)
+            }
+        }
+    }
+
     /// The per-link length powers give the antiderivatives and the strip law's `L/2`,
     /// `L^2/2` bit for bit as computed from the length at each call, over lengths and
     /// velocities spanning many binades (a SplitMix64 sequence).
@@ -518,16 +533,7 @@ mod tests {
             let c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
             let len = StripLengths::new(l.length);
             assert!(steady_flow_exact(&c, &len));
-            let axis = match (next() * 6.0) as usize {
-                0 => V2::new(0.0, 1.0),
-                1 => V2::new(-0.0, -1.0),
-                2 => V2::new(1.0, -0.0),
-                3 => V2::new(-1.0, 0.0),
-                _ => {
-                    let (s, c) = sin_cos(7.0 * next());
-                    V2::new(s, c)
-                }
-            };
+            let axis = random_axis(&mut next);
             let k = StripKinematics {
                 joint: V2::new(pick(&mut next, 1.0), pick(&mut next, 1.0)),
                 axis,
@@ -571,16 +577,7 @@ mod tests {
                 2 => (c.c_n, c.c_t) = (0.0, 0.0),
                 _ => {}
             }
-            let axis = match (next() * 6.0) as usize {
-                0 => V2::new(0.0, 1.0),
-                1 => V2::new(-0.0, -1.0),
-                2 => V2::new(1.0, -0.0),
-                3 => V2::new(-1.0, 0.0),
-                _ => {
-                    let (s, c) = sin_cos(7.0 * next());
-                    V2::new(s, c)
-                }
-            };
+            let axis = random_axis(next);
             let normal = V2::new(axis.y, -axis.x);
             let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
             let omega = pick(next, 3.0);
