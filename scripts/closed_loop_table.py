@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Closed-loop numbers of the top-level README, from the packaged FMUs (target/fmu, built by
+"""Closed-loop numbers of docs/fmus.md (HybridImpedanceController), from the packaged FMUs (target/fmu, built by
 `cargo xtask package`) coupled by fmpy exactly as tests/python/test_closed_loop.py does:
 
 * the default scenario's metrics per mode and arm (the committed values of
@@ -8,8 +8,8 @@
 * the paper's Eq. 15-16 gain preset in the default scenario;
 * the virtual-boundary runs (closest approach of the tips).
 
-Usage: python="$(scripts/venv.sh)"; "$python" scripts/closed_loop_table.py [--write]
-(--write replaces the tables between the <!-- closed-loop-*:begin/end --> markers of README.md).
+Usage: python="$(scripts/venv.sh)"; "$python" scripts/closed_loop_table.py [--block NAME]
+(the blocks closed-loop-* of docs/fmus.md are written by `scripts/docs.sh`, which runs this).
 """
 import math
 import pathlib
@@ -96,25 +96,20 @@ def boundary_table():
     return "\n".join(rows) + "\n"
 
 
-def splice(text, marker, table):
-    begin, end = f"<!-- {marker}:begin -->\n", f"<!-- {marker}:end -->"
-    i = text.index(begin) + len(begin)
-    j = text.index(end)
-    return text[:i] + table + text[j:]
+TABLES = {"closed-loop-metrics": lambda: main_table(), "closed-loop-gust-ramp": lambda: ramp_table(),
+          "closed-loop-paper-preset": lambda: paper_table(), "closed-loop-boundary": lambda: boundary_table()}
 
 
 def main():
-    tables = {"closed-loop-metrics": main_table(), "closed-loop-gust-ramp": ramp_table(),
-              "closed-loop-paper-preset": paper_table(), "closed-loop-boundary": boundary_table()}
-    for k, v in tables.items():
-        print(f"{k}:\n{v}")
-    if "--write" in sys.argv[1:]:
-        path = ROOT / "README.md"
-        text = path.read_text()
-        for k, v in tables.items():
-            text = splice(text, k, v)
-        path.write_text(text)
-        print(f"wrote {path}")
+    """`--block NAME` prints that table alone (what scripts/docs.py runs); no argument prints all."""
+    args = sys.argv[1:]
+    if args[:1] == ["--block"] and len(args) == 2:
+        if args[1] not in TABLES:
+            sys.exit(f"no table {args[1]!r} (known: {', '.join(TABLES)})")
+        sys.stdout.write(TABLES[args[1]]())
+        return
+    for k, f in TABLES.items():
+        print(f"{k}:\n{f()}")
 
 
 if __name__ == "__main__":

@@ -3,9 +3,9 @@
 draws of scenarios/table2.toml by default) beside the paper's Table 2 and our nominal run.
 
   scripts/sweep_table.py            # package the FMUs, build, sweep, print the block
-  scripts/sweep_table.py --write    # ... and replace the block between the
-                                    # <!-- sweep-<scenario>:begin/end --> markers of README.md,
-                                    # copying the figures to docs/figures/sweep_<scenario>_*.png
+  scripts/sweep_table.py --figures  # ... and copy the figures to docs/figures/sweep_<scenario>_*.png
+                                    # (scripts/docs.sh sweep-<scenario> runs this and writes the
+                                    # block into docs/robustness.md or docs/flexible-links.md)
   scripts/sweep_table.py --no-run   # format the last result (target/hydroarm/sweep/<scenario>.json)
 
 Options: -s/--scenario (default table2), --draws (default: the file's sweep.draws),
@@ -69,7 +69,7 @@ def main():
     p.add_argument("-s", "--scenario", default="table2")
     p.add_argument("--draws", type=int)
     p.add_argument("--threads", type=int, default=0)
-    p.add_argument("--write", action="store_true")
+    p.add_argument("--figures", action="store_true")
     p.add_argument("--no-run", action="store_true")
     a = p.parse_args()
     name = pathlib.Path(a.scenario).stem
@@ -78,34 +78,27 @@ def main():
     report = ROOT / "target" / "hydroarm" / "sweep" / f"{name}.nominal.json"
     command = f"hydroarm sweep -s {a.scenario}" + (f" --draws {a.draws}" if a.draws else "")
     if not a.no_run:
-        subprocess.run(["cargo", "xtask", "package"], cwd=ROOT, check=True)
-        subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "hydroarm"], cwd=ROOT, check=True)
+        subprocess.run(["cargo", "xtask", "package"], cwd=ROOT, check=True, stdout=sys.stderr)
+        subprocess.run(["cargo", "build", "--release", "--quiet", "-p", "hydroarm"], cwd=ROOT, check=True, stdout=sys.stderr)
         if out.exists():
             out.unlink()
         cmd = [str(BIN), "sweep", "-s", a.scenario, "--out", str(out), "--plots", str(plots), "--threads", str(a.threads)]
         if a.draws:
             cmd += ["--draws", str(a.draws)]
-        subprocess.run(cmd, cwd=ROOT, check=True)
+        subprocess.run(cmd, cwd=ROOT, check=True, stdout=sys.stderr)
         subprocess.run([str(BIN), "compare", "-s", a.scenario, "--json", str(report), "--out", str(plots / "nominal")],
                        cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
     doc = json.loads(out.read_text())
     nominal = json.loads(report.read_text()) if report.exists() else None
     text = block(doc, nominal, command)
     print(text)
-    if a.write:
-        readme = ROOT / "README.md"
-        src = readme.read_text()
-        begin, end = f"<!-- sweep-{name}:begin -->", f"<!-- sweep-{name}:end -->"
-        i, j = src.find(begin), src.find(end)
-        if i < 0 or j < i:
-            sys.exit(f"README.md has no {begin} ... {end} block")
-        readme.write_text(src[:i + len(begin)] + "\n" + text + src[j:])
+    if a.figures:
         figures = ROOT / "docs" / "figures"
         shutil.copyfile(plots / "win_fraction.png", figures / f"sweep_{name}_win_fraction.png")
         for c in doc["summary"]["comparisons"]:
             slug = "".join(ch if ch.isalnum() or ch == "-" else "_" for ch in c["name"])
             shutil.copyfile(plots / slug / "improvement.png", figures / f"sweep_{name}_{slug}_improvement.png")
-        print(f"written into {readme} and {figures}")
+        print(f"figures copied into {figures}", file=sys.stderr)
 
 
 if __name__ == "__main__":

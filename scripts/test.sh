@@ -33,3 +33,6 @@ done
 target/release/hydroarm export-ssp --out target/hydroarm/table2.ssp
 python="$(scripts/venv.sh)"
 "$python" -m pytest tests/python -q -ra
+# The documentation's generated blocks (docs/generated.md): every one CI can afford is rerun on
+# the packaged FMUs and must equal the committed text; the slow ones must have unchanged inputs.
+HYDROARM_DOCS_NO_BUILD=1 scripts/docs.sh --check

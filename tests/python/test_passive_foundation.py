@@ -41,11 +41,11 @@ def test_contact_near_half_a_second_and_static_force():
     assert force < TOL_FORCE, force
 
 
-def test_readme_fmpy_snippet_runs(monkeypatch):
+def test_docs_fmpy_snippet_runs(monkeypatch):
     monkeypatch.chdir(ROOT)
-    readme = (ROOT / "README.md").read_text()
-    match = re.search(r"<!-- fmpy-snippet -->\s*```python\n(.*?)```", readme, re.S)
-    assert match, "README.md must contain the fmpy snippet after <!-- fmpy-snippet -->"
+    page = (ROOT / "docs" / "using-the-fmus.md").read_text()
+    match = re.search(r"<!-- fmpy-snippet -->\s*```python\n(.*?)```", page, re.S)
+    assert match, "docs/using-the-fmus.md must contain the fmpy snippet after <!-- fmpy-snippet -->"
     namespace = {}
-    exec(compile(match.group(1), "README.md", "exec"), namespace)
+    exec(compile(match.group(1), "docs/using-the-fmus.md", "exec"), namespace)
     assert namespace["result"]["environment.e_env"].max() > 0
