@@ -34,7 +34,10 @@ import subprocess
 import sys
 import tomllib
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+import os
+
+# HYDROARM_DOCS_ROOT: another tree to work on (the tests of this script use a temporary one).
+ROOT = pathlib.Path(os.environ.get("HYDROARM_DOCS_ROOT") or pathlib.Path(__file__).resolve().parents[1])
 REGISTRY = ROOT / "docs" / "generated.toml"
 BEGIN = re.compile(r"^<!-- BEGIN generated: ([\w.\-]+)(?: inputs=([0-9a-f]+))? -->$", re.M)
 
