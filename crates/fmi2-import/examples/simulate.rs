@@ -22,8 +22,7 @@ fn main() -> ExitCode {
 }
 
 fn simulate(path: &str, overrides: &[String]) -> Result<(), String> {
-    let dir = std::env::temp_dir().join(format!("hydroarm-simulate-{}", std::process::id()));
-    let fmu = Fmu::open(path.as_ref(), &dir)?;
+    let fmu = Fmu::open_temp(path.as_ref())?;
     let md = &fmu.model_description;
     let de = experiment(md.default_experiment.as_ref());
     let inst = Instance::new(&fmu.library.api, "simulate", &md.guid, Some(&fmu.resource_uri()), false)?;

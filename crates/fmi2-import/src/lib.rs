@@ -5,10 +5,12 @@
 mod library;
 mod linked;
 mod logbook;
+pub mod unpack;
 
 pub use library::{Api, Library};
 pub use linked::{count_allocations, CountingAllocator};
 pub use logbook::{LogRecord, Logbook};
+pub use unpack::{UnpackDir, UnpackLimits};
 
 use hydroarm_fmi2_abi::*;
 use hydroarm_fmi2_schema::{ModelDescription, ScalarVariable};
@@ -26,24 +28,7 @@ pub struct Fmu {
     pub path: PathBuf,
     index: HashMap<String, usize>,
     // Declared after `library`: the directory is removed only after the library is unloaded.
-    _temp: Option<TempDir>,
-}
-
-/// Limits of [`Fmu::open`]'s unpacking (an FMU is a zip archive from an untrusted source).
-#[derive(Clone, Copy, Debug)]
-pub struct UnpackLimits {
-    /// Largest uncompressed size of one entry, bytes.
-    pub max_entry: u64,
-    /// Largest uncompressed size of the whole archive, bytes.
-    pub max_total: u64,
-    /// Largest number of entries.
-    pub max_entries: usize,
-}
-
-impl Default for UnpackLimits {
-    fn default() -> Self {
-        UnpackLimits { max_entry: 1 << 30, max_total: 4 << 30, max_entries: 100_000 }
-    }
+    _temp: Option<UnpackDir>,
 }
 
 /// The `binaries/<platform>` folder of the running platform (FMI 2.0 section 2.3).
@@ -70,47 +55,71 @@ const LIB_SUFFIX: &str = if cfg!(target_os = "windows") {
     "so"
 };
 
-/// A directory removed on drop.
-struct TempDir(PathBuf);
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
 impl Fmu {
-    /// Unpack `fmu` into `dir` (created if needed) and load the binary of this platform.
+    /// Unpack `fmu` into `dir`, which must not exist (it is created with mode 0700; its
+    /// parent is created if needed), and load the binary of this platform. The directory
+    /// stays after the `Fmu` is dropped.
     pub fn open(fmu: &Path, dir: &Path) -> Result<Fmu, String> {
         Self::open_with(fmu, dir, UnpackLimits::default())
     }
 
-    /// Unpack `fmu` into a fresh temporary directory, removed when the `Fmu` is dropped.
+    /// Unpack `fmu` into a fresh private directory `$TMPDIR/hydroarm-fmu-<pid>-<random>`
+    /// ([`UnpackDir`]), removed when the `Fmu` is dropped or a panic unwinds through it.
+    /// The first call of a process also removes what killed runs of this user left there
+    /// ([`unpack::clean_stale`]).
     pub fn open_temp(fmu: &Path) -> Result<Fmu, String> {
-        static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
-        let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let stem = fmu.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
-        let dir = std::env::temp_dir().join(format!("hydroarm-fmu-{}-{n}-{stem}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        let guard = TempDir(dir.clone());
-        let mut f = Self::open(fmu, &dir)?;
+        Self::open_temp_with(fmu, UnpackLimits::default())
+    }
+
+    /// [`Fmu::open_temp`] with explicit unpacking limits.
+    pub fn open_temp_with(fmu: &Path, limits: UnpackLimits) -> Result<Fmu, String> {
+        static CLEAN: std::sync::Once = std::sync::Once::new();
+        let parent = std::env::temp_dir();
+        CLEAN.call_once(|| {
+            unpack::clean_stale(&parent);
+        });
+        let guard = UnpackDir::create_in(&parent).map_err(|e| format!("{}: {e}", fmu.display()))?;
+        let mut f = Self::load(fmu, guard.path(), limits)?;
         f._temp = Some(guard);
         Ok(f)
     }
 
     /// [`Fmu::open`] with explicit unpacking limits. Rejected, each with an error naming the
-    /// file and the entry: a file that is not a zip archive, entries with `..` components,
-    /// absolute paths or drive prefixes, symbolic links, entries or totals beyond `limits`
-    /// (checked on the bytes actually inflated, not on the declared sizes), a missing or
-    /// invalid `modelDescription.xml`, `fmiVersion` other than 2.0, no `<CoSimulation>`
+    /// file and the entry or limit: an existing `dir`, a file that is not a zip archive, any
+    /// archive [`unpack::unpack`] refuses (unsafe or duplicate paths, links, sizes, ratios,
+    /// entry counts beyond `limits`), a missing, oversized (`max_model_description`) or
+    /// invalid `modelDescription.xml`, one with more than `max_variables` variables or
+    /// nested deeper than `max_xml_depth`, `fmiVersion` other than 2.0, no `<CoSimulation>`
     /// element, no binary for this platform, a library without the standard's functions.
     pub fn open_with(fmu: &Path, dir: &Path, limits: UnpackLimits) -> Result<Fmu, String> {
+        use std::os::unix::fs::DirBuilderExt;
         let name = fmu.display();
-        unpack(fmu, dir, limits).map_err(|e| format!("{name}: {e}"))?;
-        let xml = std::fs::read_to_string(dir.join("modelDescription.xml"))
+        if let Some(parent) = dir.parent().filter(|p| !p.as_os_str().is_empty()) {
+            std::fs::create_dir_all(parent).map_err(|e| format!("{name}: cannot create {}: {e}", parent.display()))?;
+        }
+        std::fs::DirBuilder::new().mode(0o700).create(dir).map_err(|e| {
+            if e.kind() == std::io::ErrorKind::AlreadyExists {
+                format!("{name}: {} already exists: FMUs are unpacked only into a new directory", dir.display())
+            } else {
+                format!("{name}: cannot create {}: {e}", dir.display())
+            }
+        })?;
+        Self::load(fmu, dir, limits)
+    }
+
+    /// Unpacks into the fresh directory `dir` and loads.
+    fn load(fmu: &Path, dir: &Path, limits: UnpackLimits) -> Result<Fmu, String> {
+        let name = fmu.display();
+        unpack::unpack(fmu, dir, &limits).map_err(|e| format!("{name}: {e}"))?;
+        let xml = unpack::read_limited(&dir.join("modelDescription.xml"), limits.max_model_description)
             .map_err(|e| format!("{name}: no readable modelDescription.xml: {e}"))?;
-        let model_description =
-            hydroarm_fmi2_schema::from_xml(&xml).map_err(|e| format!("{name}: bad modelDescription.xml: {e}"))?;
+        let parse = hydroarm_fmi2_schema::ParseLimits {
+            max_bytes: usize::try_from(limits.max_model_description).unwrap_or(usize::MAX),
+            max_variables: limits.max_variables,
+            max_depth: limits.max_xml_depth,
+        };
+        let model_description = hydroarm_fmi2_schema::from_xml_limited(&xml, &parse)
+            .map_err(|e| format!("{name}: bad modelDescription.xml: {e}"))?;
         if model_description.fmi_version.trim() != "2.0" {
             return Err(format!("{name}: fmiVersion is \"{}\", this importer reads FMI 2.0 only", model_description.fmi_version));
         }
@@ -154,65 +163,6 @@ impl Fmu {
         Instance::new(&self.library.api, instance_name, &self.model_description.guid, Some(&self.resource_uri()), logging_on)
             .map_err(|e| format!("{}: {e}", self.path.display()))
     }
-}
-
-/// Extracts `fmu` into `dir` entry by entry, refusing anything that could write outside
-/// `dir` or exhaust the disk.
-fn unpack(fmu: &Path, dir: &Path, limits: UnpackLimits) -> Result<(), String> {
-    use std::io::Read;
-    let file = std::fs::File::open(fmu).map_err(|e| format!("cannot open: {e}"))?;
-    let mut archive = zip::ZipArchive::new(file).map_err(|e| format!("not a valid zip archive: {e}"))?;
-    if archive.len() > limits.max_entries {
-        return Err(format!("{} entries, more than the limit of {}", archive.len(), limits.max_entries));
-    }
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let mut total = 0u64;
-    for i in 0..archive.len() {
-        let mut entry = archive.by_index(i).map_err(|e| format!("corrupted entry {i}: {e}"))?;
-        let raw = entry.name().to_string();
-        let relative = safe_relative_path(&raw).ok_or_else(|| format!("unsafe entry path \"{raw}\" (absolute or with '..')"))?;
-        if entry.unix_mode().is_some_and(|m| m & 0o170000 == 0o120000) {
-            return Err(format!("entry \"{raw}\" is a symbolic link"));
-        }
-        let target = dir.join(&relative);
-        if entry.is_dir() {
-            std::fs::create_dir_all(&target).map_err(|e| format!("cannot create {}: {e}", target.display()))?;
-            continue;
-        }
-        if entry.size() > limits.max_entry {
-            return Err(format!("entry \"{raw}\" declares {} bytes, more than the limit of {}", entry.size(), limits.max_entry));
-        }
-        if let Some(parent) = target.parent() {
-            std::fs::create_dir_all(parent).map_err(|e| format!("cannot create {}: {e}", parent.display()))?;
-        }
-        let mut out = std::fs::File::create(&target).map_err(|e| format!("cannot write {}: {e}", target.display()))?;
-        let budget = limits.max_entry.min(limits.max_total - total);
-        let written = std::io::copy(&mut (&mut entry).take(budget + 1), &mut out)
-            .map_err(|e| format!("corrupted entry \"{raw}\": {e}"))?;
-        if written > budget {
-            return Err(format!("entry \"{raw}\" inflates beyond the size limit ({} bytes per entry, {} in total)", limits.max_entry, limits.max_total));
-        }
-        total += written;
-    }
-    Ok(())
-}
-
-/// `name` as a relative path of normal components, or `None` if it is absolute, has a
-/// drive or root prefix, a `..` component, a backslash or a NUL.
-fn safe_relative_path(name: &str) -> Option<PathBuf> {
-    if name.is_empty() || name.contains('\\') || name.contains('\0') || name.starts_with('/') {
-        return None;
-    }
-    let mut out = PathBuf::new();
-    for part in name.split('/') {
-        match part {
-            "" | "." => {}
-            ".." => return None,
-            p if p.contains(':') => return None,
-            p => out.push(p),
-        }
-    }
-    (!out.as_os_str().is_empty()).then_some(out)
 }
 
 /// The FMU library `lib<model_identifier>.so` that cargo built for the running test,

@@ -18,8 +18,62 @@ pub fn to_xml(md: &ModelDescription) -> Result<String, quick_xml::SeError> {
     Ok(format!("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n{body}\n"))
 }
 
-/// Parse a model description from XML text.
+/// Parse a model description from XML text, within the default [`ParseLimits`] (a
+/// description beyond them is an error naming the limit, found by a streaming pass that
+/// allocates nothing per element before the text is deserialized).
 pub fn from_xml(xml: &str) -> Result<ModelDescription, quick_xml::DeError> {
+    from_xml_limited(xml, &ParseLimits::default())
+}
+
+/// Bounds on a `modelDescription.xml` from an untrusted FMU, so that parsing it cannot take
+/// unbounded memory or stack. hydroarm's own FMUs: at most 237 kB, 375 variables, depth 5.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParseLimits {
+    /// Largest text, bytes (default 16 MiB).
+    pub max_bytes: usize,
+    /// Most `<ScalarVariable>` elements (default 100,000).
+    pub max_variables: usize,
+    /// Deepest element nesting (default 64).
+    pub max_depth: usize,
+}
+
+impl Default for ParseLimits {
+    fn default() -> Self {
+        ParseLimits { max_bytes: 16 << 20, max_variables: 100_000, max_depth: 64 }
+    }
+}
+
+/// [`from_xml`] with explicit limits. The text is first read as a stream of XML events
+/// (no tree is built): its size, the number of `ScalarVariable` elements and the nesting
+/// depth are checked there, and malformed XML stops there too; only then is it deserialized.
+pub fn from_xml_limited(xml: &str, limits: &ParseLimits) -> Result<ModelDescription, quick_xml::DeError> {
+    use quick_xml::events::Event;
+    let fail = |m: String| quick_xml::DeError::Custom(m);
+    if xml.len() > limits.max_bytes {
+        return Err(fail(format!("modelDescription.xml has {} bytes, more than the limit of {} bytes", xml.len(), limits.max_bytes)));
+    }
+    let mut reader = quick_xml::Reader::from_str(xml);
+    let (mut depth, mut variables) = (0usize, 0usize);
+    loop {
+        let event = reader.read_event().map_err(|e| fail(format!("malformed XML at byte {}: {e}", reader.buffer_position())))?;
+        let name_is_variable = |e: &quick_xml::events::BytesStart| e.local_name().into_inner() == "ScalarVariable";
+        match event {
+            Event::Start(e) => {
+                depth += 1;
+                if depth > limits.max_depth {
+                    return Err(fail(format!("elements nested {depth} deep at byte {}, more than the limit of {}", reader.buffer_position(), limits.max_depth)));
+                }
+                variables += name_is_variable(&e) as usize;
+            }
+            Event::Empty(e) => variables += name_is_variable(&e) as usize,
+            Event::End(_) => depth = depth.saturating_sub(1),
+            Event::Eof => break,
+            _ => {}
+        }
+        if variables > limits.max_variables {
+            return Err(fail(format!("more than the limit of {} ScalarVariable elements", limits.max_variables)));
+        }
+    }
     quick_xml::de::from_str(xml)
 }
 
