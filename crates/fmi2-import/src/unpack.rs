@@ -270,17 +270,24 @@ pub fn unpack(fmu: &Path, dir: &Path, limits: &UnpackLimits) -> Result<Unpacked,
     if archive.len() > limits.max_entries {
         return Err(format!("{} entries, more than the limit of {} entries", archive.len(), limits.max_entries));
     }
-    // Names first: duplicates and unsafe paths are refused before anything is written.
+    // Names first: duplicates and unsafe paths are refused before anything is written. The
+    // names come from the central directory's own records: the zip reader keeps one entry
+    // per name, so an exact duplicate is invisible through it.
+    let names = central_directory_names(fmu, archive.central_directory_start(), limits.max_entries)?;
     let mut seen = std::collections::HashMap::new();
-    let mut declared = 0u64;
-    for i in 0..archive.len() {
-        let entry = archive.by_index_raw(i).map_err(|e| format!("corrupted entry {i}: {e}"))?;
-        let raw = entry.name().to_string();
-        let relative = safe_relative_path(&raw).ok_or_else(|| format!("unsafe entry path \"{raw}\" (absolute or with '..')"))?;
+    for raw in &names {
+        let relative = safe_relative_path(raw).ok_or_else(|| format!("unsafe entry path \"{raw}\" (absolute or with '..')"))?;
         let key = relative.to_string_lossy().to_ascii_lowercase();
         if let Some(prev) = seen.insert(key, raw.clone()) {
             return Err(format!("duplicate entry \"{raw}\" (the same path as entry \"{prev}\", ignoring ./ and case): refused"));
         }
+    }
+    if names.len() != archive.len() {
+        return Err(format!("the central directory has {} records but the archive reads as {} entries: refused", names.len(), archive.len()));
+    }
+    let mut declared = 0u64;
+    for i in 0..archive.len() {
+        let entry = archive.by_index_raw(i).map_err(|e| format!("corrupted entry {i}: {e}"))?;
         if !entry.is_dir() {
             declared = declared.saturating_add(entry.size());
         }
@@ -347,6 +354,31 @@ pub fn unpack(fmu: &Path, dir: &Path, limits: &UnpackLimits) -> Result<Unpacked,
         written.files += 1;
     }
     Ok(written)
+}
+
+/// The names of the central-directory records of the zip file `path` from offset `start`
+/// (at most `max` + 1 records are read).
+fn central_directory_names(path: &Path, start: u64, max: usize) -> Result<Vec<String>, String> {
+    use std::io::{BufReader, Seek, SeekFrom};
+    let mut f = BufReader::new(File::open(path).map_err(|e| format!("cannot open: {e}"))?);
+    f.seek(SeekFrom::Start(start)).map_err(|e| format!("cannot read the central directory: {e}"))?;
+    let mut names = Vec::new();
+    let mut head = [0u8; 46];
+    while names.len() <= max {
+        if f.read_exact(&mut head).is_err() || head[..4] != [0x50, 0x4b, 0x01, 0x02] {
+            break;
+        }
+        let u16_at = |i: usize| u16::from_le_bytes([head[i], head[i + 1]]) as usize;
+        let (n, extra, comment) = (u16_at(28), u16_at(30), u16_at(32));
+        let mut name = vec![0u8; n];
+        f.read_exact(&mut name).map_err(|e| format!("truncated central directory: {e}"))?;
+        f.seek_relative((extra + comment) as i64).map_err(|e| format!("truncated central directory: {e}"))?;
+        names.push(String::from_utf8_lossy(&name).into_owned());
+    }
+    if names.len() > max {
+        return Err(format!("more than the limit of {max} entries in the central directory"));
+    }
+    Ok(names)
 }
 
 /// Reads `path` (a file in a fresh unpack directory) as UTF-8 text of at most `max` bytes,
