@@ -20,7 +20,7 @@ pub mod tune;
 use error::HarnessError;
 use hydroarm_fmi2_import::Fmu;
 use master::{Plan, RunResult, StartValue};
-use metrics::{arm_metrics, ArmMetrics, ArmSignals};
+use metrics::{arm_metrics, ArmMetrics, ArmSignals, StreamingArm};
 use scenario::{ParamValue, Scenario};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -112,6 +112,104 @@ pub fn evaluate(scenario: &Scenario, fmus: &Fmus, trace: &hydroarm_trace::Trace,
         out.push(arm_metrics(&ArmSignals { time: &time, force: &f, tangential_error: &e, desired_force: fd, disturbance_onset: onset }));
     }
     Ok(out)
+}
+
+/// The metrics of every arm computed as the run goes, in constant memory ([`StreamingArm`],
+/// bit for bit [`evaluate`] on the whole trace): a recorder for runs too long to keep.
+pub struct MetricsRecorder {
+    start: f64,
+    arms: Vec<(String, String, StreamingArm)>,
+    columns: Vec<(usize, usize)>,
+    points: usize,
+}
+
+impl MetricsRecorder {
+    pub fn new(scenario: &Scenario, fmus: &Fmus, preset: &str, overrides: &[StartValue]) -> Result<MetricsRecorder, HarnessError> {
+        let plant = fmus.get("plant")?;
+        let onset = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_onset)?;
+        let size = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_size)?;
+        let onset = (size != 0.0).then_some(onset - scenario.experiment.start);
+        let mut arms = Vec::new();
+        for arm in &scenario.metrics.arms {
+            let fd = controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
+            arms.push((
+                format!("plant.{arm}.{}", scenario.metrics.force),
+                format!("controller.{arm}.{}", scenario.metrics.tangential_error),
+                StreamingArm::new(fd, onset),
+            ));
+        }
+        Ok(MetricsRecorder { start: scenario.experiment.start, arms, columns: Vec::new(), points: 0 })
+    }
+
+    /// The metrics of every arm over the points recorded so far.
+    pub fn metrics(&self) -> Vec<ArmMetrics> {
+        self.arms.iter().map(|a| a.2.metrics()).collect()
+    }
+
+    /// Communication points recorded.
+    pub fn points(&self) -> usize {
+        self.points
+    }
+}
+
+impl hydroarm_trace::Recorder for MetricsRecorder {
+    fn begin(&mut self, signals: &[hydroarm_trace::Signal]) -> Result<(), String> {
+        let find = |name: &str| signals.iter().position(|s| s.name == name).ok_or_else(|| format!("the metrics need the signal {name}: add it to `record`"));
+        self.columns = self.arms.iter().map(|(f, e, _)| Ok((find(f)?, find(e)?))).collect::<Result<_, String>>()?;
+        Ok(())
+    }
+    fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String> {
+        let t = t - self.start;
+        for ((_, _, arm), &(f, e)) in self.arms.iter_mut().zip(&self.columns) {
+            arm.push(t, row[f], row[e]);
+        }
+        self.points += 1;
+        Ok(())
+    }
+}
+
+/// Every recorded signal as CSV (a header `time,<names>`, then one line per point in
+/// Rust's shortest `Display` form), written as the run goes.
+pub struct CsvRecorder {
+    path: std::path::PathBuf,
+    w: std::io::BufWriter<std::fs::File>,
+    line: String,
+}
+
+impl CsvRecorder {
+    pub fn create(path: &Path) -> Result<CsvRecorder, HarnessError> {
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| HarnessError::io(format!("cannot create {}: {e}", dir.display())))?;
+        }
+        let f = std::fs::File::create(path).map_err(|e| HarnessError::io(format!("cannot write {}: {e}", path.display())))?;
+        Ok(CsvRecorder { path: path.to_path_buf(), w: std::io::BufWriter::new(f), line: String::new() })
+    }
+
+    pub fn finish(mut self) -> Result<(), HarnessError> {
+        use std::io::Write;
+        self.w.flush().map_err(|e| HarnessError::io(format!("cannot write {}: {e}", self.path.display())))
+    }
+}
+
+impl hydroarm_trace::Recorder for CsvRecorder {
+    fn begin(&mut self, signals: &[hydroarm_trace::Signal]) -> Result<(), String> {
+        use std::io::Write;
+        let mut text = String::from("time");
+        for sig in signals {
+            text += &format!(",{}", sig.name);
+        }
+        writeln!(self.w, "{text}").map_err(|e| format!("cannot write {}: {e}", self.path.display()))
+    }
+    fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String> {
+        use std::fmt::Write as _;
+        use std::io::Write;
+        self.line.clear();
+        let _ = write!(self.line, "{t}");
+        for v in row {
+            let _ = write!(self.line, ",{v}");
+        }
+        writeln!(self.w, "{}", self.line).map_err(|e| format!("cannot write {}: {e}", self.path.display()))
+    }
 }
 
 /// One preset's run and its metrics.

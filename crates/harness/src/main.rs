@@ -61,6 +61,9 @@ enum Command {
         /// Write every start value the run sets (component, variable, value) to this JSON file.
         #[arg(long)]
         starts_json: Option<PathBuf>,
+        /// Stream every recorded signal and the 3D scene to this MCAP file (zstd chunks, written as the run goes).
+        #[arg(long)]
+        mcap: Option<PathBuf>,
     },
     /// ITAE tuning (paper Eq. 7) of the scenario's presets; with --write the gains go into the scenario file.
     Tune {
@@ -199,7 +202,7 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             println!("wall time {:.2} s", wall.elapsed().as_secs_f64());
             Ok(())
         }
-        Command::Run { common, preset, csv, starts_json } => {
+        Command::Run { common, preset, csv, starts_json, mcap } => {
             let s = scenario(&common.scenario)?;
             let fmus = Fmus::open(&s, &common.fmu_dir)?;
             if let Some(path) = starts_json {
@@ -221,11 +224,36 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
                 write(&path, &serde_json::to_string_pretty(&doc).unwrap())?;
                 println!("start values: {}", path.display());
             }
+            // Streaming: the metrics are computed as the run goes and the logs written as it
+            // goes, so memory does not grow with the simulated time.
+            let mut metrics = hydroarm::MetricsRecorder::new(&s, &fmus, &preset, &[])?;
+            let mut csv_rec = csv.as_deref().map(hydroarm::CsvRecorder::create).transpose()?;
+            let mut mcap_rec = match &mcap {
+                Some(path) => {
+                    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+                        std::fs::create_dir_all(dir).map_err(|e| HarnessError::io(format!("cannot create {}: {e}", dir.display())))?;
+                    }
+                    let scene = hydroarm::outputs::scene(&s, &fmus)?;
+                    Some(hydroarm_trace::McapRecorder::create(path, &preset, Some(scene)).map_err(HarnessError::io)?)
+                }
+                None => None,
+            };
             let wall = Instant::now();
-            let run = hydroarm::run_preset(&s, &fmus, &preset, &[])?;
+            let mut plan = hydroarm::plan(&s, &fmus, &preset, &[])?;
+            let n_signals = plan.signal_names().len();
+            let run = {
+                let mut sinks: Vec<&mut dyn hydroarm_trace::Recorder> = vec![&mut metrics];
+                if let Some(c) = csv_rec.as_mut() {
+                    sinks.push(c);
+                }
+                if let Some(m) = mcap_rec.as_mut() {
+                    sinks.push(m);
+                }
+                plan.run_with(&mut hydroarm_trace::Tee(sinks))?
+            };
             let elapsed = wall.elapsed().as_secs_f64();
-            let arms = hydroarm::evaluate(&s, &fmus, &run.trace, &preset, &[])?;
-            println!("scenario {}, preset {preset}: {} communication points, {} signals, {elapsed:.3} s wall", s.name, run.trace.len(), run.trace.signals.len());
+            let arms = metrics.metrics();
+            println!("scenario {}, preset {preset}: {} communication points, {n_signals} signals, {elapsed:.3} s wall", s.name, metrics.points());
             for (arm, m) in s.metrics.arms.iter().zip(&arms) {
                 println!("{arm}:");
                 for key in ["first_contact", "settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force", "itae_position"] {
@@ -242,21 +270,13 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             for l in &run.log {
                 println!("log t = {} s [{} {} status {}] {}", l.time, l.record.instance, l.record.category, l.record.status, l.record.message);
             }
-            if let Some(path) = csv {
-                let mut text = String::from("time");
-                for sig in &run.trace.signals {
-                    text += &format!(",{}", sig.name);
-                }
-                text.push('\n');
-                for (t, row) in run.trace.time.iter().zip(&run.trace.rows) {
-                    text += &format!("{t}");
-                    for v in row {
-                        text += &format!(",{v}");
-                    }
-                    text.push('\n');
-                }
-                write(&path, &text)?;
+            if let (Some(c), Some(path)) = (csv_rec, &csv) {
+                c.finish()?;
                 println!("CSV: {}", path.display());
+            }
+            if let (Some(m), Some(path)) = (mcap_rec, &mcap) {
+                m.finish().map_err(HarnessError::io)?;
+                println!("MCAP log: {} (topics /{preset}/plant, /{preset}/controller, /{preset}/scene)", path.display());
             }
             Ok(())
         }

@@ -14,7 +14,7 @@ use crate::scenario::{split_signal, Algorithm, ParamValue, Scenario};
 use hydroarm_fmi2_abi::{fmi2Boolean, fmi2Discard, fmi2False, fmi2ValueReference};
 use hydroarm_fmi2_import::{CallError, Fmu, FmuState, Instance, LogRecord};
 use hydroarm_fmi2_schema::{Causality, VariableKind};
-use hydroarm_trace::{Signal, Trace};
+use hydroarm_trace::{Recorder, Signal, SignalKind, Trace};
 use std::collections::BTreeMap;
 
 /// The FMI type class of a connectable variable.
@@ -83,6 +83,14 @@ pub struct RunResult {
     pub trace: Trace,
     pub retries: Vec<Retry>,
     pub log: Vec<LogEntry>,
+}
+
+/// What a run gives besides the samples its recorder received.
+pub struct RunEvents {
+    pub retries: Vec<Retry>,
+    pub log: Vec<LogEntry>,
+    /// Communication points recorded (the start and every step).
+    pub points: usize,
 }
 
 /// A start value to set during initialization, `component`, `variable`, value.
@@ -362,8 +370,22 @@ impl<'f> Plan<'f> {
         self.signals.iter().map(|s| s.0.name.clone()).chain(self.source_signals.iter().map(|s| s.0.name.clone())).collect()
     }
 
-    /// Runs the experiment to its stop time.
+    /// Runs the experiment to its stop time, keeping every sample in a [`Trace`].
     pub fn run(&mut self) -> Result<RunResult, HarnessError> {
+        let mut trace = Trace::default();
+        let events = self.run_with(&mut trace)?;
+        Ok(RunResult { trace, retries: events.retries, log: events.log })
+    }
+
+    /// Runs the experiment to its stop time, handing every communication point to `recorder`
+    /// as it is reached (nothing of the samples is kept here).
+    ///
+    /// Timing of the record at `t_k`: every value is read after the steps that end at `t_k`
+    /// (at `t_0`: after initialization and the initial exchange). With Gauss-Seidel, the
+    /// controller's outputs at `t_k` (k >= 1) are the command it computed from the plant's
+    /// outputs at `t_(k-1)` and held over `[t_(k-1), t_k]`, the one the plant applied over
+    /// that step: the controller's record at `t_k` holds the previous sample's command.
+    pub fn run_with(&mut self, recorder: &mut dyn Recorder) -> Result<RunEvents, HarnessError> {
         let mut instances = Vec::new();
         for n in &self.nodes {
             instances.push(n.fmu.instantiate(&n.name, false).map_err(HarnessError::fmu)?);
@@ -404,11 +426,13 @@ impl<'f> Plan<'f> {
         for c in 0..self.nodes.len() {
             self.read(c, &instances[c]).map_err(|e| fail(&self.nodes[c], self.start, e))?;
         }
-        let mut trace = Trace::new(self.signals.iter().map(|s| s.0.clone()).chain(self.source_signals.iter().map(|s| s.0.clone())).collect());
+        let signals: Vec<Signal> = self.signals.iter().map(|s| s.0.clone()).chain(self.source_signals.iter().map(|s| s.0.clone())).collect();
+        let rec_err = |e: String| HarnessError::io(format!("recording the run: {e}"));
+        recorder.begin(&signals).map_err(rec_err)?;
         let n_steps = ((self.stop - self.start) / self.step).round() as usize;
-        trace.time.reserve(n_steps + 1);
-        trace.rows.reserve(n_steps + 1);
-        self.record(&mut trace, self.start);
+        recorder.expect(n_steps + 1);
+        let mut row = Vec::with_capacity(signals.len());
+        self.record(recorder, &mut row, self.start).map_err(rec_err)?;
         let mut states: Vec<Option<FmuState>> = (0..self.nodes.len()).map(|_| None).collect();
         let mut retries = Vec::new();
         for k in 0..n_steps {
@@ -440,7 +464,7 @@ impl<'f> Plan<'f> {
                     }
                 }
             }
-            self.record(&mut trace, self.start + (k + 1) as f64 * self.step);
+            self.record(recorder, &mut row, self.start + (k + 1) as f64 * self.step).map_err(rec_err)?;
         }
         for (c, (n, inst)) in self.nodes.iter().zip(&instances).enumerate() {
             drain(inst, self.stop, &mut log);
@@ -449,7 +473,7 @@ impl<'f> Plan<'f> {
             }
             inst.terminate().map_err(|e| fail(n, self.stop, e))?;
         }
-        Ok(RunResult { trace, retries, log })
+        Ok(RunEvents { retries, log, points: n_steps + 1 })
     }
 
     /// Sets component `c`'s inputs (held in `in_values` by [`Plan::gather`]) and steps it over
@@ -570,8 +594,8 @@ impl<'f> Plan<'f> {
         Ok(())
     }
 
-    fn record(&self, trace: &mut Trace, t: f64) {
-        let mut row = Vec::with_capacity(self.signals.len() + self.source_signals.len());
+    fn record(&self, recorder: &mut dyn Recorder, row: &mut Vec<f64>, t: f64) -> Result<(), String> {
+        row.clear();
         for (_, c, kind, i) in &self.signals {
             let n = &self.nodes[*c];
             row.push(match kind {
@@ -584,7 +608,7 @@ impl<'f> Plan<'f> {
             let src = &self.sources[*s];
             row.push(if t >= src.at { src.value } else { src.value_before });
         }
-        trace.push(t, row);
+        recorder.record(t, row)
     }
 }
 
@@ -599,7 +623,12 @@ fn signal_of(name: &str, v: &hydroarm_fmi2_schema::ScalarVariable) -> Signal {
         VariableKind::Real(r) => r.unit.clone().unwrap_or_default(),
         _ => String::new(),
     };
-    Signal { name: name.to_string(), unit, description: v.description.clone().unwrap_or_default() }
+    let kind = match &v.kind {
+        VariableKind::Integer(_) | VariableKind::Enumeration(_) => SignalKind::Integer,
+        VariableKind::Boolean(_) => SignalKind::Boolean,
+        _ => SignalKind::Real,
+    };
+    Signal { name: name.to_string(), unit, description: v.description.clone().unwrap_or_default(), kind }
 }
 
 trait Note {

@@ -315,3 +315,230 @@ mod tests {
         assert_eq!(ArmMetrics::mean(&[a, b]).settling_time.value(), Some(1.5));
     }
 }
+
+/// [`arm_metrics`] computed sample by sample in constant memory, with the same operations in
+/// the same order, so the results are bit for bit those of [`arm_metrics`] on the whole
+/// signals (tested against it). For runs too long to keep their signals.
+#[derive(Clone, Debug)]
+pub struct StreamingArm {
+    desired_force: f64,
+    onset: Option<f64>,
+    end: Option<f64>,
+    /// First contact: time, then the state that starts there.
+    t_c: Option<f64>,
+    // settling: whether a pre-disturbance sample violated the band, and the time of the
+    // pre-disturbance sample right after the last violation.
+    violated: bool,
+    after_violation: Option<f64>,
+    pre_count: usize,
+    overshoot_max: Option<f64>,
+    force_sq: (usize, f64),
+    trajectory_sq: (usize, f64),
+    disturbance_max: f64,
+    /// (previous t, previous |F_n - F_d|, previous |e|) and the two trapezoid sums.
+    previous: Option<(f64, f64, f64)>,
+    itae_force: f64,
+    itae_position: f64,
+}
+
+impl StreamingArm {
+    pub fn new(desired_force: f64, disturbance_onset: Option<f64>) -> StreamingArm {
+        let zero_sum: f64 = std::iter::empty::<f64>().sum();
+        StreamingArm {
+            desired_force,
+            onset: disturbance_onset,
+            end: None,
+            t_c: None,
+            violated: false,
+            after_violation: None,
+            pre_count: 0,
+            overshoot_max: None,
+            force_sq: (0, 0.0),
+            trajectory_sq: (0, 0.0),
+            disturbance_max: 0.0,
+            previous: None,
+            itae_force: zero_sum,
+            itae_position: zero_sum,
+        }
+    }
+
+    /// One sample: time (from the run's start), normal force, tangential error.
+    pub fn push(&mut self, t: f64, f: f64, e: f64) {
+        let fd = self.desired_force;
+        self.end = Some(t);
+        // [t_dist, t_dist + 1 s] does not depend on the contact.
+        if let Some(td) = self.onset {
+            if t >= td && t <= td + 1.0 {
+                self.disturbance_max = f64::max(self.disturbance_max, (f - fd).abs());
+            }
+        }
+        let t_c = match self.t_c {
+            Some(t_c) => t_c,
+            None if f > 0.0 => {
+                self.t_c = Some(t);
+                t
+            }
+            None => return,
+        };
+        // [t_c, t_dist) (the batch version's min with end + 1 s keeps every sample).
+        if self.onset.map_or(true, |td| t < td) {
+            self.pre_count += 1;
+            if (f - fd).abs() > 0.05 * fd {
+                self.violated = true;
+                self.after_violation = None;
+            } else if self.violated && self.after_violation.is_none() {
+                self.after_violation = Some(t);
+            }
+            self.overshoot_max = Some(self.overshoot_max.map_or(f, |m| m.max(f)));
+            if t >= t_c + 0.5 {
+                let x = f - fd;
+                self.force_sq.0 += 1;
+                self.force_sq.1 += x * x;
+            }
+        }
+        self.trajectory_sq.0 += 1;
+        self.trajectory_sq.1 += e * e;
+        let fe = f - fd;
+        if let Some((t0, f0, e0)) = self.previous {
+            self.itae_force += 0.5 * (t - t0) * (t0 * f0 + t * fe.abs());
+            self.itae_position += 0.5 * (t - t0) * (t0 * e0 + t * e.abs());
+        }
+        self.previous = Some((t, fe.abs(), e.abs()));
+    }
+
+    /// The metrics of the samples pushed so far.
+    pub fn metrics(&self) -> ArmMetrics {
+        let end = self.end.unwrap_or(0.0);
+        let Some(t_c) = self.t_c else {
+            let none = || Metric::none("no contact in the run");
+            return ArmMetrics {
+                first_contact: none(),
+                settling_time: none(),
+                force_error: none(),
+                overshoot: none(),
+                trajectory_error: none(),
+                disturbance_response: none(),
+                itae_force: none(),
+                itae_position: none(),
+            };
+        };
+        let fd = self.desired_force;
+        let settling_time = match (self.violated, self.after_violation) {
+            (false, _) => Metric::of(0.0),
+            (true, Some(ts)) => Metric::of(ts - t_c),
+            (true, None) => Metric::none(format!("never settles: |F_n - F_d| > 5 % of F_d at the last sample before {}", if self.onset.is_some() { "the disturbance" } else { "the end" })),
+        };
+        let overshoot = match self.overshoot_max {
+            Some(max) => Metric::of((100.0 * (max - fd) / fd).max(0.0)),
+            None => Metric::none("no sample between first contact and the disturbance"),
+        };
+        let rms = |(n, s): (usize, f64)| (n > 0).then(|| (s / n as f64).sqrt());
+        let force_error = match rms(self.force_sq) {
+            Some(v) => Metric::of(v),
+            None => Metric::none(format!("the window [t_c + 0.5 s, t_dist) is empty (t_c = {t_c:.3} s)")),
+        };
+        let trajectory_error = rms(self.trajectory_sq).map_or_else(|| Metric::none("no samples after contact"), Metric::of);
+        let disturbance_response = match self.onset {
+            None => Metric::none("no disturbance in this scenario"),
+            Some(td) if td + 1.0 > end + 1e-9 => Metric::none(format!("the run ends at {end} s, before t_dist + 1 s = {} s", td + 1.0)),
+            Some(td) if td < t_c => Metric::none("the disturbance starts before first contact"),
+            Some(_) => Metric::of(self.disturbance_max / fd),
+        };
+        ArmMetrics {
+            first_contact: Metric::of(t_c),
+            settling_time,
+            force_error,
+            overshoot,
+            trajectory_error,
+            disturbance_response,
+            itae_force: Metric::of(self.itae_force),
+            itae_position: Metric::of(self.itae_position),
+        }
+    }
+}
+
+#[cfg(test)]
+mod streaming_tests {
+    use super::*;
+
+    fn bits(m: &ArmMetrics) -> Vec<(String, Option<u64>, String)> {
+        ["first_contact", "settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force", "itae_position"]
+            .iter()
+            .map(|k| match m.get(k) {
+                Metric::Value { value } => (k.to_string(), Some(value.to_bits()), String::new()),
+                Metric::Unavailable { reason, .. } => (k.to_string(), None, reason.clone()),
+            })
+            .collect()
+    }
+
+    fn both(t: &[f64], f: &[f64], e: &[f64], fd: f64, onset: Option<f64>) -> (ArmMetrics, ArmMetrics) {
+        let batch = arm_metrics(&ArmSignals { time: t, force: f, tangential_error: e, desired_force: fd, disturbance_onset: onset });
+        let mut s = StreamingArm::new(fd, onset);
+        for k in 0..t.len() {
+            s.push(t[k], f[k], e[k]);
+        }
+        (batch, s.metrics())
+    }
+
+    /// Random signals: contact at a random sample, settling or not, a disturbance before,
+    /// during or after the contact or none, NaN and infinite samples, runs ending before
+    /// t_dist + 1 s: the streaming metrics equal the batch ones bit for bit.
+    #[test]
+    fn streaming_equals_batch_bit_for_bit() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut rnd = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut differed = 0;
+        for case in 0..400 {
+            let n = 1 + (rnd() * 3000.0) as usize;
+            let h = [1e-3, 2.5e-3, 0.01][case % 3];
+            let t: Vec<f64> = (0..n).map(|k| k as f64 * h).collect();
+            let contact = (rnd() * n as f64 * 1.2) as usize;
+            let fd = 5.0 + 10.0 * rnd();
+            let noise = [0.0, 0.01, 0.1, 1.0][case % 4];
+            let f: Vec<f64> = (0..n)
+                .map(|k| {
+                    if k < contact {
+                        -rnd()
+                    } else {
+                        let r = rnd();
+                        if r < 0.002 {
+                            f64::NAN
+                        } else if r < 0.003 {
+                            f64::INFINITY
+                        } else {
+                            fd * (1.0 - (-(t[k] - t[contact.min(n - 1)]) * 3.0).exp()) + noise * (rnd() - 0.5) + 1e-9
+                        }
+                    }
+                })
+                .collect();
+            let e: Vec<f64> = (0..n).map(|_| 0.01 * (rnd() - 0.5)).collect();
+            let end = t[n - 1];
+            let onset = match case % 5 {
+                0 => None,
+                1 => Some(end * rnd()),
+                2 => Some(end - 0.5),
+                3 => Some(t[(n / 2).min(n - 1)]),
+                _ => Some(end + 2.0),
+            };
+            let (b, s) = both(&t, &f, &e, fd, onset);
+            assert_eq!(bits(&b), bits(&s), "case {case}: n {n}, contact {contact}, onset {onset:?}");
+            differed += (b.settling_time.value().is_some()) as usize;
+        }
+        assert!(differed > 50, "{differed} cases with a settling time");
+    }
+
+    #[test]
+    fn no_contact_and_single_samples() {
+        let (b, s) = both(&[0.0, 0.1], &[-1.0, 0.0], &[0.0, 0.0], 10.0, Some(0.05));
+        assert_eq!(bits(&b), bits(&s));
+        let (b, s) = both(&[0.0], &[10.0], &[0.5], 10.0, None);
+        assert_eq!(bits(&b), bits(&s));
+        let (b, s) = both(&[], &[], &[], 10.0, None);
+        assert_eq!(bits(&b), bits(&s));
+    }
+}

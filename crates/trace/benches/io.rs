@@ -19,7 +19,7 @@ fn trace(phase: f64) -> Trace {
         names.push(format!("{}.signal[{i}]", if i % 2 == 0 { "plant" } else { "controller" }));
         i += 1;
     }
-    let mut tr = Trace::new(names.into_iter().map(|name| Signal { name, unit: "1".into(), description: "d".into() }).collect());
+    let mut tr = Trace::new(names.into_iter().map(|name| Signal { name, unit: "1".into(), description: "d".into(), ..Default::default() }).collect());
     for k in 0..=5000 {
         let t = k as f64 * 1e-3;
         tr.push(t, (0..340).map(|j| (t * (1.0 + j as f64 * 0.01) + phase).sin()).collect());

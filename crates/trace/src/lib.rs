@@ -2,7 +2,12 @@
 //!
 //! The harness fills a [`Trace`] while it steps the FMUs; logs, plots and metrics read it.
 //! Signal names are `<instance>.<variable>`, e.g. `plant.arm_left.tip.F_n` or
-//! `controller.arm_left.tau[1]`; Integer and Boolean variables are recorded as `f64`.
+//! `controller.arm_left.tau[1]`; Integer and Boolean variables are recorded as `f64` (exact:
+//! every 32-bit integer is an `f64`) with their [`SignalKind`], so that logs write them as
+//! their types.
+//!
+//! A run can also be recorded without keeping it: the master hands every communication point
+//! to a [`Recorder`] ([`Trace`] keeps them all; [`McapRecorder`] streams them to an MCAP file).
 //!
 //! * [`mcap_log`]: every signal of one or more runs to an MCAP file with a Foxglove 3D scene
 //!   ([`Scene`]).
@@ -12,18 +17,79 @@ pub mod mcap_log;
 pub mod plots;
 pub mod scene;
 
-pub use mcap_log::{write_mcap, Run};
+pub use mcap_log::{write_mcap, McapLog, McapRecorder, Run};
 pub use plots::{draw_figures, MetricBar, PlotSpec};
 pub use scene::{ArmGeometry, LinkGeometry, Scene, SurfaceGeometry};
 
+/// The FMI type of a recorded signal (an Enumeration is an Integer).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SignalKind {
+    #[default]
+    Real,
+    Integer,
+    Boolean,
+}
+
 /// One recorded signal.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Signal {
     /// `<instance>.<variable>`.
     pub name: String,
     /// The variable's unit as declared in its `modelDescription.xml` (empty when it has none).
     pub unit: String,
     pub description: String,
+    /// Its FMI type: values are `f64`, an Integer's exact, a Boolean's 0 or 1.
+    pub kind: SignalKind,
+}
+
+/// Receives a run's communication points as the master produces them.
+pub trait Recorder {
+    /// Called once, before the first point, with the recorded signals in row order.
+    fn begin(&mut self, signals: &[Signal]) -> Result<(), String>;
+    /// One value per signal at communication point `t` (strictly increasing).
+    fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String>;
+    /// A hint: about `points` points will follow.
+    fn expect(&mut self, _points: usize) {}
+}
+
+/// Keeps every point (what plots and the batch metrics read).
+impl Recorder for Trace {
+    fn begin(&mut self, signals: &[Signal]) -> Result<(), String> {
+        *self = Trace::new(signals.to_vec());
+        Ok(())
+    }
+    fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String> {
+        if row.len() != self.signals.len() {
+            return Err(format!("{} values for {} signals", row.len(), self.signals.len()));
+        }
+        if let Some(&last) = self.time.last() {
+            if !(t > last) {
+                return Err(format!("communication points must increase: {t} after {last}"));
+            }
+        }
+        self.time.push(t);
+        self.rows.push(row.to_vec());
+        Ok(())
+    }
+    fn expect(&mut self, points: usize) {
+        self.time.reserve(points);
+        self.rows.reserve(points);
+    }
+}
+
+/// Sends every point to several recorders.
+pub struct Tee<'a>(pub Vec<&'a mut dyn Recorder>);
+
+impl Recorder for Tee<'_> {
+    fn begin(&mut self, signals: &[Signal]) -> Result<(), String> {
+        self.0.iter_mut().try_for_each(|r| r.begin(signals))
+    }
+    fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String> {
+        self.0.iter_mut().try_for_each(|r| r.record(t, row))
+    }
+    fn expect(&mut self, points: usize) {
+        self.0.iter_mut().for_each(|r| r.expect(points))
+    }
 }
 
 /// Rows of signal values, one row per communication point.
@@ -117,7 +183,7 @@ impl Trace {
             .into_iter()
             .zip(units)
             .zip(descriptions)
-            .map(|((name, unit), description)| Signal { name, unit, description })
+            .map(|((name, unit), description)| Signal { name, unit, description, kind: SignalKind::Real })
             .collect();
         let mut trace = Trace::new(signals);
         for (i, l) in lines.enumerate() {
@@ -145,7 +211,7 @@ mod tests {
     use super::*;
 
     fn signal(name: &str) -> Signal {
-        Signal { name: name.into(), unit: "N".into(), description: String::new() }
+        Signal { name: name.into(), unit: "N".into(), description: String::new(), kind: SignalKind::Real }
     }
 
     #[test]

@@ -20,13 +20,21 @@
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use mcap::records::MessageHeader;
 use serde_json::{json, Value};
 
 use crate::scene::{arm_points, Scene};
-use crate::Trace;
+use crate::{Recorder, Signal, SignalKind, Trace};
+
+/// The MCAP header's profile: the messages follow this module's layout (JSON messages with
+/// JSON schemas, `foxglove.SceneUpdate` for the scene), not a ROS profile.
+pub const PROFILE: &str = "hydroarm";
+
+/// Bytes of messages per chunk before it is compressed and written (the `mcap` crate's
+/// default, 768 KiB): memory for the log stays at about one chunk whatever the run's length.
+pub const CHUNK_SIZE: u64 = 768 * 1024;
 
 /// One run to log, e.g. `Run { label: "hybrid", trace: &t }`. Labels become topic prefixes
 /// (`/<label>/...`): they must be non-empty and must not contain `/`.
@@ -42,99 +50,248 @@ pub struct Run<'a> {
 /// without an instance prefix, a negative time, or, with a scene, a missing joint-angle
 /// signal.
 pub fn write_mcap(path: &Path, runs: &[Run], scene: Option<&Scene>) -> Result<(), String> {
-    let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
     let mut labels = std::collections::BTreeSet::new();
     for run in runs {
         if run.label.is_empty() || run.label.contains('/') || !labels.insert(run.label) {
-            return Err(err(&format!("run label {:?} must be non-empty, unique and without '/'", run.label)));
+            return Err(format!("{}: run label {:?} must be non-empty, unique and without '/'", path.display(), run.label));
         }
-        if let Some(&t) = run.trace.time.first() {
-            if !(t >= 0.0) {
-                return Err(err(&format!("run {}: simulation time {t} s is negative (MCAP log times are unsigned)", run.label)));
+    }
+    let mut log = McapLog::create(path, scene.cloned())?;
+    for run in runs {
+        let id = log.add_run(run.label, &run.trace.signals)?;
+        for (&t, row) in run.trace.time.iter().zip(&run.trace.rows) {
+            log.write(id, t, row)?;
+        }
+        log.end_run(id)?;
+    }
+    log.finish()
+}
+
+/// The channels and scene state of one run in an [`McapLog`].
+struct RunChannels {
+    label: String,
+    groups: Vec<Group>,
+    channels: Vec<u16>,
+    kinds: Vec<SignalKind>,
+    scene_channel: Option<u16>,
+    drawer: Option<SceneDrawer>,
+    last_scene: Option<i64>,
+    /// The last sample when no scene message was written for it (the run's last point
+    /// always gets one, at [`McapLog::end_run`]).
+    pending: Option<(f64, Vec<f64>)>,
+    sequence: u32,
+    last_t: Option<f64>,
+    ended: bool,
+}
+
+/// An MCAP file written as the runs go: zstd-compressed chunks of [`CHUNK_SIZE`] bytes are
+/// written as they fill, so the memory it holds does not grow with the number of samples
+/// (only the summary's per-chunk index entries, about 100 bytes per chunk, do).
+pub struct McapLog {
+    path: PathBuf,
+    w: Option<mcap::Writer<BufWriter<File>>>,
+    scene: Option<Scene>,
+    scene_schema: Option<u16>,
+    runs: Vec<RunChannels>,
+    buf: String,
+}
+
+impl McapLog {
+    /// Creates `path` (header with [`PROFILE`], zstd chunks) and, with a scene, its schema.
+    pub fn create(path: &Path, scene: Option<Scene>) -> Result<McapLog, String> {
+        let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        if let Some(s) = &scene {
+            if !(s.period > 0.0 && s.period.is_finite()) {
+                return Err(err(&format!("scene period {} s must be positive", s.period)));
             }
         }
+        let file = File::create(path).map_err(|e| err(&e))?;
+        let mut w = mcap::WriteOptions::new()
+            .compression(Some(mcap::Compression::Zstd))
+            .chunk_size(Some(CHUNK_SIZE))
+            .profile(PROFILE)
+            .library("hydroarm-trace")
+            .create(BufWriter::new(file))
+            .map_err(|e| err(&e))?;
+        let scene_schema = match scene {
+            Some(_) => Some(
+                w.add_schema("foxglove.SceneUpdate", "jsonschema", scene_update_schema().to_string().as_bytes())
+                    .map_err(|e| err(&e))?,
+            ),
+            None => None,
+        };
+        Ok(McapLog { path: path.to_path_buf(), w: Some(w), scene, scene_schema, runs: Vec::new(), buf: String::new() })
     }
-    if let Some(s) = scene {
-        if !(s.period > 0.0 && s.period.is_finite()) {
-            return Err(err(&format!("scene period {} s must be positive", s.period)));
+
+    fn err(&self, e: &dyn std::fmt::Display) -> String {
+        format!("{}: {e}", self.path.display())
+    }
+
+    /// Adds a run (its channels `/<label>/<instance>` and, with a scene, `/<label>/scene`) of
+    /// the given signals; returns its id for [`McapLog::write`].
+    pub fn add_run(&mut self, label: &str, signals: &[Signal]) -> Result<usize, String> {
+        if label.is_empty() || label.contains('/') || self.runs.iter().any(|r| r.label == label) {
+            return Err(self.err(&format!("run label {label:?} must be non-empty, unique and without '/'")));
         }
-    }
-    let file = File::create(path).map_err(|e| err(&e))?;
-    let mut w = mcap::WriteOptions::new()
-        .compression(None)
-        .profile("")
-        .library("hydroarm-trace")
-        .create(BufWriter::new(file))
-        .map_err(|e| err(&e))?;
-    let scene_schema = match scene {
-        Some(_) => Some(
-            w.add_schema("foxglove.SceneUpdate", "jsonschema", scene_update_schema().to_string().as_bytes())
-                .map_err(|e| err(&e))?,
-        ),
-        None => None,
-    };
-    for run in runs {
-        let groups = group_by_instance(run.trace).map_err(|e| err(&format!("run {}: {e}", run.label)))?;
+        let groups = group_by_instance(signals).map_err(|e| self.err(&format!("run {label}: {e}")))?;
+        let index = self.runs.len();
+        let drawer = match &self.scene {
+            Some(s) => Some(SceneDrawer::new(s, label, signals, index).map_err(|e| self.err(&format!("run {label}: {e}")))?),
+            None => None,
+        };
+        let path = self.path.clone();
+        let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        let w = self.w.as_mut().ok_or_else(|| err(&"the log is finished"))?;
         let mut channels = Vec::new();
         for g in &groups {
-            let schema = instance_schema(&g.instance, &g.tree, run.trace);
+            let schema = instance_schema(&g.instance, &g.tree, signals);
             let sid = w
                 .add_schema(&format!("hydroarm.{}", g.instance), "jsonschema", schema.to_string().as_bytes())
                 .map_err(|e| err(&e))?;
-            let meta = BTreeMap::from([
-                ("run".to_string(), run.label.to_string()),
-                ("instance".to_string(), g.instance.clone()),
-            ]);
-            let cid = w
-                .add_channel(sid, &format!("/{}/{}", run.label, g.instance), "json", &meta)
-                .map_err(|e| err(&e))?;
-            channels.push(cid);
+            let meta = BTreeMap::from([("run".to_string(), label.to_string()), ("instance".to_string(), g.instance.clone())]);
+            channels.push(w.add_channel(sid, &format!("/{label}/{}", g.instance), "json", &meta).map_err(|e| err(&e))?);
         }
-        let scene_channel = match (scene, scene_schema) {
-            (Some(_), Some(sid)) => {
-                let meta = BTreeMap::from([("run".to_string(), run.label.to_string())]);
-                Some(w.add_channel(sid, &format!("/{}/scene", run.label), "json", &meta).map_err(|e| err(&e))?)
+        let scene_channel = match self.scene_schema {
+            Some(sid) => {
+                let meta = BTreeMap::from([("run".to_string(), label.to_string())]);
+                Some(w.add_channel(sid, &format!("/{label}/scene"), "json", &meta).map_err(|e| err(&e))?)
             }
-            _ => None,
-        };
-        let drawer = match scene {
-            Some(s) => Some(SceneDrawer::new(s, run, runs.iter().position(|r| r.label == run.label).unwrap_or(0))
-                .map_err(|e| err(&format!("run {}: {e}", run.label)))?),
             None => None,
         };
-        let mut buf = String::new();
-        let mut last_scene: Option<i64> = None;
-        let n = run.trace.time.len();
-        for (k, (&t, row)) in run.trace.time.iter().zip(&run.trace.rows).enumerate() {
-            let ns = (t * 1e9).round() as u64;
-            for (g, &cid) in groups.iter().zip(&channels) {
-                buf.clear();
-                buf.push_str("{\"t\":");
-                push_number(&mut buf, t);
-                if let Node::Object(fields) = &g.tree {
-                    for (key, node) in fields {
-                        buf.push(',');
-                        buf.push_str(&key.1);
-                        push_node(&mut buf, node, row);
-                    }
+        self.runs.push(RunChannels {
+            label: label.to_string(),
+            groups,
+            channels,
+            kinds: signals.iter().map(|s| s.kind).collect(),
+            scene_channel,
+            drawer,
+            last_scene: None,
+            pending: None,
+            sequence: 0,
+            last_t: None,
+            ended: false,
+        });
+        Ok(index)
+    }
+
+    /// Writes the messages of run `run` at communication point `t` (one value per signal,
+    /// in the order given to [`McapLog::add_run`]).
+    pub fn write(&mut self, run: usize, t: f64, row: &[f64]) -> Result<(), String> {
+        let path = self.path.clone();
+        let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        let w = self.w.as_mut().ok_or_else(|| err(&"the log is finished"))?;
+        let r = self.runs.get_mut(run).ok_or_else(|| err(&format!("no run {run}")))?;
+        if r.ended {
+            return Err(err(&format!("run {} has ended", r.label)));
+        }
+        if row.len() != r.kinds.len() {
+            return Err(err(&format!("run {}: {} values for {} signals", r.label, row.len(), r.kinds.len())));
+        }
+        match r.last_t {
+            None if !(t >= 0.0) => return Err(err(&format!("run {}: simulation time {t} s is negative (MCAP log times are unsigned)", r.label))),
+            Some(last) if !(t > last) => return Err(err(&format!("run {}: time {t} s does not follow {last} s", r.label))),
+            _ => {}
+        }
+        r.last_t = Some(t);
+        let ns = (t * 1e9).round() as u64;
+        let k = r.sequence;
+        r.sequence = r.sequence.wrapping_add(1);
+        let buf = &mut self.buf;
+        for (g, &cid) in r.groups.iter().zip(&r.channels) {
+            buf.clear();
+            buf.push_str("{\"t\":");
+            push_number(buf, t);
+            if let Node::Object(fields) = &g.tree {
+                for (key, node) in fields {
+                    buf.push(',');
+                    buf.push_str(&key.1);
+                    push_node(buf, node, row, &r.kinds);
                 }
-                buf.push('}');
-                let header = MessageHeader { channel_id: cid, sequence: k as u32, log_time: ns, publish_time: ns };
-                w.write_to_known_channel(&header, buf.as_bytes()).map_err(|e| err(&e))?;
             }
-            if let (Some(d), Some(cid)) = (&drawer, scene_channel) {
-                let slot = (t / d.period + 1e-9).floor() as i64;
-                if last_scene.map_or(true, |s| slot > s) || k + 1 == n {
-                    last_scene = Some(slot);
-                    let msg = d.update(t, row).to_string();
-                    let header = MessageHeader { channel_id: cid, sequence: k as u32, log_time: ns, publish_time: ns };
-                    w.write_to_known_channel(&header, msg.as_bytes()).map_err(|e| err(&e))?;
+            buf.push('}');
+            let header = MessageHeader { channel_id: cid, sequence: k, log_time: ns, publish_time: ns };
+            w.write_to_known_channel(&header, buf.as_bytes()).map_err(|e| err(&e))?;
+        }
+        if let (Some(d), Some(cid)) = (&r.drawer, r.scene_channel) {
+            let slot = (t / d.period + 1e-9).floor() as i64;
+            if r.last_scene.map_or(true, |s| slot > s) {
+                r.last_scene = Some(slot);
+                r.pending = None;
+                let msg = d.update(t, row).to_string();
+                let header = MessageHeader { channel_id: cid, sequence: k, log_time: ns, publish_time: ns };
+                w.write_to_known_channel(&header, msg.as_bytes()).map_err(|e| err(&e))?;
+            } else {
+                match &mut r.pending {
+                    Some((pt, prow)) => {
+                        *pt = t;
+                        prow.clear();
+                        prow.extend_from_slice(row);
+                    }
+                    None => r.pending = Some((t, row.to_vec())),
                 }
             }
         }
+        Ok(())
     }
-    w.finish().map_err(|e| err(&e))?;
-    Ok(())
+
+    /// Ends run `run`: the scene message of its last communication point if it has none yet.
+    pub fn end_run(&mut self, run: usize) -> Result<(), String> {
+        let path = self.path.clone();
+        let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+        let w = self.w.as_mut().ok_or_else(|| err(&"the log is finished"))?;
+        let r = self.runs.get_mut(run).ok_or_else(|| err(&format!("no run {run}")))?;
+        r.ended = true;
+        if let (Some(d), Some(cid), Some((t, row))) = (&r.drawer, r.scene_channel, r.pending.take()) {
+            let ns = (t * 1e9).round() as u64;
+            let msg = d.update(t, &row).to_string();
+            let header = MessageHeader { channel_id: cid, sequence: r.sequence.wrapping_sub(1), log_time: ns, publish_time: ns };
+            w.write_to_known_channel(&header, msg.as_bytes()).map_err(|e| err(&e))?;
+        }
+        Ok(())
+    }
+
+    /// Writes the last chunk, the summary and the footer.
+    pub fn finish(mut self) -> Result<(), String> {
+        for i in 0..self.runs.len() {
+            if !self.runs[i].ended {
+                self.end_run(i)?;
+            }
+        }
+        let path = self.path.clone();
+        match self.w.take() {
+            Some(mut w) => w.finish().map(|_| ()).map_err(|e| format!("{}: {e}", path.display())),
+            None => Ok(()),
+        }
+    }
+}
+
+/// A [`Recorder`] that streams one run into an MCAP file (see [`McapLog`]).
+pub struct McapRecorder {
+    log: McapLog,
+    label: String,
+    run: Option<usize>,
+}
+
+impl McapRecorder {
+    pub fn create(path: &Path, label: &str, scene: Option<Scene>) -> Result<McapRecorder, String> {
+        Ok(McapRecorder { log: McapLog::create(path, scene)?, label: label.to_string(), run: None })
+    }
+
+    /// Ends the run and writes the file's summary.
+    pub fn finish(self) -> Result<(), String> {
+        self.log.finish()
+    }
+}
+
+impl Recorder for McapRecorder {
+    fn begin(&mut self, signals: &[Signal]) -> Result<(), String> {
+        self.run = Some(self.log.add_run(&self.label, signals)?);
+        Ok(())
+    }
+    fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String> {
+        let run = self.run.ok_or_else(|| self.log.err(&"record before begin"))?;
+        self.log.write(run, t, row)
+    }
 }
 
 /// A message layout: objects keyed by name segments, arrays from `[i]` indices, leaves
@@ -223,9 +380,9 @@ fn insert(node: &mut Node, segments: &[&str], column: usize, full: &str) -> Resu
     }
 }
 
-fn group_by_instance(trace: &Trace) -> Result<Vec<Group>, String> {
+fn group_by_instance(signals: &[Signal]) -> Result<Vec<Group>, String> {
     let mut groups: Vec<Group> = Vec::new();
-    for (j, s) in trace.signals.iter().enumerate() {
+    for (j, s) in signals.iter().enumerate() {
         let Some((instance, var)) = s.name.split_once('.') else {
             return Err(format!("signal {:?} is not named <instance>.<variable>", s.name));
         };
@@ -257,9 +414,24 @@ fn push_number(buf: &mut String, x: f64) {
     }
 }
 
-fn push_node(buf: &mut String, node: &Node, row: &[f64]) {
+/// An Integer signal as a JSON integer, a Boolean one as `true`/`false` (any nonzero value is
+/// true), a Real one as a number; a value that cannot be written as its type is `null`.
+fn push_value(buf: &mut String, x: f64, kind: SignalKind) {
+    match kind {
+        SignalKind::Real => push_number(buf, x),
+        SignalKind::Integer if x.is_finite() && x.fract() == 0.0 && x.abs() <= 9.007_199_254_740_992e15 => {
+            use std::fmt::Write;
+            let _ = write!(buf, "{}", x as i64);
+        }
+        SignalKind::Integer => buf.push_str("null"),
+        SignalKind::Boolean if x.is_nan() => buf.push_str("null"),
+        SignalKind::Boolean => buf.push_str(if x != 0.0 { "true" } else { "false" }),
+    }
+}
+
+fn push_node(buf: &mut String, node: &Node, row: &[f64], kinds: &[SignalKind]) {
     match node {
-        Node::Leaf(j) => push_number(buf, row[*j]),
+        Node::Leaf(j) => push_value(buf, row[*j], kinds[*j]),
         Node::Object(fields) => {
             buf.push('{');
             for (i, (k, n)) in fields.iter().enumerate() {
@@ -267,7 +439,7 @@ fn push_node(buf: &mut String, node: &Node, row: &[f64]) {
                     buf.push(',');
                 }
                 buf.push_str(&k.1);
-                push_node(buf, n, row);
+                push_node(buf, n, row, kinds);
             }
             buf.push('}');
         }
@@ -278,7 +450,7 @@ fn push_node(buf: &mut String, node: &Node, row: &[f64]) {
                     buf.push(',');
                 }
                 match n {
-                    Some(n) => push_node(buf, n, row),
+                    Some(n) => push_node(buf, n, row, kinds),
                     None => buf.push_str("null"),
                 }
             }
@@ -287,30 +459,35 @@ fn push_node(buf: &mut String, node: &Node, row: &[f64]) {
     }
 }
 
-fn node_schema(node: &Node, trace: &Trace) -> Value {
+fn node_schema(node: &Node, signals: &[Signal]) -> Value {
     match node {
         Node::Leaf(j) => {
-            let s = &trace.signals[*j];
+            let s = &signals[*j];
             let unit = if s.unit.is_empty() { String::new() } else { format!(" [{}]", s.unit) };
-            json!({"type": ["number", "null"], "description": format!("{}{} ({})", s.description, unit, s.name)})
+            let ty = match s.kind {
+                SignalKind::Real => "number",
+                SignalKind::Integer => "integer",
+                SignalKind::Boolean => "boolean",
+            };
+            json!({"type": [ty, "null"], "description": format!("{}{} ({})", s.description, unit, s.name)})
         }
         Node::Object(fields) => {
             let props: serde_json::Map<String, Value> =
-                fields.iter().map(|(k, n)| (k.0.clone(), node_schema(n, trace))).collect();
+                fields.iter().map(|(k, n)| (k.0.clone(), node_schema(n, signals))).collect();
             json!({"type": "object", "properties": props})
         }
         Node::Array(items) => {
             let list: Vec<Value> = items
                 .iter()
-                .map(|n| n.as_ref().map_or(json!({"type": "null"}), |n| node_schema(n, trace)))
+                .map(|n| n.as_ref().map_or(json!({"type": "null"}), |n| node_schema(n, signals)))
                 .collect();
             json!({"type": "array", "prefixItems": list, "description": "element i-1 is the variable's index [i]"})
         }
     }
 }
 
-fn instance_schema(instance: &str, tree: &Node, trace: &Trace) -> Value {
-    let mut schema = node_schema(tree, trace);
+fn instance_schema(instance: &str, tree: &Node, signals: &[Signal]) -> Value {
+    let mut schema = node_schema(tree, signals);
     if let Value::Object(m) = &mut schema {
         m.insert("$schema".into(), json!("https://json-schema.org/draft/2020-12/schema"));
         m.insert("title".into(), json!(format!("hydroarm.{instance}")));
@@ -327,8 +504,8 @@ fn instance_schema(instance: &str, tree: &Node, trace: &Trace) -> Value {
 }
 
 /// The 3D drawing of one run: which trace columns hold the joint angles and base pose.
-struct SceneDrawer<'s> {
-    scene: &'s Scene,
+struct SceneDrawer {
+    scene: Scene,
     label: String,
     color: [f64; 4],
     period: f64,
@@ -339,9 +516,9 @@ struct SceneDrawer<'s> {
 const PALETTE: [[f64; 4]; 4] =
     [[0.12, 0.47, 0.71, 1.0], [1.0, 0.50, 0.05, 1.0], [0.17, 0.63, 0.17, 1.0], [0.84, 0.15, 0.16, 1.0]];
 
-impl<'s> SceneDrawer<'s> {
-    fn new(scene: &'s Scene, run: &Run, index: usize) -> Result<Self, String> {
-        let col = |name: &str| run.trace.index(name);
+impl SceneDrawer {
+    fn new(scene: &Scene, label: &str, signals: &[Signal], index: usize) -> Result<Self, String> {
+        let col = |name: &str| signals.iter().position(|s| s.name == name);
         let mut arms = Vec::new();
         for a in &scene.arms {
             let mut q = Vec::new();
@@ -352,8 +529,8 @@ impl<'s> SceneDrawer<'s> {
             arms.push((Scene::arm_model(a), q));
         }
         Ok(SceneDrawer {
-            scene,
-            label: run.label.to_string(),
+            scene: scene.clone(),
+            label: label.to_string(),
             color: PALETTE[index % PALETTE.len()],
             period: scene.period,
             base: [col("plant.base.y"), col("plant.base.z"), col("plant.base.psi")],
@@ -519,17 +696,18 @@ mod tests {
     use crate::Signal;
 
     fn sig(name: &str) -> Signal {
-        Signal { name: name.into(), unit: "rad".into(), description: "d".into() }
+        Signal { name: name.into(), unit: "rad".into(), description: "d".into(), kind: SignalKind::Real }
     }
 
     fn layout(names: &[&str]) -> Result<String, String> {
         let mut tr = Trace::new(names.iter().map(|n| sig(n)).collect());
         tr.push(0.0, (0..names.len()).map(|i| i as f64 + 0.5).collect());
-        let groups = group_by_instance(&tr)?;
+        let groups = group_by_instance(&tr.signals)?;
+        let kinds: Vec<SignalKind> = tr.signals.iter().map(|s| s.kind).collect();
         let mut out = String::new();
         for g in groups {
             let mut buf = String::new();
-            push_node(&mut buf, &g.tree, &tr.rows[0]);
+            push_node(&mut buf, &g.tree, &tr.rows[0], &kinds);
             out += &format!("{}={buf};", g.instance);
         }
         Ok(out)
@@ -552,6 +730,17 @@ mod tests {
         assert!(layout(&["plant.q[1]", "plant.q[1]"]).is_err());
         assert!(layout(&["nodot"]).unwrap_err().contains("nodot"));
         assert!(layout(&["plant.t"]).is_err());
+    }
+
+    #[test]
+    fn integers_and_booleans_are_written_as_their_types() {
+        let mut b = String::new();
+        for (x, k) in [(3.0, SignalKind::Integer), (-2147483648.0, SignalKind::Integer), (0.5, SignalKind::Integer), (f64::NAN, SignalKind::Integer),
+            (1.0, SignalKind::Boolean), (0.0, SignalKind::Boolean), (f64::NAN, SignalKind::Boolean), (2.0, SignalKind::Real)] {
+            push_value(&mut b, x, k);
+            b.push(' ');
+        }
+        assert_eq!(b, "3 -2147483648 null null true false null 2.0 ");
     }
 
     #[test]

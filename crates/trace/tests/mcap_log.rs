@@ -5,11 +5,11 @@
 use std::collections::BTreeMap;
 use std::f64::consts::FRAC_PI_2;
 
-use hydroarm_trace::{write_mcap, ArmGeometry, LinkGeometry, Run, Scene, Signal, SurfaceGeometry, Trace};
+use hydroarm_trace::{write_mcap, ArmGeometry, LinkGeometry, Run, Scene, Signal, SignalKind, SurfaceGeometry, Trace};
 use serde_json::Value;
 
 fn sig(name: &str, unit: &str) -> Signal {
-    Signal { name: name.into(), unit: unit.into(), description: format!("{name} description") }
+    Signal { name: name.into(), unit: unit.into(), description: format!("{name} description"), ..Default::default() }
 }
 
 /// 1 ms steps over [0, 0.1] s. Right arm straight out along +Y (q = 0, beta = +pi/2), left
@@ -27,11 +27,15 @@ fn trace() -> Trace {
         ("plant.base.psi", "rad"),
         ("controller.arm_left.tau[1]", "N.m"),
         ("controller.mode", ""),
+        ("plant.arm_left.tip.contact", ""),
     ];
-    let mut tr = Trace::new(names.iter().map(|(n, u)| sig(n, u)).collect());
+    let mut signals: Vec<Signal> = names.iter().map(|(n, u)| sig(n, u)).collect();
+    signals[9].kind = SignalKind::Integer;
+    signals[10].kind = SignalKind::Boolean;
+    let mut tr = Trace::new(signals);
     for k in 0..=100 {
         let t = k as f64 * 1e-3;
-        tr.push(t, vec![-0.5 * t, -FRAC_PI_2, 0.0, 0.0, 10.0 * t, 0.1, -0.2, 0.0, 0.25 + t, 2.0]);
+        tr.push(t, vec![-0.5 * t, -FRAC_PI_2, 0.0, 0.0, 10.0 * t, 0.1, -0.2, 0.0, 0.25 + t, 2.0, (k >= 50) as u8 as f64]);
     }
     tr
 }
@@ -99,7 +103,11 @@ fn channels_messages_and_log_times() {
     assert_eq!(msgs[50].1["arm_left"]["tip"]["F_n"].as_f64().unwrap(), a.rows[50][4]);
     let ctrl = &r.topics["/conventional/controller"].3;
     assert_eq!(ctrl[100].1["arm_left"]["tau"][0].as_f64().unwrap(), 0.25 + 0.1);
-    assert_eq!(ctrl[0].1["mode"].as_f64().unwrap(), 2.0);
+    // Integer and Boolean signals as JSON integers and booleans.
+    assert_eq!(ctrl[0].1["mode"], serde_json::json!(2));
+    assert!(ctrl[0].1["mode"].is_i64());
+    assert_eq!(msgs[49].1["arm_left"]["tip"]["contact"], serde_json::json!(false));
+    assert_eq!(msgs[50].1["arm_left"]["tip"]["contact"], serde_json::json!(true));
     // scene: one message per 10 ms slot, 0 .. 0.1 s inclusive
     let (schema, enc, msg_enc, scene_msgs) = &r.topics["/conventional/scene"];
     assert_eq!((schema.as_str(), enc.as_str(), msg_enc.as_str()), ("foxglove.SceneUpdate", "jsonschema", "json"));
@@ -188,4 +196,33 @@ fn same_trace_same_bytes() {
     assert_eq!(std::fs::read(&p1).unwrap(), std::fs::read(&p2).unwrap());
     std::fs::remove_file(&p1).unwrap();
     std::fs::remove_file(&p2).unwrap();
+}
+
+#[test]
+fn header_profile_zstd_chunks_and_typed_schemas() {
+    let tr = trace();
+    let path = tmp("profile.mcap");
+    write_mcap(&path, &[Run { label: "hybrid", trace: &tr }], Some(&scene())).unwrap();
+    let bytes = std::fs::read(&path).unwrap();
+    let mut profile = None;
+    let mut chunks = Vec::new();
+    let mut schemas = BTreeMap::new();
+    for rec in mcap::read::LinearReader::new(&bytes).unwrap() {
+        match rec.unwrap() {
+            mcap::records::Record::Header(h) => profile = Some(h.profile),
+            mcap::records::Record::Chunk { header, .. } => chunks.push(header.compression),
+            mcap::records::Record::Schema { header, data } => {
+                schemas.insert(header.name, serde_json::from_slice::<Value>(&data).unwrap());
+            }
+            _ => {}
+        }
+    }
+    assert_eq!(profile.as_deref(), Some("hydroarm"));
+    assert!(!chunks.is_empty() && chunks.iter().all(|c| c == "zstd"), "{chunks:?}");
+    let ctrl = &schemas["hydroarm.controller"]["properties"];
+    assert_eq!(ctrl["mode"]["type"], serde_json::json!(["integer", "null"]));
+    assert_eq!(ctrl["arm_left"]["properties"]["tau"]["prefixItems"][0]["type"], serde_json::json!(["number", "null"]));
+    let plant = &schemas["hydroarm.plant"]["properties"];
+    assert_eq!(plant["arm_left"]["properties"]["tip"]["properties"]["contact"]["type"], serde_json::json!(["boolean", "null"]));
+    std::fs::remove_file(&path).unwrap();
 }

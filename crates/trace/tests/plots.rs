@@ -15,7 +15,7 @@ fn trace(gain: f64) -> Trace {
         }
         names.push(format!("controller.{a}.error.s"));
     }
-    let mut tr = Trace::new(names.iter().map(|n| Signal { name: n.clone(), unit: String::new(), description: String::new() }).collect());
+    let mut tr = Trace::new(names.iter().map(|n| Signal { name: n.clone(), ..Default::default() }).collect());
     for k in 0..=5000 {
         let t = k as f64 * 1e-3;
         let mut row = Vec::new();
