@@ -8,11 +8,17 @@ crates/trace). The test checks schemas, channels, message counts, log times, dec
 against what fmpy recorded, and the 3D scene's tip against the plant FMU's own tip output
 (the scene computes it from the recorded joint angles and base pose with Eq. 11-12).
 
+The log that `hydroarm compare` itself writes (target/hydroarm/table2.mcap after
+`target/release/hydroarm compare --out target/hydroarm`; HYDROARM_MCAP=<file> points at
+another) is checked for what Foxglove users need: zstd-compressed chunks, the header's
+profile, Integer and Boolean signals typed as such in messages and schemas.
+
 HYDROARM_FIGURES=<dir> also copies the figures there (the README's come from
 `HYDROARM_FIGURES=docs/figures pytest tests/python/test_mcap.py`).
 """
 import json
 import os
+import pathlib
 import shutil
 import subprocess
 
@@ -274,3 +280,60 @@ def test_figures_are_pngs_of_their_size(produced):
         assert b[:8] == b"\x89PNG\r\n\x1a\n" and b[12:16] == b"IHDR"
         size = (int.from_bytes(b[16:20], "big"), int.from_bytes(b[20:24], "big"))
         assert size == want[os.path.basename(f)], (f, size)
+
+
+HYDROARM_MCAP = pathlib.Path(os.environ.get("HYDROARM_MCAP", ROOT / "target" / "hydroarm" / "table2.mcap"))
+
+
+@pytest.fixture(scope="module")
+def harness_log():
+    if not HYDROARM_MCAP.is_file():
+        pytest.fail(f"{HYDROARM_MCAP} is missing: run `target/release/hydroarm compare --out target/hydroarm` first", pytrace=False)
+    return HYDROARM_MCAP
+
+
+def test_harness_log_is_zstd_compressed_with_a_profile(harness_log):
+    from mcap.records import Chunk, Header
+    from mcap.stream_reader import StreamReader
+    header, chunks = None, []
+    with open(harness_log, "rb") as f:
+        for rec in StreamReader(f, skip_magic=False, emit_chunks=True).records:
+            if isinstance(rec, Header):
+                header = rec
+            elif isinstance(rec, Chunk):
+                chunks.append((rec.compression, len(rec.data), rec.uncompressed_size))
+    assert header is not None and header.profile == "hydroarm" and header.library == "hydroarm-trace"
+    assert chunks and all(c == "zstd" for c, _, _ in chunks), {c for c, _, _ in chunks}
+    packed, raw = sum(n for _, n, _ in chunks), sum(u for _, _, u in chunks)
+    print(f"{len(chunks)} zstd chunks: {raw} bytes of records in {packed} bytes ({raw / packed:.1f}:1)")
+    assert raw > 2 * packed
+
+
+def test_harness_log_types_integers_and_booleans(harness_log):
+    with open(harness_log, "rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        schemas = {s.name: json.loads(s.data) for s in summary.schemas.values()}
+        ctrl_schema = schemas["hydroarm.controller"]["properties"]
+        plant_schema = schemas["hydroarm.plant"]["properties"]
+        assert ctrl_schema["arm_left"]["properties"]["phase"]["type"] == ["integer", "null"]
+        assert ctrl_schema["arm_left"]["properties"]["contact_latched"]["type"] == ["boolean", "null"]
+        assert plant_schema["arm_left"]["properties"]["tip"]["properties"]["contact"]["type"] == ["boolean", "null"]
+        assert plant_schema["arm_left"]["properties"]["tip"]["properties"]["F_n"]["type"] == ["number", "null"]
+        topics = {c.topic for c in summary.channels.values()}
+        phases, latched, contacts, n = set(), set(), set(), 0
+        for _, channel, message in reader.iter_messages(topics=["/hybrid_itae/controller", "/hybrid_itae/plant", "/conventional/controller"]):
+            m = json.loads(message.data)
+            if channel.topic.endswith("/controller"):
+                a = m["arm_left"]
+                assert type(a["phase"]) is int and type(a["contact_latched"]) is bool, a
+                phases.add(a["phase"])
+                latched.add(a["contact_latched"])
+            else:
+                c = m["arm_left"]["tip"]["contact"]
+                assert type(c) is bool, c
+                contacts.add(c)
+                assert type(m["arm_left"]["tip"]["F_n"]) is float
+            n += 1
+    print(f"{n} messages checked; controller phases {sorted(phases)}, contact_latched {sorted(latched)}, plant contact {sorted(contacts)}; topics {sorted(topics)}")
+    assert len(phases) >= 2 and latched == {False, True} and contacts == {False, True}
