@@ -337,3 +337,37 @@ def test_harness_log_types_integers_and_booleans(harness_log):
             n += 1
     print(f"{n} messages checked; controller phases {sorted(phases)}, contact_latched {sorted(latched)}, plant contact {sorted(contacts)}; topics {sorted(topics)}")
     assert len(phases) >= 2 and latched == {False, True} and contacts == {False, True}
+
+
+def test_foxglove_layout_names_the_logs_topics_and_fields(harness_log):
+    """docs/foxglove-layout.json is valid JSON, every panel of its layout tree is configured,
+    and every topic and message path it names exists in the log `hydroarm compare` writes
+    (each Plot path resolves to a number in a decoded message of its topic)."""
+    layout = json.loads((ROOT / "docs" / "foxglove-layout.json").read_text())
+    panels = layout["configById"]
+
+    def leaves(node):
+        return [node] if isinstance(node, str) else leaves(node["first"]) + leaves(node["second"])
+    assert sorted(leaves(layout["layout"])) == sorted(panels)
+    with open(harness_log, "rb") as f:
+        reader = make_reader(f)
+        topics = {c.topic for c in reader.get_summary().channels.values()}
+        first = {}
+        for _, channel, message in reader.iter_messages():
+            first.setdefault(channel.topic, json.loads(message.data))
+            if len(first) == len(topics):
+                break
+    scene_topics = [t for p, c in panels.items() if p.startswith("3D!") for t in c["topics"]]
+    assert scene_topics and all(t in topics for t in scene_topics), (scene_topics, topics)
+    checked = 0
+    for p, c in panels.items():
+        for path in c.get("paths", []):
+            topic, field = path["value"].split(".", 1)
+            assert topic in topics, path["value"]
+            v = first[topic]
+            for key in field.split("."):
+                v = v[key]
+            assert isinstance(v, float), (path["value"], v)
+            checked += 1
+    print(f"{len(panels)} panels, {len(scene_topics)} scene topics, {checked} plot paths resolved in the log")
+    assert checked >= 6

@@ -110,3 +110,48 @@ fn an_fmu_error_mid_run_stops_with_the_fmus_message() {
     assert!(e.message.contains("plant") && e.message.contains("t = 0.3") && e.message.contains("fmi2SetReal"), "{e}");
     assert!(e.message.to_lowercase().contains("nan") || e.message.contains("finite"), "the FMU's own message: {e}");
 }
+
+/// `hydroarm run`'s streaming path on the real FMUs: the metrics computed sample by sample
+/// (MetricsRecorder) equal `evaluate` on the kept trace bit for bit, and the streamed MCAP
+/// holds one message per point on each instance topic.
+#[test]
+fn streamed_metrics_and_mcap_equal_the_kept_trace() {
+    use hydroarm::metrics::Metric;
+    use hydroarm_trace::{McapRecorder, Recorder, Tee, Trace};
+    let s = Scenario::named_or_file("table2").unwrap();
+    let f = fmus(&s);
+    let bits = |m: &hydroarm::metrics::ArmMetrics| {
+        ["first_contact", "settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force", "itae_position"]
+            .map(|k| match m.get(k) {
+                Metric::Value { value } => Some(value.to_bits()),
+                Metric::Unavailable { .. } => None,
+            })
+    };
+    for preset in ["hybrid_itae", "conventional"] {
+        let path = scratch(&format!("stream-{preset}")).join("run.mcap");
+        let mut trace = Trace::default();
+        let mut metrics = hydroarm::MetricsRecorder::new(&s, &f, preset, &[]).unwrap();
+        let mut mcap = McapRecorder::create(&path, preset, Some(hydroarm::outputs::scene(&s, &f).unwrap())).unwrap();
+        let mut plan = hydroarm::plan(&s, &f, preset, &[]).unwrap();
+        let sinks: Vec<&mut dyn Recorder> = vec![&mut trace, &mut metrics, &mut mcap];
+        let events = plan.run_with(&mut Tee(sinks)).unwrap();
+        mcap.finish().unwrap();
+        assert_eq!((events.points, metrics.points(), trace.len()), (5001, 5001, 5001));
+        let batch = hydroarm::evaluate(&s, &f, &trace, preset, &[]).unwrap();
+        let streamed = metrics.metrics();
+        for (b, st) in batch.iter().zip(&streamed) {
+            assert!(bits(b).iter().all(Option::is_some), "{preset}: every metric available");
+            assert_eq!(bits(b), bits(st), "{preset}");
+        }
+        let bytes = std::fs::read(&path).unwrap();
+        let mut counts = std::collections::BTreeMap::new();
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            *counts.entry(m.channel.topic.clone()).or_insert(0usize) += 1;
+        }
+        println!("{preset}: {} bytes, {counts:?}", bytes.len());
+        assert_eq!(counts[&format!("/{preset}/plant")], 5001);
+        assert_eq!(counts[&format!("/{preset}/controller")], 5001);
+        assert_eq!(counts[&format!("/{preset}/scene")], 501);
+    }
+}

@@ -1,7 +1,10 @@
 //! Every recorded signal of one or more runs to an MCAP file that Foxglove opens, plus a
 //! `foxglove.SceneUpdate` channel drawing both arms, the base and the moving surface in 3D.
+//! Written as the run goes ([`McapLog`], [`McapRecorder`]) or from kept traces
+//! ([`write_mcap`]); the same bytes either way.
 //!
-//! Layout of the file (uncompressed chunks, with the summary and message indexes):
+//! Layout of the file (zstd-compressed chunks of [`CHUNK_SIZE`] bytes, with the summary and
+//! message indexes; header profile [`PROFILE`] = `hydroarm`, library `hydroarm-trace`):
 //!
 //! * one channel per run and FMU instance, topic `/<label>/<instance>` (e.g.
 //!   `/hybrid/plant`, `/hybrid/controller`), message encoding `json`, schema
@@ -10,12 +13,19 @@
 //!   the dots of their names: `plant.arm_left.tip.F_n` is `arm_left.tip.F_n` on
 //!   `/<label>/plant`; an indexed name `q[i]` (1-based, as in FMI) becomes element `i - 1`
 //!   of the array `q`, so `plant.arm_left.q[1]` is `arm_left.q[0]` (Foxglove's message
-//!   path `/hybrid/plant.arm_left.q[0]`). A value that is not finite is `null`;
+//!   path `/hybrid/plant.arm_left.q[0]`). Real signals are JSON numbers, Integer (and
+//!   Enumeration) signals JSON integers, Boolean signals `true`/`false`, with the schema
+//!   types `number`, `integer`, `boolean`. A value that is not finite is `null`;
 //! * with a [`Scene`], one channel per run, topic `/<label>/scene`, schema
 //!   `foxglove.SceneUpdate` (encoding `jsonschema`, message encoding `json`), one message
 //!   every [`Scene::period`] of simulation time (the first and last communication point
 //!   included), drawing in frame `world`;
-//! * log time = publish time = simulation time in nanoseconds.
+//! * log time = publish time = simulation time in nanoseconds. What a message at `t_k`
+//!   holds is what the master read after the steps ending at `t_k`: with the harness's
+//!   Gauss-Seidel order the controller's outputs there are the command computed from the
+//!   plant's outputs at `t_(k-1)` and applied over `[t_(k-1), t_k]` (the plant's torque
+//!   input at `t_k` equals it); the command computed from the sample at `t_k` appears at
+//!   `t_(k+1)`.
 
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -44,7 +54,8 @@ pub struct Run<'a> {
     pub trace: &'a Trace,
 }
 
-/// Writes `runs` (and their 3D scene when `scene` is given) to the MCAP file `path`.
+/// Writes `runs` (and their 3D scene when `scene` is given) to the MCAP file `path`, run
+/// after run through an [`McapLog`].
 ///
 /// Errors name the file and the cause: an unwritable path, an invalid label, a signal name
 /// without an instance prefix, a negative time, or, with a scene, a missing joint-angle
