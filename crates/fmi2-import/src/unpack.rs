@@ -22,8 +22,8 @@ use std::path::{Path, PathBuf};
 
 /// Limits of unpacking an FMU. The defaults are far above what real FMUs need (hydroarm's
 /// own: at most 3 entries, 1.2 MB inflated, a compression ratio of 19.9:1, a 237 kB
-/// `modelDescription.xml` with 375 variables; FMUs of other tools with binaries for several
-/// platforms reach tens of MB) and far below what hurts a machine.
+/// `modelDescription.xml` with 375 variables, `scripts/fmu_sizes.py`; FMUs of other tools with
+/// binaries for several platforms are larger) and far below what hurts a machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct UnpackLimits {
     /// Largest inflated size of one entry, bytes (default 256 MiB).

@@ -26,7 +26,7 @@ pub fn from_xml(xml: &str) -> Result<ModelDescription, quick_xml::DeError> {
 }
 
 /// Bounds on a `modelDescription.xml` from an untrusted FMU, so that parsing it cannot take
-/// unbounded memory or stack. hydroarm's own FMUs: at most 237 kB, 375 variables, depth 5.
+/// unbounded memory or stack. hydroarm's own FMUs: at most 237 kB, 375 variables, depth 4.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ParseLimits {
     /// Largest text, bytes (default 16 MiB).
