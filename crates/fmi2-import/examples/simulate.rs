@@ -51,8 +51,8 @@ fn simulate(path: &str, overrides: &[String]) -> Result<(), String> {
         println!("  {:<36} {value}", v.name);
     }
     inst.terminate().map_err(|e| e.to_string())?;
+    // The unpack directory goes with `fmu`, after the instance.
     drop(inst);
-    let _ = std::fs::remove_dir_all(&dir);
     Ok(())
 }
 
