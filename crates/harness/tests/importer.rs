@@ -375,13 +375,18 @@ fn the_unpack_directory_is_removed_when_a_panic_unwinds() {
     assert!(!d.exists(), "{} removed by the unwinding", d.display());
     // A failing open removes its directory too (a bad modelDescription.xml).
     let p = with_model_description("bad-md", |xml| xml.replacen("<ModelVariables>", "<ModelVariables><Oops>", 1));
-    let before = unpack_dirs_of_this_process();
     let e = open_err(&p);
     assert!(e.contains("bad modelDescription"), "{e}");
-    assert_eq!(unpack_dirs_of_this_process().difference(&before).count(), 0, "no directory left after the failed open");
+    // Other tests of this process unpack at the same time: the failed open's directory is
+    // recognised by its description's `<Oops>`.
+    let left: Vec<_> = unpack_dirs_of_this_process()
+        .into_iter()
+        .filter(|d| std::fs::read_to_string(d.join("modelDescription.xml")).is_ok_and(|x| x.contains("<Oops>")))
+        .collect();
+    assert!(left.is_empty(), "left after the failed open: {left:?}");
 }
 
-fn unpack_dirs_of_this_process() -> std::collections::BTreeSet<std::path::PathBuf> {
+fn unpack_dirs_of_this_process() -> Vec<std::path::PathBuf> {
     std::fs::read_dir(std::env::temp_dir())
         .unwrap()
         .flatten()
