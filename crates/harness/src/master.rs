@@ -260,6 +260,19 @@ impl<'f> Plan<'f> {
             let i = add_output(&mut nodes, &mut out_index, ci, v, var.value_reference, kind);
             signals.push((signal_of(&r, var), ci, kind, i));
         }
+        // The trace's memory, before anything allocates it.
+        let bytes = trace_bytes(((e.stop - e.start) / e.step).round(), signals.len() + source_signals.len());
+        if bytes > crate::scenario::limits::TRACE_MEMORY_BUDGET as f64 {
+            return Err(HarnessError::scenario(format!(
+                "experiment.step = {}, experiment.stop = {}: the run would record {} signals at {} communication points, about {:.1} GiB, more than the budget of {} GiB (scenario::limits::TRACE_MEMORY_BUDGET)",
+                e.step,
+                e.stop,
+                signals.len() + source_signals.len(),
+                ((e.stop - e.start) / e.step).round() + 1.0,
+                bytes / (1u64 << 30) as f64,
+                crate::scenario::limits::TRACE_MEMORY_BUDGET >> 30
+            )));
+        }
         // Start values: check names, causality and types now.
         let mut starts = Vec::new();
         let mut all: Vec<StartValue> = Vec::new();
@@ -479,8 +492,11 @@ impl<'f> Plan<'f> {
             return Err(fail(t, first).with_note("(states are not saved: experiment.save_states = false, so the step cannot be retried)"));
         };
         let message = first.messages.last().cloned().unwrap_or_default();
-        for r in 1..=self.max_refinements {
-            let parts = 1u32 << r;
+        // The scenario reader bounds max_refinements (scenario::limits::MAX_REFINEMENTS); the
+        // shift is checked all the same.
+        let levels = self.max_refinements.min(crate::scenario::limits::MAX_REFINEMENTS);
+        for r in 1..=levels {
+            let parts = 1u32.checked_shl(r).expect("r <= MAX_REFINEMENTS < 32");
             inst.set_fmu_state(saved).map_err(|e| fail(t, e))?;
             self.send(c, inst).map_err(|e| fail(t, e))?;
             let h = self.step / parts as f64;
@@ -502,7 +518,7 @@ impl<'f> Plan<'f> {
                 return Ok(());
             }
         }
-        Err(fail(t, first).with_note(&format!("(still discarded with {} sub-steps)", 1u32 << self.max_refinements)))
+        Err(fail(t, first).with_note(&format!("(still discarded with {} sub-steps)", 1u32 << levels)))
     }
 
     /// Copies the current values of component `c`'s sources into its `in_values`.
@@ -586,6 +602,12 @@ impl<'f> Plan<'f> {
         }
         trace.push(t, row);
     }
+}
+
+/// Bytes of a trace of `steps` communication steps and `signals` signals: per point the time
+/// (8), the row's vector header (24) and its values, plus 8 for allocator overhead.
+pub fn trace_bytes(steps: f64, signals: usize) -> f64 {
+    (steps + 1.0) * (40.0 + 8.0 * signals as f64)
 }
 
 fn drain(inst: &Instance, t: f64, log: &mut Vec<LogEntry>) {

@@ -273,14 +273,8 @@ impl Scenario {
     }
 
     fn check(&self) -> Result<(), String> {
+        self.check_values()?;
         let e = &self.experiment;
-        if !(e.step > 0.0 && e.step.is_finite() && e.stop > e.start && e.start.is_finite() && e.stop.is_finite()) {
-            return Err(format!("experiment: need a positive finite step and stop > start (start {}, stop {}, step {})", e.start, e.stop, e.step));
-        }
-        let steps = (e.stop - e.start) / e.step;
-        if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
-            return Err(format!("experiment: (stop - start) / step = {steps} is not a whole number of steps"));
-        }
         let mut order = e.order.clone();
         order.sort();
         let names: Vec<String> = self.components.keys().cloned().collect();
@@ -334,6 +328,132 @@ impl Scenario {
             ParamValue::Int(i) => Some(i as f64),
             _ => None,
         }
+    }
+}
+
+/// The limits the scenario reader enforces (see `docs/scenario-validation.md`).
+pub mod limits {
+    /// Most communication steps `(stop - start) / step` of one run.
+    pub const MAX_STEPS: f64 = 1e8;
+    /// Largest communication step, s: the controller samples its inputs once per
+    /// communication step (zero-order hold), so the step is its sample period; beyond 0.1 s
+    /// (10 Hz) it cannot track the 4 s approach nor resolve the settling metrics.
+    pub const MAX_STEP: f64 = 0.1;
+    /// `(stop - start) / step` must be within this relative distance of a whole number.
+    pub const STEP_ROUNDING: f64 = 1e-9;
+    /// Most retry levels after a discarded step: sub-steps 2, 4, ... 2^16 (65536; the
+    /// retries of one step then cost at most 131070 `fmi2DoStep` calls).
+    pub const MAX_REFINEMENTS: u32 = 16;
+    /// The trace a run holds in memory: (steps + 1) x (recorded signals x 8 + 32) bytes
+    /// must stay within this budget (4 GiB), checked before the run allocates.
+    pub const TRACE_MEMORY_BUDGET: u64 = 4 << 30;
+    /// Most sweep draws (the results of every draw are held in memory to summarize them).
+    pub const MAX_DRAWS: u64 = 1_000_000;
+    /// Most bootstrap resamples, and most resample-values `bootstrap x draws` per series.
+    pub const MAX_BOOTSTRAP: usize = 100_000;
+    pub const MAX_BOOTSTRAP_WORK: f64 = 1e9;
+    /// A truncated normal law must keep at least this probability mass in its window (it
+    /// is sampled by rejection: at most 1000 tries per number on average).
+    pub const MIN_TRUNCATED_MASS: f64 = 1e-3;
+    /// Most Nelder-Mead restarts and iterations per restart of `hydroarm tune`.
+    pub const MAX_RESTARTS: usize = 1024;
+    pub const MAX_ITERATIONS: u64 = 1_000_000;
+}
+
+impl Scenario {
+    /// Every number checked for range and consistency, with the TOML key in the message.
+    fn check_values(&self) -> Result<(), String> {
+        use limits::*;
+        let e = &self.experiment;
+        for (key, x) in [("experiment.start", e.start), ("experiment.stop", e.stop), ("experiment.step", e.step)] {
+            if !x.is_finite() {
+                return Err(format!("{key} = {x}: must be a finite number"));
+            }
+        }
+        if !(e.step > 0.0) {
+            return Err(format!("experiment.step = {}: need a positive finite step", e.step));
+        }
+        if e.step > MAX_STEP {
+            return Err(format!(
+                "experiment.step = {} s: at most {MAX_STEP} s (the controller samples once per communication step, so the step is its sample period)",
+                e.step
+            ));
+        }
+        if !(e.stop > e.start) {
+            return Err(format!("experiment.stop = {}: need stop > start (start {}; a positive finite step)", e.stop, e.start));
+        }
+        let span = e.stop - e.start;
+        let steps = span / e.step;
+        if !(steps <= MAX_STEPS) {
+            return Err(format!("experiment.step = {}: (stop - start) / step = {steps:e} communication steps, more than the limit of {MAX_STEPS:e}", e.step));
+        }
+        let n = steps.round();
+        if n < 1.0 || (n * e.step - span).abs() > STEP_ROUNDING * span {
+            return Err(format!("experiment.step = {}: (stop - start) / step = {steps} is not a whole number of steps", e.step));
+        }
+        if e.max_refinements > MAX_REFINEMENTS {
+            return Err(format!(
+                "experiment.max_refinements = {}: at most {MAX_REFINEMENTS} (2^{MAX_REFINEMENTS} sub-steps of one communication step)",
+                e.max_refinements
+            ));
+        }
+        let mut whys: Vec<(String, &str)> = vec![("experiment.why".into(), &e.why), ("coupling.why".into(), &self.coupling.why), ("metrics.why".into(), &self.metrics.why)];
+        for (n, c) in &self.components {
+            whys.push((format!("components.{n}.why"), &c.why));
+        }
+        for (k, c) in self.coupling.connections.iter().enumerate() {
+            whys.push((format!("coupling.connections[{k}].why ({} -> {})", c.from, c.to), &c.why));
+        }
+        for (k, s) in self.coupling.sources.iter().enumerate() {
+            whys.push((format!("coupling.sources[{k}].why (-> {})", s.to), &s.why));
+            if !s.at.is_finite() {
+                return Err(format!("coupling.sources[{k}].at = {} (-> {}): must be finite", s.at, s.to));
+            }
+        }
+        if let Some(p) = &self.posture {
+            whys.push(("posture.why".into(), &p.why));
+            if !(p.gap.is_finite() && p.gap > 0.0) {
+                return Err(format!("posture.gap = {}: need a finite gap > 0 (the tips start that far from the surface; 0 or less is contact at t = 0)", p.gap));
+            }
+            if p.elbows != "outward" && p.elbows != "upstream" {
+                return Err(format!("posture.elbows = \"{}\": expected \"outward\" or \"upstream\"", p.elbows));
+            }
+        }
+        let m = &self.metrics;
+        if !(m.itae_position_scale.is_finite() && m.itae_position_scale > 0.0) {
+            return Err(format!("metrics.itae_position_scale = {}: need a finite scale > 0 (m)", m.itae_position_scale));
+        }
+        if m.arms.is_empty() {
+            return Err("metrics.arms: need at least one arm".into());
+        }
+        if let Some(t) = &self.tuning {
+            whys.push(("tuning.why".into(), &t.why));
+            if t.restarts == 0 || t.restarts > MAX_RESTARTS {
+                return Err(format!("tuning.restarts = {}: need 1 to {MAX_RESTARTS}", t.restarts));
+            }
+            if t.iterations == 0 || t.iterations > MAX_ITERATIONS {
+                return Err(format!("tuning.iterations = {}: need 1 to {MAX_ITERATIONS}", t.iterations));
+            }
+            for (table, list) in [("tuning.hybrid_pid", &t.hybrid_pid), ("tuning.impedance", &t.impedance)] {
+                for (k, p) in list.iter().enumerate() {
+                    if !(p.min.is_finite() && p.max.is_finite() && p.min > 0.0 && p.min < p.max) {
+                        return Err(format!(
+                            "{table}[{k}] (\"{}\"): min = {}, max = {}: need finite bounds with 0 < min < max (the search is on a log scale)",
+                            p.name, p.min, p.max
+                        ));
+                    }
+                }
+            }
+        }
+        if let Some(sw) = &self.sweep {
+            sw.validate()?;
+        }
+        for (key, why) in whys {
+            if why.trim().is_empty() {
+                return Err(format!("{key}: needs a reason (why = \"...\")"));
+            }
+        }
+        Ok(())
     }
 }
 

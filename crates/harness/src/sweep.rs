@@ -49,6 +49,44 @@ pub struct SweepSpec {
     pub why: String,
 }
 
+impl SweepSpec {
+    /// Counts bounded, laws valid, names unique, every reason given; the TOML key in every
+    /// message (`--draws` overrides `sweep.draws` and is checked alike).
+    pub fn validate(&self) -> Result<(), String> {
+        use crate::scenario::limits::{MAX_BOOTSTRAP, MAX_BOOTSTRAP_WORK, MAX_DRAWS};
+        if self.draws == 0 || self.draws > MAX_DRAWS {
+            return Err(format!("sweep.draws = {}: need 1 to {MAX_DRAWS} draws", self.draws));
+        }
+        if self.bootstrap == 0 || self.bootstrap > MAX_BOOTSTRAP {
+            return Err(format!("sweep.bootstrap = {}: need 1 to {MAX_BOOTSTRAP} resamples (0 would give a zero-width confidence interval)", self.bootstrap));
+        }
+        if self.bootstrap as f64 * self.draws as f64 > MAX_BOOTSTRAP_WORK {
+            return Err(format!("sweep.bootstrap = {} with {} draws: bootstrap x draws must be at most {MAX_BOOTSTRAP_WORK:e}", self.bootstrap, self.draws));
+        }
+        if self.why.trim().is_empty() {
+            return Err("sweep.why: needs a reason (why = \"...\")".into());
+        }
+        if self.parameters.is_empty() {
+            return Err("sweep.parameters: no parameter to draw".into());
+        }
+        let mut names = BTreeSet::new();
+        for (k, p) in self.parameters.iter().enumerate() {
+            let key = format!("sweep.parameters[{k}] (\"{}\")", p.name);
+            if !names.insert(p.name.as_str()) {
+                return Err(format!("{key}.name: the name is used twice"));
+            }
+            p.law.check().map_err(|e| format!("{key}.law: {e}"))?;
+            if p.why.trim().is_empty() {
+                return Err(format!("{key}.why: every law needs a reason (why = \"...\")"));
+            }
+            if p.targets.is_empty() {
+                return Err(format!("{key}.targets: no targets"));
+            }
+        }
+        Ok(())
+    }
+}
+
 fn bootstrap_default() -> usize {
     2000
 }
@@ -86,24 +124,78 @@ pub enum Law {
     IntegerUniform { min: i64, max: i64 },
 }
 
+/// `erfc(x)` with a relative error below 1.2e-7 everywhere (Numerical Recipes' `erfcc`, a
+/// Chebyshev fit): enough to decide whether a truncation window keeps 1e-3 of the mass.
+fn erfc(x: f64) -> f64 {
+    let z = x.abs();
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let p = -z * z - 1.265_512_23
+        + t * (1.000_023_68 + t * (0.374_091_96 + t * (0.096_784_18 + t * (-0.186_288_06 + t * (0.278_868_07 + t * (-1.135_203_98 + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77))))))));
+    let r = t * p.exp();
+    if x >= 0.0 {
+        r
+    } else {
+        2.0 - r
+    }
+}
+
+/// The probability that a normal `(mean, std)` number falls in `[min, max]`.
+pub fn normal_mass(mean: f64, std: f64, min: f64, max: f64) -> f64 {
+    let phi = |x: f64| 0.5 * erfc(-(x - mean) / std / std::f64::consts::SQRT_2);
+    (phi(max) - phi(min)).max(0.0)
+}
+
 impl Law {
-    fn check(&self) -> Result<(), String> {
+    /// Finite, ordered, non-degenerate parameters (the sampler can neither panic nor loop,
+    /// and every number it gives is finite).
+    pub fn check(&self) -> Result<(), String> {
+        use crate::scenario::limits::MIN_TRUNCATED_MASS;
         let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
-        let ok = match *self {
-            Law::Uniform { min, max } => finite(&[min, max]) && min < max,
-            Law::Normal { mean, std } => finite(&[mean, std]) && std > 0.0,
-            Law::Lognormal { median, sigma } => finite(&[median, sigma]) && median > 0.0 && sigma > 0.0,
-            Law::TruncatedNormal { mean, std, min, max } => {
-                // Rejection needs a reasonable acceptance rate: the interval must reach
-                // within 3 standard deviations of the mean.
-                finite(&[mean, std, min, max]) && std > 0.0 && min < max && max > mean - 3.0 * std && min < mean + 3.0 * std
+        let why: Option<String> = match *self {
+            Law::Uniform { min, max } => {
+                if !finite(&[min, max]) || !(min < max) {
+                    Some("need finite bounds with min < max".into())
+                } else if !(max - min).is_finite() {
+                    Some(format!("the width max - min = {} overflows", max - min))
+                } else {
+                    None
+                }
             }
-            Law::IntegerUniform { min, max } => min <= max,
+            Law::Normal { mean, std } => {
+                if !finite(&[mean, std]) || !(std > 0.0) {
+                    Some("need a finite mean and a finite std > 0".into())
+                } else if !(mean.abs() + 40.0 * std).is_finite() {
+                    Some("mean +- 40 std overflows".into())
+                } else {
+                    None
+                }
+            }
+            Law::Lognormal { median, sigma } => {
+                if !finite(&[median, sigma]) || !(median > 0.0) || !(sigma > 0.0) {
+                    Some("need a finite median > 0 and a finite sigma > 0".into())
+                } else if median.ln() + 40.0 * sigma > f64::MAX.ln() || median.ln() - 40.0 * sigma < f64::MIN_POSITIVE.ln() {
+                    Some("ln median +- 40 sigma leaves the range of finite positive numbers".into())
+                } else {
+                    None
+                }
+            }
+            Law::TruncatedNormal { mean, std, min, max } => {
+                if !finite(&[mean, std, min, max]) || !(std > 0.0) || !(min < max) {
+                    Some("need finite mean, std > 0, min < max".into())
+                } else if !(mean.abs() + 40.0 * std).is_finite() {
+                    Some("mean +- 40 std overflows".into())
+                } else {
+                    let mass = normal_mass(mean, std, min, max);
+                    (!(mass >= MIN_TRUNCATED_MASS)).then(|| {
+                        format!("the window [min, max] keeps a probability of {mass:.3e} of the normal law, less than {MIN_TRUNCATED_MASS:e} (it is sampled by rejection)")
+                    })
+                }
+            }
+            Law::IntegerUniform { min, max } => (min > max).then(|| "need min <= max".to_string()),
         };
-        if ok {
-            Ok(())
-        } else {
-            Err(format!("invalid law {self:?} (need finite bounds, min < max, positive std/sigma/median; a truncation within 3 std of the mean)"))
+        match why {
+            None => Ok(()),
+            Some(w) => Err(format!("invalid law {self:?}: {w}")),
         }
     }
 
@@ -131,6 +223,12 @@ pub fn draw(spec: &SweepSpec, index: u64) -> Vec<ParamValue> {
     let mut rng = ChaCha8Rng::seed_from_u64(spec.seed);
     rng.set_stream(index);
     spec.parameters.iter().map(|p| p.law.sample(&mut rng)).collect()
+}
+
+/// The `parameters` object of draw `values`' record (by parameter name); a record is
+/// checked against this recomputed from its index.
+pub fn drawn_parameters(spec: &SweepSpec, values: &[ParamValue]) -> serde_json::Map<String, Json> {
+    spec.parameters.iter().zip(values).map(|(p, v)| (p.name.clone(), number(v))).collect()
 }
 
 fn number(v: &ParamValue) -> Json {
@@ -164,22 +262,9 @@ impl<'a> Sweep<'a> {
         if let Some(s) = seed {
             spec.seed = s;
         }
-        if spec.draws == 0 {
-            return Err(HarnessError::scenario("sweep: draws must be at least 1"));
-        }
-        let mut names = BTreeSet::new();
+        spec.validate().map_err(|e| HarnessError::scenario(if draws.is_some() { format!("{e} (sweep.draws from --draws)") } else { e }))?;
         for p in &spec.parameters {
             let bad = |m: String| HarnessError::scenario(format!("sweep parameter \"{}\": {m}", p.name));
-            if !names.insert(p.name.clone()) {
-                return Err(bad("the name is used twice".into()));
-            }
-            p.law.check().map_err(bad)?;
-            if p.why.trim().is_empty() {
-                return Err(bad("every law needs a reason (why = \"...\")".into()));
-            }
-            if p.targets.is_empty() {
-                return Err(bad("no targets".into()));
-            }
             for t in &p.targets {
                 let (c, v) = crate::scenario::split_signal(t).map_err(bad)?;
                 let var = fmus.get(c).map_err(|e| bad(e.message))?.variable(v).map_err(bad)?;
@@ -188,9 +273,12 @@ impl<'a> Sweep<'a> {
                 if !matches!(var.causality, Causality::Parameter | Causality::Input) || var.variability == Variability::Constant {
                     return Err(bad(format!("{t} is not a parameter or input that takes a start value")));
                 }
-                if matches!(p.law, Law::IntegerUniform { .. }) {
+                if let Law::IntegerUniform { min, max } = p.law {
                     if p.relative {
                         return Err(bad("an integer law cannot be relative".into()));
+                    }
+                    if !real && (i32::try_from(min).is_err() || i32::try_from(max).is_err()) {
+                        return Err(bad(format!("{t} is a 32-bit Integer: the law's bounds {min}..={max} must fit it")));
                     }
                 } else if !real {
                     return Err(bad(format!("{t} is a {} variable: a real law needs a Real one", var.kind.type_name())));
@@ -261,7 +349,7 @@ impl<'a> Sweep<'a> {
     /// the preset, the message and the parameters, never an error of the sweep.
     pub fn run_draw(&self, index: u64) -> Json {
         let values = draw(&self.spec, index);
-        let parameters: serde_json::Map<String, Json> = self.spec.parameters.iter().zip(&values).map(|(p, v)| (p.name.clone(), number(v))).collect();
+        let parameters = drawn_parameters(&self.spec, &values);
         let mut presets = serde_json::Map::new();
         let result = self.drawn_scenario(index, &values).map_err(|e| ("(draw)".to_string(), e)).and_then(|s| {
             for p in &self.presets {
@@ -307,6 +395,7 @@ impl<'a> Sweep<'a> {
             "format": FORMAT,
             "scenario": self.scenario.name,
             "scenario_fingerprint": fingerprint(self.scenario),
+            "harness": harness_build(),
             "fmus": fmus,
             "seed": self.spec.seed,
             "draws": self.spec.draws,
@@ -319,39 +408,40 @@ impl<'a> Sweep<'a> {
 
     /// Runs the draws of shard `shard` (`(j, k)`: the draws `i mod k = j`) on the current
     /// rayon pool, resuming from and appending to `checkpoint`; returns the shard's
-    /// results sorted by draw and how many of them came from the checkpoint.
+    /// results (each with its `checksum`) sorted by draw and how many of them came from
+    /// the checkpoint. Every record found in the checkpoint is checked ([`check_record`]);
+    /// only an incomplete last line (a killed run) is dropped and its draw run again.
     pub fn run_shard(&self, shard: (u64, u64), checkpoint: &Path, progress: bool) -> Result<(Vec<Json>, usize), HarnessError> {
         use rayon::prelude::*;
         let header = json!({"header": self.header(), "shard": [shard.0, shard.1]});
-        let mut done: BTreeMap<u64, Json> = BTreeMap::new();
+        let header_line = header.to_string();
         let io = |e: std::io::Error| HarnessError::io(format!("checkpoint {}: {e}", checkpoint.display()));
-        if let Ok(text) = std::fs::read_to_string(checkpoint) {
-            let mut lines = text.lines();
-            let first: Option<Json> = lines.next().and_then(|l| serde_json::from_str(l).ok());
-            if first.as_ref() != Some(&header) {
-                return Err(HarnessError::io(format!(
-                    "{} is the checkpoint of another sweep (scenario, FMUs, seed, draws, parameters or shard differ): remove it to start afresh",
-                    checkpoint.display()
-                )));
-            }
-            // A line cut short by a kill is not JSON: that draw runs again.
-            for line in lines {
-                if let Ok(v) = serde_json::from_str::<Json>(line) {
-                    if let Some(i) = v["index"].as_u64() {
-                        done.insert(i, v);
-                    }
+        let mut done: BTreeMap<u64, Json> = BTreeMap::new();
+        let mut lines: Vec<String> = Vec::new();
+        match std::fs::read(checkpoint) {
+            Ok(bytes) => {
+                let cp = read_checkpoint(&bytes, &header, &header_line, &self.spec, shard).map_err(|e| HarnessError::io(format!("checkpoint {}: {e}", checkpoint.display())))?;
+                if let Some(note) = cp.note {
+                    eprintln!("hydroarm: checkpoint {}: {note}", checkpoint.display());
                 }
+                done = cp.records;
+                lines = cp.lines;
             }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {}
+            Err(e) => return Err(io(e)),
         }
-        // (Re)written with the header and the complete lines only, so appends start on a new line.
+        // Rewritten with the header and the complete, checked lines only (verbatim), so appends
+        // start on a new line; through a temporary file and a rename, so a kill while
+        // rewriting leaves either the old or the new checkpoint, never half of one.
         if let Some(dir) = checkpoint.parent() {
             std::fs::create_dir_all(dir).map_err(io)?;
         }
-        let mut text = format!("{header}\n");
-        for v in done.values() {
-            text += &format!("{v}\n");
+        let mut text = format!("{header_line}\n");
+        for l in &lines {
+            text += l;
+            text.push('\n');
         }
-        std::fs::write(checkpoint, text).map_err(io)?;
+        write_atomic(checkpoint, text.as_bytes()).map_err(|e| HarnessError::io(format!("checkpoint {}: {e}", checkpoint.display())))?;
         let mine: Vec<u64> = (0..self.spec.draws).filter(|i| i % shard.1 == shard.0).collect();
         done.retain(|i, _| mine.contains(i));
         let todo: Vec<u64> = mine.iter().copied().filter(|i| !done.contains_key(i)).collect();
@@ -370,7 +460,7 @@ impl<'a> Sweep<'a> {
         let fresh: Vec<Json> = todo
             .par_iter()
             .map(|&i| {
-                let r = self.run_draw(i);
+                let r = with_checksum(self.run_draw(i));
                 let line = format!("{r}\n");
                 let mut f = file.lock().unwrap_or_else(|p| p.into_inner());
                 f.write_all(line.as_bytes()).and_then(|()| f.flush()).map_err(|e| HarnessError::io(format!("cannot append to {}: {e}", checkpoint.display())))?;
@@ -409,27 +499,285 @@ fn fingerprint(s: &Scenario) -> String {
     fnv1a(format!("{s:?}").as_bytes())
 }
 
+/// The harness build in the header: the package version and, when the build was given one,
+/// the git commit (`HYDROARM_GIT_COMMIT=$(git rev-parse HEAD) cargo build ...`; read at
+/// compile time, so the same sources and variable give the same binary).
+pub fn harness_build() -> Json {
+    json!({"version": env!("CARGO_PKG_VERSION"), "commit": option_env!("HYDROARM_GIT_COMMIT")})
+}
+
+/// The checksum of a record: FNV-1a (64 bit, hex) of its canonical JSON line without the
+/// `checksum` field (serde_json's compact form, keys in sorted order, floats in their
+/// shortest round-trip form), so any field a record gains is covered without change.
+pub fn record_checksum(record: &Json) -> String {
+    let mut r = record.clone();
+    if let Some(m) = r.as_object_mut() {
+        m.remove("checksum");
+    }
+    fnv1a(canonical(&r).as_bytes())
+}
+
+/// Compact JSON with every object's keys sorted (whatever the map's order).
+fn canonical(v: &Json) -> String {
+    match v {
+        Json::Object(m) => {
+            let mut keys: Vec<&String> = m.keys().collect();
+            keys.sort();
+            let fields: Vec<String> = keys.iter().map(|k| format!("{}:{}", Json::String((*k).clone()), canonical(&m[k.as_str()]))).collect();
+            format!("{{{}}}", fields.join(","))
+        }
+        Json::Array(a) => format!("[{}]", a.iter().map(canonical).collect::<Vec<_>>().join(",")),
+        other => other.to_string(),
+    }
+}
+
+/// `record` with its `checksum` field set.
+pub fn with_checksum(mut record: Json) -> Json {
+    let c = record_checksum(&record);
+    if let Some(m) = record.as_object_mut() {
+        m.insert("checksum".into(), json!(c));
+    }
+    record
+}
+
+/// `record` without its `checksum` field (the result document's form).
+pub fn without_checksum(mut record: Json) -> Json {
+    if let Some(m) = record.as_object_mut() {
+        m.remove("checksum");
+    }
+    record
+}
+
+/// Checks one record of a checkpoint or shard of `spec` (shard `(j, k)`): its checksum, its
+/// index (in `0..draws`, of the shard) and its drawn parameters, which must equal bit for
+/// bit what the index reproduces from the seed. Returns the index.
+pub fn check_record(record: &Json, spec: &SweepSpec, shard: (u64, u64)) -> Result<u64, String> {
+    let stored = record.get("checksum").and_then(Json::as_str).ok_or("the record has no checksum")?;
+    let actual = record_checksum(record);
+    if stored != actual {
+        return Err(format!("checksum mismatch (stored {stored}, content {actual}): the record was edited or damaged"));
+    }
+    let i = record.get("index").and_then(Json::as_u64).ok_or("the record has no index")?;
+    if i >= spec.draws {
+        return Err(format!("draw {i} is beyond the sweep's {} draws", spec.draws));
+    }
+    if i % shard.1 != shard.0 {
+        return Err(format!("draw {i} does not belong to shard {}/{} (i mod {} = {})", shard.0, shard.1, shard.1, i % shard.1));
+    }
+    let expected = Json::Object(drawn_parameters(spec, &draw(spec, i)));
+    if record.get("parameters").map(canonical) != Some(canonical(&expected)) {
+        return Err(format!("draw {i}'s parameters {} are not what draw {i} of seed {} gives ({expected}): the record was moved to another index or edited", record["parameters"], spec.seed));
+    }
+    Ok(i)
+}
+
+/// The records of a checkpoint found valid, their lines verbatim, and a note on what was
+/// dropped.
+pub struct Checkpoint {
+    pub records: BTreeMap<u64, Json>,
+    pub lines: Vec<String>,
+    pub note: Option<String>,
+}
+
+/// The top-level fields in which two headers differ (or "the format" if either is no object).
+fn header_diff(found: &Json, expected: &Json) -> String {
+    let mut keys = BTreeSet::new();
+    for h in [found, expected] {
+        if let Some(m) = h.get("header").and_then(Json::as_object) {
+            keys.extend(m.keys().cloned());
+        }
+    }
+    let mut diff: Vec<String> = keys.into_iter().filter(|k| found["header"].get(k) != expected["header"].get(k)).collect();
+    if found.get("shard") != expected.get("shard") {
+        diff.push("shard".into());
+    }
+    if diff.is_empty() || found.get("header").and_then(Json::as_object).is_none() {
+        "its header is not a hydroarm sweep header".into()
+    } else {
+        format!("{} differ", diff.join(", "))
+    }
+}
+
+/// Reads a checkpoint: the first line must be this sweep's header; every complete record
+/// line must be valid UTF-8 and JSON and pass [`check_record`], each index once. Only what a
+/// kill leaves is recovered: an incomplete last line (no newline) is dropped and its draw
+/// runs again, and a file that ends inside the header (a kill before any draw finished,
+/// the text a prefix of this sweep's header) starts afresh. Anything else is refused.
+pub fn read_checkpoint(bytes: &[u8], header: &Json, header_line: &str, spec: &SweepSpec, shard: (u64, u64)) -> Result<Checkpoint, String> {
+    let mut note = None;
+    let complete_end = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
+    let (complete, tail) = bytes.split_at(complete_end);
+    let mut parts = complete.split(|&b| b == b'\n');
+    let first = parts.next().filter(|_| complete_end > 0);
+    let Some(first) = first else {
+        // No complete line: at most the beginning of a header.
+        if header_line.as_bytes().starts_with(tail) {
+            return Ok(Checkpoint { records: BTreeMap::new(), lines: Vec::new(), note: (!tail.is_empty()).then(|| "the header was cut short by a kill before any draw finished; starting afresh".to_string()) });
+        }
+        return Err("the file ends inside its first line, which is not the start of this sweep's header (a truncated header of another sweep, or not a checkpoint): remove it to start afresh".into());
+    };
+    let first = std::str::from_utf8(first).map_err(|e| format!("line 1 (the header) is not valid UTF-8 ({e}): remove the file to start afresh"))?;
+    let found: Json = serde_json::from_str(first).map_err(|e| format!("line 1 (the header) is damaged, not JSON ({e}): remove the file to start afresh"))?;
+    if &found != header {
+        return Err(format!("is the checkpoint of another sweep ({}; scenario, FMUs, harness build, seed, draws, parameters or shard): remove it to start afresh", header_diff(&found, header)));
+    }
+    let mut records = BTreeMap::new();
+    let mut lines = Vec::new();
+    for (k, line) in parts.enumerate() {
+        let n = k + 2;
+        if line.is_empty() {
+            continue;
+        }
+        let text = std::str::from_utf8(line).map_err(|e| format!("line {n} is not valid UTF-8 ({e}): the file is damaged; remove that line (its draw then runs again) or the file"))?;
+        let v: Json = serde_json::from_str(text).map_err(|e| format!("line {n} is complete but not JSON ({e}): the file is damaged; remove that line (its draw then runs again) or the file"))?;
+        let i = check_record(&v, spec, shard).map_err(|e| format!("line {n}: {e}; remove that line (its draw then runs again) or the file"))?;
+        if records.insert(i, v).is_some() {
+            return Err(format!("line {n}: draw {i} is in the checkpoint twice: the file is damaged (or was written by two sweeps); remove the file"));
+        }
+        lines.push(text.to_string());
+    }
+    if !tail.is_empty() {
+        note = Some(format!("dropped an incomplete last line of {} bytes (a killed run); its draw runs again", tail.len()));
+    }
+    Ok(Checkpoint { records, lines, note })
+}
+
+/// Writes `bytes` to `path` through `<path>.tmp` and a rename (a kill leaves the old file
+/// or the new one).
+fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let tmp = std::path::PathBuf::from(format!("{}.tmp", path.display()));
+    {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+    }
+    std::fs::rename(&tmp, path)
+}
+
+/// An advisory lock (`flock`) on `<out>.lock`, held while a sweep runs; dropped (and the
+/// file removed) when the sweep ends. A second sweep on the same `--out` is refused at once.
+pub struct OutLock {
+    path: std::path::PathBuf,
+    #[allow(dead_code)]
+    file: std::fs::File,
+}
+
+impl OutLock {
+    pub fn acquire(out: &Path) -> Result<OutLock, HarnessError> {
+        let path = std::path::PathBuf::from(format!("{}.lock", out.display()));
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir).map_err(|e| HarnessError::io(format!("cannot create {}: {e}", dir.display())))?;
+        }
+        // A lock file removed by its holder between our open and our flock is not the lock
+        // any more: check that the path still names the locked file, else open it again.
+        for _ in 0..16 {
+            let mut file = std::fs::OpenOptions::new()
+                .read(true)
+                .write(true)
+                .create(true)
+                .truncate(false)
+                .open(&path)
+                .map_err(|e| HarnessError::io(format!("cannot open the lock file {}: {e}", path.display())))?;
+            if !try_lock(&file) {
+                let holder = std::fs::read_to_string(&path).unwrap_or_default();
+                return Err(HarnessError::io(format!(
+                    "another sweep holds the lock {} ({}): it writes {} and its checkpoint; wait for it or give another --out",
+                    path.display(),
+                    holder.trim(),
+                    out.display()
+                )));
+            }
+            if same_file(&file, &path) {
+                use std::io::Seek;
+                let _ = file.set_len(0);
+                let _ = file.seek(std::io::SeekFrom::Start(0));
+                let _ = writeln!(file, "pid {}", std::process::id());
+                let _ = file.flush();
+                return Ok(OutLock { path, file });
+            }
+        }
+        Err(HarnessError::io(format!("cannot lock {}: it keeps being replaced", path.display())))
+    }
+}
+
+impl Drop for OutLock {
+    fn drop(&mut self) {
+        // Removed while held: a sweep that opened it meanwhile sees that it is stale.
+        let _ = std::fs::remove_file(&self.path);
+    }
+}
+
+#[cfg(unix)]
+fn try_lock(file: &std::fs::File) -> bool {
+    use std::os::unix::io::AsRawFd;
+    // SAFETY: flock on a file descriptor we own; no memory is passed.
+    unsafe { libc::flock(file.as_raw_fd(), libc::LOCK_EX | libc::LOCK_NB) == 0 }
+}
+
+#[cfg(not(unix))]
+fn try_lock(_file: &std::fs::File) -> bool {
+    true
+}
+
+#[cfg(unix)]
+fn same_file(file: &std::fs::File, path: &Path) -> bool {
+    use std::os::unix::fs::MetadataExt;
+    match (file.metadata(), std::fs::metadata(path)) {
+        (Ok(a), Ok(b)) => a.dev() == b.dev() && a.ino() == b.ino(),
+        _ => false,
+    }
+}
+
+#[cfg(not(unix))]
+fn same_file(_file: &std::fs::File, _path: &Path) -> bool {
+    true
+}
+
+/// The sweep spec a header describes (what [`check_record`] needs: seed, draws, laws).
+pub fn spec_from_header(header: &Json) -> Result<SweepSpec, String> {
+    let seed = header["seed"].as_u64().ok_or("the header has no seed")?;
+    let draws = header["draws"].as_u64().ok_or("the header has no draws")?;
+    let mut parameters = Vec::new();
+    for p in header["parameters"].as_array().ok_or("the header has no parameters")? {
+        parameters.push(SweepParameter {
+            name: p["name"].as_str().ok_or("a header parameter has no name")?.to_string(),
+            targets: serde_json::from_value(p["targets"].clone()).map_err(|e| format!("header parameter targets: {e}"))?,
+            law: serde_json::from_value(p["law"].clone()).map_err(|e| format!("header parameter law: {e}"))?,
+            relative: p["relative"].as_bool().unwrap_or(false),
+            why: p["why"].as_str().unwrap_or("").to_string(),
+        });
+    }
+    Ok(SweepSpec { seed, draws, comparisons: vec![], bootstrap: 0, worst: 0, parameters, why: String::new() })
+}
+
 /// A shard file: the header, the shard and its results.
 pub fn shard_document(header: &Json, shard: (u64, u64), results: Vec<Json>) -> Json {
     json!({"header": header, "shard": [shard.0, shard.1], "results": results})
 }
 
-/// Merges shard documents into the sweep's results (sorted by draw): the headers must be
-/// equal and every draw `0..draws` present exactly once.
+/// Merges shard documents into the sweep's results (sorted by draw, without their
+/// checksums): the headers must be equal, every record must pass [`check_record`] for the
+/// shard its file names, and every draw `0..draws` be present exactly once.
 pub fn merge(shards: &[Json]) -> Result<(Json, Vec<Json>), HarnessError> {
     let first = shards.first().ok_or_else(|| HarnessError::io("sweep-merge: no shard file"))?;
     let header = first["header"].clone();
     if header["format"] != FORMAT {
         return Err(HarnessError::io(format!("not a {FORMAT} shard (format {})", header["format"])));
     }
+    let spec = spec_from_header(&header).map_err(|e| HarnessError::io(format!("shard file 1: {e}")))?;
     let mut by_index: BTreeMap<u64, Json> = BTreeMap::new();
     for (k, s) in shards.iter().enumerate() {
         if s["header"] != header {
-            return Err(HarnessError::io(format!("shard file {} belongs to another sweep than the first (scenario, FMUs, seed, draws or parameters differ)", k + 1)));
+            let d = header_diff(&json!({"header": s["header"]}), &json!({"header": header}));
+            return Err(HarnessError::io(format!("shard file {} belongs to another sweep than the first ({d}; scenario, FMUs, harness build, seed, draws or parameters)", k + 1)));
         }
-        for r in s["results"].as_array().into_iter().flatten() {
-            let i = r["index"].as_u64().ok_or_else(|| HarnessError::io("a result without an index"))?;
-            if by_index.insert(i, r.clone()).is_some() {
+        let shard = match (s["shard"][0].as_u64(), s["shard"][1].as_u64()) {
+            (Some(j), Some(n)) if n > 0 && j < n => (j, n),
+            _ => return Err(HarnessError::io(format!("shard file {}: no valid \"shard\": [j, k]", k + 1))),
+        };
+        for (n, r) in s["results"].as_array().into_iter().flatten().enumerate() {
+            let i = check_record(r, &spec, shard).map_err(|e| HarnessError::io(format!("shard file {} (shard {}/{}), result {}: {e}", k + 1, shard.0, shard.1, n + 1)))?;
+            if by_index.insert(i, without_checksum(r.clone())).is_some() {
                 return Err(HarnessError::io(format!("draw {i} is in two shard files")));
             }
         }
@@ -439,9 +787,6 @@ pub fn merge(shards: &[Json]) -> Result<(Json, Vec<Json>), HarnessError> {
     if !missing.is_empty() {
         let shown: Vec<String> = missing.iter().take(10).map(|i| i.to_string()).collect();
         return Err(HarnessError::io(format!("{} of {n} draws are missing (first: {}): merge every shard", missing.len(), shown.join(", "))));
-    }
-    if let Some(extra) = by_index.keys().find(|&&i| i >= n) {
-        return Err(HarnessError::io(format!("draw {extra} is beyond the sweep's {n} draws")));
     }
     Ok((header, by_index.into_values().collect()))
 }
@@ -626,7 +971,7 @@ fn write_file(path: &Path, text: &str) -> Result<(), HarnessError> {
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(|e| HarnessError::io(format!("cannot create {}: {e}", dir.display())))?;
     }
-    std::fs::write(path, text).map_err(|e| HarnessError::io(format!("cannot write {}: {e}", path.display())))
+    write_atomic(path, text.as_bytes()).map_err(|e| HarnessError::io(format!("cannot write {}: {e}", path.display())))
 }
 
 /// Writes the result document, its figures, and prints the summary.
@@ -660,16 +1005,20 @@ pub fn command(scenario: &Scenario, fmus: &Fmus, o: &Options) -> Result<(), Harn
         None => dir.join(format!("{}.json", scenario.name)),
     });
     let checkpoint = std::path::PathBuf::from(format!("{}.partial", out.display()));
+    // One sweep per --out: the lock is held until the result is written and the checkpoint removed.
+    let _lock = OutLock::acquire(&out)?;
     let wall = std::time::Instant::now();
     let (results, resumed) = pool.install(|| sweep.run_shard(shard, &checkpoint, true))?;
     let ran = results.len() - resumed;
     let secs = wall.elapsed().as_secs_f64();
+    let failed = results.iter().filter(|r| r["status"] != "ok").count();
+    let first_failed = results.iter().find(|r| r["status"] != "ok").cloned();
+    let total = results.len();
     if o.shard.is_some() {
-        let n = results.len();
         write_file(&out, &serde_json::to_string(&shard_document(&sweep.header(), shard, results)).expect("JSON"))?;
-        println!("shard {}/{}: {n} draws, file {}", shard.0, shard.1, out.display());
+        println!("shard {}/{}: {total} draws ({failed} failed), file {}", shard.0, shard.1, out.display());
     } else {
-        let doc = summarize(&sweep.header(), results);
+        let doc = summarize(&sweep.header(), results.into_iter().map(without_checksum).collect());
         let plots = (!o.no_plots).then(|| o.plots.clone().unwrap_or_else(|| dir.join(&scenario.name)));
         finish(&doc, &out, plots.as_deref())?;
     }
@@ -680,18 +1029,56 @@ pub fn command(scenario: &Scenario, fmus: &Fmus, o: &Options) -> Result<(), Harn
         ran * sweep.presets.len(),
         pool.current_num_threads()
     );
+    if o.shard.is_none() {
+        every_draw_failed(total, failed, first_failed.as_ref(), &out)?;
+    }
     Ok(())
+}
+
+/// A sweep whose every draw failed has no statistics: an error (the result file, written,
+/// lists the failures); the exit code of the first failed draw's error.
+fn every_draw_failed(total: usize, failed: usize, first: Option<&Json>, out: &Path) -> Result<(), HarnessError> {
+    if total == 0 || failed < total {
+        return Ok(());
+    }
+    let f = first.expect("a failed draw");
+    let message = format!(
+        "every one of the {total} draws failed (first: draw {}, preset {}: {}); the failures are listed in {}",
+        f["index"],
+        f["preset"].as_str().unwrap_or(""),
+        f["message"].as_str().unwrap_or(""),
+        out.display()
+    );
+    Err(match f["exit_code"].as_u64() {
+        Some(2) => HarnessError::scenario(message),
+        Some(1) => HarnessError::io(message),
+        _ => HarnessError::fmu(message),
+    })
 }
 
 /// `hydroarm sweep-merge`.
 pub fn merge_command(files: &[std::path::PathBuf], out: &Path, plots: Option<&Path>) -> Result<(), HarnessError> {
     let mut shards = Vec::new();
     for f in files {
-        let text = std::fs::read_to_string(f).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", f.display())))?;
-        shards.push(serde_json::from_str::<Json>(&text).map_err(|e| HarnessError::io(format!("{}: not JSON: {e}", f.display())))?);
+        let bytes = std::fs::read(f).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", f.display())))?;
+        let text = std::str::from_utf8(&bytes).map_err(|e| HarnessError::io(format!("{}: not valid UTF-8 ({e}): the shard file is damaged; run its shard again", f.display())))?;
+        shards.push(serde_json::from_str::<Json>(text).map_err(|e| {
+            let what = if e.is_eof() { "truncated (it ends inside the document)" } else { "damaged, not JSON" };
+            HarnessError::io(format!("{}: {what}: {e}; run its shard again", f.display()))
+        })?);
     }
-    let (header, results) = merge(&shards)?;
-    finish(&summarize(&header, results), out, plots)
+    let (header, results) = merge(&shards).map_err(|mut e| {
+        // Name the file: "shard file k" is the k-th argument.
+        for (k, f) in files.iter().enumerate() {
+            e.message = e.message.replace(&format!("shard file {} ", k + 1), &format!("shard file {} ", f.display()));
+        }
+        e
+    })?;
+    let total = results.len();
+    let failed = results.iter().filter(|r| r["status"] != "ok").count();
+    let first = results.iter().find(|r| r["status"] != "ok").cloned();
+    finish(&summarize(&header, results), out, plots)?;
+    every_draw_failed(total, failed, first.as_ref(), out)
 }
 
 #[cfg(test)]
