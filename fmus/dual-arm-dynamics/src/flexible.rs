@@ -76,6 +76,7 @@ pub fn build(t: &mut TableBuilder, d: &PlantParams) -> FlexVars {
     let e_segments = t.output("energy.spring_segments", "J", "Energy stored in the segment springs of the flexible links, sum 1/2 k theta^2 (in energy.total)");
     let w_segments = t.output("work.segment_damping", "J", "Cumulative work of the segment dampers of the flexible links (<= 0; in work.total)");
     let stiff_rtol = t.parameter("solver.stiff_rtol", d.stiff_rtol, "1", "Relative tolerance of the internal Rosenbrock-W 2(3) integrator used with flexible links");
+    t.range(Some(super::RTOL_RANGE.0), Some(super::RTOL_RANGE.1));
     FlexVars { beams, theta, e_segments, w_segments, stiff_rtol }
 }
 

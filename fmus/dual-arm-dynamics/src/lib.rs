@@ -272,6 +272,12 @@ const FAMILIES: [(&str, &str); 5] = [
 const SIDE: [&str; ARMS] = ["left", "right"];
 const AXES: [&str; 3] = ["y", "z", "psi"];
 
+/// `[min, max]` of `solver.rtol` (and `solver.stiff_rtol`): below 1e-14 the error test asks
+/// for less than the rounding of the state; above 0.1 the integration has no accuracy left.
+pub const RTOL_RANGE: (f64, f64) = (1e-14, 0.1);
+/// `[min, max]` of `solver.atol` (mixed units of the state: rad, rad/s, m, m/s).
+pub const ATOL_RANGE: (f64, f64) = (1e-15, 1.0);
+
 fn build() -> (Interface, Vars) {
     let d = default_params();
     let mut t = TableBuilder::new();
@@ -438,7 +444,9 @@ fn build() -> (Interface, Vars) {
 
     // ---- parameters: integrator
     let rtol = t.parameter("solver.rtol", d.rtol, "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator");
+    t.range(Some(RTOL_RANGE.0), Some(RTOL_RANGE.1));
     let atol = t.parameter("solver.atol", d.atol, "1", "Absolute tolerance of the internal integrator (mixed units of the state)");
+    t.range(Some(ATOL_RANGE.0), Some(ATOL_RANGE.1));
     let h_max = t.parameter("solver.h_max", d.h_max, "s", "Largest internal integration step");
     let h_min = t.parameter("solver.h_min", d.h_min, "s", "Smallest internal integration step (the step is discarded below it)");
     nonneg(&mut t);

@@ -335,3 +335,30 @@ fn tunable_gust_changes_the_drag_work_between_steps() {
     assert!(inst.set_real(&[vr("gust.duration")], &[-1.0]).is_err());
     assert_eq!(get(&inst, "gust.duration"), hydroarm_plant::Gust::default().duration);
 }
+
+/// The solver tolerances are declared with finite bounds (RTOL_RANGE, ATOL_RANGE) and
+/// `fmi2SetReal` refuses a value outside with fmi2Error and a message naming the range.
+#[test]
+fn solver_tolerances_outside_their_declared_range_are_refused() {
+    use hydroarm_fmi2_export::abi::fmi2Error;
+    use DualArmDynamics::{ATOL_RANGE, RTOL_RANGE};
+    let md = Model::interface().model_description().unwrap();
+    for (name, range) in [("solver.rtol", RTOL_RANGE), ("solver.atol", ATOL_RANGE)] {
+        let v = md.model_variables.variables.iter().find(|v| v.name == name).unwrap();
+        let VariableKind::Real(r) = &v.kind else { panic!("{name} is not Real") };
+        let parse = |s: &Option<String>| s.as_deref().map(|m| m.parse::<f64>().unwrap());
+        assert_eq!((parse(&r.min), parse(&r.max)), (Some(range.0), Some(range.1)), "{name}");
+    }
+    let lib = library();
+    let inst = Instance::new(&lib.api, "range", &Model::interface().guid, None, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    for (name, bad) in [("solver.rtol", 1e308), ("solver.rtol", 0.0), ("solver.atol", 2.0), ("solver.atol", -1e-9)] {
+        let e = inst.set_real(&[vr(name)], &[bad]).unwrap_err();
+        println!("{name} = {bad}: {e}");
+        assert_eq!(e.status, fmi2Error, "{name}");
+        assert!(e.messages.join(" ").contains(&format!("{bad} is outside")) && e.messages.join(" ").contains(name), "{name}: {e}");
+    }
+    inst.set_real(&[vr("solver.rtol"), vr("solver.atol")], &[RTOL_RANGE.1, ATOL_RANGE.0]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+}

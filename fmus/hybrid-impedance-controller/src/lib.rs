@@ -328,12 +328,21 @@ fn gating_code(g: Gating) -> i32 {
     }
 }
 
+/// The largest value of every gain (stiffness, damping, compliance, PID gains), in its unit.
+pub const GAIN_MAX: f64 = 1e9;
+
 fn build() -> (Interface, Vars) {
     let d = ControllerParams::default();
     let plant = PlantParams::with_links(LINKS);
     let mut t = TableBuilder::new();
     let nonneg = |t: &mut TableBuilder| {
         t.range(Some(0.0), None);
+    };
+    // Gains: >= 0 (the laws need it: a negative stiffness, damping or PID gain is positive
+    // feedback) and at most GAIN_MAX in their unit (a larger gain times any error saturates
+    // every torque; refused by fmi2SetReal with the range in the message).
+    let gain_range = |t: &mut TableBuilder| {
+        t.range(Some(0.0), Some(GAIN_MAX));
     };
 
     // ---- mode, surface
@@ -355,7 +364,7 @@ fn build() -> (Interface, Vars) {
     let gain = |t: &mut TableBuilder, sym: &str, vals: [f64; 2], unit: &'static str, what: &str| -> [Real; 2] {
         [0, 1].map(|k| {
             let r = t.tunable(&format!("impedance.{sym}.{}", axes[k].0), vals[k], unit, &format!("{what}, {} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)", axes[k].1));
-            nonneg(t);
+            gain_range(t);
             r
         })
     };
@@ -369,7 +378,7 @@ fn build() -> (Interface, Vars) {
     nonneg(&mut t);
     let force_feedforward = t.boolean_parameter("impedance.force_feedforward", im.force_feedforward, "tau_E: feed-forward of the desired normal force J^T (-F_d n)");
     let joint_damping = t.parameter("impedance.joint_damping", im.joint_damping, "N.m.s/rad", "tau_v: joint damping b, tau_v = -b qd");
-    nonneg(&mut t);
+    gain_range(&mut t);
     let gravity_compensation = t.boolean_parameter("impedance.gravity_compensation", im.gravity_compensation, "tau_g: nominal gravity/buoyancy compensation G(q)");
 
     // ---- hybrid: PIDs, tau_H switches
@@ -377,8 +386,11 @@ fn build() -> (Interface, Vars) {
     let pid = |t: &mut TableBuilder, name: &str, p: &hydroarm_control::PidParams, units: [&'static str; 3], out_unit: &'static str, what: &str| -> PidVars {
         let enabled = t.boolean_parameter(&format!("hybrid.{name}.enabled"), p.enabled, &format!("{what}: on/off (hybrid mode only)"));
         let kp = t.tunable(&format!("hybrid.{name}.K_P"), p.kp, units[0], &format!("{what}: proportional gain"));
+        gain_range(t);
         let ki = t.tunable(&format!("hybrid.{name}.K_I"), p.ki, units[1], &format!("{what}: integral gain"));
+        gain_range(t);
         let kd = t.tunable(&format!("hybrid.{name}.K_D"), p.kd, units[2], &format!("{what}: derivative gain (first-order filtered)"));
+        gain_range(t);
         let tf = t.parameter(&format!("hybrid.{name}.T_f"), p.tf, "s", &format!("{what}: derivative filter time constant (> 0)"));
         t.range(Some(0.0), None);
         let integrator_limit = t.parameter(&format!("hybrid.{name}.integrator_limit"), p.integrator_limit, out_unit, &format!("{what}: clamp of the integral term"));
@@ -407,9 +419,9 @@ fn build() -> (Interface, Vars) {
     let safety_distance = t.parameter("boundary.safety_distance", b.safety_distance, "m", "Width of the safety band in which barrier and command filter act (> 0)");
     t.range(Some(0.0), None);
     let boundary_stiffness = t.parameter("boundary.stiffness", b.stiffness, "N/m", "Barrier stiffness k: force k (d_s - d)^2 / d_s");
-    nonneg(&mut t);
+    gain_range(&mut t);
     let boundary_damping = t.parameter("boundary.damping", b.damping, "N.s/m", "Barrier damping on the approach velocity");
-    nonneg(&mut t);
+    gain_range(&mut t);
     let boundary_max_force = t.parameter("boundary.max_force", b.max_force, "N", "Bound on the barrier force");
     nonneg(&mut t);
     let planes = (0..HALF_PLANES)

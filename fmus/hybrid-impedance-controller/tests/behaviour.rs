@@ -355,3 +355,42 @@ fn outputs_stay_finite_at_a_singular_posture() {
         assert!(out[c].abs() <= 50.0 + 1e-9);
     }
 }
+
+/// Every gain is declared with `min = 0` and `max = GAIN_MAX` in the model description, and
+/// `fmi2SetReal` refuses a value outside with fmi2Error and a message naming the range, in
+/// initialization mode and between steps (the value is then unchanged).
+#[test]
+fn gains_outside_their_declared_range_are_refused() {
+    use hydroarm_fmi2_export::abi::fmi2Error;
+    use HybridImpedanceController::GAIN_MAX;
+    let md = Model::interface().model_description().unwrap();
+    let gains: Vec<String> = ["K_p", "K_v", "K_Fq", "K_Ft"]
+        .iter()
+        .flat_map(|g| ["n", "t"].map(|a| format!("impedance.{g}.{a}")))
+        .chain(["force_pid", "tangential_pid"].iter().flat_map(|p| ["K_P", "K_I", "K_D"].map(|g| format!("hybrid.{p}.{g}"))))
+        .chain(["impedance.joint_damping", "boundary.stiffness", "boundary.damping"].map(String::from))
+        .collect();
+    for g in &gains {
+        let v = md.model_variables.variables.iter().find(|v| &v.name == g).unwrap_or_else(|| panic!("no {g}"));
+        let VariableKind::Real(r) = &v.kind else { panic!("{g} is not Real") };
+        assert_eq!((r.min.as_deref().map(|m| m.parse::<f64>().unwrap()), r.max.as_deref().map(|m| m.parse::<f64>().unwrap())), (Some(0.0), Some(GAIN_MAX)), "{g}");
+    }
+    let lib = library();
+    let inst = Instance::new(&lib.api, "range", &Model::interface().guid, None, true).unwrap();
+    inst.setup_experiment(None, 0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    for (name, bad) in [("hybrid.force_pid.K_P", -0.3), ("hybrid.tangential_pid.K_I", -1.0), ("hybrid.tangential_pid.K_D", -1e-9), ("impedance.K_p.n", 1e308), ("impedance.K_v.t", 2e9)] {
+        let e = inst.set_real(&[vr(name)], &[bad]).unwrap_err();
+        println!("{name} = {bad}: {e}");
+        assert_eq!(e.status, fmi2Error, "{name}");
+        assert!(e.messages.join(" ").contains(&format!("{bad} is outside [0, {GAIN_MAX}]")) && e.messages.join(" ").contains(name), "{name}: {e}");
+    }
+    // The edges are accepted.
+    inst.set_real(&[vr("hybrid.force_pid.K_P"), vr("impedance.K_p.n")], &[0.0, GAIN_MAX]).unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst.set_real(&[vr("impedance.K_p.n")], &[2000.0]).unwrap();
+    // Between steps (tunable): refused and unchanged.
+    inst.do_step(0.0, H).unwrap();
+    assert!(inst.set_real(&[vr("hybrid.force_pid.K_P")], &[-1.0]).is_err());
+    assert_eq!(inst.get_real(&[vr("hybrid.force_pid.K_P")]).unwrap(), vec![0.0]);
+}
