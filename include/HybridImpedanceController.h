@@ -23,7 +23,7 @@
  * names at run time with HybridImpedanceController_hydroarmValueReference().
  * The item values HybridImpedanceController_ITEM_* of the Integer selection variables are stable.
  */
-#define HybridImpedanceController_GUID "{496ccc94-de7d-507a-9775-fd2d727ab1ab}"
+#define HybridImpedanceController_GUID "{2bfa5024-296e-5855-a90a-1c2493a16eb3}"
 #define HybridImpedanceController_NUMBER_OF_VARIABLES 323u
 
 /** mode (Parameter Fixed Integer) */
