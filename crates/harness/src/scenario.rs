@@ -528,4 +528,110 @@ mod tests {
         let e = Scenario::from_toml("extends = \"nothing\"\n").unwrap_err();
         assert!(e.contains("no built-in scenario named \"nothing\""), "{e}");
     }
+
+    /// Every case of issue #22 item 4 that the reader can decide: refused with the TOML key.
+    pub(crate) const REFUSED: &[(&str, &str, &str)] = &[
+        // (what, the TOML after `extends = "table2"`, the message contains)
+        ("a uniform law over [-1e308, 1e308]", "[[sweep.parameters]]\nname = \"w\"\ntargets = [\"plant.contact.mu\"]\nlaw = { type = \"uniform\", min = -1e308, max = 1e308 }\nwhy = \"t\"\n", "] (\"w\").law: invalid law"),
+        ("step = 1e-9", "[experiment]\nstep = 1e-9\n", "experiment.step = 0.000000001: (stop - start) / step = 5e9 communication steps, more than the limit of 1e8"),
+        ("stop = 1e300, step = 1e-3", "[experiment]\nstop = 1e300\n", "experiment.step = 0.001: (stop - start) / step = 1e303 communication steps"),
+        ("stop = 1e300, step = 1", "[experiment]\nstop = 1e300\nstep = 1.0\n", "experiment.step = 1 s: at most 0.1 s"),
+        ("step = 2.5 s", "[experiment]\nstep = 2.5\n", "experiment.step = 2.5 s: at most 0.1 s"),
+        ("sweep.draws = 1e12", "[sweep]\ndraws = 1000000000000\n", "sweep.draws = 1000000000000: need 1 to 1000000 draws"),
+        ("sweep.draws = 0", "[sweep]\ndraws = 0\n", "sweep.draws = 0: need 1 to 1000000 draws"),
+        ("bootstrap = 1e12", "[sweep]\nbootstrap = 1000000000000\n", "sweep.bootstrap = 1000000000000: need 1 to 100000"),
+        ("bootstrap = 0", "[sweep]\nbootstrap = 0\n", "sweep.bootstrap = 0: need 1 to 100000 resamples (0 would give a zero-width confidence interval)"),
+        ("bootstrap x draws too large", "[sweep]\nbootstrap = 100000\ndraws = 100000\n", "sweep.bootstrap = 100000 with 100000 draws: bootstrap x draws must be at most 1e9"),
+        ("max_refinements = 4294967295", "[experiment]\nmax_refinements = 4294967295\n", "experiment.max_refinements = 4294967295: at most 16"),
+        ("max_refinements = 40", "[experiment]\nmax_refinements = 40\n", "experiment.max_refinements = 40: at most 16"),
+        ("a truncated normal over one ulp", "[[sweep.parameters]]\nname = \"u\"\ntargets = [\"plant.contact.mu\"]\nlaw = { type = \"truncated_normal\", mean = 1.0, std = 1.0, min = 1.0, max = 1.0000000000000002 }\nwhy = \"t\"\n", "] (\"u\").law: invalid law"),
+        ("itae_position_scale = 0", "[metrics]\nitae_position_scale = 0.0\n", "metrics.itae_position_scale = 0: need a finite scale > 0"),
+        ("itae_position_scale < 0", "[metrics]\nitae_position_scale = -0.01\n", "metrics.itae_position_scale = -0.01"),
+        ("NaN tuning bounds", "[tuning]\nhybrid_pid = [{ name = \"hybrid.force_pid.K_P\", min = nan, max = 20.0 }]\n", "tuning.hybrid_pid[0] (\"hybrid.force_pid.K_P\"): min = NaN, max = 20: need finite bounds with 0 < min < max"),
+        ("a log-scaled bound of 0", "[tuning]\nimpedance = [{ name = \"impedance.K_p.n\", min = 0.0, max = 20.0 }]\n", "tuning.impedance[0] (\"impedance.K_p.n\"): min = 0"),
+        ("tuning min > max", "[tuning]\nimpedance = [{ name = \"impedance.K_p.n\", min = 30.0, max = 20.0 }]\n", "tuning.impedance[0]"),
+        ("restarts = 0", "[tuning]\nrestarts = 0\n", "tuning.restarts = 0: need 1 to 1024"),
+        ("posture.gap < 0", "[posture]\ngap = -0.01\n", "posture.gap = -0.01: need a finite gap > 0"),
+        ("posture.gap = 0", "[posture]\ngap = 0.0\n", "posture.gap = 0:"),
+        ("posture.gap = inf", "[posture]\ngap = inf\n", "posture.gap = inf:"),
+        ("step = NaN", "[experiment]\nstep = nan\n", "experiment.step = NaN: must be a finite number"),
+        ("stop < start", "[experiment]\nstop = -1.0\n", "experiment.stop = -1: need stop > start"),
+        ("a source switching at NaN", "[[coupling.sources]]\nto = \"plant.water.current.v_y\"\nat = nan\nvalue = 0.1\nwhy = \"t\"\n", "coupling.sources[0].at = NaN (-> plant.water.current.v_y): must be finite"),
+        ("an empty sweep reason", "[sweep]\nwhy = \" \"\n", "sweep.why: needs a reason"),
+        ("an empty experiment reason", "[experiment]\nwhy = \"\"\n", "experiment.why: needs a reason"),
+        ("a lognormal law whose draws overflow", "[[sweep.parameters]]\nname = \"l\"\ntargets = [\"plant.contact.mu\"]\nlaw = { type = \"lognormal\", median = 1e300, sigma = 1.0 }\nwhy = \"t\"\n", "ln median +- 40 sigma leaves the range"),
+    ];
+
+    #[test]
+    fn every_nonsense_value_of_issue_22_is_refused_naming_its_key() {
+        for (what, toml, expect) in REFUSED {
+            let text = format!("extends = \"table2\"\n{toml}");
+            // An array is replaced whole by `extends`: a new law is appended to table2's here.
+            let mut added = None;
+            let text = if toml.starts_with("[[sweep.parameters]]") {
+                let base: toml::Table = toml::from_str(TABLE2).unwrap();
+                let mut params = base["sweep"]["parameters"].as_array().unwrap().clone();
+                added = Some(params.len());
+                let extra: toml::Table = toml::from_str(toml).unwrap();
+                params.push(extra["sweep"]["parameters"][0].clone());
+                let mut t = toml::Table::new();
+                t.insert("extends".into(), "table2".into());
+                let mut sw = toml::Table::new();
+                sw.insert("parameters".into(), toml::Value::Array(params));
+                t.insert("sweep".into(), toml::Value::Table(sw));
+                toml::to_string(&t).unwrap()
+            } else {
+                text
+            };
+            let e = Scenario::from_toml(&text).err().unwrap_or_else(|| panic!("{what}: accepted"));
+            println!("{what}: {e}");
+            assert!(e.contains(expect), "{what}: {e}");
+            if let Some(k) = added {
+                assert!(e.starts_with(&format!("sweep.parameters[{k}] (")), "{what}: {e}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_limits_accept_their_edges() {
+        // 1e8 steps exactly, the largest step, the most refinements, the smallest mass.
+        let ok = |toml: &str| Scenario::from_toml(&format!("extends = \"table2\"\n{toml}")).unwrap_or_else(|e| panic!("{toml}: {e}"));
+        ok("[experiment]\nstop = 100000.0\nstep = 0.001\n");
+        let e = Scenario::from_toml("extends = \"table2\"\n[experiment]\nstop = 100000.001\nstep = 0.001\n").unwrap_err();
+        assert!(e.contains("more than the limit of 1e8"), "{e}");
+        ok("[experiment]\nstep = 0.1\n");
+        ok("[experiment]\nmax_refinements = 16\n");
+        ok("[sweep]\ndraws = 1000000\nbootstrap = 1000\n");
+        ok("[sweep]\nbootstrap = 1\n");
+        // 5 s in steps of 0.0002 s: 24999.999999999996 by division, a whole number within rounding.
+        ok("[experiment]\nstep = 0.0002\n");
+    }
+
+    #[test]
+    fn the_truncation_mass_is_the_normal_probability_of_the_window() {
+        use crate::sweep::{normal_mass, Law};
+        // Phi(1) - Phi(0) = 0.3413447461; Phi(-1.96) = 0.0249978951; Phi(6) - Phi(5) = 2.8566e-7.
+        let m = normal_mass(0.0, 1.0, 0.0, 1.0);
+        assert!((m - 0.341_344_746_1).abs() < 1e-7, "{m}");
+        let m = normal_mass(0.0, 1.0, f64::NEG_INFINITY, -1.96);
+        assert!((m - 0.024_997_895_1).abs() < 1e-8, "{m}");
+        let m = normal_mass(0.0, 1.0, 5.0, 6.0);
+        assert!((m - 2.8566e-7).abs() < 2e-10, "{m}");
+        // table2's truncated normal keeps 99.7 % of its mass: accepted.
+        assert!(Law::TruncatedNormal { mean: 1.0, std: 0.1, min: 0.7, max: 1.3 }.check().is_ok());
+        // 3.09 std from the mean: a mass of 1.0e-3 on [3.09, inf) is just accepted, [3.3, 10] not.
+        assert!(Law::TruncatedNormal { mean: 0.0, std: 1.0, min: 3.09, max: 100.0 }.check().is_ok());
+        let e = Law::TruncatedNormal { mean: 0.0, std: 1.0, min: 3.3, max: 10.0 }.check().unwrap_err();
+        assert!(e.contains("keeps a probability of 4.834e-4"), "{e}");
+    }
+
+    #[test]
+    fn a_missing_why_is_refused_naming_the_key() {
+        // `why` is a required field: the message names it and its table.
+        let mut t: toml::Table = toml::from_str(TABLE2).unwrap();
+        t["sweep"].as_table_mut().unwrap().remove("why");
+        let e = Scenario::from_toml(&toml::to_string(&t).unwrap()).unwrap_err();
+        println!("{e}");
+        assert!(e.contains("missing field `why`"), "{e}");
+    }
 }

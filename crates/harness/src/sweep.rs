@@ -443,7 +443,7 @@ impl<'a> Sweep<'a> {
         }
         write_atomic(checkpoint, text.as_bytes()).map_err(|e| HarnessError::io(format!("checkpoint {}: {e}", checkpoint.display())))?;
         let mine: Vec<u64> = (0..self.spec.draws).filter(|i| i % shard.1 == shard.0).collect();
-        done.retain(|i, _| mine.contains(i));
+        // (Every record read is of this shard and in range: check_record.)
         let todo: Vec<u64> = mine.iter().copied().filter(|i| !done.contains_key(i)).collect();
         let file = std::fs::OpenOptions::new().append(true).open(checkpoint).map_err(|e| HarnessError::io(format!("cannot append to {}: {e}", checkpoint.display())))?;
         let file = std::sync::Mutex::new(file);
@@ -573,6 +573,7 @@ pub fn check_record(record: &Json, spec: &SweepSpec, shard: (u64, u64)) -> Resul
 
 /// The records of a checkpoint found valid, their lines verbatim, and a note on what was
 /// dropped.
+#[derive(Debug)]
 pub struct Checkpoint {
     pub records: BTreeMap<u64, Json>,
     pub lines: Vec<String>,
@@ -1197,5 +1198,185 @@ mod tests {
         assert_eq!(doc["failed"][0]["message"], "boom");
         // A metric no draw has.
         assert!(doc["summary"]["comparisons"][0]["metrics"][1]["improvement"].is_null());
+    }
+
+    /// A spec of two laws and draws 0..6, and its records as a sweep writes them (fake
+    /// metrics, the real drawn parameters), with checksums.
+    fn integrity_fixture() -> (SweepSpec, Json, String, Vec<String>) {
+        let spec = SweepSpec {
+            seed: 7,
+            draws: 6,
+            comparisons: vec![],
+            bootstrap: 10,
+            worst: 1,
+            parameters: vec![
+                SweepParameter { name: "a".into(), targets: vec!["plant.x".into()], law: Law::Normal { mean: 1.0, std: 0.1 }, relative: false, why: "t".into() },
+                SweepParameter { name: "b".into(), targets: vec!["plant.y".into()], law: Law::Uniform { min: 0.0, max: 1.0 }, relative: false, why: "t".into() },
+            ],
+            why: "t".into(),
+        };
+        let header = json!({"header": {"format": FORMAT, "seed": 7, "draws": 6, "harness": harness_build()}, "shard": [0, 1]});
+        let header_line = header.to_string();
+        let lines = (0..6u64)
+            .map(|i| {
+                let parameters = Json::Object(drawn_parameters(&spec, &draw(&spec, i)));
+                let r = json!({"index": i, "parameters": parameters, "status": "ok", "presets": {"c": {"metrics": {"overshoot": 0.923 + i as f64 * 0.01}}}});
+                with_checksum(r).to_string()
+            })
+            .collect();
+        (spec, header, header_line, lines)
+    }
+
+    fn file(header_line: &str, lines: &[String]) -> Vec<u8> {
+        let mut t = format!("{header_line}\n");
+        for l in lines {
+            t += l;
+            t.push('\n');
+        }
+        t.into_bytes()
+    }
+
+    #[test]
+    fn an_intact_checkpoint_is_read_whole_and_a_cut_last_line_is_dropped() {
+        let (spec, header, hl, lines) = integrity_fixture();
+        let cp = read_checkpoint(&file(&hl, &lines), &header, &hl, &spec, (0, 1)).unwrap();
+        assert_eq!(cp.records.keys().copied().collect::<Vec<_>>(), vec![0, 1, 2, 3, 4, 5]);
+        assert_eq!(cp.lines, lines, "lines kept verbatim");
+        assert!(cp.note.is_none());
+        // A kill in the middle of the last line (also in the middle of a UTF-8 character).
+        let mut bytes = file(&hl, &lines[..4]);
+        bytes.extend_from_slice(&lines[4].as_bytes()[..20]);
+        bytes.extend_from_slice(&[0xce]);
+        let cp = read_checkpoint(&bytes, &header, &hl, &spec, (0, 1)).unwrap();
+        assert_eq!(cp.records.keys().copied().collect::<Vec<_>>(), vec![0, 1, 2, 3]);
+        assert!(cp.note.unwrap().contains("dropped an incomplete last line of 21 bytes"));
+        // A kill while the header was being written: nothing to lose, start afresh.
+        for cut in [0, 1, 25, hl.len()] {
+            let cp = read_checkpoint(&hl.as_bytes()[..cut], &header, &hl, &spec, (0, 1)).unwrap();
+            assert!(cp.records.is_empty() && cp.lines.is_empty(), "cut {cut}");
+        }
+    }
+
+    #[test]
+    fn every_damaged_record_or_header_is_refused_with_its_line() {
+        let (spec, header, hl, lines) = integrity_fixture();
+        let read = |bytes: &[u8]| read_checkpoint(bytes, &header, &hl, &spec, (0, 1)).err().unwrap_or_else(|| panic!("accepted"));
+        // One digit of a metric edited (0.943 -> 0.948).
+        let mut l = lines.clone();
+        assert!(l[2].contains("0.943"));
+        l[2] = l[2].replace("0.943", "0.948");
+        let e = read(&file(&hl, &l));
+        println!("{e}");
+        assert!(e.starts_with("line 4: checksum mismatch") && e.contains("edited or damaged"), "{e}");
+        // An index changed: without the checksum recomputed, then with it (the parameters
+        // then are not those of the new index).
+        let mut l = lines.clone();
+        l[5] = l[5].replace("\"index\":5", "\"index\":4");
+        assert!(read(&file(&hl, &l)).contains("checksum mismatch"));
+        let mut moved: Json = serde_json::from_str(&lines[5]).unwrap();
+        moved["index"] = json!(4);
+        let mut l = lines.clone();
+        l[4] = with_checksum(moved).to_string();
+        l.truncate(5);
+        let e = read(&file(&hl, &l));
+        println!("{e}");
+        assert!(e.starts_with("line 6: draw 4's parameters") && e.contains("not what draw 4 of seed 7 gives"), "{e}");
+        // A record duplicated under another index (checksum recomputed), and verbatim.
+        let mut dup: Json = serde_json::from_str(&lines[1]).unwrap();
+        dup["index"] = json!(3);
+        let mut l = lines.clone();
+        l[3] = with_checksum(dup).to_string();
+        assert!(read(&file(&hl, &l)).starts_with("line 5: draw 3's parameters"));
+        let mut l = lines.clone();
+        l[3] = l[1].clone();
+        let e = read(&file(&hl, &l));
+        assert!(e.starts_with("line 5: draw 1 is in the checkpoint twice"), "{e}");
+        // An index beyond the draws, and one of another shard.
+        let mut far: Json = serde_json::from_str(&lines[0]).unwrap();
+        far["index"] = json!(6);
+        assert!(read(&file(&hl, &[with_checksum(far).to_string()])).contains("draw 6 is beyond the sweep's 6 draws"));
+        let h2 = json!({"header": header["header"], "shard": [1, 2]});
+        let e = read_checkpoint(&file(&h2.to_string(), &lines[..1]), &h2, &h2.to_string(), &spec, (1, 2)).unwrap_err();
+        assert!(e.contains("draw 0 does not belong to shard 1/2"), "{e}");
+        // An invalid UTF-8 byte in a complete line: refused, not silently rerun.
+        let mut bytes = file(&hl, &lines);
+        let at = hl.len() + 1 + lines[0].len() + 1 + 10;
+        bytes[at] = 0xff;
+        let e = read(&bytes);
+        println!("{e}");
+        assert!(e.starts_with("line 3 is not valid UTF-8"), "{e}");
+        // A complete line that is not JSON (damage, not a kill).
+        let mut l = lines.clone();
+        l[0] = l[0][..30].to_string();
+        assert!(read(&file(&hl, &l)).starts_with("line 2 is complete but not JSON"));
+        // A header of another build or another scenario, named.
+        let mut other = header.clone();
+        other["header"]["harness"]["version"] = json!("0.0.0");
+        let e = read(&file(&other.to_string(), &lines));
+        println!("{e}");
+        assert!(e.contains("is the checkpoint of another sweep (harness differ"), "{e}");
+        let mut other = header.clone();
+        other["header"]["scenario_fingerprint"] = json!("0123");
+        assert!(read(&file(&other.to_string(), &lines)).contains("(scenario_fingerprint differ"));
+        // A truncated header: a prefix of another sweep's header is refused, a damaged
+        // complete header line too.
+        let mut other = header.clone();
+        other["header"]["seed"] = json!(8);
+        let ol = other.to_string();
+        let e = read(&ol.as_bytes()[..ol.len() - 3]);
+        println!("{e}");
+        assert!(e.contains("ends inside its first line, which is not the start of this sweep's header"), "{e}");
+        let e = read(&file(&hl[..hl.len() - 3], &lines));
+        assert!(e.starts_with("line 1 (the header) is damaged, not JSON"), "{e}");
+        // A record without a checksum (an older format) is refused too.
+        let mut bare: Json = serde_json::from_str(&lines[0]).unwrap();
+        bare.as_object_mut().unwrap().remove("checksum");
+        assert!(read(&file(&hl, &[bare.to_string()])).contains("the record has no checksum"));
+    }
+
+    #[test]
+    fn the_checksum_covers_any_field_and_ignores_key_order() {
+        let r = json!({"index": 1, "parameters": {"a": 0.1}, "status": "ok"});
+        let c = record_checksum(&r);
+        // FNV-1a 64 of the canonical line, by hand: the canonical form is the compact JSON
+        // with sorted keys.
+        assert_eq!(canonical(&r), r#"{"index":1,"parameters":{"a":0.1},"status":"ok"}"#);
+        assert_eq!(c, fnv1a(br#"{"index":1,"parameters":{"a":0.1},"status":"ok"}"#));
+        assert_eq!(fnv1a(b""), "cbf29ce484222325");
+        assert_eq!(fnv1a(b"a"), "af63dc4c8601ec8c");
+        // A new field (e.g. per-arm values) changes it; the checksum field itself does not.
+        let mut r2 = r.clone();
+        r2["arms"] = json!([1.0, 2.0]);
+        assert_ne!(record_checksum(&r2), c);
+        assert_eq!(record_checksum(&with_checksum(r.clone())), c);
+        // Parsed from text with another key order: the same checksum.
+        let reordered: Json = serde_json::from_str(r#"{"status":"ok","parameters":{"a":0.1},"index":1}"#).unwrap();
+        assert_eq!(record_checksum(&reordered), c);
+    }
+
+    #[test]
+    fn merge_checks_every_record_of_every_shard() {
+        let (spec, _, _, lines) = integrity_fixture();
+        let header = json!({"format": FORMAT, "seed": 7, "draws": 6, "parameters": spec.parameters.iter().map(|p| json!({"name": p.name, "targets": p.targets, "law": p.law, "relative": p.relative, "why": p.why})).collect::<Vec<_>>()});
+        let recs: Vec<Json> = lines.iter().map(|l| serde_json::from_str(l).unwrap()).collect();
+        let shard = |j: u64, rs: Vec<Json>| shard_document(&header, (j, 2), rs);
+        let good = [shard(0, vec![recs[0].clone(), recs[2].clone(), recs[4].clone()]), shard(1, vec![recs[1].clone(), recs[3].clone(), recs[5].clone()])];
+        let (_, merged) = merge(&good).unwrap();
+        assert_eq!(merged.len(), 6);
+        assert!(merged.iter().all(|r| r.get("checksum").is_none()), "the result has no checksums");
+        let mut bad = good.clone();
+        bad[1]["results"][1]["presets"]["c"]["metrics"]["overshoot"] = json!(1.673);
+        let e = merge(&bad).unwrap_err().message;
+        println!("{e}");
+        assert!(e.contains("shard file 2 (shard 1/2), result 2: checksum mismatch"), "{e}");
+        // A record in the file of the wrong shard.
+        let moved = [shard(0, vec![recs[0].clone(), recs[2].clone(), recs[4].clone(), recs[5].clone()]), shard(1, vec![recs[1].clone(), recs[3].clone()])];
+        assert!(merge(&moved).unwrap_err().message.contains("draw 5 does not belong to shard 0/2"));
+        // A record re-indexed with a recomputed checksum.
+        let mut re = recs[3].clone();
+        re["index"] = json!(5);
+        let forged = [good[0].clone(), shard(1, vec![recs[1].clone(), recs[3].clone(), with_checksum(re)])];
+        let e = merge(&forged).unwrap_err().message;
+        assert!(e.contains("draw 5's parameters") && e.contains("not what draw 5 of seed 7 gives"), "{e}");
     }
 }

@@ -207,3 +207,172 @@ fn bad_sweep_tables_are_scenario_errors() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("need 0 <= j < k"), "{err}");
 }
+
+/// The checkpoint `sweep` would resume from, built from a one-shard run's records (the
+/// same header line, `{"header": ..., "shard": [0, 1]}`, and record lines).
+fn checkpoint_from_shard(shard_file: &Path) -> (String, Vec<String>) {
+    let d = json(shard_file);
+    let header = serde_json::json!({"header": d["header"], "shard": [0, 1]}).to_string();
+    let lines = d["results"].as_array().unwrap().iter().map(|r| r.to_string()).collect();
+    (header, lines)
+}
+
+fn write_checkpoint(path: &Path, header: &str, lines: &[String]) {
+    let mut t = format!("{header}\n");
+    for l in lines {
+        t += l;
+        t.push('\n');
+    }
+    std::fs::write(path, t).unwrap();
+}
+
+/// Issue #22 item 2 through the binary: an edited metric, a re-indexed or duplicated record,
+/// an invalid UTF-8 byte and a header of another build are refused (exit 1, the line named)
+/// instead of resumed into wrong statistics; an intact checkpoint and a truncated header
+/// resume to the uninterrupted result byte for byte.
+#[test]
+fn a_damaged_checkpoint_is_refused_and_an_intact_one_resumes_exactly() {
+    let dir = common::scratch("sweep-integrity");
+    let s = scenario(&dir, "small.toml", SMALL);
+    let whole = dir.join("whole.json");
+    sweep(&s, &whole, &["--threads", "2"]);
+    let one = dir.join("one.json");
+    sweep(&s, &one, &["--shard", "0/1"]);
+    let (header, lines) = checkpoint_from_shard(&one);
+    assert_eq!(lines.len(), 6);
+    let out = dir.join("resumed.json");
+    let checkpoint = dir.join("resumed.json.partial");
+    let resume = || hydroarm(&["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots"]);
+    // Intact: nothing runs, the same bytes.
+    write_checkpoint(&checkpoint, &header, &lines);
+    let (code, stdout, err) = resume();
+    assert_eq!(code, 0, "{err}");
+    assert!(stdout.contains("ran 0 draws (0 coupled runs), 6 resumed"), "{stdout}");
+    assert!(std::fs::read(&out).unwrap() == std::fs::read(&whole).unwrap());
+    // One digit of a metric edited (the finding: "ran 0 draws, 6 resumed", exit 0, wrong mean).
+    let mut l = lines.clone();
+    let v: serde_json::Value = serde_json::from_str(&l[3]).unwrap();
+    let x = serde_json::json!(v["presets"]["conventional"]["metrics"]["force_error"].as_f64().unwrap()).to_string();
+    let digit = x.len() - 2;
+    let edited = format!("{}{}{}", &x[..digit], if &x[digit..digit + 1] == "9" { "8" } else { "9" }, &x[digit + 1..]);
+    assert_ne!(edited, x);
+    l[3] = l[3].replacen(&x, &edited, 1);
+    write_checkpoint(&checkpoint, &header, &l);
+    let (code, _, err) = resume();
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("line 5: checksum mismatch") && err.contains(checkpoint.to_str().unwrap()), "{err}");
+    // A record duplicated under another index, its checksum recomputed (a careful forger).
+    let mut dup: serde_json::Value = serde_json::from_str(&lines[1]).unwrap();
+    dup["index"] = serde_json::json!(4);
+    let mut l = lines.clone();
+    l[4] = hydroarm::sweep::with_checksum(dup).to_string();
+    write_checkpoint(&checkpoint, &header, &l);
+    let (code, _, err) = resume();
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("line 6: draw 4's parameters") && err.contains("not what draw 4 of seed 7 gives"), "{err}");
+    // An invalid UTF-8 byte (the finding: every finished draw silently discarded and rerun).
+    write_checkpoint(&checkpoint, &header, &lines);
+    let mut bytes = std::fs::read(&checkpoint).unwrap();
+    bytes[header.len() + 1 + 5] = 0xff;
+    std::fs::write(&checkpoint, &bytes).unwrap();
+    let (code, _, err) = resume();
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("line 2 is not valid UTF-8"), "{err}");
+    // A header of another build.
+    let mut h: serde_json::Value = serde_json::from_str(&header).unwrap();
+    h["header"]["harness"]["version"] = serde_json::json!("0.0.0-other");
+    write_checkpoint(&checkpoint, &h.to_string(), &lines);
+    let (code, _, err) = resume();
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains("is the checkpoint of another sweep (harness differ"), "{err}");
+    // A truncated header (killed while writing it): recovered, the same bytes.
+    std::fs::write(&checkpoint, &header.as_bytes()[..40]).unwrap();
+    let (code, stdout, err) = resume();
+    assert_eq!(code, 0, "{err}");
+    assert!(err.contains("the header was cut short by a kill before any draw finished; starting afresh"), "{err}");
+    assert!(stdout.contains("ran 6 draws"), "{stdout}");
+    assert!(std::fs::read(&out).unwrap() == std::fs::read(&whole).unwrap());
+    assert!(!checkpoint.exists() && !dir.join("resumed.json.lock").exists());
+}
+
+/// Two sweeps on one --out: the second is refused at once, naming the lock file and the
+/// holder's pid; the first finishes with the right result.
+#[test]
+fn a_second_sweep_on_the_same_out_is_refused() {
+    let dir = common::scratch("sweep-lock");
+    let s = scenario(&dir, "small.toml", &SMALL.replace("draws = 6", "draws = 10"));
+    let out = dir.join("locked.json");
+    let lock = dir.join("locked.json.lock");
+    let mut first = Command::new(env!("CARGO_BIN_EXE_hydroarm"))
+        .args(["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots", "--threads", "1"])
+        .env("HYDROARM_FMU_DIR", common::fmu_dir())
+        .stdout(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    while !std::fs::read_to_string(&lock).is_ok_and(|t| t.contains("pid")) {
+        assert!(first.try_wait().unwrap().is_none(), "the first sweep ended before the second started");
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let t0 = std::time::Instant::now();
+    let (code, _, err) = hydroarm(&["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots"]);
+    let took = t0.elapsed().as_secs_f64();
+    assert!(first.try_wait().unwrap().is_none(), "the first sweep must still run for the test to mean anything");
+    println!("refused in {took:.2} s");
+    assert_eq!(code, 1, "{err}");
+    assert!(err.contains(&format!("another sweep holds the lock {} (pid {})", lock.display(), first.id())), "{err}");
+    assert!(first.wait().unwrap().success());
+    assert_eq!(json(&out)["summary"]["ok"], 10);
+    assert!(!lock.exists(), "the lock file is removed when the sweep ends");
+}
+
+/// A sweep in which every draw failed exits non-zero (the result lists the failures); a
+/// merge of damaged shard files is refused naming the file.
+#[test]
+fn a_sweep_whose_every_draw_failed_exits_non_zero_and_damaged_shards_are_refused() {
+    let dir = common::scratch("sweep-all-failed");
+    // solver.max_steps = 0 on every draw: the plant refuses it (its minimum is 1).
+    let text = SMALL.replace("draws = 6", "draws = 3") + "[[sweep.parameters]]\nname = \"max steps\"\ntargets = [\"plant.solver.max_steps\"]\nlaw = { type = \"integer_uniform\", min = 0, max = 0 }\nwhy = \"test\"\n";
+    let s = scenario(&dir, "failing.toml", &text);
+    let out = dir.join("failing.json");
+    let (code, _, err) = hydroarm(&["sweep", "-s", s.to_str().unwrap(), "--out", out.to_str().unwrap(), "--no-plots"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("every one of the 3 draws failed (first: draw 0, preset conventional: ") && err.contains("solver.max_steps = 0 rejected"), "{err}");
+    assert_eq!(json(&out)["summary"]["failed"], 3, "the result is written all the same");
+    // Shards: an edited metric, a truncated file, an invalid UTF-8 byte.
+    let s = scenario(&dir, "small.toml", SMALL);
+    let shards: Vec<PathBuf> = (0..2)
+        .map(|j| {
+            let f = dir.join(format!("s{j}.json"));
+            sweep(&s, &f, &["--shard", &format!("{j}/2")]);
+            f
+        })
+        .collect();
+    let merged = dir.join("merged.json");
+    let merge = |files: &[&Path]| {
+        let mut args = vec!["sweep-merge", "--out", merged.to_str().unwrap()];
+        args.extend(files.iter().map(|p| p.to_str().unwrap()));
+        hydroarm(&args)
+    };
+    assert_eq!(merge(&[&shards[0], &shards[1]]).0, 0);
+    let mut d = json(&shards[1]);
+    let m = &mut d["results"][2]["presets"]["hybrid_itae"]["metrics"]["force_error"];
+    *m = serde_json::json!(m.as_f64().unwrap() * 1.0001);
+    let edited = dir.join("edited.json");
+    std::fs::write(&edited, d.to_string()).unwrap();
+    let (code, _, err) = merge(&[&shards[0], &edited]);
+    assert_eq!(code, 1);
+    assert!(err.contains(&format!("shard file {} (shard 1/2), result 3: checksum mismatch", edited.display())), "{err}");
+    let text = std::fs::read(&shards[1]).unwrap();
+    let cut = dir.join("cut.json");
+    std::fs::write(&cut, &text[..text.len() / 2]).unwrap();
+    let (code, _, err) = merge(&[&shards[0], &cut]);
+    assert_eq!(code, 1);
+    assert!(err.contains(&format!("{}: truncated (it ends inside the document)", cut.display())), "{err}");
+    let mut bad = text.clone();
+    bad[100] = 0xfe;
+    let utf = dir.join("utf.json");
+    std::fs::write(&utf, &bad).unwrap();
+    let (code, _, err) = merge(&[&shards[0], &utf]);
+    assert_eq!(code, 1);
+    assert!(err.contains(&format!("{}: not valid UTF-8", utf.display())), "{err}");
+}
