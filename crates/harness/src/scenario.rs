@@ -273,14 +273,8 @@ impl Scenario {
     }
 
     fn check(&self) -> Result<(), String> {
+        self.check_values()?;
         let e = &self.experiment;
-        if !(e.step > 0.0 && e.step.is_finite() && e.stop > e.start && e.start.is_finite() && e.stop.is_finite()) {
-            return Err(format!("experiment: need a positive finite step and stop > start (start {}, stop {}, step {})", e.start, e.stop, e.step));
-        }
-        let steps = (e.stop - e.start) / e.step;
-        if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
-            return Err(format!("experiment: (stop - start) / step = {steps} is not a whole number of steps"));
-        }
         let mut order = e.order.clone();
         order.sort();
         let names: Vec<String> = self.components.keys().cloned().collect();
@@ -334,6 +328,132 @@ impl Scenario {
             ParamValue::Int(i) => Some(i as f64),
             _ => None,
         }
+    }
+}
+
+/// The limits the scenario reader enforces (see `docs/scenario-validation.md`).
+pub mod limits {
+    /// Most communication steps `(stop - start) / step` of one run.
+    pub const MAX_STEPS: f64 = 1e8;
+    /// Largest communication step, s: the controller samples its inputs once per
+    /// communication step (zero-order hold), so the step is its sample period; beyond 0.1 s
+    /// (10 Hz) it cannot track the 4 s approach nor resolve the settling metrics.
+    pub const MAX_STEP: f64 = 0.1;
+    /// `(stop - start) / step` must be within this relative distance of a whole number.
+    pub const STEP_ROUNDING: f64 = 1e-9;
+    /// Most retry levels after a discarded step: sub-steps 2, 4, ... 2^16 (65536; the
+    /// retries of one step then cost at most 131070 `fmi2DoStep` calls).
+    pub const MAX_REFINEMENTS: u32 = 16;
+    /// The trace a run holds in memory: (steps + 1) x (recorded signals x 8 + 32) bytes
+    /// must stay within this budget (4 GiB), checked before the run allocates.
+    pub const TRACE_MEMORY_BUDGET: u64 = 4 << 30;
+    /// Most sweep draws (the results of every draw are held in memory to summarize them).
+    pub const MAX_DRAWS: u64 = 1_000_000;
+    /// Most bootstrap resamples, and most resample-values `bootstrap x draws` per series.
+    pub const MAX_BOOTSTRAP: usize = 100_000;
+    pub const MAX_BOOTSTRAP_WORK: f64 = 1e9;
+    /// A truncated normal law must keep at least this probability mass in its window (it
+    /// is sampled by rejection: at most 1000 tries per number on average).
+    pub const MIN_TRUNCATED_MASS: f64 = 1e-3;
+    /// Most Nelder-Mead restarts and iterations per restart of `hydroarm tune`.
+    pub const MAX_RESTARTS: usize = 1024;
+    pub const MAX_ITERATIONS: u64 = 1_000_000;
+}
+
+impl Scenario {
+    /// Every number checked for range and consistency, with the TOML key in the message.
+    fn check_values(&self) -> Result<(), String> {
+        use limits::*;
+        let e = &self.experiment;
+        for (key, x) in [("experiment.start", e.start), ("experiment.stop", e.stop), ("experiment.step", e.step)] {
+            if !x.is_finite() {
+                return Err(format!("{key} = {x}: must be a finite number"));
+            }
+        }
+        if !(e.step > 0.0) {
+            return Err(format!("experiment.step = {}: need a positive finite step", e.step));
+        }
+        if e.step > MAX_STEP {
+            return Err(format!(
+                "experiment.step = {} s: at most {MAX_STEP} s (the controller samples once per communication step, so the step is its sample period)",
+                e.step
+            ));
+        }
+        if !(e.stop > e.start) {
+            return Err(format!("experiment.stop = {}: need stop > start (start {}; a positive finite step)", e.stop, e.start));
+        }
+        let span = e.stop - e.start;
+        let steps = span / e.step;
+        if !(steps <= MAX_STEPS) {
+            return Err(format!("experiment.step = {}: (stop - start) / step = {steps:e} communication steps, more than the limit of {MAX_STEPS:e}", e.step));
+        }
+        let n = steps.round();
+        if n < 1.0 || (n * e.step - span).abs() > STEP_ROUNDING * span {
+            return Err(format!("experiment.step = {}: (stop - start) / step = {steps} is not a whole number of steps", e.step));
+        }
+        if e.max_refinements > MAX_REFINEMENTS {
+            return Err(format!(
+                "experiment.max_refinements = {}: at most {MAX_REFINEMENTS} (2^{MAX_REFINEMENTS} sub-steps of one communication step)",
+                e.max_refinements
+            ));
+        }
+        let mut whys: Vec<(String, &str)> = vec![("experiment.why".into(), &e.why), ("coupling.why".into(), &self.coupling.why), ("metrics.why".into(), &self.metrics.why)];
+        for (n, c) in &self.components {
+            whys.push((format!("components.{n}.why"), &c.why));
+        }
+        for (k, c) in self.coupling.connections.iter().enumerate() {
+            whys.push((format!("coupling.connections[{k}].why ({} -> {})", c.from, c.to), &c.why));
+        }
+        for (k, s) in self.coupling.sources.iter().enumerate() {
+            whys.push((format!("coupling.sources[{k}].why (-> {})", s.to), &s.why));
+            if !s.at.is_finite() {
+                return Err(format!("coupling.sources[{k}].at = {} (-> {}): must be finite", s.at, s.to));
+            }
+        }
+        if let Some(p) = &self.posture {
+            whys.push(("posture.why".into(), &p.why));
+            if !(p.gap.is_finite() && p.gap > 0.0) {
+                return Err(format!("posture.gap = {}: need a finite gap > 0 (the tips start that far from the surface; 0 or less is contact at t = 0)", p.gap));
+            }
+            if p.elbows != "outward" && p.elbows != "upstream" {
+                return Err(format!("posture.elbows = \"{}\": expected \"outward\" or \"upstream\"", p.elbows));
+            }
+        }
+        let m = &self.metrics;
+        if !(m.itae_position_scale.is_finite() && m.itae_position_scale > 0.0) {
+            return Err(format!("metrics.itae_position_scale = {}: need a finite scale > 0 (m)", m.itae_position_scale));
+        }
+        if m.arms.is_empty() {
+            return Err("metrics.arms: need at least one arm".into());
+        }
+        if let Some(t) = &self.tuning {
+            whys.push(("tuning.why".into(), &t.why));
+            if t.restarts == 0 || t.restarts > MAX_RESTARTS {
+                return Err(format!("tuning.restarts = {}: need 1 to {MAX_RESTARTS}", t.restarts));
+            }
+            if t.iterations == 0 || t.iterations > MAX_ITERATIONS {
+                return Err(format!("tuning.iterations = {}: need 1 to {MAX_ITERATIONS}", t.iterations));
+            }
+            for (table, list) in [("tuning.hybrid_pid", &t.hybrid_pid), ("tuning.impedance", &t.impedance)] {
+                for (k, p) in list.iter().enumerate() {
+                    if !(p.min.is_finite() && p.max.is_finite() && p.min > 0.0 && p.min < p.max) {
+                        return Err(format!(
+                            "{table}[{k}] (\"{}\"): min = {}, max = {}: need finite bounds with 0 < min < max (the search is on a log scale)",
+                            p.name, p.min, p.max
+                        ));
+                    }
+                }
+            }
+        }
+        if let Some(sw) = &self.sweep {
+            sw.validate()?;
+        }
+        for (key, why) in whys {
+            if why.trim().is_empty() {
+                return Err(format!("{key}: needs a reason (why = \"...\")"));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -407,5 +527,111 @@ mod tests {
         assert_eq!(f.value, ParamValue::Float(0.0), "the file's own value wins over flexible_soft's 20 Hz");
         let e = Scenario::from_toml("extends = \"nothing\"\n").unwrap_err();
         assert!(e.contains("no built-in scenario named \"nothing\""), "{e}");
+    }
+
+    /// Every case of issue #22 item 4 that the reader can decide: refused with the TOML key.
+    pub(crate) const REFUSED: &[(&str, &str, &str)] = &[
+        // (what, the TOML after `extends = "table2"`, the message contains)
+        ("a uniform law over [-1e308, 1e308]", "[[sweep.parameters]]\nname = \"w\"\ntargets = [\"plant.contact.mu\"]\nlaw = { type = \"uniform\", min = -1e308, max = 1e308 }\nwhy = \"t\"\n", "] (\"w\").law: invalid law"),
+        ("step = 1e-9", "[experiment]\nstep = 1e-9\n", "experiment.step = 0.000000001: (stop - start) / step = 5e9 communication steps, more than the limit of 1e8"),
+        ("stop = 1e300, step = 1e-3", "[experiment]\nstop = 1e300\n", "experiment.step = 0.001: (stop - start) / step = 1e303 communication steps"),
+        ("stop = 1e300, step = 1", "[experiment]\nstop = 1e300\nstep = 1.0\n", "experiment.step = 1 s: at most 0.1 s"),
+        ("step = 2.5 s", "[experiment]\nstep = 2.5\n", "experiment.step = 2.5 s: at most 0.1 s"),
+        ("sweep.draws = 1e12", "[sweep]\ndraws = 1000000000000\n", "sweep.draws = 1000000000000: need 1 to 1000000 draws"),
+        ("sweep.draws = 0", "[sweep]\ndraws = 0\n", "sweep.draws = 0: need 1 to 1000000 draws"),
+        ("bootstrap = 1e12", "[sweep]\nbootstrap = 1000000000000\n", "sweep.bootstrap = 1000000000000: need 1 to 100000"),
+        ("bootstrap = 0", "[sweep]\nbootstrap = 0\n", "sweep.bootstrap = 0: need 1 to 100000 resamples (0 would give a zero-width confidence interval)"),
+        ("bootstrap x draws too large", "[sweep]\nbootstrap = 100000\ndraws = 100000\n", "sweep.bootstrap = 100000 with 100000 draws: bootstrap x draws must be at most 1e9"),
+        ("max_refinements = 4294967295", "[experiment]\nmax_refinements = 4294967295\n", "experiment.max_refinements = 4294967295: at most 16"),
+        ("max_refinements = 40", "[experiment]\nmax_refinements = 40\n", "experiment.max_refinements = 40: at most 16"),
+        ("a truncated normal over one ulp", "[[sweep.parameters]]\nname = \"u\"\ntargets = [\"plant.contact.mu\"]\nlaw = { type = \"truncated_normal\", mean = 1.0, std = 1.0, min = 1.0, max = 1.0000000000000002 }\nwhy = \"t\"\n", "] (\"u\").law: invalid law"),
+        ("itae_position_scale = 0", "[metrics]\nitae_position_scale = 0.0\n", "metrics.itae_position_scale = 0: need a finite scale > 0"),
+        ("itae_position_scale < 0", "[metrics]\nitae_position_scale = -0.01\n", "metrics.itae_position_scale = -0.01"),
+        ("NaN tuning bounds", "[tuning]\nhybrid_pid = [{ name = \"hybrid.force_pid.K_P\", min = nan, max = 20.0 }]\n", "tuning.hybrid_pid[0] (\"hybrid.force_pid.K_P\"): min = NaN, max = 20: need finite bounds with 0 < min < max"),
+        ("a log-scaled bound of 0", "[tuning]\nimpedance = [{ name = \"impedance.K_p.n\", min = 0.0, max = 20.0 }]\n", "tuning.impedance[0] (\"impedance.K_p.n\"): min = 0"),
+        ("tuning min > max", "[tuning]\nimpedance = [{ name = \"impedance.K_p.n\", min = 30.0, max = 20.0 }]\n", "tuning.impedance[0]"),
+        ("restarts = 0", "[tuning]\nrestarts = 0\n", "tuning.restarts = 0: need 1 to 1024"),
+        ("posture.gap < 0", "[posture]\ngap = -0.01\n", "posture.gap = -0.01: need a finite gap > 0"),
+        ("posture.gap = 0", "[posture]\ngap = 0.0\n", "posture.gap = 0:"),
+        ("posture.gap = inf", "[posture]\ngap = inf\n", "posture.gap = inf:"),
+        ("step = NaN", "[experiment]\nstep = nan\n", "experiment.step = NaN: must be a finite number"),
+        ("stop < start", "[experiment]\nstop = -1.0\n", "experiment.stop = -1: need stop > start"),
+        ("a source switching at NaN", "[[coupling.sources]]\nto = \"plant.water.current.v_y\"\nat = nan\nvalue = 0.1\nwhy = \"t\"\n", "coupling.sources[0].at = NaN (-> plant.water.current.v_y): must be finite"),
+        ("an empty sweep reason", "[sweep]\nwhy = \" \"\n", "sweep.why: needs a reason"),
+        ("an empty experiment reason", "[experiment]\nwhy = \"\"\n", "experiment.why: needs a reason"),
+        ("a lognormal law whose draws overflow", "[[sweep.parameters]]\nname = \"l\"\ntargets = [\"plant.contact.mu\"]\nlaw = { type = \"lognormal\", median = 1e300, sigma = 1.0 }\nwhy = \"t\"\n", "ln median +- 40 sigma leaves the range"),
+    ];
+
+    #[test]
+    fn every_nonsense_value_of_issue_22_is_refused_naming_its_key() {
+        for (what, toml, expect) in REFUSED {
+            let text = format!("extends = \"table2\"\n{toml}");
+            // An array is replaced whole by `extends`: a new law is appended to table2's here.
+            let mut added = None;
+            let text = if toml.starts_with("[[sweep.parameters]]") {
+                let base: toml::Table = toml::from_str(TABLE2).unwrap();
+                let mut params = base["sweep"]["parameters"].as_array().unwrap().clone();
+                added = Some(params.len());
+                let extra: toml::Table = toml::from_str(toml).unwrap();
+                params.push(extra["sweep"]["parameters"][0].clone());
+                let mut t = toml::Table::new();
+                t.insert("extends".into(), "table2".into());
+                let mut sw = toml::Table::new();
+                sw.insert("parameters".into(), toml::Value::Array(params));
+                t.insert("sweep".into(), toml::Value::Table(sw));
+                toml::to_string(&t).unwrap()
+            } else {
+                text
+            };
+            let e = Scenario::from_toml(&text).err().unwrap_or_else(|| panic!("{what}: accepted"));
+            println!("{what}: {e}");
+            assert!(e.contains(expect), "{what}: {e}");
+            if let Some(k) = added {
+                assert!(e.starts_with(&format!("sweep.parameters[{k}] (")), "{what}: {e}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_limits_accept_their_edges() {
+        // 1e8 steps exactly, the largest step, the most refinements, the smallest mass.
+        let ok = |toml: &str| Scenario::from_toml(&format!("extends = \"table2\"\n{toml}")).unwrap_or_else(|e| panic!("{toml}: {e}"));
+        ok("[experiment]\nstop = 100000.0\nstep = 0.001\n");
+        let e = Scenario::from_toml("extends = \"table2\"\n[experiment]\nstop = 100000.001\nstep = 0.001\n").unwrap_err();
+        assert!(e.contains("more than the limit of 1e8"), "{e}");
+        ok("[experiment]\nstep = 0.1\n");
+        ok("[experiment]\nmax_refinements = 16\n");
+        ok("[sweep]\ndraws = 1000000\nbootstrap = 1000\n");
+        ok("[sweep]\nbootstrap = 1\n");
+        // 5 s in steps of 0.0002 s: 24999.999999999996 by division, a whole number within rounding.
+        ok("[experiment]\nstep = 0.0002\n");
+    }
+
+    #[test]
+    fn the_truncation_mass_is_the_normal_probability_of_the_window() {
+        use crate::sweep::{normal_mass, Law};
+        // Phi(1) - Phi(0) = 0.3413447461; Phi(-1.96) = 0.0249978951; Phi(6) - Phi(5) = 2.8566e-7.
+        let m = normal_mass(0.0, 1.0, 0.0, 1.0);
+        assert!((m - 0.341_344_746_1).abs() < 1e-7, "{m}");
+        let m = normal_mass(0.0, 1.0, f64::NEG_INFINITY, -1.96);
+        assert!((m - 0.024_997_895_1).abs() < 1e-8, "{m}");
+        let m = normal_mass(0.0, 1.0, 5.0, 6.0);
+        assert!((m - 2.8566e-7).abs() < 2e-10, "{m}");
+        // table2's truncated normal keeps 99.7 % of its mass: accepted.
+        assert!(Law::TruncatedNormal { mean: 1.0, std: 0.1, min: 0.7, max: 1.3 }.check().is_ok());
+        // 3.09 std from the mean: a mass of 1.0e-3 on [3.09, inf) is just accepted, [3.3, 10] not.
+        assert!(Law::TruncatedNormal { mean: 0.0, std: 1.0, min: 3.09, max: 100.0 }.check().is_ok());
+        let e = Law::TruncatedNormal { mean: 0.0, std: 1.0, min: 3.3, max: 10.0 }.check().unwrap_err();
+        assert!(e.contains("keeps a probability of 4.834e-4"), "{e}");
+    }
+
+    #[test]
+    fn a_missing_why_is_refused_naming_the_key() {
+        // `why` is a required field: the message names it and its table.
+        let mut t: toml::Table = toml::from_str(TABLE2).unwrap();
+        t["sweep"].as_table_mut().unwrap().remove("why");
+        let e = Scenario::from_toml(&toml::to_string(&t).unwrap()).unwrap_err();
+        println!("{e}");
+        assert!(e.contains("missing field `why`"), "{e}");
     }
 }
