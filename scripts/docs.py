@@ -32,6 +32,7 @@ import pathlib
 import re
 import subprocess
 import sys
+import tempfile
 import tomllib
 
 import os
@@ -39,6 +40,7 @@ import os
 # HYDROARM_DOCS_ROOT: another tree to work on (the tests of this script use a temporary one).
 ROOT = pathlib.Path(os.environ.get("HYDROARM_DOCS_ROOT") or pathlib.Path(__file__).resolve().parents[1])
 REGISTRY = ROOT / "docs" / "generated.toml"
+ENV = dict(os.environ)
 BEGIN = re.compile(r"^<!-- BEGIN generated: ([\w.\-]+)(?: inputs=([0-9a-f]+))? -->$", re.M)
 
 
@@ -75,7 +77,7 @@ def render(name, spec):
     """The block's body: the command's standard output, fenced if the registry says so."""
     cmd = spec["command"]
     print(f"[docs] {name}: {cmd}", file=sys.stderr, flush=True)
-    r = subprocess.run(["bash", "-c", cmd], cwd=ROOT, capture_output=True, text=True)
+    r = subprocess.run(["bash", "-c", cmd], cwd=ROOT, capture_output=True, text=True, env=ENV)
     if r.returncode != 0:
         sys.exit(f"block {name}: `{cmd}` exited with {r.returncode}:\n{r.stderr[-4000:]}")
     body = r.stdout
@@ -87,6 +89,14 @@ def render(name, spec):
 
 
 def main(argv):
+    with tempfile.TemporaryDirectory(prefix="hydroarm-docs-") as cache:
+        # scripts/docs-blocks/runs.py keeps each `hydroarm compare` report here, so the blocks
+        # of one invocation share the runs of a scenario (deterministic: no number changes)
+        ENV["HYDROARM_DOCS_CACHE"] = cache
+        return run(argv)
+
+
+def run(argv):
     registry = tomllib.loads(REGISTRY.read_text())["blocks"]
     check = "--check" in argv
     names = [a for a in argv if not a.startswith("--")]

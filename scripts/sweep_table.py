@@ -28,7 +28,27 @@ def pct(x):
     return "n/a" if x is None else f"{100 * x:.1f} %"
 
 
-def block(doc, report, command):
+def fmt_value(v, unit):
+    if v is None:
+        return "n/a"
+    return f"{v:.3g}" + ("" if unit == "1" else f" {unit}")
+
+
+def losses(c):
+    """The draw where the hybrid loses most in each metric (the summary's worst draws)."""
+    out = []
+    for m in c["metrics"]:
+        w = [x for x in (m.get("worst") or []) if x.get("improvement") is not None and x["improvement"] < 0]
+        if not w:
+            continue
+        x = w[0]
+        params = ", ".join(f"{k} {v:.3g}" for k, v in x["parameters"].items())
+        out.append(f"{m['name']}: draw {x['index']} ({params}), conventional {fmt_value(x['conventional'], m['unit'])}, "
+                   f"hybrid {fmt_value(x['hybrid'], m['unit'])}")
+    return out
+
+
+def block(doc, report, command, worst=False):
     h, s = doc["header"], doc["summary"]
     lines = [f"{s['draws']} draws of `{h['scenario']}` (seed {h['seed']}, {len(h['parameters'])} drawn parameters), "
              f"{s['ok']} ran, {s['failed']} failed; command: `{command}`.", ""]
@@ -61,6 +81,9 @@ def block(doc, report, command):
             notes.append("the sweep's median improvement has the opposite sign of the paper's for " + ", ".join(against))
         if notes:
             lines += ["In this comparison " + "; ".join(notes) + ".", ""]
+        if worst and losses(c):
+            lines += ["The draw where the hybrid loses most, per metric (`hydroarm sweep -s " + h["scenario"]
+                      + " --draw I` reruns one): " + "; ".join(losses(c)) + ".", ""]
     return "\n".join(lines)
 
 
@@ -71,6 +94,7 @@ def main():
     p.add_argument("--threads", type=int, default=0)
     p.add_argument("--figures", action="store_true")
     p.add_argument("--no-run", action="store_true")
+    p.add_argument("--worst", action="store_true", help="list the draw where the hybrid loses most, per metric")
     a = p.parse_args()
     name = pathlib.Path(a.scenario).stem
     out = ROOT / "target" / "hydroarm" / "sweep" / f"{name}.json"
@@ -90,7 +114,7 @@ def main():
                        cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
     doc = json.loads(out.read_text())
     nominal = json.loads(report.read_text()) if report.exists() else None
-    text = block(doc, nominal, command)
+    text = block(doc, nominal, command, a.worst)
     print(text)
     if a.figures:
         figures = ROOT / "docs" / "figures"

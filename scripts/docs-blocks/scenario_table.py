@@ -13,6 +13,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import runs  # noqa: E402  (the compare reports, shared within one scripts/docs.py run)
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = ROOT / "target" / "release" / "hydroarm"
 METRICS = {
@@ -42,12 +45,7 @@ def main(argv):
     rows = [head, "|" + " --- |" * (2 + len(metrics))]
     with tempfile.TemporaryDirectory() as tmp:
         for s in scenarios:
-            out = pathlib.Path(tmp) / "report.json"
-            r = subprocess.run([str(BIN), "compare", "-s", s, "--json", str(out), "--out", str(pathlib.Path(tmp) / "plots")],
-                               cwd=ROOT, capture_output=True, text=True)
-            if r.returncode != 0:
-                sys.exit(f"hydroarm compare -s {s} exited with {r.returncode}:\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
-            report = json.loads(out.read_text())
+            report = runs.compare(s)
             name = pathlib.Path(s).stem
             for c in report["comparisons"]:
                 if only and c["name"] != only:
