@@ -96,7 +96,23 @@ def boundary_table():
     return "\n".join(rows) + "\n"
 
 
-TABLES = {"closed-loop-metrics": lambda: main_table(), "closed-loop-gust-ramp": lambda: ramp_table(),
+def noisy_sensor_table():
+    """The sensor model of tests/python/test_closed_loop.py's noisy-sensor test against the ideal sensor."""
+    noisy = {"sensor.noise_std": 0.5, "sensor.bias_n": 0.3, "sensor.bandwidth": 100.0}
+    rows = ["| mode, arm | first contact, ideal / noisy sensor | overshoot, ideal / noisy | mean true F_n on [2.5 s, 3 s), ideal / noisy |",
+            "| --- | --- | --- | --- |"]
+    for mode in MODES:
+        ideal, r = run(PLANT, CTRL, mode, t_end=3.0), run(PLANT, CTRL, mode, t_end=3.0, plant_reals=noisy)
+        for arm in ARMS:
+            m0, m = force_metrics(ideal, arm), force_metrics(r, arm)
+            tc = lambda x: "never" if x is None else f"{x['t_c_s']:.3f} s"  # noqa: E731
+            ov = lambda x: "n/a" if x is None else f"{x['overshoot_pct']:.1f} %"  # noqa: E731
+            late = lambda x: "n/a" if x is None else f"{x['mean_last']:.3f} N"  # noqa: E731
+            rows.append(f"| {mode}, {arm.removeprefix('arm_')} | {tc(m0)} / {tc(m)} | {ov(m0)} / {ov(m)} | {late(m0)} / {late(m)} |")
+    return "\n".join(rows) + "\n"
+
+
+TABLES = {"closed-loop-noisy-sensor": lambda: noisy_sensor_table(), "closed-loop-metrics": lambda: main_table(), "closed-loop-gust-ramp": lambda: ramp_table(),
           "closed-loop-paper-preset": lambda: paper_table(), "closed-loop-boundary": lambda: boundary_table()}
 
 
