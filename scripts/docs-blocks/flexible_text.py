@@ -105,7 +105,11 @@ def scenario_text(cutoff):
     return (f'extends = "flexible_soft"\nname = "flexible_soft_cutoff_{cutoff:g}"\n'
             f'description = "flexible_soft with the rate filter at {cutoff:g} Hz (docs/flexible-links.md)"\n'
             f'[components.controller.parameters]\n"rate_filter.cutoff" = {{ value = {float(cutoff)!r}, '
-            f'why = "the cutoff study of docs/flexible-links.md" }}\n')
+            f'why = "the cutoff study of docs/flexible-links.md" }}\n'
+            # only the paper protocol is reported: its two presets alone are run
+            '[[comparisons]]\nname = "paper protocol"\n'
+            'description = "the paper protocol of flexible_soft, at another rate-filter cutoff"\n'
+            'conventional = "conventional"\nhybrid = "hybrid_itae"\n')
 
 
 def cutoff():
