@@ -49,6 +49,9 @@ def settle_phrase(c):
 
 
 def span(xs):
+    xs = [x for x in xs if x is not None]
+    if not xs:
+        return "n/a"
     lo, hi = min(xs), max(xs)
     return pct(lo) if f"{100 * lo:.1f}" == f"{100 * hi:.1f}" else f"{100 * lo:.1f}-{100 * hi:.1f} %"
 
@@ -81,10 +84,14 @@ def protocol():
     out.append("The soft arm against the rigid one, the hybrid's means: force error "
                f"{val('force_error', h('table2', 'force_error'))} -> {val('force_error', h('flexible_soft', 'force_error'))}, "
                f"overshoot {val('overshoot', h('table2', 'overshoot'))} -> {val('overshoot', h('flexible_soft', 'overshoot'))}.")
-    diffs = {m: abs(runs.improvement(rep["three_links"], m) - runs.improvement(rep["table2"], m)) for m in runs.METRICS}
-    rest = [m for m in runs.METRICS if m != "overshoot"]
+    pairs = {m: (runs.improvement(rep["three_links"], m), runs.improvement(rep["table2"], m)) for m in runs.METRICS}
+    diffs = {m: abs(a - b) for m, (a, b) in pairs.items() if a is not None and b is not None}
+    rest = [diffs[m] for m in diffs if m != "overshoot"]
+    missing = [NAMES[m] for m in runs.METRICS if m not in diffs]
     out.append("On `three_links` the improvements differ from table2's by at most "
-               f"{100 * max(diffs[m] for m in rest):.1f} percentage points (overshoot: {100 * diffs['overshoot']:.1f}).")
+               + (f"{100 * max(rest):.1f} percentage points" if rest else "n/a")
+               + (f" (overshoot: {100 * diffs['overshoot']:.1f})" if "overshoot" in diffs else "")
+               + (f"; not computable in both for {', '.join(missing)}" if missing else "") + ".")
     return " ".join(out)
 
 
@@ -133,10 +140,13 @@ def cutoff():
     parts = []
     for name in ("paper protocol", "equal effort"):
         a, b = runs.comparison(rigid, name), runs.comparison(filt, name)
-        d = {m: max(abs(runs.mean(a, side, m) - runs.mean(b, side, m)) for side in ("conventional", "hybrid"))
-             for m in ("settling_time", "force_error", "overshoot")}
-        parts.append(f"the {name} means by at most {d['settling_time']:.3f} s of settling, "
-                     f"{d['force_error']:.4f} N of force error and {d['overshoot']:.2f} % of overshoot")
+        d = {}
+        for m in ("settling_time", "force_error", "overshoot"):
+            xs = [(runs.mean(a, side, m), runs.mean(b, side, m)) for side in ("conventional", "hybrid")]
+            d[m] = None if any(x is None or y is None for x, y in xs) else max(abs(x - y) for x, y in xs)
+        f = lambda m, spec, unit: "n/a" if d[m] is None else f"{d[m]:{spec}}{unit}"  # noqa: E731
+        parts.append(f"the {name} means by at most {f('settling_time', '.3f', ' s')} of settling, "
+                     f"{f('force_error', '.4f', ' N')} of force error and {f('overshoot', '.2f', ' %')} of overshoot")
     rows.append("Paper protocol, means of the arms. On the rigid table2 plant the same 20 Hz filter "
                 "(`scenarios/table2_rate_filter.toml`, the last rows of the table below) moves " + "; ".join(parts) + ".")
     return "\n".join(rows)

@@ -25,7 +25,7 @@ def tuning():
         lost = [NAMES[m] for m in runs.METRICS if (runs.improvement(c, m) or 0) <= 0]
         out.append(f"In the {c['name']} comparison the hybrid is not better in " + (", ".join(lost) if lost else "no metric") + ".")
     ov = lambda c, side, a="mean": (runs.mean(c, side, "overshoot") if a == "mean" else runs.arm(c, side, a, "overshoot"))  # noqa: E731
-    worst = max(((a, side) for a in ARMS for side in ("conventional", "hybrid")), key=lambda x: ov(ee, x[1], x[0]))
+    worst = max(((a, side) for a in ARMS for side in ("conventional", "hybrid")), key=lambda x: ov(ee, x[1], x[0]) or 0.0)
     out.append(f"Overshoot, means of the arms: paper protocol {val('overshoot', ov(pp, 'conventional'))} (documented "
                f"conventional) / {val('overshoot', ov(pp, 'hybrid'))} (ITAE-tuned hybrid); equal effort "
                f"{val('overshoot', ov(ee, 'conventional'))} / {val('overshoot', ov(ee, 'hybrid'))}, the largest "
@@ -57,7 +57,7 @@ def variants():
         out.append(f"On `floating_base`, {c['name']}: {settle_phrase(c)}; force errors "
                    f"{val('force_error', fe[0])} / {val('force_error', fe[1])}.")
     for c in stiff["comparisons"]:
-        ovs = [runs.arm(c, side, a, "overshoot") for side in ("conventional", "hybrid") for a in ARMS]
+        ovs = [v for v in (runs.arm(c, side, a, "overshoot") for side in ("conventional", "hybrid") for a in ARMS) if v is not None] or [float("nan")]
         st = [runs.mean(c, side, "settling_time") for side in ("conventional", "hybrid")]
         c0 = runs.comparison(base, c["name"])
         st0 = [runs.mean(c0, side, "settling_time") for side in ("conventional", "hybrid")]
