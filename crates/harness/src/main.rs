@@ -73,6 +73,31 @@ enum Command {
         #[arg(long)]
         write: bool,
     },
+    /// Calibrate the scenario's [calibration] table so that its preset (the conventional
+    /// baseline) reproduces the paper's conventional column of Table 2; with --write the values
+    /// go into the scenario file between "# BEGIN calibrated" and "# END calibrated".
+    Calibrate {
+        /// The scenario file whose [calibration] table is used and whose calibrated block --write replaces.
+        #[arg(long, short, default_value = "scenarios/paper_calibrated.toml")]
+        scenario: PathBuf,
+        #[arg(long, default_value = "target/fmu", env = "HYDROARM_FMU_DIR")]
+        fmu_dir: PathBuf,
+        /// Write the calibrated values into the scenario file.
+        #[arg(long)]
+        write: bool,
+        /// Worker threads (0: one per core); the result does not depend on it.
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        /// Stage-1 design points (default: the table's samples).
+        #[arg(long)]
+        samples: Option<usize>,
+        /// Nelder-Mead restarts (default: the table's restarts).
+        #[arg(long)]
+        restarts: Option<usize>,
+        /// Nelder-Mead iterations per restart (default: the table's iterations).
+        #[arg(long)]
+        iterations: Option<u64>,
+    },
     /// Monte Carlo sweep of the scenario's [sweep] table: both controllers on every draw, the
     /// distributions, win fractions and worst draws (JSON, PNG); sharded and resumable.
     Sweep {
@@ -304,6 +329,47 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             if write_back {
                 Scenario::from_toml(&text).map_err(|e| HarnessError::scenario(format!("the rewritten scenario does not parse: {e}")))?;
                 write(&path, &text)?;
+                println!("written into {}", path.display());
+            }
+            Ok(())
+        }
+        Command::Calibrate { scenario: path, fmu_dir, write: write_back, threads, samples, restarts, iterations } => {
+            let s = Scenario::load(&path).map_err(HarnessError::scenario)?;
+            let spec = s.calibration.clone().ok_or_else(|| HarnessError::scenario(format!("{} has no [calibration] table", path.display())))?;
+            let fmus = Fmus::open(&s, &fmu_dir)?;
+            let mut command = format!("hydroarm calibrate --scenario {}", path.display());
+            for (flag, v) in [("--samples", samples.map(|x| x.to_string())), ("--restarts", restarts.map(|x| x.to_string())), ("--iterations", iterations.map(|x| x.to_string()))] {
+                if let Some(v) = v {
+                    command += &format!(" {flag} {v}");
+                }
+            }
+            command += " --write";
+            let text = std::fs::read_to_string(&path).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", path.display())))?;
+            let wall = Instant::now();
+            let opts = hydroarm::calibrate::Options { threads, samples, restarts, iterations, quiet: false };
+            println!("calibrating {} free quantities of {} so that preset {} matches the paper's conventional column", spec.parameters.len(), path.display(), spec.preset);
+            let r = hydroarm::calibrate::calibrate(&s, &fmus, &opts)?;
+            println!("objective sum ln(ours/paper)^2: {:.6} -> {:.6} in {} runs ({:.1} s wall)", r.start_objective, r.objective, r.evaluations, wall.elapsed().as_secs_f64());
+            for ((name, x), (_, x0)) in r.values.iter().zip(&r.start_values) {
+                println!("  {name:<32} {x:>14.6} (start {x0})");
+            }
+            println!("{:<22} {:>10} {:>8} {:>8}", "metric", "ours", "paper", "ratio");
+            for (k, ours, paper) in &r.metrics {
+                match ours {
+                    Some(v) => println!("{k:<22} {v:>10.4} {paper:>8} {:>8.3}", v / paper),
+                    None => println!("{k:<22} {:>10} {paper:>8}", "n/a"),
+                }
+            }
+            if write_back {
+                let new = hydroarm::calibrate::write_into(&text, &spec, &r, &command)?;
+                let s2 = Scenario::from_toml(&new).map_err(|e| HarnessError::scenario(format!("the rewritten scenario does not parse: {e}")))?;
+                let expected: Vec<(String, f64)> = spec.parameters.iter().zip(&r.values).flat_map(|(p, (_, x))| p.targets().map(move |t| (t.clone(), *x))).collect();
+                for ((t, seen), (_, x)) in hydroarm::calibrate::values_in(&s2, &spec).into_iter().zip(expected) {
+                    if seen != Some(x) {
+                        return Err(HarnessError::scenario(format!("after writing, preset {} sees {t} = {seen:?}, not the calibrated {x}: something in the file shadows it", spec.preset)));
+                    }
+                }
+                write(&path, &new)?;
                 println!("written into {}", path.display());
             }
             Ok(())

@@ -20,6 +20,7 @@ pub const BUILTIN: &[(&str, &str)] = &[
     ("three_links", include_str!("../../../scenarios/three_links.toml")),
     ("flexible_aluminium", include_str!("../../../scenarios/flexible_aluminium.toml")),
     ("flexible_soft", include_str!("../../../scenarios/flexible_soft.toml")),
+    ("paper_calibrated", include_str!("../../../scenarios/paper_calibrated.toml")),
 ];
 
 /// A start value with the reason it was chosen.
@@ -244,6 +245,9 @@ pub struct Scenario {
     /// Monte Carlo sweep of `hydroarm sweep` (laws of the uncertain parameters).
     #[serde(default)]
     pub sweep: Option<crate::sweep::SweepSpec>,
+    /// Free quantities of `hydroarm calibrate` (matched to the paper's conventional column).
+    #[serde(default)]
+    pub calibration: Option<crate::calibrate::CalibrationSpec>,
 }
 
 impl Scenario {
@@ -298,6 +302,9 @@ impl Scenario {
         }
         if !self.components.contains_key("controller") {
             return Err("presets set the component named \"controller\", which the scenario lacks".into());
+        }
+        if let Some(c) = &self.calibration {
+            crate::calibrate::check_spec(self, c)?;
         }
         for (what, v) in self.all_values() {
             if v.why.trim().is_empty() {
