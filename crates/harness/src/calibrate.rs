@@ -312,6 +312,7 @@ pub struct Calibrated {
     pub objective: f64,
     /// The objective at the start (the scenario's own values, clamped into the bounds).
     pub start_objective: f64,
+    /// The scenario's own values (before clamping).
     pub start_values: Vec<(String, f64)>,
     /// Runs (objective evaluations).
     pub evaluations: u64,
@@ -358,7 +359,8 @@ pub fn calibrate(scenario: &Scenario, fmus: &Fmus, opts: &Options) -> Result<Cal
 
 fn run(scenario: &Scenario, fmus: &Fmus, spec: &CalibrationSpec, quiet: bool) -> Result<Calibrated, HarnessError> {
     let d = spec.parameters.len();
-    let start: Vec<f64> = spec.parameters.iter().map(|p| current_value(scenario, fmus, spec, p).map(|x| p.coordinate(x))).collect::<Result<_, _>>()?;
+    let start_x: Vec<f64> = spec.parameters.iter().map(|p| current_value(scenario, fmus, spec, p)).collect::<Result<_, _>>()?;
+    let start: Vec<f64> = spec.parameters.iter().zip(&start_x).map(|(p, &x)| p.coordinate(x)).collect();
     let mut points = vec![start.clone()];
     points.extend(design(spec.seed, spec.samples - 1, d));
     // Nelder-Mead: about 1.5 runs per iteration plus the d + 1 of the first simplex.
@@ -415,7 +417,7 @@ fn run(scenario: &Scenario, fmus: &Fmus, spec: &CalibrationSpec, quiet: bool) ->
         values: names().zip(values).collect(),
         objective: best_cost,
         start_objective: costs[0],
-        start_values: names().zip(problem.values(&start)).collect(),
+        start_values: names().zip(start_x).collect(),
         evaluations,
         metrics: against_paper(&m),
     })
@@ -467,6 +469,16 @@ pub fn write_into(text: &str, spec: &CalibrationSpec, result: &Calibrated, comma
         }
     }
     Ok(format!("{}{}{}", &text[..a], block, &text[b..]))
+}
+
+/// The scenario file `text` with the calibrated block emptied (its marker lines kept): what
+/// `hydroarm calibrate` starts from, so that rerunning the command that wrote a block gives
+/// the same values again.
+pub fn without_block(text: &str) -> String {
+    match (text.find(BEGIN), text.find(END)) {
+        (Some(a), Some(b)) if a < b => format!("{}{BEGIN}\n{}", &text[..a], &text[b..]),
+        _ => text.to_string(),
+    }
 }
 
 /// The calibrated values as the matched preset's run sees them in `scenario`, for a check

@@ -334,7 +334,11 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             Ok(())
         }
         Command::Calibrate { scenario: path, fmu_dir, write: write_back, threads, samples, restarts, iterations } => {
-            let s = Scenario::load(&path).map_err(HarnessError::scenario)?;
+            Scenario::load(&path).map_err(HarnessError::scenario)?;
+            let text = std::fs::read_to_string(&path).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", path.display())))?;
+            // Start from the file without its calibrated block: the recorded command then
+            // reproduces the block.
+            let s = Scenario::from_toml(&hydroarm::calibrate::without_block(&text)).map_err(|e| HarnessError::scenario(format!("{}: {e}", path.display())))?;
             let spec = s.calibration.clone().ok_or_else(|| HarnessError::scenario(format!("{} has no [calibration] table", path.display())))?;
             let fmus = Fmus::open(&s, &fmu_dir)?;
             let mut command = format!("hydroarm calibrate --scenario {}", path.display());
@@ -344,7 +348,6 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
                 }
             }
             command += " --write";
-            let text = std::fs::read_to_string(&path).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", path.display())))?;
             let wall = Instant::now();
             let opts = hydroarm::calibrate::Options { threads, samples, restarts, iterations, quiet: false };
             println!("calibrating {} free quantities of {} so that preset {} matches the paper's conventional column", spec.parameters.len(), path.display(), spec.preset);

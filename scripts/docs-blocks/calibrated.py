@@ -1,0 +1,60 @@
+#!/usr/bin/env python3
+"""docs block paper-calibrated (docs/calibration.md): runs `hydroarm compare -s paper_calibrated`
+on the packaged FMUs and prints the conventional controller's (C0, the preset `conventional`)
+five Table 2 values, the mean of the arms and per arm, beside the paper's conventional column
+with the deviation and whether it is within the calibration's 10 %; then the table2
+scenario's for contrast. Only the standard library.
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+BIN = ROOT / "target" / "release" / "hydroarm"
+# key, label, paper's conventional value (crates/harness/src/metrics.rs TABLE2), format
+METRICS = [
+    ("settling_time", "settling time, s", 2.00, "{:.3f}"),
+    ("force_error", "force-tracking error, N", 0.25, "{:.4f}"),
+    ("overshoot", "overshoot, %", 12.0, "{:.2f}"),
+    ("trajectory_error", "trajectory-tracking error, m", 0.040, "{:.4f}"),
+    ("disturbance_response", "max disturbance response", 0.65, "{:.4f}"),
+]
+TOLERANCE = 0.10
+
+
+def conventional(scenario, tmp):
+    out = pathlib.Path(tmp) / f"{scenario}.json"
+    r = subprocess.run([str(BIN), "compare", "-s", scenario, "--json", str(out), "--out", str(pathlib.Path(tmp) / scenario)],
+                       cwd=ROOT, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"hydroarm compare -s {scenario} exited with {r.returncode}:\n{r.stdout[-2000:]}{r.stderr[-2000:]}")
+    report = json.loads(out.read_text())
+    for c in report["comparisons"]:
+        if c["conventional"]["preset"] == "conventional":
+            return c["conventional"]
+    sys.exit(f"{scenario}: no comparison with the preset conventional")
+
+
+def fmt(m, f):
+    return "n/a" if m.get("value") is None else f.format(m["value"])
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        cal, t2 = conventional("paper_calibrated", tmp), conventional("table2", tmp)
+    arms = list(cal["arms"])
+    print("| metric | paper | paper_calibrated C0 (mean) | deviation | within 10 % | " + " | ".join(arms) + " | table2 C0 (mean) |")
+    print("| --- |" + " --- |" * (5 + len(arms)))
+    for key, label, paper, f in METRICS:
+        m = cal["mean"][key]
+        v = m.get("value")
+        dev = "n/a" if v is None else f"{100 * (v / paper - 1):+.1f} %"
+        ok = "n/a" if v is None else ("yes" if abs(v / paper - 1) <= TOLERANCE else "**no**")
+        per_arm = " | ".join(fmt(a[key], f) for a in cal["arms"].values())
+        print(f"| {label} | {paper:g} | {fmt(m, f)} | {dev} | {ok} | {per_arm} | {fmt(t2['mean'][key], f)} |")
+
+
+if __name__ == "__main__":
+    main()
