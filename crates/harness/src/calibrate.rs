@@ -88,7 +88,13 @@ impl CalibratedParameter {
     }
     /// The value at `u` in `[0, 1]` (clamped).
     pub fn at(&self, u: f64) -> f64 {
-        let u = u.clamp(0.0, 1.0);
+        // The bounds exactly at the ends (exp(ln x) is not always x).
+        if !(u > 0.0) {
+            return self.min;
+        }
+        if u >= 1.0 {
+            return self.max;
+        }
         match self.scale() {
             Scale::Log => (self.min.ln() + u * (self.max.ln() - self.min.ln())).exp().clamp(self.min, self.max),
             Scale::Linear => self.min + u * (self.max - self.min),

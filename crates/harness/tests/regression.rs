@@ -73,3 +73,8 @@ fn a_changed_metric_fails_the_check_naming_the_metric_the_value_and_the_baseline
     let e = check_baseline(&r, &base.to_string()).expect_err("null in the baseline");
     assert!(e.message.contains("equal effort / hybrid / arm_right / overshoot") && e.message.contains("the baseline has none"), "{e}");
 }
+
+#[test]
+fn paper_calibrated_metrics_match_the_committed_baseline() {
+    check_builtin("paper_calibrated", include_str!("../baseline/paper_calibrated.json"));
+}
