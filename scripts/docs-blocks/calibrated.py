@@ -1,10 +1,19 @@
 #!/usr/bin/env python3
-"""docs block paper-calibrated (docs/calibration.md): runs `hydroarm compare -s paper_calibrated`
+"""docs blocks of docs/calibration.md.
+
+`calibrated.py` (block paper-calibrated): runs `hydroarm compare -s paper_calibrated`
 on the packaged FMUs and prints the conventional controller's (C0, the preset `conventional`)
 five Table 2 values, the mean of the arms and per arm, beside the paper's conventional column
 with the deviation and whether it is within the calibration's 10 %; then the table2
-scenario's for contrast. Only the standard library.
+scenario's for contrast.
+
+`calibrated.py --values` (block paper-calibrated-values): the free quantities of
+scenarios/paper_calibrated.toml's [calibration] table with their bounds, table2's value and the
+calibrated value written by `hydroarm calibrate --write` (read from the file), and where in its
+range the calibrated value sits. Only the standard library.
 """
+import math
+import tomllib
 import json
 import pathlib
 import subprocess
@@ -56,5 +65,33 @@ def main():
         print(f"| {label} | {paper:g} | {fmt(m, f)} | {dev} | {ok} | {per_arm} | {fmt(t2['mean'][key], f)} |")
 
 
+def values():
+    cal = tomllib.loads((ROOT / "scenarios" / "paper_calibrated.toml").read_text())
+    base = tomllib.loads((ROOT / "scenarios" / "table2.toml").read_text())
+    spec = cal["calibration"]
+    preset = spec["preset"]
+
+    def lookup(doc, comp, var, presets):
+        if presets:
+            v = doc.get("presets", {}).get(preset, {}).get("parameters", {}).get(var)
+        else:
+            v = doc.get("components", {}).get(comp, {}).get("parameters", {}).get(var)
+        return None if v is None else float(v["value"])
+
+    print("| free quantity | min | max | table2 | calibrated | position in the range |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    for p in spec["parameters"]:
+        comp, var = p["name"].split(".", 1)
+        lo, hi = p["min"], p["max"]
+        log = p.get("scale", "log" if lo > 0 else "linear") == "log"
+        t2 = lookup(base, comp, var, p.get("presets"))
+        x = lookup(cal, comp, var, p.get("presets"))
+        if x is None:
+            sys.exit(f"{p['name']}: no calibrated value in scenarios/paper_calibrated.toml (run hydroarm calibrate --write)")
+        u = (math.log(x) - math.log(lo)) / (math.log(hi) - math.log(lo)) if log else (x - lo) / (hi - lo)
+        where = "on the lower bound" if u <= 1e-9 else "on the upper bound" if u >= 1 - 1e-9 else f"{100 * u:.0f} %" + (" (log)" if log else "")
+        print(f"| `{p['name']}` | {lo:g} | {hi:g} | {'n/a' if t2 is None else f'{t2:g}'} | {x:.4g} | {where} |")
+
+
 if __name__ == "__main__":
-    main()
+    values() if sys.argv[1:] == ["--values"] else main()

@@ -42,11 +42,11 @@ fn the_calibrated_conventional_controller_stays_within_10_percent_of_the_papers_
     assert_eq!(COMPROMISE.len(), 2);
 }
 
-/// A small calibration (3 free quantities, 4 design points, 2 restarts of 3 iterations) of a
-/// 4 s run (the disturbance window [3 s, 4 s] still fits).
+/// A small calibration (3 free quantities, 4 design points, 2 restarts of 3 iterations) of
+/// table2 in a 4 s run (the disturbance window [3 s, 4 s] still fits).
 fn small() -> Scenario {
     Scenario::from_toml(
-        r#"extends = "paper_calibrated"
+        r#"extends = "table2"
 name = "small"
 description = "small"
 [experiment]
