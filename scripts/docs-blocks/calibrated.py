@@ -53,7 +53,8 @@ def fmt(m, f):
 def main():
     with tempfile.TemporaryDirectory() as tmp:
         cal, t2 = conventional("paper_calibrated", tmp), conventional("table2", tmp)
-    arms = list(cal["arms"])
+    # The report flattens the arms into the controller's object, beside "mean".
+    arms = [k for k, v in cal.items() if k != "mean" and isinstance(v, dict) and "settling_time" in v]
     print("| metric | paper | paper_calibrated C0 (mean) | deviation | within 10 % | " + " | ".join(arms) + " | table2 C0 (mean) |")
     print("| --- |" + " --- |" * (5 + len(arms)))
     for key, label, paper, f in METRICS:
@@ -61,7 +62,7 @@ def main():
         v = m.get("value")
         dev = "n/a" if v is None else f"{100 * (v / paper - 1):+.1f} %"
         ok = "n/a" if v is None else ("yes" if abs(v / paper - 1) <= TOLERANCE else "**no**")
-        per_arm = " | ".join(fmt(a[key], f) for a in cal["arms"].values())
+        per_arm = " | ".join(fmt(a[key], f) for a in (cal[k] for k in arms))
         print(f"| {label} | {paper:g} | {fmt(m, f)} | {dev} | {ok} | {per_arm} | {fmt(t2['mean'][key], f)} |")
 
 
