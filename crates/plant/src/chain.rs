@@ -359,6 +359,27 @@ impl ArmDynamics {
         DVector::from_iterator(self.n, qh.into_iter().map(|x| -x))
     }
 
+    /// [`ArmDynamics::bias_torques`] with the added mass's velocity terms relative to the
+    /// water of `water` at time `t` (at each link's mid-length point; exact for a uniform
+    /// flow), as the plant's equations of motion have them
+    /// ([`crate::multibody::Multibody::set_water_velocity`]); in still water the same bits as
+    /// `bias_torques`.
+    pub fn bias_torques_in<W: WaterField + ?Sized>(&mut self, q: &[f64], qd: &[f64], t: f64, water: &W) -> DVector<f64> {
+        self.check(q);
+        self.mb.update(q, qd);
+        self.mb.set_water_velocity(t, water);
+        let mut out = vec![0.0; self.n];
+        self.mb.rnea(qd, None, &mut out);
+        DVector::from_vec(out)
+    }
+
+    /// The water's velocity at the state of [`ArmDynamics::set_state`] for the added mass's
+    /// velocity terms of [`ArmDynamics::bias_at_state`] (until the next `set_state`, which
+    /// returns to still water): see [`ArmDynamics::bias_torques_in`].
+    pub fn set_water_at_state<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) {
+        self.mb.set_water_velocity(t, water);
+    }
+
     /// Kinematics and velocities at `(q, qd)` for the `*_at_state` methods, which then share
     /// this one pass (RBDA Sec. 4.2 forward pass; paper Eq. 11-12).
     pub fn set_state(&mut self, q: &[f64], qd: &[f64]) {

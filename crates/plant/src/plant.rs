@@ -1203,7 +1203,7 @@ fn gravity_forces(sys: &mut PlantSystem, q: &[f64], out: &mut [f64]) {
 
 /// The passive segment angles `q_p` of the static equilibrium `k_j q_j = Q_j(q)` (spring
 /// torque against the generalised gravity and buoyancy forces at rest) with the actuated
-/// and base coordinates held, by Newton's method on `r(q_p) = Q_p(q) - K q_p` with a
+/// and base coordinates held, each joint converged against its own spring `k_j`, by Newton's method on `r(q_p) = Q_p(q) - K q_p` with a
 /// central-difference Jacobian `dQ_p/dq_p - K` (Nocedal and Wright, *Numerical
 /// Optimization*, Sec. 11.1). Written into `q`.
 fn static_segments(sys: &mut PlantSystem, q: &mut [f64]) -> Result<(), PlantError> {
@@ -1217,8 +1217,12 @@ fn static_segments(sys: &mut PlantSystem, q: &mut [f64]) -> Result<(), PlantErro
     };
     for _ in 0..20 {
         let r = residual(sys, q, &mut qg);
-        let scale = idx.iter().map(|&(_, k)| k).fold(0.0, f64::max);
-        if r.iter().all(|v| v.abs() <= 1e-13 * scale) {
+        // Converged when every joint is, each against its own spring: its torque residual
+        // within `1e-13 k_j` (an angle error of 1e-13 rad) plus `1e-14 |Q_j|` (the rounding
+        // of the load itself). A scale shared by the whole plant (its stiffest spring) would
+        // pass a soft beam unsolved whenever another one is much stiffer.
+        let converged = idx.iter().zip(&r).all(|(&(i, k), v)| v.abs() <= 1e-13 * k + 1e-14 * qg[i].abs());
+        if converged {
             return Ok(());
         }
         let mut jac = nalgebra::DMatrix::<f64>::zeros(np, np);

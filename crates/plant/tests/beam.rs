@@ -271,3 +271,73 @@ fn beams_start_at_their_static_sag_under_the_net_weight() {
         assert!(d_straight == 0.0);
     }
 }
+
+/// The static start judged joint by joint: the Table 2 plant (calm, fixed base) with the left
+/// arm's first link 1e9 times stiffer than its second (EI 1e11 against 100 N m^2). Each segment
+/// spring of the soft link carries the moment of the net weight of the beam beyond it: the
+/// net vertical load per length `f_z = (rho A - mu) g` (buoyant: up) on the part from the spring
+/// at `x_j` to the tip, whose lever arm is `(s - x_j) sin phi` (phi the link's absolute angle
+/// from +Z towards +Y), gives the moment (phi sense) `-f_z sin phi (L - x_j)^2 / 2` and the
+/// segment angle `theta_j = -f_z sin phi (L - x_j)^2 l / (2 EI)` (`k = EI / l`); the tip then
+/// sags by `sum_j theta_j (L - x_j) = -f_z sin phi L^4 / (8 EI) (1 - 1 / (2 n^2))` normal to the
+/// root tangent (RFEM's midpoint rule of Euler-Bernoulli's `w L^4 / (8 EI)`). A convergence
+/// test against the plant's stiffest spring passed this beam straight.
+#[test]
+fn a_soft_beam_starts_at_its_sag_beside_a_link_1e9_times_stiffer() {
+    let n = 5;
+    let (ei_stiff, ei_soft) = (1e11, 100.0);
+    let mut p = PlantParams::default().calm();
+    p.base_mode = BaseMode::Fixed;
+    p.fluid = Fluid { rho: 1025.0, g: 9.81, water: true, quadrature_points: 8 };
+    let link = LinkParams { length: 0.4, diameter: 0.08, mass: 2.0, com: 0.2, cob: 0.2, ..LinkParams::default() };
+    p.arms[0].links = vec![link; 2];
+    // 1e6 kg m^2 hubs hold both actuated joints still on the test's time scale (as in
+    // `self_weight_start`); they carry no load, so they do not change the equilibrium
+    let beam = |ei| Some(BeamParams { ei, segments: n, damping_ratio: 0.02, hub_inertia: 1e6 });
+    p.beams = vec![vec![beam(ei_stiff), beam(ei_soft)]];
+    p.h_min = 0.0;
+    // the stiff link hangs down from the left shoulder (phi = pi), the soft one points
+    // horizontally inwards (phi = pi/2): its whole net weight loads it transversally, so the
+    // lever arms change only to second order in the bending (at 34 deg from the horizontal,
+    // `cot phi` times the ~1e-4 rad turn of the outer segments would be a 1e-4 first-order
+    // change of the lever arms)
+    assert_eq!(p.arms[0].beta, -PI / 2.0);
+    p.q0[0] = vec![-PI / 2.0, -PI / 2.0];
+    let (beta, q0) = (p.arms[0].beta, p.q0[0].clone());
+    let plant = Plant::new(p.clone()).unwrap();
+    let th = plant.outputs().arms[0].segment_angles.clone();
+    assert_eq!(th.len(), 2 * n);
+    // the soft link's root tangent: the shoulder's angle, both actuated joints and the stiff link's bending
+    let phi = beta + q0[0] + q0[1] + th[..n].iter().sum::<f64>();
+    let f_z = (1025.0 * PI * 0.08 * 0.08 / 4.0 - 2.0 / 0.4) * 9.81;
+    let le = 0.4 / n as f64;
+    let mut worst = 0.0f64;
+    for j in 0..n {
+        let arm = 0.4 - (j as f64 + 0.5) * le;
+        let want = -f_z * phi.sin() * arm * arm * le / (2.0 * ei_soft);
+        let got = th[n + j];
+        println!("soft segment {}: theta {got:.6e} rad, closed form {want:.6e} rad, rel err {:.1e}", j + 1, got / want - 1.0);
+        worst = worst.max((got / want - 1.0).abs());
+    }
+    let sag: f64 = (0..n).map(|j| th[n + j] * (0.4 - (j as f64 + 0.5) * le)).sum();
+    let sag_rfem = -f_z * phi.sin() * 0.4f64.powi(4) / (8.0 * ei_soft) * (1.0 - 1.0 / (2.0 * (n * n) as f64));
+    let sag_eb = -f_z * phi.sin() * 0.4f64.powi(4) / (8.0 * ei_soft);
+    println!(
+        "phi {phi:.6} rad, f_z {f_z:.5} N/m: tip sag {sag:.6e} m, RFEM {sag_rfem:.6e} m, Euler-Bernoulli {sag_eb:.6e} m; stiff link's angles up to {:.1e} rad; worst rel err {worst:.1e}",
+        th[..n].iter().fold(0.0f64, |m, x| m.max(x.abs()))
+    );
+    // second order in the bending: theta ~ 1e-4 rad gives ~1e-8
+    assert!(worst < 1e-7, "the soft link's segment angles against the closed form: worst relative error {worst:.1e}");
+    assert!((sag / sag_rfem - 1.0).abs() < 1e-7);
+    // in equilibrium: the segment joints hardly move over the first 1e-5 s, unlike a straight start
+    let accel = |p: PlantParams| {
+        let mut plant = Plant::new(p).unwrap();
+        let t0 = plant.outputs().arms[0].segment_angles.clone();
+        plant.step(0.0, 1e-5).unwrap();
+        let t1 = &plant.outputs().arms[0].segment_angles;
+        t0[n..].iter().zip(&t1[n..]).map(|(a, b)| 2.0 * (b - a).abs() / 1e-10).fold(0.0, f64::max)
+    };
+    let (acc, acc_straight) = (accel(p.clone()), accel(PlantParams { static_start: false, ..p }));
+    println!("soft segments' largest acceleration at t = 0: {acc:.3e} rad/s^2 (straight start: {acc_straight:.3e})");
+    assert!(acc < 5e-7 * acc_straight, "the soft link does not start at rest: {acc:e} against {acc_straight:e} rad/s^2");
+}
