@@ -19,7 +19,7 @@ pub struct Terms {
     pub gravity_buoyancy: bool,
     /// `M_A(q)` and `J'(q, q') q'`.
     pub added_mass: bool,
-    /// `C(q, q') q'`.
+    /// `C(q, q') q'` (velocity terms of the added mass relative to the water).
     pub coriolis: bool,
     /// `D(q', v_c)`.
     pub drag: bool,
@@ -38,7 +38,7 @@ pub struct NominalState {
     pub tip_bias_acceleration: [f64; 2],
     /// `M_A(q)`, row-major (kg m^2).
     pub added_mass: Vec<f64>,
-    /// `C(q, q') q'` (N m).
+    /// `C(q, q') q'` (N m), the added mass's velocity terms relative to the water.
     pub coriolis: Vec<f64>,
     /// `G(q)` (N m).
     pub gravity_buoyancy: Vec<f64>,
@@ -80,8 +80,12 @@ pub trait NominalModel {
     fn tip_bias_acceleration(&self, q: &[f64], qd: &[f64]) -> [f64; 2];
     /// Added-mass part `M_A(q)` of the joint-space inertia, row-major N x N (kg m^2).
     fn added_mass_matrix(&self, q: &[f64]) -> Vec<f64>;
-    /// Coriolis and centrifugal torques `C(q, q') q'` (N m) of the total inertia.
-    fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64>;
+    /// Coriolis and centrifugal torques `C(q, q') q'` (N m) of the total inertia, the
+    /// added mass's part in the frame of the water moving with the uniform `current`
+    /// `[v_y, v_z]` (m/s): its velocity terms use the velocity relative to the water, as the
+    /// plant's do (Kirchhoff's equations, Fossen 2011 Sec. 6.5: `M_A nu_r' + C_A(nu_r) nu_r`).
+    /// In a current this includes the Munk moment of an arm at rest.
+    fn coriolis(&self, q: &[f64], qd: &[f64], current: [f64; 2]) -> Vec<f64>;
     /// Gravity minus buoyancy `G(q)` (N m): the torque that holds the arm still.
     fn gravity_buoyancy(&self, q: &[f64]) -> Vec<f64>;
     /// Hydrodynamic drag torques `D(q', v_c)` (N m) at joint rates `qd` in a uniform
@@ -103,7 +107,7 @@ pub trait NominalModel {
             zero(&mut out.added_mass, n * n);
         }
         match terms.coriolis {
-            true => out.coriolis = self.coriolis(q, qd),
+            true => out.coriolis = self.coriolis(q, qd, current),
             false => zero(&mut out.coriolis, n),
         }
         match terms.gravity_buoyancy {

@@ -181,7 +181,8 @@ pub struct HybridParams {
     pub tangential_pid: PidParams,
     /// Added-mass feed-forward (default on).
     pub added_mass: bool,
-    /// Coriolis/centrifugal compensation (default on).
+    /// Coriolis/centrifugal compensation (default on): `C(q, q') q'` of the nominal model,
+    /// its added-mass part relative to the measured (or default) current, as in the plant.
     pub coriolis: bool,
     /// Drag compensation (default on).
     pub drag: bool,

@@ -98,8 +98,9 @@ impl NominalModel for PlantNominal {
         }
         out
     }
-    fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64> {
-        self.wet.borrow_mut().bias_torques(q, qd).iter().copied().collect()
+    fn coriolis(&self, q: &[f64], qd: &[f64], current: [f64; 2]) -> Vec<f64> {
+        let water = UniformCurrent(nalgebra::Vector2::new(current[0], current[1]));
+        self.wet.borrow_mut().bias_torques_in(q, qd, 0.0, &water).iter().copied().collect()
     }
     fn gravity_buoyancy(&self, q: &[f64]) -> Vec<f64> {
         self.wet.borrow_mut().gravity_buoyancy_torques(q).iter().copied().collect()
@@ -130,6 +131,9 @@ impl NominalModel for PlantNominal {
             wet.added_mass_at_state(&mut out.added_mass);
         }
         if terms.coriolis {
+            // the added mass's velocity terms relative to the water, as in the plant
+            let water = UniformCurrent(nalgebra::Vector2::new(current[0], current[1]));
+            wet.set_water_at_state(0.0, &water);
             wet.bias_at_state(qd, &mut out.coriolis);
         }
         if terms.gravity_buoyancy {

@@ -375,3 +375,49 @@ fn added_mass_part_of_a_three_link_arm_is_m_a_times_the_joint_acceleration() {
     println!("measured: worst relative error {worst:.1e}");
     assert!(worst < 2e-14, "{worst:e}");
 }
+
+/// `tau_H`'s Coriolis part in a current is taken in the water's frame, as the plant's added
+/// mass is: for one link of strip added mass `m_a = C_a rho A L` (normal to its axis) turning
+/// at `omega` about a fixed joint in a uniform current `u`, the fluid's kinetic energy in the
+/// water's (inertial) frame is `T = 1/2 (m_a / L) int_0^L (omega s - u.n)^2 ds` (axis
+/// `a = (sin phi, cos phi)`, normal `n = (cos phi, -sin phi)`, `dn/dphi = -a`), and
+/// Lagrange's `d/dt dT/domega - dT/dphi` at zero angular acceleration is
+/// `m_a (u.a)(u.n)`, independent of omega (the Munk moment; the rigid link alone has no
+/// velocity term). With the absolute velocity it would be zero.
+#[test]
+fn coriolis_part_in_a_current_is_the_munk_moment_of_the_velocity_relative_to_the_water() {
+    let l = link(0.41, 0.075, 1.8, 0.2, 0.03, 1.05, 0.9, 0.01);
+    let one = |beta: f64| {
+        PlantNominal::new(ArmModel { r: 0.13, beta, links: vec![l] }, Fluid { rho: RHO, g: G, water: true, quadrature_points: 8 }, BasePose { y: 0.02, z: -0.03, psi: PSI })
+    };
+    let m_a = 1.05 * RHO * PI * 0.075 * 0.075 / 4.0 * 0.41;
+    let mut worst = 0.0f64;
+    let mut cases = 0;
+    for (q, w, u, measured) in [
+        (0.7, 0.0, [0.5, 0.0], true),
+        (0.7, 1.3, [0.5, 0.0], true),
+        (-2.2, -0.6, [0.3, -0.2], true),
+        (2.9, 2.1, [-0.4, 0.25], false),
+        (0.3, -1.7, [0.0, 0.45], false),
+    ] {
+        let mut p = only(|h| h.coriolis = true);
+        p.default_current = if measured { [0.0, 0.0] } else { u };
+        let mut c = Controller::new(p, one(BETA[0]), one(BETA[1])).unwrap();
+        let a = ArmInputs { q: &[q], qd: &[w], force_normal: 0.0, force_tangential: 0.0 };
+        let out = c.sample(0.0, 1e-3, &Inputs { left: a, right: a, current: if measured { Some(u) } else { None } });
+        for (i, o) in [&out.left, &out.right].into_iter().enumerate() {
+            let phi = BETA[i] + PSI + q;
+            let (ax, n) = ([phi.sin(), phi.cos()], [phi.cos(), -phi.sin()]);
+            let (ua, un) = (u[0] * ax[0] + u[1] * ax[1], u[0] * n[0] + u[1] * n[1]);
+            let want = m_a * ua * un;
+            others_zero(o, "coriolis");
+            let e = (o.tau_h_coriolis[0] - want).abs() / want.abs();
+            println!("q {q:5.2} omega {w:5.2} current {u:?} ({}): tau_H,C {:.12} N m, Munk m_a (u.a)(u.n) {want:.12} N m, rel err {e:.1e}", if measured { "measured" } else { "default" }, o.tau_h_coriolis[0]);
+            worst = worst.max(e);
+            cases += 1;
+        }
+    }
+    assert_eq!(cases, 10);
+    println!("measured: worst relative error {worst:.1e}");
+    assert!(worst < 5e-15, "{worst:e}");
+}

@@ -31,7 +31,7 @@ fn one_pass_evaluation_matches_the_per_term_methods() {
                 assert!(s.jacobian.iter().zip(&jac).all(|(a, b)| a.map(f64::to_bits) == b.map(f64::to_bits)), "Jacobian");
                 assert_eq!(s.tip_bias_acceleration.map(f64::to_bits), m.tip_bias_acceleration(&q, &qd).map(f64::to_bits), "J'q'");
                 assert!(same(&s.gravity_buoyancy, &m.gravity_buoyancy(&q)), "G");
-                assert!(same(&s.coriolis, &m.coriolis(&q, &qd)), "C qd");
+                assert!(same(&s.coriolis, &m.coriolis(&q, &qd, current)), "C qd");
                 assert!(same(&s.drag, &m.drag(&q, &qd, current)), "D");
                 let ma = m.added_mass_matrix(&q);
                 for (a, b) in s.added_mass.iter().zip(&ma) {

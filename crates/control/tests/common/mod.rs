@@ -95,7 +95,9 @@ impl NominalModel for TwoLink {
     fn added_mass_matrix(&self, q: &[f64]) -> Vec<f64> {
         self.mm(self.ma, q).to_vec()
     }
-    fn coriolis(&self, q: &[f64], qd: &[f64]) -> Vec<f64> {
+    /// Isotropic added mass: the current's part of the fluid's kinetic energy,
+    /// `-m_a u . v_c`, is a total time derivative, so the current changes nothing here.
+    fn coriolis(&self, q: &[f64], qd: &[f64], _current: [f64; 2]) -> Vec<f64> {
         let m2 = self.m[1] + self.ma[1];
         let h = -m2 * self.l[0] * (self.l[1] / 2.0) * q[1].sin();
         vec![h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), -h * qd[0] * qd[0]]
@@ -149,7 +151,7 @@ impl NominalModel for KinOnly {
         }
         m
     }
-    fn coriolis(&self, _q: &[f64], _qd: &[f64]) -> Vec<f64> {
+    fn coriolis(&self, _q: &[f64], _qd: &[f64], _current: [f64; 2]) -> Vec<f64> {
         vec![0.0; self.dof()]
     }
     fn gravity_buoyancy(&self, _q: &[f64]) -> Vec<f64> {
@@ -276,7 +278,7 @@ pub fn simulate(
                 fw[0] += d[0];
                 fw[1] += d[1];
                 let cur = (world.current)(ts);
-                let cq = pm.coriolis(&q[i], &qd[i]);
+                let cq = pm.coriolis(&q[i], &qd[i], cur);
                 let dq = pm.drag(&q[i], &qd[i], cur);
                 let gq = pm.gravity_buoyancy(&q[i]);
                 let mut rhs = [0.0; 2];
