@@ -13,9 +13,10 @@
 //!   `1 + psi_0^2 / 16` of the pendulum), growth `psi_0 cosh(t sqrt(rho g V |h| / (I + I_a)))`
 //!   for `h < 0`; no heave stiffness: the net vertical force `(rho (V + V_link) - m) g` does
 //!   not depend on the depth.
-//! * Passive foundation: linear springs about the rest pose, so a force step `F` on an undamped
-//!   foundation gives `z = F / k_z (1 - cos(t sqrt(k_z / m)))` (heave stiffness and period) and
-//!   a moment step `M` gives `psi = M / k_psi (1 - cos(t sqrt(k_psi / I)))`.
+//! * Floating base drag: linear plus quadratic in the velocity relative to the water, per axis of
+//!   the vehicle frame.
+//! * Passive foundation: a linear spring and damper per axis about the rest pose, so a wrench
+//!   step gives each axis the damped oscillator's step response (stiffness, damping, period).
 use hydroarm_plant::chain::{ArmModel, Fluid, LinkParams};
 use hydroarm_plant::*;
 use std::f64::consts::PI;
@@ -183,40 +184,106 @@ fn floating_base_has_no_heave_stiffness_and_the_net_buoyancy_of_its_volume() {
     assert!(spread < 1e-12 * want, "buoyancy depends on the depth: {got:?}");
 }
 
-/// Heave and roll of the undamped passive foundation under a force step and a moment step
-/// (applied on the inert link: a vertical force through its joint, and a moment held by its
-/// joint torque, so both go into the base): `q(t) = Q / k (1 - cos(t sqrt(k / m)))`.
+/// `x(t)` of `m x'' + c x' + k x = Q` from rest at 0 (the step response of a damped
+/// oscillator, `zeta < 1`).
+fn step_response(q: f64, m: f64, c: f64, k: f64, t: f64) -> f64 {
+    let w = (k / m).sqrt();
+    let zeta = c / (2.0 * (k * m).sqrt());
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    q / k * (1.0 - (-zeta * w * t).exp() * ((wd * t).cos() + zeta / (1.0 - zeta * zeta).sqrt() * (wd * t).sin()))
+}
+
+/// The passive foundation's springs and dampers, axis by axis, under a wrench step on the inert
+/// link hanging below the base centre: a force `(f_y, f_z)` at its mid-point `(0, -L/2)` below
+/// the joint and a moment `m_x` about +X (`-m_x` in the sense of the angles, from +Z towards
+/// +Y), its joint torque `tau = L/2 f_y + m_x` holding it, so that the base takes
+/// `Q = (f_y, f_z, -L/2 f_y - m_x)` and each axis answers as `m x'' + R x' + K x = Q` (mass
+/// `m_base + m_link` in Y and Z, the base inertia alone in psi): stiffness, damping and period.
 #[test]
-fn foundation_heave_and_roll_follow_their_springs_and_periods() {
-    let (fz, mx) = (-20.0, 1.5);
-    let p = inert(BaseMode::PassiveFoundation);
-    let [ky, kz, kpsi] = p.foundation.stiffness;
+fn foundation_springs_and_dampers_follow_the_damped_step_response_per_axis() {
+    let (fy, fz, mx) = (12.0, -20.0, 1.5);
+    let mut p = inert(BaseMode::PassiveFoundation);
+    p.foundation.damping = [500.0, 400.0, 25.0];
+    let (k, c) = (p.foundation.stiffness, p.foundation.damping);
     let mut plant = Plant::new(p).unwrap();
-    plant.inputs_mut().wrench[0][0] = ExternalWrench { fy: 0.0, fz, mx };
-    // a moment about +X is -mx in the sense of the angles (from +Z towards +Y); the joint
-    // torque holds the link against it, so the base takes it
-    let m_psi = -mx;
-    plant.set_torques(0, &[mx]).unwrap();
-    let (wz, wpsi) = ((kz / (30.0 + LINK_MASS)).sqrt(), (kpsi / 0.8).sqrt());
+    plant.inputs_mut().wrench[0][0] = ExternalWrench { fy, fz, mx };
+    plant.set_torques(0, &[0.5 * LINK_L * fy + mx]).unwrap();
+    let q = [fy, fz, -0.5 * LINK_L * fy - mx];
+    let m = [30.0 + LINK_MASS, 30.0 + LINK_MASS, 0.8];
     let dt = 1e-3;
-    let (mut ez, mut epsi, mut ey) = (0.0f64, 0.0f64, 0.0f64);
-    for k in 0..1000 {
-        plant.step(k as f64 * dt, dt).unwrap();
-        let t = (k + 1) as f64 * dt;
+    let mut worst = [0.0f64; 3];
+    for step in 0..1500 {
+        plant.step(step as f64 * dt, dt).unwrap();
+        let t = (step + 1) as f64 * dt;
         let b = plant.outputs().base_pose;
-        let (z, psi) = (fz / kz * (1.0 - (wz * t).cos()), m_psi / kpsi * (1.0 - (wpsi * t).cos()));
-        ez = ez.max((b.z - z).abs() / (2.0 * fz.abs() / kz));
-        epsi = epsi.max((b.psi - psi).abs() / (2.0 * mx / kpsi));
-        ey = ey.max(b.y.abs());
-        if k % 250 == 249 {
-            println!("t {t:.2} s: z {:+.9e} m (F/k_z (1 - cos w t) = {z:+.9e}), psi {:+.9e} rad ({psi:+.9e}), y {:.1e} m", b.z, b.psi, b.y);
+        let got = [b.y, b.z, b.psi];
+        for i in 0..3 {
+            let want = step_response(q[i], m[i], c[i], k[i], t);
+            worst[i] = worst[i].max((got[i] - want).abs() / (q[i] / k[i]).abs());
+        }
+        if step % 300 == 299 {
+            println!(
+                "t {t:.2} s: y {:+.9e} m ({:+.9e}), z {:+.9e} m ({:+.9e}), psi {:+.9e} rad ({:+.9e})",
+                b.y,
+                step_response(q[0], m[0], c[0], k[0], t),
+                b.z,
+                step_response(q[1], m[1], c[1], k[1], t),
+                b.psi,
+                step_response(q[2], m[2], c[2], k[2], t)
+            );
         }
     }
+    let b = plant.outputs().base_pose;
     println!(
-        "measured: worst error over the amplitude z {ez:.1e}, psi {epsi:.1e}; heave k_z {kz} N/m period {:.6} s, roll k_psi {kpsi} N m/rad period {:.6} s; k_y {ky} N/m unloaded, |y| <= {ey:.1e} m",
-        2.0 * PI / wz,
-        2.0 * PI / wpsi
+        "measured: worst error over the static deflection y {:.1e}, z {:.1e}, psi {:.1e}; static y {:.6e} m (f_y / K_y {:.6e}), z {:.6e} m (f_z / K_z {:.6e}), psi {:.6e} rad (Q_psi / K_psi {:.6e}); periods 2 pi sqrt(m / K) {:.6} s, {:.6} s, {:.6} s",
+        worst[0], worst[1], worst[2], b.y, q[0] / k[0], b.z, q[1] / k[1], b.psi, q[2] / k[2],
+        2.0 * PI * (m[0] / k[0]).sqrt(), 2.0 * PI * (m[1] / k[1]).sqrt(), 2.0 * PI * (m[2] / k[2]).sqrt()
     );
-    assert!(ez < 1e-7 && epsi < 1e-7, "heave {ez:e}, roll {epsi:e}");
-    assert!(ey < 1e-12);
+    assert!(worst.iter().all(|w| *w < 1e-7), "foundation step responses: {worst:?}");
+}
+
+/// The floating base's drag relative to the water, in its own frame: at rest in a uniform
+/// current `u`, turned by psi, its axes `e_1 = (cos psi, -sin psi)`, `e_2 = (sin psi, cos psi)`
+/// see the water at `v_i = -u . e_i` and take `F_i = -(d_i v_i + d2_i |v_i| v_i)`; a steady
+/// current has no Froude-Krylov force and the added mass no net force (only the Munk couple
+/// `V x P`, `P = A_1 (V.e_1) e_1 + A_2 (V.e_2) e_2`, `V = -u`), so the base (and the inert link
+/// it carries) accelerates at `(m I + A_1 e_1 e_1^T + A_2 e_2 e_2^T)^-1 (F_1 e_1 + F_2 e_2)`
+/// and turns at `(V x P - rho g V h sin psi) / (I + A_psi)` (with the righting moment).
+#[test]
+fn floating_base_drag_is_linear_plus_quadratic_in_the_velocity_relative_to_the_water() {
+    let u = [0.4, -0.15];
+    let psi: f64 = 0.4;
+    let mut p = inert(BaseMode::Floating);
+    p.floating.drag_linear = [10.0, 12.0, 1.0];
+    p.floating.drag_quadratic = [82.0, 60.0, 2.0];
+    p.floating.added = [15.0, 30.0, 0.3];
+    p.floating.volume = Some(neutral_volume());
+    p.base_pose = BasePose { y: 0.0, z: -0.5, psi };
+    let mut plant = Plant::new(p).unwrap();
+    plant.inputs_mut().current = nalgebra::Vector2::new(u[0], u[1]);
+    let h = 1e-6;
+    plant.step(0.0, h).unwrap();
+    let acc = plant.outputs().base_velocity.map(|v| v / h);
+    let (e1, e2) = ([psi.cos(), -psi.sin()], [psi.sin(), psi.cos()]);
+    let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+    let v = [-u[0], -u[1]];
+    let (v1, v2) = (dot(v, e1), dot(v, e2));
+    let (f1, f2) = (-(10.0 * v1 + 82.0 * v1.abs() * v1), -(12.0 * v2 + 60.0 * v2.abs() * v2));
+    let f = [f1 * e1[0] + f2 * e2[0], f1 * e1[1] + f2 * e2[1]];
+    let m = 30.0 + LINK_MASS;
+    let mm = [
+        m + 15.0 * e1[0] * e1[0] + 30.0 * e2[0] * e2[0],
+        15.0 * e1[0] * e1[1] + 30.0 * e2[0] * e2[1],
+        m + 15.0 * e1[1] * e1[1] + 30.0 * e2[1] * e2[1],
+    ];
+    let det = mm[0] * mm[2] - mm[1] * mm[1];
+    let a = [(mm[2] * f[0] - mm[1] * f[1]) / det, (mm[0] * f[1] - mm[1] * f[0]) / det];
+    let pm = [15.0 * dot(v, e1) * e1[0] + 30.0 * dot(v, e2) * e2[0], 15.0 * dot(v, e1) * e1[1] + 30.0 * dot(v, e2) * e2[1]];
+    // the Munk couple and the righting moment of the tilted base (cob_height 0.05 m)
+    let couple = v[0] * pm[1] - v[1] * pm[0] - RHO * G * neutral_volume() * 0.05 * psi.sin();
+    let want = [a[0], a[1], couple / (0.8 + 0.3)];
+    let e = (0..3).map(|i| (acc[i] - want[i]).abs() / want[i].abs()).fold(0.0, f64::max);
+    println!("base accelerations {acc:?}, closed form {want:?} (drag in the vehicle frame ({f1:.6}, {f2:.6}) N), worst rel err {e:.1e}");
+    // (the velocities after 1e-6 s: the drag's change over that time is the error)
+    assert!(e < 1e-5, "floating base drag: {e:e}");
 }
