@@ -287,3 +287,31 @@ fn floating_base_drag_is_linear_plus_quadratic_in_the_velocity_relative_to_the_w
     // (the velocities after 1e-6 s: the drag's change over that time is the error)
     assert!(e < 1e-5, "floating base drag: {e:e}");
 }
+
+/// The floating base's rotational drag: a constant moment (from the inert link, held by its
+/// joint torque) spins the base, centre of buoyancy at the centre of mass (no righting
+/// moment), up to the rate where `d w + d2 |w| w` balances it:
+/// `w = (-d + sqrt(d^2 + 4 d2 M)) / (2 d2)`.
+#[test]
+fn floating_base_spins_up_to_the_rate_where_its_rotational_drag_balances_the_moment() {
+    let mx = 0.8;
+    let mut p = inert(BaseMode::Floating);
+    p.floating.cob_height = 0.0;
+    p.floating.volume = Some(neutral_volume());
+    p.floating.drag_linear = [10.0, 10.0, 1.5];
+    p.floating.drag_quadratic = [82.0, 82.0, 2.5];
+    let mut plant = Plant::new(p).unwrap();
+    plant.inputs_mut().wrench[0][0] = ExternalWrench { fy: 0.0, fz: 0.0, mx };
+    plant.set_torques(0, &[mx]).unwrap();
+    // -mx in the sense of the angles
+    let m = -mx;
+    let want = -(-1.5 + (1.5f64 * 1.5 + 4.0 * 2.5 * mx).sqrt()) / (2.0 * 2.5);
+    let dt = 1e-3;
+    for k in 0..8000 {
+        plant.step(k as f64 * dt, dt).unwrap();
+    }
+    let w = plant.outputs().base_velocity[2];
+    let e = (w / want - 1.0).abs();
+    println!("moment {m} N m: steady rate {w:.12} rad/s, (-d + sqrt(d^2 + 4 d2 M)) / (2 d2) = {want:.12} rad/s, rel err {e:.1e}");
+    assert!(e < 1e-9, "rotational drag: {e:e}");
+}
