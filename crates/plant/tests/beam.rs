@@ -341,3 +341,59 @@ fn a_soft_beam_starts_at_its_sag_beside_a_link_1e9_times_stiffer() {
     println!("soft segments' largest acceleration at t = 0: {acc:.3e} rad/s^2 (straight start: {acc_straight:.3e})");
     assert!(acc < 5e-7 * acc_straight, "the soft link does not start at rest: {acc:e} against {acc_straight:e} rad/s^2");
 }
+
+/// The Kelvin-Voigt segment dampers `c = beta k`, `beta = 2 zeta / omega_1` (omega_1 the
+/// Euler-Bernoulli first clamped-free frequency in vacuum), are stiffness-proportional, so the
+/// RFEM's first mode has the damping ratio `zeta_1 = beta omega_1' / 2` with `omega_1'` its own
+/// undamped frequency: `zeta (omega_1' / omega_1)`. Free decay in vacuum from the tip-load
+/// shape: the logarithmic decrement of the tip's peaks (after the first two periods, when the
+/// far more damped higher modes are gone) gives `zeta_1 = delta / sqrt(4 pi^2 + delta^2)`, and
+/// their spacing the damped frequency `omega_1' sqrt(1 - zeta_1^2)`.
+#[test]
+fn the_damping_ratio_is_the_first_modes_logarithmic_decrement() {
+    let (n, zeta) = (DEFAULT_SEGMENTS, 0.02);
+    let p = cantilever(n, zeta, false);
+    let mut plant = Plant::new(p).unwrap();
+    let mut s = plant.save();
+    let le = L / n as f64;
+    let load = 1e-3 * 3.0 * EI / L.powi(3);
+    for j in 1..=n {
+        let x = (j as f64 - 0.5) * le;
+        s.x[j] = load * (L - x) * le / EI;
+    }
+    plant.restore(&s).unwrap();
+    let h = 1e-4;
+    let (mut t, mut d) = (0.0, [0.0; 3]);
+    d[2] = deflection(&plant);
+    let mut peaks: Vec<(f64, f64)> = vec![];
+    while peaks.len() < 9 {
+        plant.step(t, h).unwrap();
+        t += h;
+        d = [d[1], d[2], deflection(&plant)];
+        if t > 2.0 * h && d[1] > d[0] && d[1] >= d[2] && d[1] > 0.0 {
+            // parabola through the three samples
+            let den = d[0] - 2.0 * d[1] + d[2];
+            let off = 0.5 * (d[0] - d[2]) / den;
+            peaks.push((t - h + off * h, d[1] - 0.25 * (d[0] - d[2]) * off));
+        }
+        assert!(t < 5.0, "no oscillation");
+    }
+    let (k0, k1) = (2, 8);
+    let delta = (peaks[k0].1 / peaks[k1].1).ln() / (k1 - k0) as f64;
+    let measured = delta / (4.0 * PI * PI + delta * delta).sqrt();
+    let wd = 2.0 * PI * (k1 - k0) as f64 / (peaks[k1].0 - peaks[k0].0);
+    let w_eb = 2.0 * PI * clamped_free_frequency(EI, MASS / L, L);
+    // zeta_1 = zeta omega_1' / omega_1 with omega_1' = omega_d / sqrt(1 - zeta_1^2) (fixed point)
+    let mut want = zeta;
+    for _ in 0..20 {
+        want = zeta * wd / (1.0 - want * want).sqrt() / w_eb;
+    }
+    let e = measured / want - 1.0;
+    println!(
+        "peaks {:?}: decrement {delta:.6}, zeta_1 {measured:.6} against zeta omega_1'/omega_1 = {want:.6} (zeta {zeta}, f_d {:.4} Hz, f_1 EB {:.4} Hz), rel err {e:.1e}",
+        peaks.iter().map(|p| format!("{:.4e}", p.1)).collect::<Vec<_>>(),
+        wd / (2.0 * PI),
+        w_eb / (2.0 * PI)
+    );
+    assert!(e.abs() < 2e-3, "first-mode damping ratio {measured} against {want}");
+}
