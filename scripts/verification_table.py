@@ -58,6 +58,7 @@ PINS = [
     ("plant", "A.link[i].damping_ratio", P + "beam.rs energy_balance_closes_with_segment_springs_and_dampers (the dampers' work); no closed-form test of the decay"),
     ("plant", "A.link[i].hub_inertia", P + "beam.rs self_weight_start (a 1e6 kg m^2 hub holds the root); " + C + "rate_filter.rs the_rate_low_pass_lets_a_kicked_soft_link_hub_decay; no closed-form test of its own"),
     ("plant", "A.joint[i].friction.*", P + "force_laws.rs joint_friction_is_viscous_plus_smoothed_coulomb"),
+    ("plant", "A.q_start[i]", "initial condition (no law of its own); the sweep shows it acts"),
     ("plant", "A.qd_start[i]", "initial condition (no law of its own); the sweep shows it acts"),
     ("plant", "wave.*", P + "water.rs airy_dispersion_decay_continuity"),
     ("plant", "gust.*", P + "water.rs gust_profile; " + P + "gust.rs (all five tests); fmus/dual-arm-dynamics/tests/gust_change.rs"),

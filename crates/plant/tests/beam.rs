@@ -395,5 +395,5 @@ fn the_damping_ratio_is_the_first_modes_logarithmic_decrement() {
         wd / (2.0 * PI),
         w_eb / (2.0 * PI)
     );
-    assert!(e.abs() < 2e-3, "first-mode damping ratio {measured} against {want}");
+    assert!(e.abs() < 1e-3, "first-mode damping ratio {measured} against {want}");
 }
