@@ -6,6 +6,7 @@
 //! committed baseline, tunes gains by ITAE ([`tune`]) and runs Monte Carlo sweeps
 //! ([`sweep`], figures in [`sweep_plots`]).
 
+pub mod cli;
 pub mod error;
 pub mod geometry;
 pub mod master;
@@ -31,14 +32,52 @@ pub struct Fmus {
 }
 
 impl Fmus {
-    /// Opens every component's FMU from `dir`.
+    /// Opens every component's FMU from `dir`, and checks that the components named
+    /// `plant` and `controller` have the variables their roles need (the metrics' signals and
+    /// the arms' geometry).
     pub fn open(scenario: &Scenario, dir: &Path) -> Result<Fmus, HarnessError> {
         let mut by_name = BTreeMap::new();
         for (name, c) in &scenario.components {
             let path = dir.join(&c.fmu);
-            by_name.insert(name.clone(), Fmu::open_temp(&path).map_err(HarnessError::fmu)?);
+            if !path.is_file() {
+                let shown = std::path::absolute(dir).unwrap_or_else(|_| dir.to_path_buf());
+                return Err(HarnessError::fmu(format!(
+                    "component \"{name}\": no FMU file {} in {} (looked in {}); build the FMUs with `cargo xtask package` in the repository, \
+                     or point --fmu-dir DIR or the environment variable HYDROARM_FMU_DIR at the directory that holds them",
+                    c.fmu,
+                    dir.display(),
+                    shown.display()
+                )));
+            }
+            by_name.insert(name.clone(), Fmu::open_temp(&path).map_err(|e| HarnessError::fmu(format!("component \"{name}\": {e}")))?);
         }
-        Ok(Fmus { by_name })
+        let fmus = Fmus { by_name };
+        fmus.check_roles(scenario)?;
+        Ok(fmus)
+    }
+
+    /// The variables the harness reads from the plant and the controller, by role, so that
+    /// an FMU in the wrong role is named as such instead of failing later in the geometry.
+    fn check_roles(&self, scenario: &Scenario) -> Result<(), HarnessError> {
+        let m = &scenario.metrics;
+        let Some(arm) = m.arms.first() else { return Ok(()) };
+        let needs = [
+            ("plant", vec![format!("{arm}.{}", m.force), format!("{arm}.link[1].L"), format!("{arm}.r")]),
+            ("controller", vec![format!("{arm}.{}", m.tangential_error), format!("{arm}.{}", m.desired_force)]),
+        ];
+        for (role, names) in needs {
+            let Some(fmu) = self.by_name.get(role) else { continue };
+            for n in names {
+                if fmu.variable(&n).is_err() {
+                    return Err(HarnessError::fmu(format!(
+                        "component \"{role}\" ({}, model \"{}\"): this is not a {role} FMU (no variable {n}); check the component's `fmu` in the scenario",
+                        fmu.path.file_name().map_or_else(|| fmu.path.display().to_string(), |f| f.to_string_lossy().into_owned()),
+                        fmu.model_description.model_name
+                    )));
+                }
+            }
+        }
+        Ok(())
     }
 
     pub fn get(&self, name: &str) -> Result<&Fmu, HarnessError> {
@@ -52,7 +91,10 @@ impl Fmus {
 
 /// The start values of a controller preset plus `overrides` (tuning), after the postures.
 pub fn start_values(scenario: &Scenario, fmus: &Fmus, preset: &str, overrides: &[StartValue]) -> Result<Vec<StartValue>, HarnessError> {
-    let p = scenario.presets.get(preset).ok_or_else(|| HarnessError::scenario(format!("no preset named \"{preset}\"")))?;
+    let p = scenario.presets.get(preset).ok_or_else(|| {
+        let names: Vec<&str> = scenario.presets.keys().map(String::as_str).collect();
+        HarnessError::scenario(format!("no preset named \"{preset}\" in scenario {} (its presets: {})", scenario.name, names.join(", ")))
+    })?;
     let mut extra = geometry::posture_starts(scenario, fmus.get("plant")?, fmus.get("controller")?)?;
     for (n, v) in &p.parameters {
         extra.push(("controller".into(), n.clone(), v.value.clone()));
@@ -69,8 +111,14 @@ pub fn plan<'f>(scenario: &Scenario, fmus: &'f Fmus, preset: &str, overrides: &[
 
 /// Runs the scenario with one controller preset.
 pub fn run_preset(scenario: &Scenario, fmus: &Fmus, preset: &str, overrides: &[StartValue]) -> Result<RunResult, HarnessError> {
+    run_preset_with_progress(scenario, fmus, preset, overrides, None)
+}
+
+/// [`run_preset`], advancing `bar` (if any) by one per communication step.
+pub fn run_preset_with_progress(scenario: &Scenario, fmus: &Fmus, preset: &str, overrides: &[StartValue], bar: Option<&indicatif::ProgressBar>) -> Result<RunResult, HarnessError> {
     let extra = start_values(scenario, fmus, preset, overrides)?;
     let mut plan = Plan::new(scenario, &fmus.refs(), &extra)?;
+    plan.set_progress(bar.cloned());
     plan.run()
 }
 
@@ -124,6 +172,11 @@ pub struct PresetRun {
 /// Runs every preset the comparisons use (in parallel, one thread per preset) and builds
 /// the report.
 pub fn compare(scenario: &Scenario, fmus: &Fmus) -> Result<(report::Report, Vec<PresetRun>), HarnessError> {
+    compare_with_progress(scenario, fmus, None)
+}
+
+/// [`compare`], advancing `bar` by one per communication step of every preset's run.
+pub fn compare_with_progress(scenario: &Scenario, fmus: &Fmus, bar: Option<&indicatif::ProgressBar>) -> Result<(report::Report, Vec<PresetRun>), HarnessError> {
     use rayon::prelude::*;
     let mut presets: Vec<String> = Vec::new();
     for c in &scenario.comparisons {
@@ -136,7 +189,7 @@ pub fn compare(scenario: &Scenario, fmus: &Fmus) -> Result<(report::Report, Vec<
     let runs: Vec<PresetRun> = presets
         .par_iter()
         .map(|p| {
-            let run = run_preset(scenario, fmus, p, &[])?;
+            let run = run_preset_with_progress(scenario, fmus, p, &[], bar)?;
             let arms = evaluate(scenario, fmus, &run.trace, p, &[])?;
             Ok(PresetRun { preset: p.clone(), run, arms })
         })

@@ -1,19 +1,36 @@
 //! `hydroarm`: Table 2 through the FMUs from one command.
 //!
-//! Exit codes: 0 ok, 1 input/output error, 2 bad scenario or usage, 3 FMU failure,
-//! 4 failed regression check.
+//! Exit codes (one per class of error, see `EXIT_CODES`): 0 ok, 1 input/output error,
+//! 2 bad input or usage, 3 FMU problem, 4 failed regression check, 5 run failure.
 
 use clap::{Parser, Subcommand};
-use hydroarm::error::{ErrorKind, HarnessError};
+use hydroarm::cli::Overrides;
+use hydroarm::error::HarnessError;
 use hydroarm::scenario::Scenario;
 use hydroarm::Fmus;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+/// The exit codes, as `hydroarm --help` prints them (docs/cli.md has the same table).
+const EXIT_CODES: &str = "Exit codes:
+  0  success
+  1  input/output error: a file cannot be read or written
+  2  bad input or usage: command line, scenario file, names, types, values (a NaN, a
+     negative link mass: whatever an FMU refuses as a start value)
+  3  FMU problem: an FMU file missing (see --fmu-dir / HYDROARM_FMU_DIR), unreadable, or
+     not fit for its role (\"this is not a plant FMU\")
+  4  regression check failed (compare --check-baseline)
+  5  run failure: an FMU failed while stepping (an error, or a discard the retries could
+     not recover)";
+
+fn scenario_help() -> String {
+    format!("Scenario: a built-in name ({}) or a TOML file; `hydroarm scenarios` lists the built-in ones", hydroarm::cli::builtin_names())
+}
+
 #[derive(Parser)]
 #[command(name = "hydroarm", version, about = "Couples the hydroarm FMUs by a scenario file and reproduces the paper's Table 2 for both controllers", long_about = None)]
-#[command(after_help = "Exit codes: 0 ok, 1 input/output error, 2 bad scenario or usage, 3 FMU failure, 4 failed regression check.")]
+#[command(after_help = EXIT_CODES)]
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
@@ -21,12 +38,33 @@ struct Cli {
 
 #[derive(clap::Args, Clone)]
 struct Common {
-    /// Scenario: a built-in name (table2, fixed_base, floating_base, no_gust, stiff_surface) or a TOML file.
-    #[arg(long, short, default_value = "table2")]
+    #[arg(long, short, default_value = "table2", help = scenario_help())]
     scenario: String,
-    /// Directory of the .fmu files (built by `cargo xtask package`).
+    /// Directory of the .fmu files (built by `cargo xtask package` into target/fmu).
     #[arg(long, default_value = "target/fmu", env = "HYDROARM_FMU_DIR")]
     fmu_dir: PathBuf,
+}
+
+/// Changes to the scenario for this command only.
+#[derive(clap::Args, Clone, Default)]
+struct OverrideArgs {
+    /// Set a start value, COMPONENT.VARIABLE=VALUE (repeatable), e.g. --set plant.contact.K_e=2e4;
+    /// the value is read as the variable's FMI type (Real, Integer, Boolean true/false, String)
+    /// and replaces the scenario's and every preset's.
+    #[arg(long = "set", value_name = "COMPONENT.VAR=VALUE")]
+    set: Vec<String>,
+    /// Stop time of the experiment, s (instead of the scenario's experiment.stop).
+    #[arg(long, value_name = "SECONDS")]
+    stop: Option<f64>,
+    /// Communication step, s (instead of the scenario's experiment.step).
+    #[arg(long, value_name = "SECONDS")]
+    step: Option<f64>,
+}
+
+impl OverrideArgs {
+    fn get(&self) -> Overrides {
+        Overrides { set: self.set.clone(), stop: self.stop, step: self.step }
+    }
 }
 
 #[derive(Subcommand)]
@@ -35,6 +73,8 @@ enum Command {
     Compare {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        overrides: OverrideArgs,
         /// Where to write the JSON report.
         #[arg(long, default_value = "target/hydroarm/report.json")]
         json: PathBuf,
@@ -48,25 +88,36 @@ enum Command {
         #[arg(long)]
         write_baseline: Option<PathBuf>,
     },
-    /// One scenario with one controller preset: the metrics per arm and the master's events.
+    /// One scenario with one controller preset: the metrics per arm (with units) and the master's events.
     Run {
         #[command(flatten)]
         common: Common,
-        /// Controller preset of the scenario (e.g. conventional, hybrid_itae).
+        #[command(flatten)]
+        overrides: OverrideArgs,
+        /// Controller preset of the scenario (e.g. conventional, hybrid_itae; `hydroarm scenarios` lists them).
         #[arg(long, short)]
         preset: String,
         /// Write every recorded signal to this CSV file.
         #[arg(long)]
         csv: Option<PathBuf>,
+        /// Write the metrics per arm (value and unit, or the reason it is not available) to this JSON file.
+        #[arg(long)]
+        json: Option<PathBuf>,
+        /// Draw the figures of this run (normal force, tip position and velocity, tangential error, gust response, metrics) into this directory.
+        #[arg(long)]
+        plots: Option<PathBuf>,
         /// Write every start value the run sets (component, variable, value) to this JSON file.
         #[arg(long)]
         starts_json: Option<PathBuf>,
     },
+    /// Every built-in scenario: its description, FMUs, experiment, presets and comparisons.
+    Scenarios,
     /// ITAE tuning (paper Eq. 7) of the scenario's presets; with --write the gains go into the scenario file.
     Tune {
-        /// The scenario file whose [tuning] section is used and whose tuned blocks --write replaces.
-        #[arg(long, short, default_value = "scenarios/table2.toml")]
-        scenario: PathBuf,
+        /// The scenario whose [tuning] section is used and whose tuned blocks --write replaces:
+        /// a built-in name (--write then writes scenarios/<name>.toml, from the repository root) or a TOML file.
+        #[arg(long, short, default_value = "table2")]
+        scenario: String,
         #[arg(long, default_value = "target/fmu", env = "HYDROARM_FMU_DIR")]
         fmu_dir: PathBuf,
         /// Write the tuned gains into the scenario file.
@@ -78,6 +129,8 @@ enum Command {
     Sweep {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        overrides: OverrideArgs,
         /// Number of draws (default: the scenario's sweep.draws).
         #[arg(long)]
         draws: Option<u64>,
@@ -114,10 +167,15 @@ enum Command {
         #[arg(long)]
         plots: Option<PathBuf>,
     },
-    /// Write the coupled scenario as an SSP 1.0 archive (SystemStructure.ssd, FMUs under resources/).
+    /// Write the coupled scenario as an SSP 1.0 archive (SystemStructure.ssd with the values
+    /// inline, the same values as resources/<system>.ssv, the FMUs under resources/).
+    /// Default: the scenario's first comparison, its two presets in one parameter set, with
+    /// the conventional controller's `mode` (see --controller).
     ExportSsp {
         #[command(flatten)]
         common: Common,
+        #[command(flatten)]
+        overrides: OverrideArgs,
         /// Controller preset whose start values go into the archive (instead of a comparison).
         #[arg(long, short)]
         preset: Option<String>,
@@ -125,11 +183,13 @@ enum Command {
         /// differ only in `mode`); default: the scenario's first comparison.
         #[arg(long)]
         comparison: Option<String>,
-        /// With a comparison: the `mode` written into the archive.
+        /// With a comparison: the `mode` written into the archive (conventional: mode = 1, hybrid: mode = 2).
         #[arg(long, default_value = "conventional", value_parser = ["conventional", "hybrid"])]
         controller: String,
-        #[arg(long, default_value = "target/hydroarm/table2.ssp")]
-        out: PathBuf,
+        /// The archive (default target/hydroarm/<scenario>-<preset>.ssp, the preset being the
+        /// one given or <comparison>_<controller>, e.g. table2-paper_protocol_conventional.ssp).
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
 }
 
@@ -142,6 +202,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let command = cli.command.unwrap_or(Command::Compare {
         common: Common { scenario: "table2".into(), fmu_dir: std::env::var_os("HYDROARM_FMU_DIR").map_or_else(|| "target/fmu".into(), PathBuf::from) },
+        overrides: OverrideArgs::default(),
         json: "target/hydroarm/report.json".into(),
         out: "target/hydroarm".into(),
         check_baseline: None,
@@ -150,20 +211,34 @@ fn main() -> ExitCode {
     match dispatch(command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let what = match e.kind {
-                ErrorKind::Scenario => "bad scenario",
-                ErrorKind::Fmu => "FMU failure",
-                ErrorKind::Regression => "regression check failed",
-                ErrorKind::Io => "input/output error",
-            };
-            eprintln!("hydroarm: {what}: {e}");
+            eprintln!("hydroarm: {}: {e}", e.kind.label());
             ExitCode::from(e.kind.exit_code())
         }
     }
 }
 
-fn scenario(name: &str) -> Result<Scenario, HarnessError> {
-    Scenario::named_or_file(name).map_err(HarnessError::scenario)
+/// The scenario by name or file, its FMUs, and the command line's overrides applied.
+fn open(common: &Common, overrides: &OverrideArgs) -> Result<(Scenario, Fmus), HarnessError> {
+    let (mut s, _, _) = hydroarm::cli::lookup(&common.scenario)?;
+    let fmus = Fmus::open(&s, &common.fmu_dir)?;
+    for line in hydroarm::cli::apply(&mut s, &fmus, &overrides.get())? {
+        println!("{line}");
+    }
+    Ok((s, fmus))
+}
+
+/// A progress bar on stderr over `steps` communication steps (hidden when stderr is not a terminal).
+fn step_bar(steps: u64, what: String) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::new(steps);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{msg} [{bar:30}] {percent:>3}% {elapsed_precise} (eta {eta})").expect("a valid template").progress_chars("=> "),
+    );
+    bar.set_message(what);
+    bar
+}
+
+fn steps_of(s: &Scenario) -> u64 {
+    ((s.experiment.stop - s.experiment.start) / s.experiment.step).round() as u64
 }
 
 fn write(path: &Path, text: &str) -> Result<(), HarnessError> {
@@ -175,13 +250,11 @@ fn write(path: &Path, text: &str) -> Result<(), HarnessError> {
 
 fn dispatch(command: Command) -> Result<(), HarnessError> {
     match command {
-        Command::Compare { common, json, out, check_baseline, write_baseline } => {
+        Command::Compare { common, overrides, json, out, check_baseline, write_baseline } => {
             let wall = Instant::now();
-            let s = scenario(&common.scenario)?;
-            let fmus = Fmus::open(&s, &common.fmu_dir)?;
-            let bar = indicatif::ProgressBar::new_spinner().with_message(format!("running {} presets of scenario {}", s.presets.len(), s.name));
-            bar.enable_steady_tick(std::time::Duration::from_millis(100));
-            let (report, runs) = hydroarm::compare(&s, &fmus)?;
+            let (s, fmus) = open(&common, &overrides)?;
+            let bar = step_bar(steps_of(&s) * compared_presets(&s), format!("scenario {}: {} runs", s.name, compared_presets(&s)));
+            let (report, runs) = hydroarm::compare_with_progress(&s, &fmus, Some(&bar))?;
             bar.finish_and_clear();
             print!("{}", report.text());
             write(&json, &report.json())?;
@@ -199,131 +272,184 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             println!("wall time {:.2} s", wall.elapsed().as_secs_f64());
             Ok(())
         }
-        Command::Run { common, preset, csv, starts_json } => {
-            let s = scenario(&common.scenario)?;
-            let fmus = Fmus::open(&s, &common.fmu_dir)?;
-            if let Some(path) = starts_json {
-                let plan = hydroarm::plan(&s, &fmus, &preset, &[])?;
-                let list: Vec<serde_json::Value> = plan
-                    .start_values()
-                    .into_iter()
-                    .map(|(c, n, v)| {
-                        let value = match v {
-                            hydroarm::scenario::ParamValue::Float(x) => serde_json::json!(x),
-                            hydroarm::scenario::ParamValue::Int(i) => serde_json::json!(i),
-                            hydroarm::scenario::ParamValue::Bool(b) => serde_json::json!(b),
-                            hydroarm::scenario::ParamValue::Str(t) => serde_json::json!(t),
-                        };
-                        serde_json::json!({"component": c, "name": n, "value": value})
-                    })
-                    .collect();
-                let doc = serde_json::json!({"start": s.experiment.start, "stop": s.experiment.stop, "step": s.experiment.step, "values": list});
-                write(&path, &serde_json::to_string_pretty(&doc).unwrap())?;
-                println!("start values: {}", path.display());
-            }
-            let wall = Instant::now();
-            let run = hydroarm::run_preset(&s, &fmus, &preset, &[])?;
-            let elapsed = wall.elapsed().as_secs_f64();
-            let arms = hydroarm::evaluate(&s, &fmus, &run.trace, &preset, &[])?;
-            println!("scenario {}, preset {preset}: {} communication points, {} signals, {elapsed:.3} s wall", s.name, run.trace.len(), run.trace.signals.len());
-            for (arm, m) in s.metrics.arms.iter().zip(&arms) {
-                println!("{arm}:");
-                for key in ["first_contact", "settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force", "itae_position"] {
-                    let v = match m.get(key) {
-                        hydroarm::metrics::Metric::Value { value } => format!("{value:.6}"),
-                        hydroarm::metrics::Metric::Unavailable { reason, .. } => format!("n/a ({reason})"),
-                    };
-                    println!("  {key:<22} {v}");
-                }
-            }
-            for r in &run.retries {
-                println!("retried: {} at t = {} s in {} sub-steps ({})", r.component, r.time, r.substeps, r.message);
-            }
-            for l in &run.log {
-                println!("log t = {} s [{} {} status {}] {}", l.time, l.record.instance, l.record.category, l.record.status, l.record.message);
-            }
-            if let Some(path) = csv {
-                let mut text = String::from("time");
-                for sig in &run.trace.signals {
-                    text += &format!(",{}", sig.name);
-                }
-                text.push('\n');
-                for (t, row) in run.trace.time.iter().zip(&run.trace.rows) {
-                    text += &format!("{t}");
-                    for v in row {
-                        text += &format!(",{v}");
-                    }
-                    text.push('\n');
-                }
-                write(&path, &text)?;
-                println!("CSV: {}", path.display());
-            }
+        Command::Run { common, overrides, preset, csv, json, plots, starts_json } => run_command(&common, &overrides, &preset, csv, json, plots, starts_json),
+        Command::Scenarios => {
+            print!("{}", hydroarm::cli::listing()?);
             Ok(())
         }
-        Command::Tune { scenario: path, fmu_dir, write: write_back } => {
-            let s = Scenario::load(&path).map_err(HarnessError::scenario)?;
-            let fmus = Fmus::open(&s, &fmu_dir)?;
-            let t = s.tuning.clone().ok_or_else(|| HarnessError::scenario("the scenario has no [tuning] section"))?;
-            let command = format!("hydroarm tune --scenario {} --write", path.display());
-            let mut text = std::fs::read_to_string(&path).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", path.display())))?;
-            let wanted = hydroarm::tune::presets_with_blocks(&text);
-            if wanted.is_empty() {
-                return Err(HarnessError::scenario(format!("{} has no \"# BEGIN tuned <preset>\" block (presets: {})", path.display(), hydroarm::tune::PRESETS.join(", "))));
-            }
-            println!("tuning {} (the presets with a tuned block in {})", wanted.join(", "), path.display());
-            let wall = Instant::now();
-            let mut results = Vec::new();
-            // (a) the paper's protocol: the hybrid's PIDs on top of the documented impedance.
-            if wanted.contains(&"hybrid_itae") {
-                results.push(("hybrid_itae", hydroarm::tune::tune(&s, &fmus, "hybrid", &[], &t.hybrid_pid, "hybrid_itae (PID)")?));
-            }
-            // (b) equal effort: the conventional impedance by the same budget, then the PIDs on
-            // top (of the scenario's conventional_itae gains when that preset is not tuned here).
-            let mut imp = hydroarm::tune::preset_values(&s, &fmus, "conventional_itae", &t.impedance)?;
-            if wanted.contains(&"conventional_itae") {
-                let b1 = hydroarm::tune::tune(&s, &fmus, "conventional", &[], &t.impedance, "conventional_itae")?;
-                imp = b1.gains.clone();
-                results.push(("conventional_itae", b1));
-            }
-            if wanted.contains(&"hybrid_equal_effort") {
-                let base: Vec<_> = imp.iter().map(|(n, g)| ("controller".to_string(), n.clone(), hydroarm::scenario::ParamValue::Float(*g))).collect();
-                let mut b2 = hydroarm::tune::tune(&s, &fmus, "hybrid", &base, &t.hybrid_pid, "hybrid_equal_effort")?;
-                b2.gains = imp.into_iter().chain(b2.gains).collect();
-                results.push(("hybrid_equal_effort", b2));
-            }
-            for (name, r) in &results {
-                println!("{name}: ITAE {:.6} -> {:.6} in {} runs", r.start_cost, r.cost, r.evaluations);
-                for (g, v) in &r.gains {
-                    println!("  {g} = {v}");
-                }
-                let mut tuned = r.clone();
-                tuned.preset = name.to_string();
-                text = hydroarm::tune::write_into(&text, &tuned, &command)?;
-            }
-            println!("tuning wall time {:.1} s on {} threads", wall.elapsed().as_secs_f64(), rayon::current_num_threads());
-            if write_back {
-                Scenario::from_toml(&text).map_err(|e| HarnessError::scenario(format!("the rewritten scenario does not parse: {e}")))?;
-                write(&path, &text)?;
-                println!("written into {}", path.display());
-            }
-            Ok(())
-        }
-        Command::Sweep { common, draws, seed, threads, shard, out, plots, no_plots, draw } => {
-            let s = scenario(&common.scenario)?;
-            let fmus = Fmus::open(&s, &common.fmu_dir)?;
+        Command::Tune { scenario, fmu_dir, write: write_back } => tune_command(&scenario, &fmu_dir, write_back),
+        Command::Sweep { common, overrides, draws, seed, threads, shard, out, plots, no_plots, draw } => {
+            let (s, fmus) = open(&common, &overrides)?;
             hydroarm::sweep::command(&s, &fmus, &hydroarm::sweep::Options { draws, seed, threads, shard, out, plots, no_plots, draw })
         }
         Command::SweepMerge { shards, out, plots } => hydroarm::sweep::merge_command(&shards, &out, plots.as_deref()),
-        Command::ExportSsp { common, preset, comparison, controller, out } => {
-            let mut s = scenario(&common.scenario)?;
-            let fmus = Fmus::open(&s, &common.fmu_dir)?;
+        Command::ExportSsp { common, overrides, preset, comparison, controller, out } => {
+            let (mut s, fmus) = open(&common, &overrides)?;
             let preset = match preset {
-                Some(p) => p,
+                Some(p) => {
+                    hydroarm::start_values(&s, &fmus, &p, &[])?;
+                    p
+                }
                 None => hydroarm::outputs::comparison_preset(&mut s, comparison.as_deref(), &controller)?,
             };
+            let out = out.unwrap_or_else(|| hydroarm::outputs::default_ssp_path(&s.name, &preset));
             hydroarm::outputs::export_ssp(&s, &fmus, &common.fmu_dir, &preset, &out)?;
-            println!("SSP archive: {}", out.display());
+            println!("SSP archive: {} (preset {preset}; parameter values inline and in resources/{}.ssv)", out.display(), hydroarm::outputs::ssv_name(&s.name, &preset));
             Ok(())
         }
     }
+}
+
+/// The number of distinct presets `compare` runs.
+fn compared_presets(s: &Scenario) -> u64 {
+    let mut seen: Vec<&str> = Vec::new();
+    for c in &s.comparisons {
+        for p in [c.conventional.as_str(), c.hybrid.as_str()] {
+            if !seen.contains(&p) {
+                seen.push(p);
+            }
+        }
+    }
+    seen.len() as u64
+}
+
+/// `hydroarm run`: one preset, its metrics with units, its events, the optional files.
+fn run_command(common: &Common, overrides: &OverrideArgs, preset: &str, csv: Option<PathBuf>, json: Option<PathBuf>, plots: Option<PathBuf>, starts_json: Option<PathBuf>) -> Result<(), HarnessError> {
+    let (s, fmus) = open(common, overrides)?;
+    // An unknown preset is refused before anything runs (with the valid names).
+    hydroarm::start_values(&s, &fmus, preset, &[])?;
+    if let Some(path) = starts_json {
+        let plan = hydroarm::plan(&s, &fmus, preset, &[])?;
+        let list: Vec<serde_json::Value> = plan
+            .start_values()
+            .into_iter()
+            .map(|(c, n, v)| {
+                let value = match v {
+                    hydroarm::scenario::ParamValue::Float(x) => serde_json::json!(x),
+                    hydroarm::scenario::ParamValue::Int(i) => serde_json::json!(i),
+                    hydroarm::scenario::ParamValue::Bool(b) => serde_json::json!(b),
+                    hydroarm::scenario::ParamValue::Str(t) => serde_json::json!(t),
+                };
+                serde_json::json!({"component": c, "name": n, "value": value})
+            })
+            .collect();
+        let doc = serde_json::json!({"start": s.experiment.start, "stop": s.experiment.stop, "step": s.experiment.step, "values": list});
+        write(&path, &serde_json::to_string_pretty(&doc).unwrap())?;
+        println!("start values: {}", path.display());
+    }
+    let wall = Instant::now();
+    let bar = step_bar(steps_of(&s), format!("scenario {}, preset {preset}", s.name));
+    let run = hydroarm::run_preset_with_progress(&s, &fmus, preset, &[], Some(&bar));
+    bar.finish_and_clear();
+    let run = run?;
+    let elapsed = wall.elapsed().as_secs_f64();
+    let arms = hydroarm::evaluate(&s, &fmus, &run.trace, preset, &[])?;
+    println!("scenario {}, preset {preset}: {} communication points, {} signals, {elapsed:.3} s wall", s.name, run.trace.len(), run.trace.signals.len());
+    print!("{}", hydroarm::cli::metrics_text(&s.metrics.arms, &arms));
+    for r in &run.retries {
+        println!("retried: {} at t = {} s in {} sub-steps ({})", r.component, r.time, r.substeps, r.message);
+    }
+    for l in &run.log {
+        println!("log t = {} s [{} {} status {}] {}", l.time, l.record.instance, l.record.category, l.record.status, l.record.message);
+    }
+    if let Some(path) = json {
+        write(&path, &hydroarm::cli::metrics_json(&s, preset, &s.metrics.arms, &arms))?;
+        println!("metrics JSON: {}", path.display());
+    }
+    if let Some(dir) = plots {
+        let files = hydroarm::outputs::run_figures(&s, &fmus, preset, &run, &arms, &dir)?;
+        println!("plots: {} files in {}", files, dir.display());
+    }
+    if let Some(path) = csv {
+        let mut text = String::from("time");
+        for sig in &run.trace.signals {
+            text += &format!(",{}", sig.name);
+        }
+        text.push('\n');
+        for (t, row) in run.trace.time.iter().zip(&run.trace.rows) {
+            text += &format!("{t}");
+            for v in row {
+                text += &format!(",{v}");
+            }
+            text.push('\n');
+        }
+        write(&path, &text)?;
+        println!("CSV: {}", path.display());
+    }
+    Ok(())
+}
+
+/// `hydroarm tune`: the scenario by built-in name or file; `--write` into the file, or for a
+/// built-in name into `scenarios/<name>.toml` when that file (from the repository root) holds
+/// the built-in text, else a clear refusal.
+fn tune_command(name: &str, fmu_dir: &Path, write_back: bool) -> Result<(), HarnessError> {
+    let (s, source, mut text) = hydroarm::cli::lookup(name)?;
+    let path = match &source {
+        hydroarm::cli::Source::File(p) => p.clone(),
+        hydroarm::cli::Source::Builtin(n) => PathBuf::from(format!("scenarios/{n}.toml")),
+    };
+    if write_back {
+        if let hydroarm::cli::Source::Builtin(n) = source {
+            match std::fs::read_to_string(&path) {
+                Ok(t) if t == text => {}
+                Ok(_) => {
+                    return Err(HarnessError::scenario(format!(
+                        "tune --write on the built-in scenario {n}: {} differs from the built-in text (edited since this binary was built?); rebuild, or pass the file: -s {}",
+                        path.display(),
+                        path.display()
+                    )))
+                }
+                Err(_) => {
+                    return Err(HarnessError::scenario(format!(
+                        "tune --write on the built-in scenario {n} writes {}, which is not in the current directory: run from the repository root, or pass a scenario file with -s FILE",
+                        path.display()
+                    )))
+                }
+            }
+        }
+    }
+    let fmus = Fmus::open(&s, fmu_dir)?;
+    let t = s.tuning.clone().ok_or_else(|| HarnessError::scenario("the scenario has no [tuning] section"))?;
+    let command = format!("hydroarm tune --scenario {} --write", path.display());
+    let wanted = hydroarm::tune::presets_with_blocks(&text);
+    if wanted.is_empty() {
+        return Err(HarnessError::scenario(format!("{} has no \"# BEGIN tuned <preset>\" block (presets: {})", path.display(), hydroarm::tune::PRESETS.join(", "))));
+    }
+    println!("tuning {} (the presets with a tuned block in {})", wanted.join(", "), path.display());
+    let wall = Instant::now();
+    let mut results = Vec::new();
+    // (a) the paper's protocol: the hybrid's PIDs on top of the documented impedance.
+    if wanted.contains(&"hybrid_itae") {
+        results.push(("hybrid_itae", hydroarm::tune::tune(&s, &fmus, "hybrid", &[], &t.hybrid_pid, "hybrid_itae (PID)")?));
+    }
+    // (b) equal effort: the conventional impedance by the same budget, then the PIDs on
+    // top (of the scenario's conventional_itae gains when that preset is not tuned here).
+    let mut imp = hydroarm::tune::preset_values(&s, &fmus, "conventional_itae", &t.impedance)?;
+    if wanted.contains(&"conventional_itae") {
+        let b1 = hydroarm::tune::tune(&s, &fmus, "conventional", &[], &t.impedance, "conventional_itae")?;
+        imp = b1.gains.clone();
+        results.push(("conventional_itae", b1));
+    }
+    if wanted.contains(&"hybrid_equal_effort") {
+        let base: Vec<_> = imp.iter().map(|(n, g)| ("controller".to_string(), n.clone(), hydroarm::scenario::ParamValue::Float(*g))).collect();
+        let mut b2 = hydroarm::tune::tune(&s, &fmus, "hybrid", &base, &t.hybrid_pid, "hybrid_equal_effort")?;
+        b2.gains = imp.into_iter().chain(b2.gains).collect();
+        results.push(("hybrid_equal_effort", b2));
+    }
+    for (name, r) in &results {
+        println!("{name}: ITAE {:.6} -> {:.6} (dimensionless) in {} runs", r.start_cost, r.cost, r.evaluations);
+        for (g, v) in &r.gains {
+            println!("  {g} = {v}");
+        }
+        let mut tuned = r.clone();
+        tuned.preset = name.to_string();
+        text = hydroarm::tune::write_into(&text, &tuned, &command)?;
+    }
+    println!("tuning wall time {:.1} s on {} threads", wall.elapsed().as_secs_f64(), rayon::current_num_threads());
+    if write_back {
+        Scenario::from_toml(&text).map_err(|e| HarnessError::scenario(format!("the rewritten scenario does not parse: {e}")))?;
+        write(&path, &text)?;
+        println!("written into {}", path.display());
+    }
+    Ok(())
 }

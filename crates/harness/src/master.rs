@@ -109,6 +109,8 @@ pub struct Plan<'f> {
     /// With profiling: nanoseconds inside every other FMI call of the stepping loop
     /// (fmi2Set*/fmi2Get* of the couplings and recorded signals, fmi2GetFMUstate).
     other_fmi_nanos: std::cell::Cell<u128>,
+    /// With [`Plan::set_progress`]: a bar advanced by one per communication step.
+    progress: Option<indicatif::ProgressBar>,
 }
 
 fn variable<'a>(fmus: &'a BTreeMap<String, &Fmu>, signal: &str) -> Result<(&'a str, &'a hydroarm_fmi2_schema::ScalarVariable), HarnessError> {
@@ -240,6 +242,9 @@ impl<'f> Plan<'f> {
             if !(s.at.is_finite()) {
                 return Err(HarnessError::scenario(format!("source -> {}: `at` must be finite", s.to)));
             }
+            if !(s.value.is_finite() && s.value_before.is_finite()) {
+                return Err(HarnessError::scenario(format!("source -> {}: value {} / value_before {} must be finite numbers", s.to, s.value, s.value_before)));
+            }
             let ti = index[tc];
             plan_in(&mut nodes, ti, var.value_reference, Kind::Real, From::Source(k));
             source_signals.push((signal_of(&s.to, var), k));
@@ -311,7 +316,14 @@ impl<'f> Plan<'f> {
             profiling: false,
             do_step_nanos: std::cell::Cell::new(0),
             other_fmi_nanos: std::cell::Cell::new(0),
+            progress: None,
         })
+    }
+
+    /// Advance `bar` by one for every communication step of the following runs (it may be
+    /// shared by runs on other threads; the results do not depend on it).
+    pub fn set_progress(&mut self, bar: Option<indicatif::ProgressBar>) {
+        self.progress = bar;
     }
 
     /// Measure the time spent inside the FMUs' `fmi2DoStep` (for the overhead benchmark).
@@ -369,10 +381,14 @@ impl<'f> Plan<'f> {
             instances.push(n.fmu.instantiate(&n.name, false).map_err(HarnessError::fmu)?);
         }
         let mut log = Vec::new();
-        let fail = |n: &Node, t: f64, e: CallError| HarnessError::fmu(format!("{} ({}) at t = {t} s: {e}", n.name, n.fmu.path.display()));
+        let fail = |n: &Node, t: f64, e: CallError| HarnessError::run(format!("{} ({}) at t = {t} s: {e}", n.name, n.fmu.path.display()));
+        // An FMU that refuses the experiment or its start values refuses the input.
+        let refused = |n: &Node, e: CallError| {
+            HarnessError::scenario(format!("{} ({}) refused the start values or the experiment at initialization: {e}", n.name, n.fmu.path.display()))
+        };
         for (n, inst) in self.nodes.iter().zip(&instances) {
-            inst.setup_experiment(None, self.start, Some(self.stop)).map_err(|e| fail(n, self.start, e))?;
-            inst.enter_initialization_mode().map_err(|e| fail(n, self.start, e))?;
+            inst.setup_experiment(None, self.start, Some(self.stop)).map_err(|e| refused(n, e))?;
+            inst.enter_initialization_mode().map_err(|e| refused(n, e))?;
         }
         for (c, name, v) in &self.starts {
             let n = &self.nodes[*c];
@@ -390,7 +406,7 @@ impl<'f> Plan<'f> {
             r.map_err(|e| HarnessError::scenario(format!("{}.{name} = {v} rejected by {}: {e}", n.name, n.fmu.path.display())))?;
         }
         for (n, inst) in self.nodes.iter().zip(&instances) {
-            inst.exit_initialization_mode().map_err(|e| fail(n, self.start, e))?;
+            inst.exit_initialization_mode().map_err(|e| refused(n, e))?;
         }
         // Initial exchange: outputs after initialization, inputs from them, outputs again
         // (a controller's preview depends on its inputs).
@@ -441,6 +457,9 @@ impl<'f> Plan<'f> {
                 }
             }
             self.record(&mut trace, self.start + (k + 1) as f64 * self.step);
+            if let Some(bar) = &self.progress {
+                bar.inc(1);
+            }
         }
         for (c, (n, inst)) in self.nodes.iter().zip(&instances).enumerate() {
             drain(inst, self.stop, &mut log);
@@ -456,7 +475,7 @@ impl<'f> Plan<'f> {
     /// `[t, t + h]`; a discard is retried from the saved state in 2, 4, ... sub-steps.
     fn advance(&self, c: usize, inst: &Instance, saved: Option<&FmuState>, t: f64, retries: &mut Vec<Retry>, log: &mut Vec<LogEntry>) -> Result<(), HarnessError> {
         let n = &self.nodes[c];
-        let fail = |t: f64, e: CallError| HarnessError::fmu(format!("{} ({}) at t = {t} s: {e}", n.name, n.fmu.path.display()));
+        let fail = |t: f64, e: CallError| HarnessError::run(format!("{} ({}) at t = {t} s: {e}", n.name, n.fmu.path.display()));
         self.timed(|| self.send(c, inst)).map_err(|e| fail(t, e))?;
         let result = if self.profiling {
             let t0 = std::time::Instant::now();

@@ -64,6 +64,38 @@ pub fn write_outputs(scenario: &Scenario, fmus: &Fmus, report: &Report, runs: &[
     Ok(())
 }
 
+/// The figures of one run (`hydroarm run --plots DIR`): the same files as a comparison's,
+/// one curve per arm panel (labelled by the preset), the metric bars of this run in its
+/// controller kind's place beside the paper's. Returns the number of files written.
+pub fn run_figures(scenario: &Scenario, fmus: &Fmus, preset: &str, run: &crate::master::RunResult, arms: &[crate::metrics::ArmMetrics], dir: &Path) -> Result<usize, HarnessError> {
+    let plant = fmus.get("plant")?;
+    let t_dist = plant_real(scenario, plant, &scenario.metrics.disturbance_onset)? - scenario.experiment.start;
+    let duration = plant_real(scenario, plant, "gust.duration").unwrap_or(0.0);
+    let fd = crate::controller_real(scenario, fmus, preset, &[], &format!("{}.{}", scenario.metrics.arms[0], scenario.metrics.desired_force))?;
+    let hybrid = scenario.presets.get(preset).map(|p| p.kind) == Some(crate::scenario::ControllerKind::Hybrid);
+    let mean = crate::metrics::ArmMetrics::mean(arms);
+    let metrics = TABLE2
+        .iter()
+        .map(|&(key, name, unit, pc, ph)| {
+            let v = mean.get(key).value();
+            MetricBar { name: name.into(), unit: unit.into(), conventional: if hybrid { None } else { v }, hybrid: if hybrid { v } else { None }, paper_conventional: pc, paper_hybrid: ph }
+        })
+        .collect();
+    let spec = PlotSpec { arms: scenario.metrics.arms.clone(), f_d: fd, t_dist, dist_duration: duration, metrics };
+    let files = draw_figures(dir, &[Run { label: preset, trace: &run.trace }], &spec).map_err(HarnessError::io)?;
+    Ok(files.len())
+}
+
+/// The default archive of `hydroarm export-ssp`: `target/hydroarm/<scenario>-<preset>.ssp`.
+pub fn default_ssp_path(scenario: &str, preset: &str) -> std::path::PathBuf {
+    Path::new("target/hydroarm").join(format!("{scenario}-{preset}.ssp"))
+}
+
+/// The name (without `.ssv`) of the parameter-value file in the archive: the system's name.
+pub fn ssv_name(scenario: &str, preset: &str) -> String {
+    format!("{scenario}_{preset}")
+}
+
 fn slug(name: &str, k: usize) -> String {
     let s: String = name.chars().map(|c| if c.is_ascii_alphanumeric() { c.to_ascii_lowercase() } else { '_' }).collect();
     if s.is_empty() {
@@ -147,7 +179,7 @@ pub fn export_ssp(scenario: &Scenario, fmus: &Fmus, fmu_dir: &Path, preset: &str
         .map(|(fc, fv, tc, tv)| Connection { from_component: fc, from_variable: fv, to_component: tc, to_variable: tv })
         .collect();
     let e = &scenario.experiment;
-    let system = System { name: format!("{}_{preset}", scenario.name), components, connections, start: e.start, stop: e.stop, step: e.step };
+    let system = System { name: ssv_name(&scenario.name, preset), components, connections, start: e.start, stop: e.stop, step: e.step };
     if let Some(dir) = out.parent() {
         std::fs::create_dir_all(dir).map_err(|e| HarnessError::io(format!("cannot create {}: {e}", dir.display())))?;
     }

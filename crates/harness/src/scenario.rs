@@ -272,6 +272,11 @@ impl Scenario {
         }
     }
 
+    /// The checks of [`Scenario::from_toml`] again, after a change (command-line overrides).
+    pub fn validate(&self) -> Result<(), String> {
+        self.check()
+    }
+
     fn check(&self) -> Result<(), String> {
         let e = &self.experiment;
         if !(e.step > 0.0 && e.step.is_finite() && e.stop > e.start && e.start.is_finite() && e.stop.is_finite()) {
