@@ -168,7 +168,7 @@ fn failed_draws_are_reported_with_their_parameters_and_the_sweep_goes_on() {
                 seen[1] += 1;
                 assert_eq!(r["status"], "failed", "{r}");
                 assert!(msg.contains(&format!("too many steps ({n})")) && msg.contains("still discarded with 16 sub-steps"), "{r}");
-                assert_eq!(r["exit_code"], 3);
+                assert_eq!(r["exit_code"], 5, "a discard the retries cannot recover is a run failure");
             }
             _ => {
                 seen[2] += 1;
