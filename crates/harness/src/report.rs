@@ -97,8 +97,18 @@ fn reason(m: &Metric) -> String {
 
 fn cell(m: &Metric, digits: usize) -> String {
     match m.value() {
-        Some(v) => format!("{v:.digits$}"),
+        Some(v) => fixed_or_scientific(v, digits),
         None => "n/a".into(),
+    }
+}
+
+/// `v` with `digits` decimals when that shows at least 2 significant digits, else in
+/// scientific notation with 3 (4.68e-5 m, not 0.0000).
+pub fn fixed_or_scientific(v: f64, digits: usize) -> String {
+    if v != 0.0 && v.is_finite() && v.abs() < 0.95 * 10f64.powi(1 - digits as i32) {
+        format!("{v:.2e}")
+    } else {
+        format!("{v:.digits$}")
     }
 }
 
@@ -239,5 +249,24 @@ pub fn check_baseline(report: &Report, baseline_json: &str) -> Result<(usize, f6
             failures.len(),
             failures.join("\n  ")
         )))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fixed_or_scientific;
+
+    #[test]
+    fn small_values_keep_their_significant_digits() {
+        // the hybrid's trajectory error (m, 4 decimals) and a small force error (N, 3 decimals)
+        assert_eq!(fixed_or_scientific(4.67789e-5, 4), "4.68e-5");
+        assert_eq!(fixed_or_scientific(0.00326991, 3), "3.27e-3");
+        // values with 2 or more significant digits at the column's decimals stay fixed
+        assert_eq!(fixed_or_scientific(0.0123, 4), "0.0123");
+        assert_eq!(fixed_or_scientific(0.0191354, 3), "0.019");
+        assert_eq!(fixed_or_scientific(0.253, 3), "0.253");
+        assert_eq!(fixed_or_scientific(2.64908, 2), "2.65");
+        assert_eq!(fixed_or_scientific(0.0, 4), "0.0000");
+        assert_eq!(fixed_or_scientific(-4.67789e-5, 4), "-4.68e-5");
     }
 }

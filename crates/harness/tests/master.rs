@@ -95,18 +95,18 @@ fn discarded_steps_are_retried_in_sub_steps_and_reported() {
     let s = scenario(&STIFF.replace("EXPERIMENT", "save_states = false"));
     let e = run_preset(&s, &fmus(&s), "hybrid", &[]).err().expect("no retry without saved states");
     println!("{e}");
-    assert_eq!(e.kind, ErrorKind::Fmu);
+    assert_eq!(e.kind, ErrorKind::Run, "a failure while stepping is a run failure (exit code 5)");
     assert!(e.message.contains("cannot be retried") && e.message.contains("too many steps"), "{e}");
 }
 
 #[test]
-fn an_fmu_error_mid_run_stops_with_the_fmus_message() {
-    // A harness source sets NaN into the plant's current input from t = 0.3 s: the plant
-    // rejects the value with fmi2Error and its own message.
+fn a_non_finite_source_is_refused_before_the_run() {
+    // A harness source that would set NaN into the plant's current input from t = 0.3 s is
+    // bad input: refused when the plan is built, naming the source (the plant would reject the
+    // value with fmi2Error at t = 0.3 s otherwise).
     let s = scenario("[experiment]\nstop = 1.0\n[[coupling.sources]]\nto = \"plant.water.current.v_y\"\nat = 0.3\nvalue = nan\nwhy = \"t\"\n");
     let e = run_preset(&s, &fmus(&s), "hybrid", &[]).err().expect("NaN input");
     println!("{e}");
-    assert_eq!(e.kind, ErrorKind::Fmu);
-    assert!(e.message.contains("plant") && e.message.contains("t = 0.3") && e.message.contains("fmi2SetReal"), "{e}");
-    assert!(e.message.to_lowercase().contains("nan") || e.message.contains("finite"), "the FMU's own message: {e}");
+    assert_eq!(e.kind, ErrorKind::Scenario);
+    assert!(e.message.contains("plant.water.current.v_y") && e.message.contains("must be finite"), "{e}");
 }

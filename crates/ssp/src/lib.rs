@@ -16,6 +16,13 @@
 //!   `ssd:DefaultExperiment startTime stopTime` carrying the communication step as the OSP
 //!   annotation `com.opensimulationplatform` / `osp:Algorithm/osp:FixedStepAlgorithm
 //!   baseStepSize`, which OSP libcosim reads (the SSP standard has no step-size attribute);
+//! * `resources/<system name>.ssv`: the same parameter values as one system-level
+//!   `ssv:ParameterSet`, each named `<component>.<variable>`, the form
+//!   `fmpy.ssp.simulate_ssp(..., parameter_set=read_ssv(path, resource=...))` applies (fmpy
+//!   0.3.32 ignores the inline values). Boolean values equal to the FMU's declared start value
+//!   are left out of this file: fmpy 0.3.32 sets a Boolean parameter to `value != 0.0` of the
+//!   value's text, i.e. always true; a `false` that differs from the FMU's start value is
+//!   written and reported by [`fmpy_boolean_caveats`]. See [`parameter_values`];
 //! * the FMUs under `resources/`, byte for byte (stored, not recompressed).
 //!
 //! Before writing, every component's FMU is opened and its `modelDescription.xml` read:
@@ -81,6 +88,7 @@ pub const SSD_NAME: &str = "SystemStructure.ssd";
 struct Var {
     causality: Causality,
     ty: &'static str,
+    start: Option<String>,
 }
 
 fn read_variables(fmu: &Path) -> Result<(ModelDescription, BTreeMap<String, Var>), String> {
@@ -110,7 +118,7 @@ fn read_variables(fmu: &Path) -> Result<(ModelDescription, BTreeMap<String, Var>
                 VariableKind::Boolean(_) => "Boolean",
                 VariableKind::String(_) => "String",
             };
-            (v.name.clone(), Var { causality: v.causality, ty })
+            (v.name.clone(), Var { causality: v.causality, ty, start: v.kind.start().map(str::to_string) })
         })
         .collect();
     Ok((md, vars))
@@ -141,6 +149,75 @@ fn real(x: f64) -> String {
 /// The `SystemStructure.ssd` text of `system`, after checking it against the FMUs.
 pub fn system_structure(system: &System) -> Result<String, String> {
     Ok(build(system)?.0)
+}
+
+/// Where the archive holds the parameter values as an `.ssv` file: `resources/<name>.ssv`.
+/// Characters other than ASCII letters, digits, `_`, `-` and `.` become `_`.
+pub fn ssv_path(system: &System) -> String {
+    let file: String = system.name.chars().map(|c| if c.is_ascii_alphanumeric() || "_-.".contains(c) { c } else { '_' }).collect();
+    format!("resources/{file}.ssv")
+}
+
+fn boolean_start(v: &Var) -> Option<bool> {
+    match v.start.as_deref().map(str::trim) {
+        Some("true" | "1") => Some(true),
+        Some("false" | "0") => Some(false),
+        _ => None,
+    }
+}
+
+/// The `.ssv` text of `system`'s parameter values (see the crate docs): one
+/// `ssv:ParameterSet` named after the system, every component's values as
+/// `<component>.<variable>` in component order, Booleans equal to the FMU's start value
+/// left out.
+pub fn parameter_values(system: &System) -> Result<String, String> {
+    build(system)?;
+    let mut x = String::new();
+    x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    let _ = writeln!(
+        x,
+        "<ssv:ParameterSet xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\" \
+         xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\" version=\"1.0\" name=\"{}\">",
+        esc(&system.name)
+    );
+    x.push_str("  <ssv:Parameters>\n");
+    for c in &system.components {
+        let (_, vars) = read_variables(&c.fmu)?;
+        for (p, v) in &c.parameters {
+            let value = match v {
+                ParameterValue::Real(r) => format!("<ssv:Real value=\"{}\"/>", real(*r)),
+                ParameterValue::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+                ParameterValue::Boolean(b) => {
+                    if vars.get(p).and_then(boolean_start) == Some(*b) {
+                        continue;
+                    }
+                    format!("<ssv:Boolean value=\"{b}\"/>")
+                }
+                ParameterValue::String(s) => format!("<ssv:String value=\"{}\"/>", esc(s)),
+            };
+            let _ = writeln!(x, "    <ssv:Parameter name=\"{}.{}\">{value}</ssv:Parameter>", esc(&c.name), esc(p));
+        }
+    }
+    x.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+    Ok(x)
+}
+
+/// The Boolean values fmpy 0.3.32's `simulate_ssp` would set wrong from the `.ssv` (a
+/// `false` that differs from the FMU's start value: fmpy sets every Boolean parameter true),
+/// as `<component>.<variable>`; empty for the Table 2 system.
+pub fn fmpy_boolean_caveats(system: &System) -> Result<Vec<String>, String> {
+    let mut out = Vec::new();
+    for c in &system.components {
+        let (_, vars) = read_variables(&c.fmu)?;
+        for (p, v) in &c.parameters {
+            if let ParameterValue::Boolean(false) = v {
+                if vars.get(p).and_then(boolean_start) != Some(false) {
+                    out.push(format!("{}.{p}", c.name));
+                }
+            }
+        }
+    }
+    Ok(out)
 }
 
 fn build(system: &System) -> Result<(String, Vec<(String, PathBuf)>), String> {
@@ -301,6 +378,7 @@ fn build(system: &System) -> Result<(String, Vec<(String, PathBuf)>), String> {
 /// error naming the file or the component and the cause; nothing is left at `path` then.
 pub fn write_ssp(system: &System, path: &Path) -> Result<(), String> {
     let (ssd, resources) = build(system)?;
+    let ssv = parameter_values(system)?;
     let result = (|| {
         let err = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
         if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
@@ -315,6 +393,8 @@ pub fn write_ssp(system: &System, path: &Path) -> Result<(), String> {
         z.start_file(SSD_NAME, deflate).map_err(|e| err(&e))?;
         z.write_all(ssd.as_bytes()).map_err(|e| err(&e))?;
         z.add_directory("resources/", stored).map_err(|e| err(&e))?;
+        z.start_file(ssv_path(system), deflate).map_err(|e| err(&e))?;
+        z.write_all(ssv.as_bytes()).map_err(|e| err(&e))?;
         for (name, src) in &resources {
             let bytes = std::fs::read(src).map_err(|e| format!("{}: {e}", src.display()))?;
             z.start_file(format!("resources/{name}"), stored).map_err(|e| err(&e))?;

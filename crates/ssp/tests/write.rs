@@ -5,7 +5,7 @@
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use hydroarm_ssp::{connections_by_name, write_ssp, Component, Connection, ParameterValue, System, SSD_NAME};
+use hydroarm_ssp::{connections_by_name, fmpy_boolean_caveats, parameter_values, ssv_path, write_ssp, Component, Connection, ParameterValue, System, SSD_NAME};
 
 fn dir() -> PathBuf {
     let d = std::env::temp_dir().join(format!("hydroarm-ssp-test-{}", std::process::id()));
@@ -154,8 +154,9 @@ fn archive_layout_and_system_structure() {
     write_ssp(&system(&f), &out).unwrap();
     let e = entries(&out);
     let names: Vec<&str> = e.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(names, [SSD_NAME, "resources/", "resources/Plant.fmu", "resources/Ctrl.fmu"]);
-    assert_eq!(e[2].1, std::fs::read(&f.plant).unwrap(), "FMU copied byte for byte");
+    assert_eq!(names, [SSD_NAME, "resources/", "resources/demo____test_.ssv", "resources/Plant.fmu", "resources/Ctrl.fmu"]);
+    assert_eq!(e[3].1, std::fs::read(&f.plant).unwrap(), "FMU copied byte for byte");
+    assert_eq!(String::from_utf8(e[2].1.clone()).unwrap(), parameter_values(&system(&f)).unwrap());
     let xml = String::from_utf8(e[0].1.clone()).unwrap();
     let els = elements(&xml);
     let root = &els[0];
@@ -201,6 +202,50 @@ fn archive_layout_and_system_structure() {
     assert_eq!(attr(fixed, "baseStepSize"), "0.001");
     let ann = els.iter().find(|e| e.0 == "ssc:Annotation").unwrap();
     assert_eq!(attr(ann, "type"), "com.opensimulationplatform");
+}
+
+/// The `.ssv` copy: one parameter set named after the system, every value of every
+/// component as `<component>.<variable>` with the same type and text as inline; a Boolean
+/// equal to the FMU's start value left out (fmpy would set it true).
+#[test]
+fn parameter_values_file() {
+    let f = fixture("ssv");
+    let mut sys = system(&f);
+    assert_eq!(ssv_path(&sys), "resources/demo____test_.ssv");
+    let xml = parameter_values(&sys).unwrap();
+    println!("{xml}");
+    let els = elements(&xml);
+    assert_eq!(els[0].0, "ssv:ParameterSet");
+    assert_eq!(attr(&els[0], "xmlns:ssv"), "http://ssp-standard.org/SSP1/SystemStructureParameterValues");
+    assert_eq!((attr(&els[0], "version"), attr(&els[0], "name")), ("1.0", "demo & <test>"));
+    let params = |els: &[(String, Vec<(String, String)>)]| -> Vec<(String, String, String)> {
+        els.iter()
+            .enumerate()
+            .filter(|(_, e)| e.0 == "ssv:Parameter")
+            .map(|(i, e)| (attr(e, "name").to_string(), els[i + 1].0.clone(), attr(&els[i + 1], "value").to_string()))
+            .collect()
+    };
+    let got = params(&els);
+    let want = [
+        ("plant.k", "ssv:Real", "0.30000000000000004"),
+        ("plant.base.mode", "ssv:Integer", "3"),
+        ("controller.mode", "ssv:Integer", "1"),
+        ("controller.count", "ssv:Integer", "-7"),
+        ("controller.on", "ssv:Boolean", "true"),
+    ];
+    assert_eq!(got, want.map(|(a, b, c)| (a.to_string(), b.to_string(), c.to_string())));
+    assert!(fmpy_boolean_caveats(&sys).unwrap().is_empty());
+    // `on` = false is the FMU's start value: left out of the .ssv (still inline in the SSD).
+    sys.components[1].parameters[2].1 = ParameterValue::Boolean(false);
+    let got = params(&elements(&parameter_values(&sys).unwrap()));
+    assert_eq!(got.len(), 4);
+    assert!(got.iter().all(|p| p.0 != "controller.on"), "{got:?}");
+    assert!(system_structure_has(&sys, "<ssv:Parameter name=\"on\"><ssv:Boolean value=\"false\"/>"));
+    assert!(fmpy_boolean_caveats(&sys).unwrap().is_empty());
+}
+
+fn system_structure_has(sys: &System, text: &str) -> bool {
+    hydroarm_ssp::system_structure(sys).unwrap().contains(text)
 }
 
 fn params_set(els: &[(String, Vec<(String, String)>)]) -> Vec<(String, Vec<(String, String)>)> {

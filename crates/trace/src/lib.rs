@@ -11,6 +11,7 @@
 pub mod mcap_log;
 pub mod plots;
 pub mod scene;
+pub mod ticks;
 
 pub use mcap_log::{write_mcap, Run};
 pub use plots::{draw_figures, MetricBar, PlotSpec};

@@ -78,7 +78,7 @@ fn figures_exist_with_their_sizes_and_are_deterministic() {
         names,
         ["contact_state.png", "normal_force.png", "tip_position.png", "tip_velocity.png", "tangential_error.png", "gust_response.png", "metrics.png"]
     );
-    let sizes = [(1200, 500), (1200, 500), (1200, 800), (1200, 800), (1200, 500), (1200, 500), (1500, 450)];
+    let sizes = [(1200, 500), (1200, 800), (1200, 800), (1200, 800), (1200, 500), (1200, 500), (1200, 900)];
     let again = draw_figures(&d2, &runs, &spec()).unwrap();
     for ((f, g), size) in files.iter().zip(&again).zip(sizes) {
         let bytes = std::fs::read(f).unwrap();
