@@ -80,16 +80,33 @@ fn panel(area: &DrawingArea<TextBitmap<'_>, plotters::coord::Shift>, title: &str
         return Ok(());
     }
     let (lo, hi) = range(&all);
+    // Every marker (0, the paper's improvement) on the axis: the range widened to hold it.
+    let (lo, hi) = lines.iter().filter(|l| l.0.is_finite()).fold((lo, hi), |(a, b), &(x, _)| (a.min(x), b.max(x)));
+    let pad = 0.03 * (hi - lo);
+    let (lo, hi) = (lo - pad, hi + pad);
     let hs: Vec<Vec<u32>> = sets.iter().map(|s| counts(s.0, (lo, hi))).collect();
     let top = hs.iter().flatten().copied().max().unwrap_or(1).max(1) as f64 * 1.1;
+    let dx = hydroarm_trace::ticks::axis_decimals((lo, hi), 5);
     let mut chart = ChartBuilder::on(area)
         .caption(title, (FONT, 16))
         .margin(10)
         .x_label_area_size(30)
-        .y_label_area_size(44)
+        .y_label_area_size(56)
         .build_cartesian_2d(lo..hi, 0.0..top)
         .map_err(|e| format!("{e:?}"))?;
-    chart.configure_mesh().x_labels(5).y_labels(5).label_style((FONT, 12)).light_line_style(RGBColor(235, 235, 235)).draw().map_err(|e| format!("{e:?}"))?;
+    // Counts are whole numbers: only integer ticks are labelled, on an axis named "draws".
+    chart
+        .configure_mesh()
+        .x_labels(5)
+        .y_labels(5)
+        .x_label_formatter(&|v| hydroarm_trace::ticks::tick(*v, dx))
+        .y_label_formatter(&|v| if (v - v.round()).abs() < 1e-9 { format!("{}", v.round() as i64) } else { String::new() })
+        .y_desc("draws")
+        .label_style((FONT, 12))
+        .axis_desc_style((FONT, 13))
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(|e| format!("{e:?}"))?;
     let w = (hi - lo) / BINS as f64;
     for (h, (_, colour)) in hs.iter().zip(sets) {
         let style = colour.mix(if sets.len() > 1 { 0.5 } else { 0.8 }).filled();
@@ -123,7 +140,7 @@ pub fn draw_sweep(dir: &Path, doc: &Json) -> Result<Vec<PathBuf>, String> {
             let root = TextBitmap::new(&path, (1500, 420))?.into_drawing_area();
             root.fill(&WHITE).map_err(err(&path))?;
             let root = root
-                .titled(&format!("{name}: improvement (c - h) / c per draw [%], {} draws; black: 0, green: the paper's", doc["summary"]["ok"]), (FONT, 20))
+                .titled(&format!("{name}: improvement (c - h) / c per draw [%], {} draws; black line: 0, green line: the paper's", doc["summary"]["ok"]), (FONT, 20))
                 .map_err(err(&path))?;
             for (area, (key, label, _, pc, ph)) in root.split_evenly((1, TABLE2.len())).iter().zip(TABLE2) {
                 let v = improvements(doc, conv, hyb, key);
