@@ -126,7 +126,7 @@ fn build_package_libraries(fmus: &[FmuCrate]) -> Result<PathBuf, String> {
     cargo
         .current_dir(&root)
         .env("PATH", std::env::join_paths(paths).map_err(|e| e.to_string())?)
-        .args(["zigbuild", "--release", "--quiet", "--target", &format!("{PACKAGE_TARGET}.{PACKAGE_GLIBC}")]);
+        .args(["zigbuild", "--release", "--target", &format!("{PACKAGE_TARGET}.{PACKAGE_GLIBC}")]);
     for fmu in fmus {
         cargo.args(["-p", &fmu.package]);
     }
@@ -207,7 +207,93 @@ fn html_escape(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
 }
 
-/// A short page listing the FMU's variables, generated from its model description.
+/// The role of an FMU in the coupled system, from its variables: a plant (`A.tau[i]`
+/// inputs, `A.sensor.F_n` outputs), a controller (`A.q[i]` inputs, `A.tau[i]` outputs) or
+/// another component.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Role {
+    Plant,
+    Controller,
+    Other,
+}
+
+fn role(md: &hydroarm_fmi2_schema::ModelDescription) -> Role {
+    use hydroarm_fmi2_schema::Causality;
+    let has = |c: Causality, f: &dyn Fn(&str) -> bool| md.model_variables.variables.iter().any(|v| v.causality == c && f(&v.name));
+    if has(Causality::Input, &|n| n.contains(".tau[")) && has(Causality::Output, &|n| n.ends_with(".sensor.F_n")) {
+        Role::Plant
+    } else if has(Causality::Input, &|n| n.contains(".q[")) && has(Causality::Output, &|n| n.contains(".tau[")) {
+        Role::Controller
+    } else {
+        Role::Other
+    }
+}
+
+/// The wiring section of `documentation/index.html`: which outputs feed which inputs, the
+/// recommended step, how to start, and what the defaults mean for a standalone run.
+fn wiring_section(md: &hydroarm_fmi2_schema::ModelDescription) -> String {
+    use hydroarm_fmi2_schema::Causality;
+    let names = |c: Causality| -> Vec<String> { md.model_variables.variables.iter().filter(|v| v.causality == c).map(|v| html_escape(&v.name)).collect() };
+    let list = |v: &[String]| v.iter().map(|n| format!("<code>{n}</code>")).collect::<Vec<_>>().join(", ");
+    let (inputs, outputs) = (names(Causality::Input), names(Causality::Output));
+    let step = md
+        .default_experiment
+        .as_ref()
+        .and_then(|d| d.step_size)
+        .map_or_else(|| "the step of your scenario".to_string(), |h| format!("{h} s (this FMU's DefaultExperiment stepSize)"));
+    let (partner, feeds, fed_by, start, standalone) = match role(md) {
+        Role::Plant => (
+            "the controller FMU (HybridImpedanceController, or HybridImpedanceController3 for three links)",
+            outputs.iter().filter(|n| n.contains(".q[") || n.contains(".qd[") || n.contains(".sensor.")).cloned().collect::<Vec<_>>(),
+            inputs.iter().filter(|n| n.contains(".tau[")).cloned().collect::<Vec<_>>(),
+            "Set each arm's initial posture (<code>A.q_start[i]</code>) so that the tip starts just above the surface \
+             (hydroarm computes it from the scenario's <code>posture.gap</code>; the same angles go into the controller's \
+             <code>A.q[i]</code> start values), exchange outputs and inputs once after initialization, then step the \
+             controller and then the plant over each communication step (Gauss-Seidel, controller first).",
+            "Alone, with its default experiment, nothing drives the torque inputs: every <code>A.tau[i]</code> stays 0, so the \
+             arms fold under gravity and buoyancy and the tips drift away from the surface. The defaults are meant for \
+             the coupled system, with the controller's torques on these inputs.",
+        ),
+        Role::Controller => (
+            "the plant FMU (DualArmDynamics, DualArmDynamicsFlexible, or DualArmDynamics3 for three links)",
+            outputs.iter().filter(|n| n.contains(".tau[")).cloned().collect::<Vec<_>>(),
+            inputs.iter().filter(|n| n.contains(".q[") || n.contains(".qd[") || n.contains(".sensor.")).cloned().collect::<Vec<_>>(),
+            "Give the start values of <code>A.q[i]</code> the plant's initial posture (<code>A.q_start[i]</code>): the \
+             controller latches its approach from its first sample. Exchange outputs and inputs once after \
+             initialization, then step the controller and then the plant over each communication step.",
+            "Alone, its measured inputs keep their start values (no motion, no contact force), so the impedance and force \
+             loops demand ever more torque and the command sits at its saturation limit. The defaults are meant for the \
+             coupled system, with the plant's measurements on these inputs.",
+        ),
+        Role::Other => (
+            "the component the hydroarm README and scenarios couple it to",
+            outputs.clone(),
+            inputs.clone(),
+            "Set its parameters, exchange outputs and inputs once after initialization, then step it with the other \
+             components at the communication step.",
+            "Alone, its inputs keep their start values; its outputs then describe that constant condition only.",
+        ),
+    };
+    format!(
+        "<h2>Wiring</h2>\n\
+         <p>Couple this FMU by name with {partner}: every output feeds the input of the same name of the other FMU.</p>\n\
+         <ul><li>outputs that feed the other FMU's inputs: {feeds}</li>\n\
+         <li>inputs fed by the other FMU's outputs: {fed_by}</li></ul>\n\
+         <p>Recommended communication step: {step}. The hydroarm harness (<code>hydroarm run</code>, <code>hydroarm compare</code>) \
+         and its SSP export (<code>hydroarm export-ssp</code>) do this coupling; <code>examples/python/closed_loop.py</code> \
+         does it in fmpy.</p>\n\
+         <h2>How to start</h2>\n<p>{start}</p>\n\
+         <h2>The defaults in a standalone run</h2>\n<p>{standalone}</p>\n\
+         <h2>Variables</h2>\n<p>All inputs: {all_in}.</p>\n<p>All outputs: {all_out}.</p>\n",
+        feeds = if feeds.is_empty() { "none".into() } else { list(&feeds) },
+        fed_by = if fed_by.is_empty() { "none".into() } else { list(&fed_by) },
+        all_in = if inputs.is_empty() { "none".into() } else { list(&inputs) },
+        all_out = if outputs.is_empty() { "none".into() } else { list(&outputs) },
+    )
+}
+
+/// A short page: the FMU's wiring (see [`wiring_section`]) and its variables, generated
+/// from its model description.
 fn documentation_page(md: &hydroarm_fmi2_schema::ModelDescription) -> String {
     use hydroarm_fmi2_schema::VariableKind;
     let mut rows = String::new();
@@ -236,6 +322,7 @@ fn documentation_page(md: &hydroarm_fmi2_schema::ModelDescription) -> String {
          <style>body{{font-family:sans-serif}} td{{padding:2px 8px}} tr.d td{{color:#555;padding-bottom:6px}}</style></head>\n\
          <body><h1>{name}</h1><p>{desc}</p>\n\
          <p>FMI 2.0 Co-Simulation, modelIdentifier <code>{id}</code>, GUID <code>{guid}</code>, generated by {tool}.</p>\n\
+         {wiring}\
          <table><tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th></tr>\n{rows}</table>\n\
          </body></html>\n",
         name = html_escape(&md.model_name),
@@ -243,6 +330,7 @@ fn documentation_page(md: &hydroarm_fmi2_schema::ModelDescription) -> String {
         id = html_escape(&md.co_simulation.model_identifier),
         guid = html_escape(&md.guid),
         tool = html_escape(md.generation_tool.as_deref().unwrap_or("")),
+        wiring = wiring_section(md),
     )
 }
 
@@ -341,7 +429,7 @@ fn header_constants(id: &str, library: &Path) -> Result<String, String> {
 /// Build the FMU libraries (host target) for reading their model descriptions.
 fn build_libraries(fmus: &[FmuCrate]) -> Result<(), String> {
     let mut cargo = Command::new(std::env::var("CARGO").unwrap_or_else(|_| "cargo".into()));
-    cargo.current_dir(workspace_root()).args(["build", "--release", "--quiet"]);
+    cargo.current_dir(workspace_root()).args(["build", "--release"]);
     for fmu in fmus {
         cargo.args(["-p", &fmu.package]);
     }
