@@ -266,7 +266,8 @@ fn wiring_section(md: &hydroarm_fmi2_schema::ModelDescription) -> String {
              coupled system, with the plant's measurements on these inputs.",
         ),
         Role::Other => (
-            "the component the hydroarm README and scenarios couple it to",
+            "the FMUs whose variables carry these names (the hydroarm docs on coupling external hydrodynamics and the \
+             passive foundation show the connections)",
             outputs.clone(),
             inputs.clone(),
             "Set its parameters, exchange outputs and inputs once after initialization, then step it with the other \
