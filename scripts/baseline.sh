@@ -7,7 +7,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 cargo xtask package
-cargo build --release --quiet -p hydroarm
+cargo build --release -p hydroarm
 for s in $(cat crates/harness/baseline/SCENARIOS); do
     target/release/hydroarm compare -s "$s" --json "target/hydroarm/$s.json" --out "target/hydroarm/$s" \
         --write-baseline "crates/harness/baseline/$s.json"

@@ -6,5 +6,5 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$root"
 cargo xtask package
-cargo build --release --quiet -p hydroarm
+cargo build --release -p hydroarm
 target/release/hydroarm compare "$@"

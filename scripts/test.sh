@@ -10,7 +10,7 @@ cargo test --workspace --all-targets --release
 cargo xtask header --check
 # Harness: the files the external-master tests read, and the regression check of every
 # Table 2 metric against the committed baseline (exit code 4 on a difference).
-cargo build --release --quiet -p hydroarm
+cargo build --release -p hydroarm
 status=0
 target/release/hydroarm compare --json target/hydroarm/report.json --out target/hydroarm \
     --check-baseline crates/harness/baseline/table2.json > target/hydroarm-compare.txt 2>&1 || status=$?

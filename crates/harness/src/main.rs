@@ -118,6 +118,7 @@ enum Command {
         /// a built-in name (--write then writes scenarios/<name>.toml, from the repository root) or a TOML file.
         #[arg(long, short, default_value = "table2")]
         scenario: String,
+        /// Directory of the .fmu files (built by `cargo xtask package` into target/fmu).
         #[arg(long, default_value = "target/fmu", env = "HYDROARM_FMU_DIR")]
         fmu_dir: PathBuf,
         /// Write the tuned gains into the scenario file.
@@ -161,6 +162,7 @@ enum Command {
         /// Shard files written by `hydroarm sweep --shard j/k`.
         #[arg(required = true)]
         shards: Vec<PathBuf>,
+        /// The merged result.
         #[arg(long, default_value = "target/hydroarm/sweep/merged.json")]
         out: PathBuf,
         /// Directory of the figures (none if not given).
