@@ -107,10 +107,11 @@ def test_simulate_ssp_applies_the_ssv(ssp):
             assert abs(q - q0) < 1e-5, "the posture of the .ssv is in effect (1 ms of motion: about 1e-6 rad)"
 
 
-@pytest.mark.xfail(strict=True, reason="fmpy 0.3.32's simulate_ssp starts every connection at 0.0: the controller's first "
-                   "sample sees q = 0 (a straight arm) instead of the plant's posture, latches its approach there and "
-                   "saturates; the archive's values are applied (test above) but the loop does not reach contact")
 def test_simulate_ssp_with_the_ssv_regulates_both_arms_to_f_d(ssp):
+    """fmpy's own SSP runner, the documented one-liner. It starts every connection at 0.0,
+    so the controller's first sample sees q = 0; the controller latches its approach from
+    the start values of A.q[i] at the end of initialization (the archive's posture) and
+    recovers from that one sample."""
     r = _simulate_ssp(ssp)
     t = r["time"]
     for arm in closed_loop.ARMS:

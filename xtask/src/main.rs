@@ -259,8 +259,9 @@ fn wiring_section(md: &hydroarm_fmi2_schema::ModelDescription) -> String {
             outputs.iter().filter(|n| n.contains(".tau[")).cloned().collect::<Vec<_>>(),
             inputs.iter().filter(|n| n.contains(".q[") || n.contains(".qd[") || n.contains(".sensor.")).cloned().collect::<Vec<_>>(),
             "Give the start values of <code>A.q[i]</code> the plant's initial posture (<code>A.q_start[i]</code>): the \
-             controller latches its approach from its first sample. Exchange outputs and inputs once after \
-             initialization, then step the controller and then the plant over each communication step.",
+             two-link controller latches its approach from them at the end of initialization (the three-link one from \
+             its first sample). Exchange outputs and inputs once after initialization, then step the controller and \
+             then the plant over each communication step.",
             "Alone, its measured inputs keep their start values (no motion, no contact force), so the impedance and force \
              loops demand ever more torque and the command sits at its saturation limit. The defaults are meant for the \
              coupled system, with the plant's measurements on these inputs.",

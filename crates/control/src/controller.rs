@@ -357,6 +357,33 @@ impl<M: NominalModel> Controller<M> {
         self.state = *state;
     }
 
+    /// Latches each idle arm's approach start from `inputs` at time `t`, as its first
+    /// sample would (the tip's task coordinates from the measured angles), and nothing
+    /// else: a master that feeds the first sample other values than the initial posture
+    /// (fmpy's SSP runner starts every connection at 0) then still approaches from the
+    /// posture. An arm with faulty inputs stays idle.
+    pub fn latch_approach(&mut self, t: f64, inputs: &Inputs) {
+        let t = if t.is_finite() { t } else { 0.0 };
+        let current = inputs.current.filter(|c| c.iter().all(|x| x.is_finite())).unwrap_or(self.params.default_current);
+        let terms = self.terms();
+        for i in 0..2 {
+            let a = [&inputs.left, &inputs.right][i];
+            if input_fault(self.models[i].dof(), a).is_some() || self.state.arms[i].reference.phase != Phase::Idle {
+                continue;
+            }
+            let ns = &mut self.nominal[i];
+            self.models[i].evaluate(a.q, a.qd, current, terms, ns);
+            let p = ns.tip;
+            if !p.iter().all(|x| x.is_finite()) {
+                continue;
+            }
+            let (xn, s) = self.params.surface.to_task(p, t);
+            let st = &mut self.state.arms[i];
+            let contact = st.in_contact;
+            st.reference.advance(&self.params.reference[i], t, xn, s, contact);
+        }
+    }
+
     /// One sample at time `t` (s) with step `dt` (s) to the next sample.
     pub fn sample(&mut self, t: f64, dt: f64, inputs: &Inputs) -> Outputs {
         let mut out = Outputs::default();

@@ -298,3 +298,38 @@ fn paper_preset_maps_eq_15_16_onto_the_task_axes() {
     assert_eq!((i.k_ft.normal, i.k_ft.tangential), (0.01, 1.0));
     assert_eq!(ControllerParams { impedance: ImpedanceParams::default(), ..p }, ControllerParams::default());
 }
+
+/// `latch_approach` starts each arm's approach from the given posture, exactly as a first
+/// sample with that posture would, so that a first sample with other angles (fmpy's SSP
+/// runner feeds 0.0) no longer moves the approach start; a later latch changes nothing.
+#[test]
+fn latching_the_approach_from_the_posture_ignores_a_bad_first_sample() {
+    let (ql, qr) = initial_q();
+    let mk = |l: &'static [f64], r: &'static [f64]| Inputs {
+        left: ArmInputs { q: l, qd: &[0.0, 0.0], force_normal: 0.0, force_tangential: 0.0 },
+        right: ArmInputs { q: r, qd: &[0.0, 0.0], force_normal: 0.0, force_tangential: 0.0 },
+        current: None,
+    };
+    let (l, r): (&'static [f64; 2], &'static [f64; 2]) = (Box::leak(Box::new(ql)), Box::leak(Box::new(qr)));
+    let posture = mk(l, r);
+    let straight = mk(&[0.0, 0.0], &[0.0, 0.0]);
+    // Reference: the first sample sees the posture.
+    let mut a = ctrl(ControllerParams::default());
+    a.sample(0.0, 1e-3, &posture);
+    // Latched from the posture, then a first sample with straight arms.
+    let mut b = ctrl(ControllerParams::default());
+    b.latch_approach(0.0, &posture);
+    let latched = b.snapshot();
+    b.latch_approach(0.0, &straight);
+    assert_eq!(b.snapshot().to_vec(), latched.to_vec(), "a second latch changes nothing");
+    b.sample(0.0, 1e-3, &straight);
+    // Without the latch, the straight first sample starts the approach elsewhere.
+    let mut c = ctrl(ControllerParams::default());
+    c.sample(0.0, 1e-3, &straight);
+    for i in 0..2 {
+        let (ra, rb, rc) = (&a.snapshot().arms[i].reference, &b.snapshot().arms[i].reference, &c.snapshot().arms[i].reference);
+        println!("arm {i}: xn0 / s0 posture {} / {}, latched {} / {}, straight {} / {}", ra.xn0, ra.s0, rb.xn0, rb.s0, rc.xn0, rc.s0);
+        assert_eq!((rb.phase, rb.xn0.to_bits(), rb.s0.to_bits()), (ra.phase, ra.xn0.to_bits(), ra.s0.to_bits()));
+        assert!((rc.xn0 - ra.xn0).abs() > 1e-3 || (rc.s0 - ra.s0).abs() > 1e-3, "the straight posture must start elsewhere");
+    }
+}

@@ -857,6 +857,21 @@ impl Model {
         ctrl.sample_into(t, dt, &inputs, out)
     }
 
+    fn latch(ctrl: &mut Controller<PlantNominal>, t: f64, v: &ValueStore) {
+        let h = vars();
+        let mut q = [[0.0; LINKS]; ARMS];
+        let mut qd = [[0.0; LINKS]; ARMS];
+        for (a, av) in h.arms.iter().enumerate() {
+            for k in 0..LINKS {
+                q[a][k] = v.real(av.q[k]);
+                qd[a][k] = v.real(av.qd[k]);
+            }
+        }
+        let arm = |a: usize| ArmInputs { q: &q[a], qd: &qd[a], force_normal: v.real(h.arms[a].f_n), force_tangential: v.real(h.arms[a].f_t) };
+        let inputs = Inputs { left: arm(0), right: arm(1), current: v.boolean(h.current_measured).then(|| [v.real(h.current_vy), v.real(h.current_vz)]) };
+        ctrl.latch_approach(t, &inputs);
+    }
+
     fn write(held: &Held, v: &mut ValueStore) {
         let h = vars();
         match h.out_blocks {
@@ -914,6 +929,9 @@ impl FmuModel for Model {
         let mut out = Outputs { left: ArmOutputs::with_dof(LINKS), right: ArmOutputs::with_dof(LINKS), ..Default::default() };
         Self::sample(&mut ctrl, time - self.start_time, 0.0, values, &mut out);
         self.held = Some(encode(&out));
+        // The approach starts from the start values of A.q[i] (the initial posture), even if
+        // a master's first sample carries other values.
+        Self::latch(&mut self.ctrl, time - self.start_time, values);
     }
 
     fn do_step(&mut self, time: f64, step: f64, values: &ValueStore) -> Result<(), StepFailure> {
