@@ -276,6 +276,11 @@ impl Scenario {
         }
     }
 
+    /// The checks of [`Scenario::from_toml`] again, after a change (command-line overrides).
+    pub fn validate(&self) -> Result<(), String> {
+        self.check()
+    }
+
     fn check(&self) -> Result<(), String> {
         self.check_values()?;
         let e = &self.experiment;
