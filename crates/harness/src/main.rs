@@ -47,6 +47,12 @@ enum Command {
         /// Write the report as the new baseline to this file.
         #[arg(long)]
         write_baseline: Option<PathBuf>,
+        /// Skip the ablation study (docs/ablation.md) after Table 2.
+        #[arg(long)]
+        no_ablation: bool,
+        /// Held-out draws of the ablation study (default: the scenario's ablation.main_draws).
+        #[arg(long)]
+        ablation_draws: Option<u64>,
     },
     /// One scenario with one controller preset: the metrics per arm and the master's events.
     Run {
@@ -103,6 +109,12 @@ enum Command {
         #[arg(long)]
         draw: Option<u64>,
     },
+    /// The ablation study (docs/ablation.md): tune the ladder C1-C5 on the training draws, or
+    /// run the held-out study.
+    Ablation {
+        #[command(subcommand)]
+        command: AblationCommand,
+    },
     /// Merge the shard files of one sweep into its result (the same bytes as an unsharded run).
     SweepMerge {
         /// Shard files written by `hydroarm sweep --shard j/k`.
@@ -133,6 +145,41 @@ enum Command {
     },
 }
 
+#[derive(Subcommand)]
+enum AblationCommand {
+    /// Tune every tuned rung (C1-C5) on the training draws with the same budget, bounds and
+    /// cost; with --write the gains go into the scenario file's "# BEGIN tuned C<k>" blocks.
+    Tune {
+        #[arg(long, short, default_value = "scenarios/table2.toml")]
+        scenario: PathBuf,
+        #[arg(long, default_value = "target/fmu", env = "HYDROARM_FMU_DIR")]
+        fmu_dir: PathBuf,
+        /// Tune only these rungs (default: every tuned rung).
+        #[arg(long, value_delimiter = ',')]
+        rungs: Vec<String>,
+        /// Write the tuned gains into the scenario file.
+        #[arg(long)]
+        write: bool,
+    },
+    /// The held-out study: every rung on the held-out draws, the verdicts, the forest plots,
+    /// the JSON; optionally the generated block of docs/ablation.md.
+    Study {
+        #[command(flatten)]
+        common: Common,
+        /// Held-out draws (default: the scenario's ablation.heldout.draws).
+        #[arg(long)]
+        draws: Option<u64>,
+        #[arg(long, default_value = "target/hydroarm/ablation.json")]
+        json: PathBuf,
+        /// Directory of the forest plots.
+        #[arg(long, default_value = "target/hydroarm/plots/ablation")]
+        plots: PathBuf,
+        /// Rewrite the block between "<!-- BEGIN generated: ablation-study -->" and its END line in this Markdown file.
+        #[arg(long)]
+        markdown: Option<PathBuf>,
+    },
+}
+
 fn main() -> ExitCode {
     // SAFETY: restores the default disposition of SIGPIPE before any thread is started.
     #[cfg(unix)]
@@ -146,6 +193,8 @@ fn main() -> ExitCode {
         out: "target/hydroarm".into(),
         check_baseline: None,
         write_baseline: None,
+        no_ablation: false,
+        ablation_draws: None,
     });
     match dispatch(command) {
         Ok(()) => ExitCode::SUCCESS,
@@ -175,7 +224,7 @@ fn write(path: &Path, text: &str) -> Result<(), HarnessError> {
 
 fn dispatch(command: Command) -> Result<(), HarnessError> {
     match command {
-        Command::Compare { common, json, out, check_baseline, write_baseline } => {
+        Command::Compare { common, json, out, check_baseline, write_baseline, no_ablation, ablation_draws } => {
             let wall = Instant::now();
             let s = scenario(&common.scenario)?;
             let fmus = Fmus::open(&s, &common.fmu_dir)?;
@@ -195,6 +244,9 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
                 let text = std::fs::read_to_string(&path).map_err(|e| HarnessError::io(format!("cannot read the baseline {}: {e}", path.display())))?;
                 let (n, worst) = hydroarm::report::check_baseline(&report, &text)?;
                 println!("regression check: {n} metrics within the tolerance of {} (largest relative deviation {worst:.1e})", path.display());
+            }
+            if !no_ablation {
+                compare_ablation(&s, &fmus, &report.json(), &json, &out, ablation_draws)?;
             }
             println!("wall time {:.2} s", wall.elapsed().as_secs_f64());
             Ok(())
@@ -313,6 +365,7 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             let fmus = Fmus::open(&s, &common.fmu_dir)?;
             hydroarm::sweep::command(&s, &fmus, &hydroarm::sweep::Options { draws, seed, threads, shard, out, plots, no_plots, draw })
         }
+        Command::Ablation { command } => ablation_command(command),
         Command::SweepMerge { shards, out, plots } => hydroarm::sweep::merge_command(&shards, &out, plots.as_deref()),
         Command::ExportSsp { common, preset, comparison, controller, out } => {
             let mut s = scenario(&common.scenario)?;
@@ -326,4 +379,110 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
             Ok(())
         }
     }
+}
+
+/// `hydroarm ablation tune`.
+fn ablation_tune(path: &Path, fmu_dir: &Path, only: &[String], write_back: bool) -> Result<(), HarnessError> {
+    use rayon::prelude::*;
+    let s = Scenario::load(path).map_err(HarnessError::scenario)?;
+    let fmus = Fmus::open(&s, fmu_dir)?;
+    let (study, spec) = hydroarm::ablation::study_scenario(&s)?;
+    hydroarm::ablation::check(&s, &spec)?;
+    let rungs: Vec<String> = spec.rungs.iter().filter(|r| r.tuned && (only.is_empty() || only.contains(&r.preset))).map(|r| r.preset.clone()).collect();
+    for o in only {
+        if !spec.rungs.iter().any(|r| r.tuned && &r.preset == o) {
+            return Err(HarnessError::scenario(format!("--rungs: {o} is not a tuned rung of the ablation")));
+        }
+    }
+    let training = hydroarm::ablation::draw_set(&study, &fmus, &spec.training, spec.training.draws)?;
+    let per_rung = (1 + spec.restarts * spec.evaluations) as u64 * spec.training.draws;
+    println!(
+        "tuning {} on {} training draws (seed {}): {} restarts x {} evaluations + 1 per rung, {per_rung} runs per rung",
+        rungs.join(", "),
+        spec.training.draws,
+        spec.training.seed,
+        spec.restarts,
+        spec.evaluations
+    );
+    let bar = indicatif::ProgressBar::new(per_rung * rungs.len() as u64);
+    bar.set_style(indicatif::ProgressStyle::with_template("[{bar:30}] {pos}/{len} runs {elapsed_precise} (eta {eta})").unwrap().progress_chars("=> "));
+    let wall = Instant::now();
+    let tuned: Vec<hydroarm::ablation::TunedRung> = rungs.par_iter().map(|p| hydroarm::ablation::tune_rung(&study, &fmus, &spec, &training, p, &bar)).collect::<Result<_, _>>()?;
+    bar.finish_and_clear();
+    let command = format!("hydroarm ablation tune --scenario {} --write", path.display());
+    let mut text = std::fs::read_to_string(path).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", path.display())))?;
+    for t in &tuned {
+        println!("{}: cost {:.6} -> {:.6} in {} evaluations ({} runs)", t.preset, t.start_cost, t.cost, t.evaluations, t.runs);
+        for (g, v) in &t.gains {
+            println!("  {g} = {v}");
+        }
+        for (g, side, physical) in &t.on_bounds {
+            match physical {
+                Some(why) => println!("  on its {side} bound: {g} (a physical bound: {why})"),
+                None => println!("  ON ITS {side} BOUND: {g} (not a physical bound: widen it and tune again)"),
+            }
+        }
+        text = hydroarm::ablation::write_block(&text, t, &command)?;
+    }
+    println!("tuning wall time {:.1} s on {} threads", wall.elapsed().as_secs_f64(), rayon::current_num_threads());
+    if write_back {
+        Scenario::from_toml(&text).map_err(|e| HarnessError::scenario(format!("the rewritten scenario does not parse: {e}")))?;
+        write(path, &text)?;
+        println!("written into {}", path.display());
+    }
+    Ok(())
+}
+
+fn ablation_command(command: AblationCommand) -> Result<(), HarnessError> {
+    match command {
+        AblationCommand::Tune { scenario, fmu_dir, rungs, write } => ablation_tune(&scenario, &fmu_dir, &rungs, write),
+        AblationCommand::Study { common, draws, json, plots, markdown } => {
+            let s = scenario(&common.scenario)?;
+            let fmus = Fmus::open(&s, &common.fmu_dir)?;
+            let n = match draws {
+                Some(n) => n,
+                None => s.ablation.as_ref().map_or(0, |a| a.heldout.draws),
+            };
+            let wall = Instant::now();
+            let r = ablation_run(&s, &fmus, n)?;
+            print!("{}", r.text());
+            write(&json, &serde_json::to_string_pretty(&r.json()).expect("JSON"))?;
+            println!("\nablation JSON: {}", json.display());
+            let files = r.plots(&plots)?;
+            println!("forest plots: {} files in {}", files.len(), plots.display());
+            if let Some(md) = markdown {
+                let text = std::fs::read_to_string(&md).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", md.display())))?;
+                let command = format!("hydroarm ablation study --draws {n} --markdown {}", md.display());
+                write(&md, &hydroarm::ablation::replace_generated(&text, &r.markdown(&command))?)?;
+                println!("generated block written into {}", md.display());
+            }
+            println!("ablation wall time {:.2} s on {} threads", wall.elapsed().as_secs_f64(), rayon::current_num_threads());
+            Ok(())
+        }
+    }
+}
+
+/// The ablation study on `draws` held-out draws with a progress bar.
+fn ablation_run(s: &Scenario, fmus: &Fmus, draws: u64) -> Result<hydroarm::ablation::StudyResult, HarnessError> {
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(indicatif::ProgressStyle::with_template("ablation [{bar:30}] {pos}/{len} runs {elapsed_precise} (eta {eta})").unwrap().progress_chars("=> "));
+    let r = hydroarm::ablation::study(s, fmus, draws, &bar);
+    bar.finish_and_clear();
+    r
+}
+
+/// The ablation part of `hydroarm compare`: the study on the scenario's `main_draws`
+/// held-out draws (when the scenario's `[ablation].scenario` names it), its text, the
+/// `ablation` key of the JSON report and the forest plots under `<out>/plots/ablation`.
+fn compare_ablation(s: &Scenario, fmus: &Fmus, report_json: &str, json: &Path, out: &Path, draws: Option<u64>) -> Result<(), HarnessError> {
+    let Some(spec) = s.ablation.as_ref().filter(|a| a.scenario == s.name) else { return Ok(()) };
+    let r = ablation_run(s, fmus, draws.unwrap_or(spec.main_draws))?;
+    print!("{}", r.text());
+    let mut doc: serde_json::Value = serde_json::from_str(report_json).expect("the report is JSON");
+    doc["ablation"] = r.json();
+    write(json, &serde_json::to_string_pretty(&doc).expect("JSON"))?;
+    let dir = out.join("plots").join("ablation");
+    let files = r.plots(&dir)?;
+    println!("ablation forest plots: {} files in {}", files.len(), dir.display());
+    Ok(())
 }

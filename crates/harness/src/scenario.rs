@@ -158,6 +158,11 @@ pub struct Preset {
     pub description: String,
     /// Whether this preset is `conventional` or `hybrid` in the report.
     pub kind: ControllerKind,
+    /// Another preset of the scenario whose parameters this one starts from (its own
+    /// parameters replace the base's key by key), so shared gains and their reasons are
+    /// written once. Resolved when the scenario is read (at most 8 levels).
+    #[serde(default)]
+    pub extends: Option<String>,
     #[serde(default)]
     pub parameters: BTreeMap<String, Value>,
 }
@@ -244,6 +249,9 @@ pub struct Scenario {
     /// Monte Carlo sweep of `hydroarm sweep` (laws of the uncertain parameters).
     #[serde(default)]
     pub sweep: Option<crate::sweep::SweepSpec>,
+    /// The ablation study of `hydroarm compare` and `hydroarm ablation` (docs/ablation.md).
+    #[serde(default)]
+    pub ablation: Option<crate::ablation::AblationSpec>,
 }
 
 impl Scenario {
@@ -254,7 +262,8 @@ impl Scenario {
     /// built-in scenario may extend another in turn.
     pub fn from_toml(text: &str) -> Result<Scenario, String> {
         let value = resolve_extends(toml::from_str(text).map_err(|e| e.to_string())?, 0)?;
-        let s: Scenario = toml::Value::Table(value).try_into().map_err(|e: toml::de::Error| e.to_string())?;
+        let mut s: Scenario = toml::Value::Table(value).try_into().map_err(|e: toml::de::Error| e.to_string())?;
+        resolve_preset_extends(&mut s.presets)?;
         s.check()?;
         Ok(s)
     }
@@ -362,6 +371,32 @@ fn merge(into: &mut toml::Table, from: toml::Table) {
     }
 }
 
+/// Every preset's `extends` resolved: its parameters are the base's (itself resolved first)
+/// with its own on top; `extends` is then `None`. Unknown bases and cycles are errors.
+fn resolve_preset_extends(presets: &mut BTreeMap<String, Preset>) -> Result<(), String> {
+    let names: Vec<String> = presets.keys().cloned().collect();
+    for name in names {
+        let mut chain = vec![name.clone()];
+        let mut params = presets[&name].parameters.clone();
+        let mut base = presets[&name].extends.clone();
+        while let Some(b) = base {
+            if chain.len() > 8 || chain.contains(&b) {
+                return Err(format!("presets.{name}: extends goes round in a cycle or more than 8 levels ({} -> {b})", chain.join(" -> ")));
+            }
+            let p = presets.get(&b).ok_or_else(|| format!("presets.{name}: extends = \"{b}\", but the scenario has no preset named \"{b}\""))?;
+            for (k, v) in &p.parameters {
+                params.entry(k.clone()).or_insert_with(|| v.clone());
+            }
+            chain.push(b);
+            base = p.extends.clone();
+        }
+        let p = presets.get_mut(&name).expect("listed");
+        p.parameters = params;
+        p.extends = None;
+    }
+    Ok(())
+}
+
 /// Splits `component.variable` at the first dot.
 pub fn split_signal(s: &str) -> Result<(&str, &str), String> {
     s.split_once('.').ok_or_else(|| format!("\"{s}\": expected <component>.<variable>"))
@@ -394,6 +429,22 @@ mod tests {
         assert!(e.contains("whole number of steps"), "{e}");
         let e = Scenario::from_toml("extends = \"table2\"\n[[comparisons]]\nname = \"x\"\ndescription = \"x\"\nconventional = \"hybrid\"\nhybrid = \"hybrid\"\n").unwrap_err();
         assert!(e.contains("is Hybrid, not conventional"), "{e}");
+    }
+
+    #[test]
+    fn a_preset_extends_another_key_by_key() {
+        let base = "extends = \"table2\"\n";
+        let s = Scenario::from_toml(&format!("{base}[presets.x]\ndescription = \"x\"\nkind = \"hybrid\"\nextends = \"hybrid_itae\"\n[presets.x.parameters]\n\"impedance.K_p.n\" = {{ value = 123.0, why = \"mine\" }}\n[presets.y]\ndescription = \"y\"\nkind = \"hybrid\"\nextends = \"x\"\n")).unwrap();
+        let (x, y, itae) = (&s.presets["x"], &s.presets["y"], &s.presets["hybrid_itae"]);
+        assert_eq!(x.parameters["impedance.K_p.n"].value, ParamValue::Float(123.0), "its own value wins");
+        assert_eq!(x.parameters["hybrid.force_pid.K_I"], itae.parameters["hybrid.force_pid.K_I"], "the base's value and reason");
+        assert_eq!(x.parameters.len(), itae.parameters.len(), "nothing but the base's keys and its own (K_p.n is one of them)");
+        assert_eq!(y.parameters, x.parameters, "two levels");
+        assert!(x.extends.is_none() && y.extends.is_none());
+        let e = Scenario::from_toml(&format!("{base}[presets.x]\ndescription = \"x\"\nkind = \"hybrid\"\nextends = \"nope\"\n")).unwrap_err();
+        assert!(e.contains("no preset named \"nope\""), "{e}");
+        let e = Scenario::from_toml(&format!("{base}[presets.x]\ndescription = \"x\"\nkind = \"hybrid\"\nextends = \"y\"\n[presets.y]\ndescription = \"y\"\nkind = \"hybrid\"\nextends = \"x\"\n")).unwrap_err();
+        assert!(e.contains("cycle"), "{e}");
     }
 
     #[test]

@@ -269,7 +269,15 @@ impl<'a> Sweep<'a> {
                 let arms = crate::evaluate(&s, self.fmus, &run.trace, p, &[]).map_err(|e| (p.clone(), e))?;
                 let mean = ArmMetrics::mean(&arms);
                 let m: serde_json::Map<String, Json> = METRICS.iter().map(|k| (k.to_string(), mean.get(k).value().map_or(Json::Null, |x| json!(x)))).collect();
-                presets.insert(p.clone(), json!({"metrics": m, "retried_steps": run.retries.len()}));
+                // Each arm's values too (the mean hides an arm that does worse).
+                let per_arm: serde_json::Map<String, Json> = s
+                    .metrics
+                    .arms
+                    .iter()
+                    .zip(&arms)
+                    .map(|(a, am)| (a.clone(), Json::Object(METRICS.iter().map(|k| (k.to_string(), am.get(k).value().map_or(Json::Null, |x| json!(x)))).collect())))
+                    .collect();
+                presets.insert(p.clone(), json!({"metrics": m, "arms": per_arm, "retried_steps": run.retries.len()}));
             }
             Ok(())
         });

@@ -174,9 +174,236 @@ pub fn write_into(text: &str, tuned: &Tuned, command: &str) -> Result<String, Ha
     Ok(format!("{}{}{}", &text[..a], block, &text[b..]))
 }
 
+// ---- The ablation study's cost (docs/ablation.md, "The cost") ----
+
+/// Weights of the ablation cost's penalties (the scenario's `[ablation.cost]`).
+#[derive(Clone, Debug, serde::Deserialize, serde::Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct CostWeights {
+    /// Per percent of overshoot after the reference has reached F_d, per arm.
+    pub overshoot: f64,
+    /// Per N m/s of the commanded torques' total variation (summed over joints and arms,
+    /// divided by the run's length).
+    pub effort: f64,
+    /// Per second of torque saturation (`saturation_scale < 1`), summed over arms.
+    pub saturation: f64,
+    pub why: String,
+}
+
+/// The terms of the ablation cost of one run, summed over the arms.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct CostTerms {
+    /// The paper's Eq. 7 objective: `sum ITAE_F / F_d + ITAE_s / s_0` (today's objective).
+    pub itae: f64,
+    /// Sum over arms of `max(0, 100 (max F_n - F_d) / F_d)` over the samples after the
+    /// controller's reference `F_ref.n` first reaches F_d and before the disturbance, %.
+    pub overshoot: f64,
+    /// `sum_arms sum_joints sum_k |tau_(k+1) - tau_k| / (t_end - t_0)`, N m/s.
+    pub torque_variation: f64,
+    /// Sum over arms of the time with `saturation_scale < 1`, s (sample count x step).
+    pub saturation_time: f64,
+}
+
+impl CostTerms {
+    /// `itae + w_o overshoot + w_e torque_variation + w_s saturation_time`.
+    pub fn total(&self, w: &CostWeights) -> f64 {
+        self.itae + w.overshoot * self.overshoot + w.effort * self.torque_variation + w.saturation * self.saturation_time
+    }
+}
+
+/// The commanded torque columns `controller.<arm>.tau[i]` of a trace, in order.
+fn torque_columns(trace: &hydroarm_trace::Trace, arm: &str) -> Vec<usize> {
+    let prefix = format!("controller.{arm}.tau[");
+    trace.signals.iter().enumerate().filter(|(_, s)| s.name.starts_with(&prefix) && s.name.ends_with(']')).map(|(j, _)| j).collect()
+}
+
+/// The overshoot term of one arm on sampled signals (see [`CostTerms::overshoot`]): `t`
+/// the sample times, `f` the true normal force, `f_ref` the controller's force reference,
+/// `end` the end of the window (the disturbance onset), exclusive.
+pub fn overshoot_after_reference_term(t: &[f64], f: &[f64], f_ref: &[f64], fd: f64, end: f64) -> f64 {
+    let Some(k0) = (0..t.len()).find(|&k| f_ref[k] >= fd) else { return 0.0 };
+    let max = (k0..t.len()).filter(|&k| t[k] < end).map(|k| f[k]).fold(f64::NEG_INFINITY, f64::max);
+    if max.is_finite() {
+        (100.0 * (max - fd) / fd).max(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// Total variation of a sampled signal: `sum_k |x_(k+1) - x_k|`.
+pub fn total_variation(x: &[f64]) -> f64 {
+    x.windows(2).map(|w| (w[1] - w[0]).abs()).sum()
+}
+
+/// The ablation cost's terms of one run from its trace and metrics. Errors name the
+/// missing signal (the torques and `saturation_scale`, `F_ref.n` must be recorded).
+pub fn cost_terms(scenario: &Scenario, fmus: &Fmus, trace: &hydroarm_trace::Trace, arms: &[crate::metrics::ArmMetrics], preset: &str, overrides: &[StartValue]) -> Result<CostTerms, HarnessError> {
+    let mut c = CostTerms::default();
+    let plant = fmus.get("plant")?;
+    let onset = crate::geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_onset)?;
+    let size = crate::geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_size)?;
+    let end = if size != 0.0 { onset } else { f64::INFINITY };
+    let time: Vec<f64> = trace.time.iter().map(|t| t - scenario.experiment.start).collect();
+    let end = end - scenario.experiment.start;
+    let span = time.last().copied().unwrap_or(0.0) - time.first().copied().unwrap_or(0.0);
+    let col = |name: String| trace.column(&name).ok_or_else(|| HarnessError::scenario(format!("the ablation cost needs the signal {name}: add it to `record`")));
+    for (arm, m) in scenario.metrics.arms.iter().zip(arms) {
+        let fd = crate::controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
+        let (Some(itf), Some(its)) = (m.itae_force.value(), m.itae_position.value()) else {
+            return Err(HarnessError::scenario(format!("{arm}: no contact, so no ITAE")));
+        };
+        c.itae += itf / fd + its / scenario.metrics.itae_position_scale;
+        let f = col(format!("plant.{arm}.{}", scenario.metrics.force))?;
+        let f_ref = col(format!("controller.{arm}.F_ref.n"))?;
+        c.overshoot += overshoot_after_reference_term(&time, &f, &f_ref, fd, end);
+        let taus = torque_columns(trace, arm);
+        if taus.is_empty() {
+            return Err(HarnessError::scenario(format!("the ablation cost needs the torques controller.{arm}.tau[i] in the trace")));
+        }
+        for j in taus {
+            let x: Vec<f64> = trace.rows.iter().map(|r| r[j]).collect();
+            c.torque_variation += total_variation(&x) / span.max(f64::MIN_POSITIVE);
+        }
+        let sat = col(format!("controller.{arm}.saturation_scale"))?;
+        c.saturation_time += sat.iter().filter(|&&s| s < 1.0).count() as f64 * scenario.experiment.step;
+    }
+    Ok(c)
+}
+
+/// Nelder-Mead (reflection 1, expansion 2, contraction 1/2, shrink 1/2) on `f` from the
+/// simplex `start + step e_i` that spends exactly `budget` evaluations of `f` (at least
+/// `n + 1`): whenever the simplex has collapsed (the spread of its values below `tol` and
+/// its size below `tol`) it starts again around its best point, so every caller with the
+/// same budget pays the same number of runs. `clamp` keeps every point inside the box.
+/// Returns the best point, its value and the number of evaluations (= budget).
+pub fn nelder_mead_budget(f: &mut dyn FnMut(&[f64]) -> f64, start: &[f64], step: f64, lo: &[f64], hi: &[f64], budget: usize, tol: f64) -> (Vec<f64>, f64, usize) {
+    let n = start.len();
+    let clamp = |x: &mut Vec<f64>| {
+        for i in 0..n {
+            x[i] = x[i].clamp(lo[i], hi[i]);
+        }
+    };
+    let mut evals = 0usize;
+    let mut best: (Vec<f64>, f64) = (start.to_vec(), f64::INFINITY);
+    let mut centre = start.to_vec();
+    clamp(&mut centre);
+    'outer: while evals < budget {
+        // A fresh simplex around `centre` (a step towards the inside where a bound is near).
+        let mut simplex: Vec<(Vec<f64>, f64)> = Vec::with_capacity(n + 1);
+        for i in 0..=n {
+            let mut p = centre.clone();
+            if i > 0 {
+                let k = i - 1;
+                p[k] = if p[k] + step <= hi[k] { p[k] + step } else { p[k] - step };
+                clamp(&mut p);
+            }
+            if evals >= budget {
+                break 'outer;
+            }
+            let v = f(&p);
+            evals += 1;
+            if v < best.1 {
+                best = (p.clone(), v);
+            }
+            simplex.push((p, v));
+        }
+        loop {
+            simplex.sort_by(|a, b| a.1.total_cmp(&b.1));
+            let spread = simplex[n].1 - simplex[0].1;
+            let size = simplex.iter().skip(1).map(|(p, _)| p.iter().zip(&simplex[0].0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)).fold(0.0, f64::max);
+            if spread.abs() <= tol && size <= tol {
+                centre = best.0.clone();
+                continue 'outer;
+            }
+            let mut eval = |p: &Vec<f64>, evals: &mut usize, best: &mut (Vec<f64>, f64)| -> Option<f64> {
+                if *evals >= budget {
+                    return None;
+                }
+                let v = f(p);
+                *evals += 1;
+                if v < best.1 {
+                    *best = (p.clone(), v);
+                }
+                Some(v)
+            };
+            let centroid: Vec<f64> = (0..n).map(|i| simplex[..n].iter().map(|(p, _)| p[i]).sum::<f64>() / n as f64).collect();
+            let along = |t: f64| -> Vec<f64> {
+                let mut p: Vec<f64> = (0..n).map(|i| centroid[i] + t * (simplex[n].0[i] - centroid[i])).collect();
+                clamp(&mut p);
+                p
+            };
+            let r = along(-1.0);
+            let Some(fr) = eval(&r, &mut evals, &mut best) else { break 'outer };
+            if fr < simplex[0].1 {
+                let e = along(-2.0);
+                let Some(fe) = eval(&e, &mut evals, &mut best) else { break 'outer };
+                simplex[n] = if fe < fr { (e, fe) } else { (r, fr) };
+            } else if fr < simplex[n - 1].1 {
+                simplex[n] = (r, fr);
+            } else {
+                let (c, outside) = if fr < simplex[n].1 { (along(-0.5), true) } else { (along(0.5), false) };
+                let Some(fc) = eval(&c, &mut evals, &mut best) else { break 'outer };
+                if (outside && fc <= fr) || (!outside && fc < simplex[n].1) {
+                    simplex[n] = (c, fc);
+                } else {
+                    let b = simplex[0].0.clone();
+                    for s in simplex.iter_mut().skip(1) {
+                        let mut p: Vec<f64> = (0..n).map(|i| b[i] + 0.5 * (s.0[i] - b[i])).collect();
+                        clamp(&mut p);
+                        let Some(v) = eval(&p, &mut evals, &mut best) else { break 'outer };
+                        *s = (p, v);
+                    }
+                }
+            }
+        }
+    }
+    (best.0, best.1, evals)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn nelder_mead_spends_its_budget_and_finds_a_quadratic_minimum() {
+        // f = (x - 1)^2 + 10 (y + 0.5)^2, minimum 0 at (1, -0.5), inside the box [-3, 3]^2.
+        let mut calls = 0;
+        let mut f = |x: &[f64]| {
+            calls += 1;
+            (x[0] - 1.0).powi(2) + 10.0 * (x[1] + 0.5).powi(2)
+        };
+        let (x, v, n) = nelder_mead_budget(&mut f, &[-2.0, 2.0], 0.3, &[-3.0, -3.0], &[3.0, 3.0], 200, 1e-10);
+        println!("x {x:?} v {v} evaluations {n} calls {calls}");
+        assert_eq!((n, calls), (200, 200), "exactly the budget");
+        assert!((x[0] - 1.0).abs() < 1e-4 && (x[1] + 0.5).abs() < 1e-4 && v < 1e-7, "{x:?} {v}");
+        // A minimum outside the box ends on the bound: x = 3 is the constrained optimum of (x - 5)^2.
+        let mut g = |x: &[f64]| (x[0] - 5.0).powi(2);
+        let (x, v, n) = nelder_mead_budget(&mut g, &[0.0], 0.3, &[-3.0], &[3.0], 57, 1e-12);
+        assert_eq!(n, 57);
+        assert!((x[0] - 3.0).abs() < 1e-9 && (v - 4.0).abs() < 1e-8, "{x:?} {v}");
+        // Deterministic: the same inputs, the same bits.
+        let q = |x: &[f64]| (x[0] - 1.0).powi(2) + 10.0 * (x[1] + 0.5).powi(2);
+        let one = nelder_mead_budget(&mut { q }, &[-2.0, 2.0], 0.3, &[-3.0, -3.0], &[3.0, 3.0], 200, 1e-10);
+        let two = nelder_mead_budget(&mut { q }, &[-2.0, 2.0], 0.3, &[-3.0, -3.0], &[3.0, 3.0], 200, 1e-10);
+        assert_eq!(one.0.iter().map(|v| v.to_bits()).collect::<Vec<_>>(), two.0.iter().map(|v| v.to_bits()).collect::<Vec<_>>());
+    }
+
+    #[test]
+    fn cost_terms_by_hand() {
+        // Reference reaches F_d = 10 at t = 0.3 (sample 3); the force peaks at 12 N at
+        // t = 0.1 (before: the impact, not counted) and 10.5 N at t = 0.5: 5 %. The window
+        // ends at 0.6 (the disturbance): the 20 N at t = 0.7 does not count.
+        let t: Vec<f64> = (0..8).map(|k| k as f64 * 0.1).collect();
+        let f = [0.0, 12.0, 8.0, 9.0, 10.0, 10.5, 10.0, 20.0];
+        let r = [0.0, 3.0, 6.0, 10.0, 10.0, 10.0, 10.0, 10.0];
+        assert!((overshoot_after_reference_term(&t, &f, &r, 10.0, 0.6) - 5.0).abs() < 1e-12);
+        assert_eq!(overshoot_after_reference_term(&t, &[9.0; 8], &r, 10.0, 0.6), 0.0, "never above F_d");
+        assert_eq!(overshoot_after_reference_term(&t, &f, &[1.0; 8], 10.0, 0.6), 0.0, "the reference never reaches F_d");
+        assert_eq!(total_variation(&[0.0, 1.0, -1.0, -1.0, 2.0]), 1.0 + 2.0 + 0.0 + 3.0);
+        let w = CostWeights { overshoot: 0.5, effort: 0.25, saturation: 2.0, why: String::new() };
+        let c = CostTerms { itae: 1.0, overshoot: 2.0, torque_variation: 4.0, saturation_time: 0.5 };
+        assert_eq!(c.total(&w), 1.0 + 1.0 + 1.0 + 1.0);
+    }
 
     #[test]
     fn tunes_the_presets_whose_blocks_the_file_has() {
