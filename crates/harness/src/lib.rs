@@ -13,6 +13,7 @@ pub mod metrics;
 pub mod outputs;
 pub mod report;
 pub mod scenario;
+pub mod stats;
 pub mod sweep;
 pub mod sweep_plots;
 pub mod tune;

@@ -459,13 +459,9 @@ pub struct Stats {
     pub mean_ci95: (f64, f64),
 }
 
-/// The `p`-quantile of sorted values, `x_(floor h) + (h - floor h) (x_(floor h + 1) - x_(floor h))`, `h = p (n - 1)`.
-pub fn quantile(sorted: &[f64], p: f64) -> f64 {
-    let h = p * (sorted.len() - 1) as f64;
-    let lo = h.floor() as usize;
-    let hi = (lo + 1).min(sorted.len() - 1);
-    sorted[lo] + (h - lo as f64) * (sorted[hi] - sorted[lo])
-}
+/// The `p`-quantile of sorted values, `x_(floor h) + (h - floor h) (x_(floor h + 1) - x_(floor h))`, `h = p (n - 1)`
+/// (type 7; one implementation, in [`crate::stats`]).
+pub use crate::stats::quantile;
 
 /// [`Stats`] of `values` (`None` if empty); the bootstrap draws `resamples` resamples of
 /// size n with replacement from `rng`.
@@ -477,17 +473,8 @@ pub fn stats(values: &[f64], resamples: usize, rng: &mut ChaCha8Rng) -> Option<S
     let mut sorted = values.to_vec();
     sorted.sort_by(f64::total_cmp);
     let mean = values.iter().sum::<f64>() / n as f64;
-    let mut means: Vec<f64> = (0..resamples)
-        .map(|_| {
-            let mut s = 0.0;
-            for _ in 0..n {
-                s += values[rng.gen_range(0..n)];
-            }
-            s / n as f64
-        })
-        .collect();
-    means.sort_by(f64::total_cmp);
-    let ci = if means.is_empty() { (mean, mean) } else { (quantile(&means, 0.025), quantile(&means, 0.975)) };
+    let mut means = crate::stats::bootstrap(n, resamples, |n| rng.gen_range(0..n), |idx| idx.iter().fold(0.0, |s, &i| s + values[i]) / n as f64);
+    let ci = if means.is_empty() { (mean, mean) } else { let [lo, hi] = crate::stats::percentile_interval(&mut means); (lo, hi) };
     Some(Stats { n, median: quantile(&sorted, 0.5), p5: quantile(&sorted, 0.05), p95: quantile(&sorted, 0.95), mean, mean_ci95: ci })
 }
 
