@@ -98,19 +98,26 @@ fn column(trace: &hydroarm_trace::Trace, name: &str) -> Result<Vec<f64>, Harness
 ///
 /// The tangential position error is the controller's own `A.error.s = s_ref - s` (its
 /// measured tip position along the surface, from the measured joint angles and its nominal
-/// kinematics), as recorded; the force is the plant's true normal force.
+/// kinematics), as recorded; the force is the plant's true normal force. The metrics beside
+/// the paper's use the controller's `<arm>.F_ref.n` if the scenario records it and the
+/// gust's end `gust.onset + gust.duration` of the plant.
 pub fn evaluate(scenario: &Scenario, fmus: &Fmus, trace: &hydroarm_trace::Trace, preset: &str, overrides: &[StartValue]) -> Result<Vec<ArmMetrics>, HarnessError> {
     let plant = fmus.get("plant")?;
     let onset = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_onset)?;
     let size = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_size)?;
     let onset = (size != 0.0).then_some(onset - scenario.experiment.start);
+    // The gust's end for the whole-gust metrics: the plant's `gust.duration` after the onset
+    // (`None` if the plant has no such parameter).
+    let end = onset.and_then(|o| geometry::plant_real(scenario, plant, "gust.duration").ok().map(|d| o + d));
     let mut out = Vec::new();
     for arm in &scenario.metrics.arms {
         let f = column(trace, &format!("plant.{arm}.{}", scenario.metrics.force))?;
         let e = column(trace, &format!("controller.{arm}.{}", scenario.metrics.tangential_error))?;
         let fd = controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
+        // The controller's force reference, if recorded (the reference-based metrics).
+        let r = trace.column(&format!("controller.{arm}.F_ref.n"));
         let time: Vec<f64> = trace.time.iter().map(|t| t - scenario.experiment.start).collect();
-        out.push(arm_metrics(&ArmSignals { time: &time, force: &f, tangential_error: &e, desired_force: fd, disturbance_onset: onset }));
+        out.push(arm_metrics(&ArmSignals { time: &time, force: &f, tangential_error: &e, desired_force: fd, disturbance_onset: onset, reference_force: r.as_deref(), disturbance_end: end }));
     }
     Ok(out)
 }

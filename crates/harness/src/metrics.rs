@@ -12,6 +12,31 @@
 //! * ITAE (paper Eq. 7): `int t |e(t)| dt` over `[t_c, T]` (trapezoidal rule), of the force
 //!   error `F_n - F_d` and of the tangential position error.
 //!
+//! The definitions fixed for the ablation study (issue #23; `docs/metrics.md`), beside the
+//! paper's, with `F_ref` the controller's recorded force reference (`A.F_ref.n`), `t_g =
+//! t_dist + D` the gust's end (`D` = the plant's `gust.duration`) and `t_pre` the end of the
+//! pre-disturbance window (`t_dist`, or past the end of the run without a disturbance):
+//!
+//! * reference settling time: the paper's settling rule applied to the reference: the
+//!   smallest `t_r - t_c` such that `|F_ref - F_d| <= 5 % F_d` on `[t_r, t_pre)`;
+//! * settling time against the reference: the smallest `t_s - t_r`, `t_s >= t_r` a sample
+//!   time, such that `|F_n - F_ref| <= 5 % F_d` on `[t_s, t_pre)`; 0 if the force already
+//!   follows the reference that closely when the reference settles (so a force equal to the
+//!   reference ramp gives 0: the ramp is not credited to a controller);
+//! * reference reached: `t_F`, the first sample in `[t_c, t_pre)` with
+//!   `F_ref >= F_d (1 - 1e-9)`;
+//! * overshoot after the reference: `100 (max F_n on [t_F, t_pre) - F_d) / F_d`, 0 if never
+//!   above `F_d`;
+//! * impact peak: `max F_n` on `[t_c, t_F)`, the contact transient while the reference
+//!   still ramps (N), and that peak as a percentage of `F_ref` at its sample;
+//! * gust response: `max |F_n - F_d| / F_d` over `[t_dist, t_g + 1 s]` (the whole gust and
+//!   a 1 s recovery window); its RMS force error `sqrt(mean (F_n - F_d)^2)` over the same
+//!   window (N);
+//! * recovery time: the smallest `t_s - t_g`, `t_s >= t_g` a sample time, such that
+//!   `|F_n - F_d| <= 5 % F_d` on `[t_s, T]`; unavailable if the force is not inside the band
+//!   for at least the last 0.5 s of the run (`T - t_s >= 0.5 s`), so that a recovery is seen
+//!   to hold and a run that ends with the gust does not report 0.
+//!
 //! A metric that cannot be computed is a [`Metric::Unavailable`] with the reason.
 
 use serde::Serialize;
@@ -64,7 +89,55 @@ pub struct ArmMetrics {
     pub disturbance_response: Metric,
     pub itae_force: Metric,
     pub itae_position: Metric,
+    /// The reference's own settling time after contact, s (module documentation).
+    pub reference_settling_time: Metric,
+    /// Settling time of `F_n` around `F_ref`, counted from the reference's settling, s.
+    pub settling_time_vs_reference: Metric,
+    /// Overshoot after the reference has reached `F_d`, before the disturbance, %.
+    pub overshoot_after_reference: Metric,
+    /// Largest `F_n` before the reference reaches `F_d`, N.
+    pub impact_peak: Metric,
+    /// That peak as a percentage of the reference at its sample, %.
+    pub impact_peak_percent_of_reference: Metric,
+    /// `max |F_n - F_d| / F_d` over the whole gust and 1 s after it, 1.
+    pub disturbance_response_gust: Metric,
+    /// Time after the gust's end until `|F_n - F_d|` stays within 5 % of `F_d`, s.
+    pub recovery_time: Metric,
+    /// RMS of `F_n - F_d` over the whole gust and 1 s after it, N.
+    pub force_error_rms_gust: Metric,
 }
+
+/// The metrics beside the paper's (issue #23), with their units, in report order.
+pub const FIXED: [(&str, &str, &str); 8] = [
+    ("reference_settling_time", "reference settling time", "s"),
+    ("settling_time_vs_reference", "settling time against the reference", "s"),
+    ("overshoot_after_reference", "overshoot after the reference reaches F_d", "%"),
+    ("impact_peak", "contact impact peak", "N"),
+    ("impact_peak_percent_of_reference", "impact peak in % of the reference", "%"),
+    ("disturbance_response_gust", "max response over the whole gust + 1 s", "1"),
+    ("recovery_time", "recovery time after the gust", "s"),
+    ("force_error_rms_gust", "RMS force error over the gust + 1 s", "N"),
+];
+
+/// Every metric key of [`ArmMetrics`], in field order.
+pub const ALL: [&str; 16] = [
+    "first_contact",
+    "settling_time",
+    "force_error",
+    "overshoot",
+    "trajectory_error",
+    "disturbance_response",
+    "itae_force",
+    "itae_position",
+    "reference_settling_time",
+    "settling_time_vs_reference",
+    "overshoot_after_reference",
+    "impact_peak",
+    "impact_peak_percent_of_reference",
+    "disturbance_response_gust",
+    "recovery_time",
+    "force_error_rms_gust",
+];
 
 /// Names, units and the paper's Table 2 values (conventional, hybrid) of the five metrics,
 /// in the order of the table.
@@ -87,6 +160,14 @@ impl ArmMetrics {
             "disturbance_response" => &self.disturbance_response,
             "itae_force" => &self.itae_force,
             "itae_position" => &self.itae_position,
+            "reference_settling_time" => &self.reference_settling_time,
+            "settling_time_vs_reference" => &self.settling_time_vs_reference,
+            "overshoot_after_reference" => &self.overshoot_after_reference,
+            "impact_peak" => &self.impact_peak,
+            "impact_peak_percent_of_reference" => &self.impact_peak_percent_of_reference,
+            "disturbance_response_gust" => &self.disturbance_response_gust,
+            "recovery_time" => &self.recovery_time,
+            "force_error_rms_gust" => &self.force_error_rms_gust,
             _ => panic!("unknown metric {key}"),
         }
     }
@@ -103,6 +184,37 @@ impl ArmMetrics {
             disturbance_response: m("disturbance_response"),
             itae_force: m("itae_force"),
             itae_position: m("itae_position"),
+            reference_settling_time: m("reference_settling_time"),
+            settling_time_vs_reference: m("settling_time_vs_reference"),
+            overshoot_after_reference: m("overshoot_after_reference"),
+            impact_peak: m("impact_peak"),
+            impact_peak_percent_of_reference: m("impact_peak_percent_of_reference"),
+            disturbance_response_gust: m("disturbance_response_gust"),
+            recovery_time: m("recovery_time"),
+            force_error_rms_gust: m("force_error_rms_gust"),
+        }
+    }
+
+    /// Every metric unavailable for the same reason.
+    fn unavailable(reason: &str) -> ArmMetrics {
+        let none = || Metric::none(reason);
+        ArmMetrics {
+            first_contact: none(),
+            settling_time: none(),
+            force_error: none(),
+            overshoot: none(),
+            trajectory_error: none(),
+            disturbance_response: none(),
+            itae_force: none(),
+            itae_position: none(),
+            reference_settling_time: none(),
+            settling_time_vs_reference: none(),
+            overshoot_after_reference: none(),
+            impact_peak: none(),
+            impact_peak_percent_of_reference: none(),
+            disturbance_response_gust: none(),
+            recovery_time: none(),
+            force_error_rms_gust: none(),
         }
     }
 }
@@ -118,6 +230,30 @@ pub struct ArmSignals<'a> {
     pub desired_force: f64,
     /// Disturbance onset, s; `None` if the scenario has no disturbance.
     pub disturbance_onset: Option<f64>,
+    /// The controller's force reference `F_ref.n` at the same samples, N; `None` if not
+    /// recorded (the reference-based metrics are then unavailable).
+    pub reference_force: Option<&'a [f64]>,
+    /// End of the disturbance (`t_dist + gust.duration`), s; `None` if unknown.
+    pub disturbance_end: Option<f64>,
+}
+
+/// Recovery window after the gust's end, s (for the gust metrics).
+pub const GUST_RECOVERY_WINDOW: f64 = 1.0;
+
+/// How long the force must be seen inside the band before the run ends for a recovery
+/// time, s.
+pub const RECOVERY_HOLD: f64 = 0.5;
+
+/// Relative tolerance of "the reference has reached `F_d`".
+const REFERENCE_REACHED_TOLERANCE: f64 = 1e-9;
+
+/// The first position `p` in `idx` such that `ok(idx[q])` for every `q >= p`; `Some(len)`
+/// if the last fails (never settles), `Some(0)` if all hold, `None` if `idx` is empty.
+fn settles_from(idx: &[usize], ok: impl Fn(usize) -> bool) -> Option<usize> {
+    if idx.is_empty() {
+        return None;
+    }
+    Some(idx.iter().rposition(|&k| !ok(k)).map_or(0, |p| p + 1))
 }
 
 /// Window `[a, b)` (or `[a, b]` with `closed`) as sample indices.
@@ -145,17 +281,7 @@ pub fn arm_metrics(s: &ArmSignals) -> ArmMetrics {
     let (t, f, fd) = (s.time, s.force, s.desired_force);
     let end = *t.last().unwrap_or(&0.0);
     let Some(c) = (0..t.len()).find(|&k| f[k] > 0.0) else {
-        let none = || Metric::none("no contact in the run");
-        return ArmMetrics {
-            first_contact: none(),
-            settling_time: none(),
-            force_error: none(),
-            overshoot: none(),
-            trajectory_error: none(),
-            disturbance_response: none(),
-            itae_force: none(),
-            itae_position: none(),
-        };
+        return ArmMetrics::unavailable("no contact in the run");
     };
     let t_c = t[c];
     let t_pre_end = s.disturbance_onset.unwrap_or(f64::INFINITY).min(end + 1.0);
@@ -187,6 +313,7 @@ pub fn arm_metrics(s: &ArmSignals) -> ArmMetrics {
         }
     };
     let fe: Vec<f64> = f.iter().map(|x| x - fd).collect();
+    let fixed = fixed_metrics(s, t_c, &pre);
     ArmMetrics {
         first_contact: Metric::of(t_c),
         settling_time,
@@ -196,7 +323,124 @@ pub fn arm_metrics(s: &ArmSignals) -> ArmMetrics {
         disturbance_response,
         itae_force: Metric::of(itae(t, &fe, t_c, end)),
         itae_position: Metric::of(itae(t, s.tangential_error, t_c, end)),
+        ..fixed
     }
+}
+
+/// The metrics beside the paper's (module documentation); the paper's fields are left
+/// unavailable here and filled in by [`arm_metrics`].
+fn fixed_metrics(s: &ArmSignals, t_c: f64, pre: &[usize]) -> ArmMetrics {
+    let (t, f, fd) = (s.time, s.force, s.desired_force);
+    let end = *t.last().unwrap_or(&0.0);
+    let band = 0.05 * fd;
+    let before = if s.disturbance_onset.is_some() { "the disturbance" } else { "the end" };
+    let mut m = ArmMetrics::unavailable("computed by arm_metrics");
+    // Reference-based metrics.
+    match s.reference_force {
+        None => {
+            let r = "the controller's force reference F_ref.n is not recorded";
+            m.reference_settling_time = Metric::none(r);
+            m.settling_time_vs_reference = Metric::none(r);
+            m.overshoot_after_reference = Metric::none(r);
+            m.impact_peak = Metric::none(r);
+            m.impact_peak_percent_of_reference = Metric::none(r);
+        }
+        Some(fr) if fr.len() != t.len() => {
+            let r = format!("the force reference has {} samples, the time {}", fr.len(), t.len());
+            m.reference_settling_time = Metric::none(&r);
+            m.settling_time_vs_reference = Metric::none(&r);
+            m.overshoot_after_reference = Metric::none(&r);
+            m.impact_peak = Metric::none(&r);
+            m.impact_peak_percent_of_reference = Metric::none(&r);
+        }
+        Some(fr) => {
+            match settles_from(pre, |k| (fr[k] - fd).abs() <= band) {
+                None => {
+                    let r = "no sample between first contact and the disturbance";
+                    m.reference_settling_time = Metric::none(r);
+                    m.settling_time_vs_reference = Metric::none(r);
+                }
+                Some(p) if p == pre.len() => {
+                    let r = format!("the reference does not settle within 5 % of F_d before {before}");
+                    m.reference_settling_time = Metric::none(&r);
+                    m.settling_time_vs_reference = Metric::none(&r);
+                }
+                Some(p) => {
+                    let t_r = t[pre[p]];
+                    m.reference_settling_time = Metric::of(t_r - t_c);
+                    let after = &pre[p..];
+                    let q = settles_from(after, |k| (f[k] - fr[k]).abs() <= band).expect("not empty");
+                    m.settling_time_vs_reference = if q < after.len() {
+                        Metric::of(t[after[q]] - t_r)
+                    } else {
+                        Metric::none(format!("never settles: |F_n - F_ref| > 5 % of F_d at the last sample before {before}"))
+                    };
+                }
+            }
+            let reached = pre.iter().position(|&k| fr[k] >= fd * (1.0 - REFERENCE_REACHED_TOLERANCE));
+            match reached {
+                None => {
+                    let r = format!("the reference does not reach F_d before {before}");
+                    m.overshoot_after_reference = Metric::none(&r);
+                    // The whole contact phase is then the transient.
+                    (m.impact_peak, m.impact_peak_percent_of_reference) = impact(pre, f, fr);
+                }
+                Some(p) => {
+                    let max = pre[p..].iter().map(|&k| f[k]).fold(f64::NEG_INFINITY, f64::max);
+                    m.overshoot_after_reference = Metric::of((100.0 * (max - fd) / fd).max(0.0));
+                    (m.impact_peak, m.impact_peak_percent_of_reference) = impact(&pre[..p], f, fr);
+                }
+            }
+        }
+    }
+    // Gust metrics.
+    let gust = match (s.disturbance_onset, s.disturbance_end) {
+        (None, _) => Err("no disturbance in this scenario".to_string()),
+        (Some(_), None) => Err("the disturbance's end (gust.duration) is not known".to_string()),
+        (Some(td), _) if td < t_c => Err("the disturbance starts before first contact".to_string()),
+        (Some(td), Some(tg)) if tg < td => Err(format!("the disturbance ends ({tg} s) before it starts ({td} s)")),
+        (Some(td), Some(tg)) => Ok((td, tg)),
+    };
+    match gust {
+        Err(r) => {
+            m.disturbance_response_gust = Metric::none(&r);
+            m.force_error_rms_gust = Metric::none(&r);
+            m.recovery_time = Metric::none(&r);
+        }
+        Ok((td, tg)) => {
+            let w_end = tg + GUST_RECOVERY_WINDOW;
+            if w_end > end + 1e-9 {
+                let r = format!("the run ends at {end} s, before the gust's end + {GUST_RECOVERY_WINDOW} s = {w_end} s");
+                m.disturbance_response_gust = Metric::none(&r);
+                m.force_error_rms_gust = Metric::none(&r);
+            } else {
+                let w: Vec<usize> = window(t, td, w_end, true).collect();
+                m.disturbance_response_gust = Metric::of(w.iter().map(|&k| (f[k] - fd).abs()).fold(0.0, f64::max) / fd);
+                m.force_error_rms_gust = rms(w.iter().map(|&k| f[k] - fd)).map_or_else(|| Metric::none("no sample in the gust window"), Metric::of);
+            }
+            let after: Vec<usize> = window(t, tg, end, true).collect();
+            m.recovery_time = match settles_from(&after, |k| (f[k] - fd).abs() <= band) {
+                None => Metric::none(format!("the run ends at {end} s, before the gust's end {tg} s")),
+                Some(p) if p == after.len() => Metric::none("does not recover: |F_n - F_d| > 5 % of F_d at the last sample of the run"),
+                Some(p) if end - t[after[p]] < RECOVERY_HOLD - 1e-9 => Metric::none(format!(
+                    "not seen to recover: |F_n - F_d| <= 5 % of F_d only from {} s, less than {RECOVERY_HOLD} s before the run ends at {end} s",
+                    t[after[p]]
+                )),
+                Some(p) => Metric::of(t[after[p]] - tg),
+            };
+        }
+    }
+    m
+}
+
+/// The impact peak over the samples `idx` (N) and as a percentage of the reference there.
+fn impact(idx: &[usize], f: &[f64], fr: &[f64]) -> (Metric, Metric) {
+    let Some(&k) = idx.iter().reduce(|a, b| if f[*b] > f[*a] { b } else { a }) else {
+        let r = "the reference reaches F_d at first contact: no transient before it";
+        return (Metric::none(r), Metric::none(r));
+    };
+    let pct = if fr[k] > 0.0 { Metric::of(100.0 * f[k] / fr[k]) } else { Metric::none(format!("the reference is {} N at the peak", fr[k])) };
+    (Metric::of(f[k]), pct)
 }
 
 #[cfg(test)]
@@ -209,7 +453,7 @@ mod tests {
     }
 
     fn signals<'a>(t: &'a [f64], f: &'a [f64], e: &'a [f64], onset: Option<f64>) -> ArmSignals<'a> {
-        ArmSignals { time: t, force: f, tangential_error: e, desired_force: 10.0, disturbance_onset: onset }
+        ArmSignals { time: t, force: f, tangential_error: e, desired_force: 10.0, disturbance_onset: onset, reference_force: None, disturbance_end: None }
     }
 
     #[test]
@@ -271,7 +515,7 @@ mod tests {
         let t = grid(1000);
         let f = vec![0.0; t.len()];
         let m = arm_metrics(&signals(&t, &f, &f, Some(0.5)));
-        for k in ["first_contact", "settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force", "itae_position"] {
+        for k in ALL {
             assert!(m.get(k).value().is_none(), "{k}: {:?}", m.get(k));
         }
         let mean = ArmMetrics::mean(&[m.clone(), m]);
@@ -313,5 +557,123 @@ mod tests {
         let a = ArmMetrics { settling_time: Metric::of(1.0), ..m.clone() };
         let b = ArmMetrics { settling_time: Metric::of(2.0), ..m };
         assert_eq!(ArmMetrics::mean(&[a, b]).settling_time.value(), Some(1.5));
+    }
+
+    /// 1 ms samples `0..=n` and a linear force reference 0 -> 10 N over
+    /// `[0.5005, 0.8005]` s (0 before, 10 after): off the sample grid, so that no band edge
+    /// falls on a sample.
+    fn ramp_reference(n: usize) -> (Vec<f64>, Vec<f64>) {
+        let t = grid(n);
+        let r = t.iter().map(|&t| (10.0 * (t - 0.5005) / 0.3).clamp(0.0, 10.0)).collect();
+        (t, r)
+    }
+
+    fn with_reference<'a>(t: &'a [f64], f: &'a [f64], e: &'a [f64], r: &'a [f64], onset: Option<f64>, end: Option<f64>) -> ArmSignals<'a> {
+        ArmSignals { reference_force: Some(r), disturbance_end: end, ..signals(t, f, e, onset) }
+    }
+
+    #[test]
+    fn a_reference_ramp_alone_settles_in_zero_against_the_reference() {
+        // F_n = F_ref exactly. The reference enters the 0.5 N band at 10 (t - 0.5005)/0.3
+        // >= 9.5, t >= 0.7855 -> sample 0.786; first contact (F_n > 0) at 0.501, so the
+        // paper's settling time is 0.786 - 0.501 = 0.285 s: the ramp's own time; against
+        // the reference it is 0.
+        let (t, r) = ramp_reference(6000);
+        let e = vec![0.0; t.len()];
+        let m = arm_metrics(&with_reference(&t, &r, &e, &r, Some(3.0), Some(5.0)));
+        println!("{m:?}");
+        assert!((m.settling_time.value().unwrap() - 0.285).abs() < 1e-9, "{:?}", m.settling_time);
+        assert!((m.reference_settling_time.value().unwrap() - 0.285).abs() < 1e-9, "{:?}", m.reference_settling_time);
+        assert_eq!(m.settling_time_vs_reference.value(), Some(0.0));
+        assert_eq!(m.overshoot_after_reference.value(), Some(0.0));
+        // The largest force before the reference reaches 10 N (sample 0.801) is at 0.800:
+        // 10 * 0.2995 / 0.3 N, 100 % of the reference there.
+        assert!((m.impact_peak.value().unwrap() - 10.0 * 0.2995 / 0.3).abs() < 1e-9, "{:?}", m.impact_peak);
+        assert!((m.impact_peak_percent_of_reference.value().unwrap() - 100.0).abs() < 1e-12);
+        // A force that follows the reference 0.1 s late enters the band around it when it
+        // reaches 9.5 N, at 0.8855 -> sample 0.886: 0.886 - 0.786 = 0.100 s after the
+        // reference settled.
+        let late: Vec<f64> = t.iter().map(|&t| (10.0 * (t - 0.6005) / 0.3).clamp(0.0, 10.0)).collect();
+        let m = arm_metrics(&with_reference(&t, &late, &e, &r, Some(3.0), Some(5.0)));
+        assert!((m.settling_time_vs_reference.value().unwrap() - 0.100).abs() < 1e-9, "{:?}", m.settling_time_vs_reference);
+        // Without a recorded reference: unavailable, with the reason.
+        let m = arm_metrics(&signals(&t, &r, &e, Some(3.0)));
+        assert!(matches!(&m.settling_time_vs_reference, Metric::Unavailable { reason, .. } if reason.contains("F_ref.n is not recorded")));
+    }
+
+    #[test]
+    fn an_impact_spike_is_the_impact_peak_not_the_overshoot_after_the_reference() {
+        // F_n = F_ref plus 12 N on samples 0.550..0.559 (the reference ramps there), and
+        // 10.4 N on [1.0, 1.1) s after the reference has reached 10 N (sample 0.801).
+        let (t, r) = ramp_reference(6000);
+        let f: Vec<f64> = (0..t.len())
+            .map(|k| match k {
+                550..=559 => r[k] + 12.0,
+                1000..=1099 => 10.4,
+                _ => r[k],
+            })
+            .collect();
+        let e = vec![0.0; t.len()];
+        let m = arm_metrics(&with_reference(&t, &f, &e, &r, Some(3.0), Some(5.0)));
+        // Impact peak at sample 0.559: F_ref = 10 * 0.0585 / 0.3 = 1.95 N, F_n = 13.95 N,
+        // 100 * 13.95 / 1.95 = 715.38 % of the reference.
+        assert!((m.impact_peak.value().unwrap() - 13.95).abs() < 1e-9, "{:?}", m.impact_peak);
+        assert!((m.impact_peak_percent_of_reference.value().unwrap() - 100.0 * 13.95 / 1.95).abs() < 1e-7, "{:?}", m.impact_peak_percent_of_reference);
+        // After the reference reached F_d: (10.4 - 10) / 10 = 4 %; the paper's overshoot
+        // takes the spike: (13.95 - 10) / 10 = 39.5 %.
+        assert!((m.overshoot_after_reference.value().unwrap() - 4.0).abs() < 1e-9, "{:?}", m.overshoot_after_reference);
+        assert!((m.overshoot.value().unwrap() - 39.5).abs() < 1e-9, "{:?}", m.overshoot);
+    }
+
+    #[test]
+    fn the_gust_metrics_cover_the_whole_gust_and_the_recovery() {
+        // Gust over [3, 5] s, run to 7 s. F_n = 10 N except +1 N on [3.2, 3.3) (inside the
+        // paper's [t_dist, t_dist + 1 s]), -3 N on [4.3, 4.4) (after it), and 11 N on
+        // [5.0, 5.12) then 10.4 N on [5.12, 5.5) (after the gust's end).
+        let t = grid(7000);
+        let f: Vec<f64> = (0..t.len())
+            .map(|k| match k {
+                0..=499 => 0.0,
+                3200..=3299 => 11.0,
+                4300..=4399 => 7.0,
+                5000..=5119 => 11.0,
+                5120..=5499 => 10.4,
+                _ => 10.0,
+            })
+            .collect();
+        let e = vec![0.0; t.len()];
+        let r: Vec<f64> = (0..t.len()).map(|k| if k < 500 { 0.0 } else { 10.0 }).collect();
+        let m = arm_metrics(&with_reference(&t, &f, &e, &r, Some(3.0), Some(5.0)));
+        // The paper's window [3, 4] sees only the +1 N: 0.1; the whole gust + 1 s sees 3 N.
+        assert!((m.disturbance_response.value().unwrap() - 0.1).abs() < 1e-12, "{:?}", m.disturbance_response);
+        assert!((m.disturbance_response_gust.value().unwrap() - 0.3).abs() < 1e-12, "{:?}", m.disturbance_response_gust);
+        // RMS over the 3001 samples of [3, 6]: 100 of 1 N, 100 of 3 N, 120 of 1 N,
+        // 380 of 0.4 N: sqrt((100 + 900 + 120 + 380 * 0.16) / 3001).
+        let want = ((100.0 + 900.0 + 120.0 + 380.0 * 0.16) / 3001.0f64).sqrt();
+        assert!((m.force_error_rms_gust.value().unwrap() - want).abs() < 1e-12, "{:?} vs {want}", m.force_error_rms_gust);
+        // Recovery: outside the 0.5 N band until 5.119, inside from 5.120 on: 0.120 s.
+        assert!((m.recovery_time.value().unwrap() - 0.120).abs() < 1e-9, "{:?}", m.recovery_time);
+        // Inside the band from the gust's end on (the excursions all during the gust): 0.
+        let calm: Vec<f64> = (0..t.len()).map(|k| if k >= 5000 { 10.0 } else { f[k] }).collect();
+        let m = arm_metrics(&with_reference(&t, &calm, &e, &r, Some(3.0), Some(5.0)));
+        assert_eq!(m.recovery_time.value(), Some(0.0), "{:?}", m.recovery_time);
+        // Outside the band at the last sample: no recovery; a run ending at 5.7 s (before
+        // 5 + 1 s): the gust response is unavailable but the recovery is still measured (in
+        // the band for the last 0.58 s >= 0.5 s); ending at 5.5 s, only 0.38 s: unavailable.
+        let mut g = f.clone();
+        *g.last_mut().unwrap() = 12.0;
+        let m = arm_metrics(&with_reference(&t, &g, &e, &r, Some(3.0), Some(5.0)));
+        assert!(matches!(&m.recovery_time, Metric::Unavailable { reason, .. } if reason.contains("does not recover")), "{:?}", m.recovery_time);
+        let m = arm_metrics(&with_reference(&t[..5701], &f[..5701], &e[..5701], &r[..5701], Some(3.0), Some(5.0)));
+        assert!(matches!(&m.disturbance_response_gust, Metric::Unavailable { reason, .. } if reason.contains("before the gust's end + 1 s")), "{:?}", m.disturbance_response_gust);
+        assert!((m.recovery_time.value().unwrap() - 0.120).abs() < 1e-9, "{:?}", m.recovery_time);
+        let m = arm_metrics(&with_reference(&t[..5501], &f[..5501], &e[..5501], &r[..5501], Some(3.0), Some(5.0)));
+        assert!(matches!(&m.recovery_time, Metric::Unavailable { reason, .. } if reason.contains("not seen to recover")), "{:?}", m.recovery_time);
+        // A run that ends with the gust: no recovery time (not 0).
+        let m = arm_metrics(&with_reference(&t[..5001], &f[..5001], &e[..5001], &r[..5001], Some(3.0), Some(5.0)));
+        assert!(m.recovery_time.value().is_none(), "{:?}", m.recovery_time);
+        // The gust's end unknown: unavailable with the reason.
+        let m = arm_metrics(&with_reference(&t, &f, &e, &r, Some(3.0), None));
+        assert!(matches!(&m.recovery_time, Metric::Unavailable { reason, .. } if reason.contains("gust.duration")));
     }
 }

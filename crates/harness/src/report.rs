@@ -208,7 +208,17 @@ pub fn check_baseline(report: &Report, baseline_json: &str) -> Result<(usize, f6
             }
             for (group, bm, om) in groups {
                 let Some(keys) = om.as_object() else { continue };
+                // A metric the baseline does not know yet (added since it was written) is not
+                // checked; one the baseline has and the report lacks is a failure.
+                if let Some(bkeys) = bm.as_object() {
+                    for key in bkeys.keys().filter(|k| !keys.contains_key(*k)) {
+                        failures.push(format!("{cname} / {who} / {group} / {key}: in the baseline, missing from the report"));
+                    }
+                }
                 for (key, ov) in keys {
+                    if bm.get(key).is_none() {
+                        continue;
+                    }
                     let bv = &bm[key]["value"];
                     let ovv = &ov["value"];
                     let label = format!("{cname} / {who} / {group} / {key}");

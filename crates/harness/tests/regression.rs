@@ -72,4 +72,14 @@ fn a_changed_metric_fails_the_check_naming_the_metric_the_value_and_the_baseline
     base["comparisons"][1]["hybrid"]["arm_right"]["overshoot"] = serde_json::json!({"value": null, "reason": "never above"});
     let e = check_baseline(&r, &base.to_string()).expect_err("null in the baseline");
     assert!(e.message.contains("equal effort / hybrid / arm_right / overshoot") && e.message.contains("the baseline has none"), "{e}");
+    // A metric the baseline does not have yet (added since it was written) is not checked;
+    // one the baseline has and the report lacks fails.
+    let mut base: serde_json::Value = serde_json::from_str(&r.json()).unwrap();
+    let (n_all, _) = check_baseline(&r, &base.to_string()).unwrap();
+    base["comparisons"][0]["hybrid"]["mean"].as_object_mut().unwrap().remove("recovery_time");
+    let (n_fewer, _) = check_baseline(&r, &base.to_string()).expect("a new metric is not a regression");
+    assert_eq!(n_fewer + 1, n_all);
+    base["comparisons"][0]["hybrid"]["mean"]["gone"] = serde_json::json!({"value": 1.0});
+    let e = check_baseline(&r, &base.to_string()).expect_err("a metric that disappeared");
+    assert!(e.message.contains("paper protocol / hybrid / mean / gone: in the baseline, missing from the report"), "{e}");
 }
