@@ -123,9 +123,6 @@ pub struct StudyMetric {
     pub why: String,
 }
 
-/// The arm metrics a study metric may name (keys of [`ArmMetrics::get`]).
-pub const ARM_KEYS: [&str; 6] = ["settling_time", "force_error", "overshoot", "trajectory_error", "disturbance_response", "itae_force"];
-
 /// The keys of the cost terms a study metric may name.
 pub const COST_KEYS: [&str; 3] = ["torque_variation", "saturation_time", "cost"];
 
@@ -168,8 +165,8 @@ pub fn check(scenario: &Scenario, spec: &AblationSpec) -> Result<(), HarnessErro
         }
     }
     for m in &spec.metrics {
-        if !(ARM_KEYS.contains(&m.key.as_str()) || COST_KEYS.contains(&m.key.as_str())) {
-            return bad(format!("metric \"{}\" is neither an arm metric ({}) nor a cost term ({})", m.key, ARM_KEYS.join(", "), COST_KEYS.join(", ")));
+        if !(crate::metrics::ALL.contains(&m.key.as_str()) || COST_KEYS.contains(&m.key.as_str())) {
+            return bad(format!("metric \"{}\" is neither an arm metric ({}) nor a cost term ({})", m.key, crate::metrics::ALL.join(", "), COST_KEYS.join(", ")));
         }
         if !(m.resolution >= 0.0 && m.resolution.is_finite()) {
             return bad(format!("metric {}: the resolution must be finite and >= 0", m.key));
