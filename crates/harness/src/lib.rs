@@ -6,6 +6,7 @@
 //! committed baseline, tunes gains by ITAE ([`tune`]) and runs Monte Carlo sweeps
 //! ([`sweep`], figures in [`sweep_plots`]).
 
+pub mod ablation_plots;
 pub mod error;
 pub mod geometry;
 pub mod master;
