@@ -7,6 +7,7 @@
 //! ([`sweep`], figures in [`sweep_plots`]).
 
 pub mod ablation;
+pub mod ablation_plots;
 pub mod error;
 pub mod geometry;
 pub mod master;
