@@ -865,6 +865,27 @@ mod tests {
     }
 
     #[test]
+    fn the_ladder_presets_differ_only_in_their_switches_and_tuned_gains() {
+        let s = table2();
+        assert_eq!(s.presets["C0"].parameters, s.presets["conventional"].parameters, "C0 is the documented conventional controller");
+        let hybrid = &s.presets["hybrid"].parameters;
+        let off = |p: &str, k: &str| s.presets[p].parameters.get(k).map(|v| &v.value) == Some(&ParamValue::Bool(false));
+        for (p, force, tangential, tau_h) in [("C2", true, false, false), ("C3", true, true, false), ("C4", false, false, true), ("C5", true, true, true)] {
+            assert_eq!(!off(p, "hybrid.force_pid.enabled"), force, "{p} force PID");
+            assert_eq!(!off(p, "hybrid.tangential_pid.enabled"), tangential, "{p} tangential PID");
+            for part in ["added_mass", "coriolis", "drag", "friction"] {
+                assert_eq!(!off(p, &format!("hybrid.tau_H.{part}")), tau_h, "{p} tau_H {part}");
+            }
+            // Everything else is the hybrid preset's (the documented start) or tuned.
+            for (k, v) in &s.presets[p].parameters {
+                if !(k.ends_with(".enabled") || k.starts_with("hybrid.tau_H.") || v.why.contains("tuned on the ablation cost")) {
+                    assert_eq!(Some(v), hybrid.get(k), "{p} {k}");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn the_pairs_cover_every_baseline_and_the_attributions() {
         let spec = table2().ablation.unwrap();
         let pairs = pairs_of(&spec);

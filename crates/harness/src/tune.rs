@@ -406,6 +406,27 @@ mod tests {
     }
 
     #[test]
+    fn the_cost_overshoot_term_is_the_metric_overshoot_after_reference() {
+        // A ramp to F_d = 10 N over [0.5, 0.8] s, the force following it with an impact of
+        // 13 N at 0.52 s (before the reference reaches F_d) and a 10.8 N bump at 1.2 s,
+        // the gust at 3 s with 14 N at 3.5 s: both give 8 % (the bump), neither the impact
+        // nor the gust.
+        let t: Vec<f64> = (0..=5000).map(|k| k as f64 * 1e-3).collect();
+        let r: Vec<f64> = t.iter().map(|&t| if t < 0.5 { 0.0 } else { (10.0 * (t - 0.5) / 0.3).min(10.0) }).collect();
+        let f: Vec<f64> = t
+            .iter()
+            .zip(&r)
+            .map(|(&t, &r)| if (t - 0.52).abs() < 5e-4 { 13.0 } else if (t - 1.2).abs() < 5e-4 { 10.8 } else if (t - 3.5).abs() < 5e-4 { 14.0 } else { r.max(if t >= 0.5 { 0.1 } else { 0.0 }) })
+            .collect();
+        let e = vec![0.0; t.len()];
+        let m = crate::metrics::arm_metrics(&crate::metrics::ArmSignals { time: &t, force: &f, tangential_error: &e, desired_force: 10.0, disturbance_onset: Some(3.0), reference_force: Some(&r), disturbance_end: Some(5.0) });
+        let term = overshoot_after_reference_term(&t, &f, &r, 10.0, 3.0);
+        println!("term {term}, metric {:?}", m.overshoot_after_reference);
+        assert!((term - 8.0).abs() < 1e-9, "{term}");
+        assert!((m.overshoot_after_reference.value().unwrap() - term).abs() < 1e-12);
+    }
+
+    #[test]
     fn tunes_the_presets_whose_blocks_the_file_has() {
         let table2 = presets_with_blocks(crate::scenario::TABLE2);
         let aluminium = presets_with_blocks(include_str!("../../../scenarios/flexible_aluminium.toml"));

@@ -39,8 +39,9 @@ fn exit_codes() {
     assert_eq!(code, 3, "FMU error mid-run: {err}");
     // Regression check: a baseline with one metric moved.
     let json = dir.join("report.json");
-    let (code, out, _) = hydroarm(&["compare", "--json", json.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
+    let (code, out, _) = hydroarm(&["compare", "--no-ablation", "--json", json.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap()]);
     assert_eq!(code, 0);
+    assert!(!out.contains("ablation study"), "--no-ablation: {out}");
     assert!(out.contains("paper protocol") && out.contains("settling time") && dir.join("out/table2.mcap").is_file());
     let mut v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let x = &mut v["comparisons"][0]["hybrid"]["mean"]["force_error"]["value"];
@@ -50,6 +51,40 @@ fn exit_codes() {
     let (code, _, err) = hydroarm(&["compare", "--json", json.to_str().unwrap(), "--out", dir.join("out").to_str().unwrap(), "--check-baseline", moved.to_str().unwrap()]);
     assert_eq!(code, 4, "failed regression check");
     assert!(err.contains("paper protocol / hybrid / mean / force_error"), "{err}");
+}
+
+/// `hydroarm compare` runs the ablation study after Table 2 (here on 2 held-out draws):
+/// its text, the `ablation` key of the JSON report and one forest plot per study metric.
+#[test]
+fn compare_runs_the_ablation_after_table2() {
+    let dir = common::scratch("cli-ablation");
+    let json = dir.join("report.json");
+    let out_dir = dir.join("out");
+    let (code, out, _) = hydroarm(&["compare", "--ablation-draws", "2", "--json", json.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    assert_eq!(code, 0);
+    let table2 = out.find("== paper protocol ==").expect("Table 2 first");
+    let ablation = out.find("hydroarm ablation study").expect("then the ablation");
+    assert!(table2 < ablation, "{out}");
+    assert!(out.contains("2 held-out draws") && out.contains("fewer than the committed study's 200"), "{out}");
+    let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(v["comparisons"].as_array().unwrap().len() == 2, "the Table 2 report is still there");
+    let a = &v["ablation"];
+    let s = hydroarm::scenario::Scenario::from_toml(hydroarm::scenario::TABLE2).unwrap();
+    let spec = s.ablation.unwrap();
+    assert_eq!(a["heldout"]["draws"], 2);
+    assert_eq!(a["heldout_draws"].as_array().unwrap().len(), 2);
+    assert_eq!(a["pairs"].as_array().unwrap().len(), hydroarm::ablation::pairs_of(&spec).len());
+    assert_eq!(a["claims"].as_array().unwrap().len(), 5, "the paper's five claims");
+    for d in a["heldout_draws"].as_array().unwrap() {
+        for r in &spec.rungs {
+            let p = &d["presets"][&r.preset];
+            assert!(p["arms"]["arm_left"]["force_error"]["value"].is_f64() && p["arms"]["arm_right"]["force_error"]["value"].is_f64(), "per-arm values: {p}");
+        }
+    }
+    for m in &spec.metrics {
+        let png = out_dir.join("plots/ablation").join(format!("{}.png", m.key));
+        assert!(png.is_file() && std::fs::metadata(&png).unwrap().len() > 1000, "{}", png.display());
+    }
 }
 
 /// `hydroarm tune --write` on a file that extends table2 and has a tuned block for

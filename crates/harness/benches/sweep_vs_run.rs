@@ -1,0 +1,43 @@
+//! A sweep's run against a plain run of the same preset (issue #23 item 7), on the
+//! packaged FMUs (`cargo xtask package` first, or `HYDROARM_FMU_DIR`):
+//!
+//! * `sweep_vs_run/plain_run`: `run_preset` + `evaluate` of preset `conventional` on the
+//!   Table 2 scenario (what `hydroarm run` does);
+//! * `sweep_vs_run/sweep_draw`: the same for draw 0 of the scenario's `[sweep]` (its drawn
+//!   scenario built by `Sweep::drawn_scenario`, as `hydroarm sweep` does per preset);
+//! * `sweep_vs_run/sweep_draw_no_waves`: that drawn scenario with the plant's
+//!   `wave.height` set to 0 (the plant's steady-flow fast path on again).
+//!
+//! The ratio sweep_draw / sweep_draw_no_waves is what the drawn waves cost in the plant;
+//! sweep_draw_no_waves / plain_run what remains of the harness's own overhead and the
+//! other drawn values.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use hydroarm::scenario::{ParamValue, Scenario, Value};
+use hydroarm::sweep::Sweep;
+use hydroarm::Fmus;
+use std::path::Path;
+use std::time::Duration;
+
+fn bench(c: &mut Criterion) {
+    let s = Scenario::from_toml(hydroarm::scenario::TABLE2).unwrap();
+    let dir = std::env::var_os("HYDROARM_FMU_DIR").map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu"), Into::into);
+    let f = Fmus::open(&s, &dir).expect("packaged FMUs: run cargo xtask package");
+    let sweep = Sweep::new(&s, &f, Some(1), None).unwrap();
+    let drawn = sweep.drawn_scenario(0, &hydroarm::sweep::draw(&sweep.spec, 0)).unwrap();
+    let mut calm = drawn.clone();
+    calm.components.get_mut("plant").unwrap().parameters.insert("wave.height".into(), Value { value: ParamValue::Float(0.0), why: "benchmark: no waves".into() });
+    let run = |sc: &Scenario| {
+        let r = hydroarm::run_preset(sc, &f, "conventional", &[]).unwrap();
+        hydroarm::evaluate(sc, &f, &r.trace, "conventional", &[]).unwrap()
+    };
+    let mut g = c.benchmark_group("sweep_vs_run");
+    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    g.bench_function("plain_run", |b| b.iter(|| run(&s)));
+    g.bench_function("sweep_draw", |b| b.iter(|| run(&drawn)));
+    g.bench_function("sweep_draw_no_waves", |b| b.iter(|| run(&calm)));
+    g.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
