@@ -173,5 +173,5 @@ pub fn compare(scenario: &Scenario, fmus: &Fmus) -> Result<(report::Report, Vec<
         "improvement = (conventional - hybrid) / conventional, as in the paper's Table 2. The paper's Eq. (18) writes the overshoot improvement as a division by 7 but prints 41.67 %, which is (12 - 7) / 12; its abstract's 18.5 % and 19 % disagree with Table 2's 20 %.".to_string(),
         "a claim counts as reproduced in direction when the hybrid's mean over both arms is lower than the conventional's; the size of the improvement is printed beside the paper's.".to_string(),
     ];
-    Ok((report::Report { scenario: scenario.name.clone(), description: scenario.description.clone(), comparisons, notes }, runs))
+    Ok((report::Report { scenario: scenario.name.clone(), description: scenario.description.clone(), comparisons, notes, metric_definitions: metrics::DEFINITIONS.to_vec() }, runs))
 }

@@ -119,6 +119,46 @@ pub const FIXED: [(&str, &str, &str); 8] = [
     ("force_error_rms_gust", "RMS force error over the gust + 1 s", "N"),
 ];
 
+/// A metric's definition as the report's JSON states it (`metric_definitions`).
+#[derive(Clone, Debug, Serialize)]
+pub struct Definition {
+    pub key: &'static str,
+    pub unit: &'static str,
+    /// The samples it uses.
+    pub window: &'static str,
+    pub definition: &'static str,
+    /// `paper` (Table 2 as the harness implements it) or `fixed` (issue #23, beside it).
+    pub kind: &'static str,
+}
+
+const fn def(key: &'static str, unit: &'static str, window: &'static str, definition: &'static str, kind: &'static str) -> Definition {
+    Definition { key, unit, window, definition, kind }
+}
+
+/// The definition of every metric of [`ArmMetrics`], in the order of [`ALL`] (also in
+/// `docs/metrics.md`). `t_c` first contact (first sample with F_n > 0), `t_dist` the gust's
+/// onset, `t_g = t_dist + gust.duration` its end, `t_pre` = `t_dist` (or after the end of the
+/// run without a gust), `t_r` the reference's settling, `t_F` the first sample with
+/// `F_ref >= F_d`, `T` the end of the run; bands are 5 % of `F_d`.
+pub const DEFINITIONS: [Definition; 16] = [
+    def("first_contact", "s", "the whole run", "time of the first sample with F_n > 0", "paper"),
+    def("settling_time", "s", "[t_c, t_pre)", "smallest t_s - t_c with |F_n - F_d| <= 5 % F_d on every sample of [t_s, t_pre)", "paper"),
+    def("force_error", "N", "[t_c + 0.5 s, t_pre)", "RMS of F_n - F_d", "paper"),
+    def("overshoot", "%", "[t_c, t_pre)", "100 (max F_n - F_d) / F_d, 0 if never above F_d (includes the contact impact)", "paper"),
+    def("trajectory_error", "m", "[t_c, T]", "RMS of the controller's tangential error error.s = s_ref - s", "paper"),
+    def("disturbance_response", "1", "[t_dist, t_dist + 1 s]", "max |F_n - F_d| / F_d", "paper"),
+    def("itae_force", "N s^2", "[t_c, T]", "integral of t |F_n - F_d| dt, trapezoidal (paper Eq. 7)", "paper"),
+    def("itae_position", "m s^2", "[t_c, T]", "integral of t |error.s| dt, trapezoidal (paper Eq. 7)", "paper"),
+    def("reference_settling_time", "s", "[t_c, t_pre)", "smallest t_r - t_c with |F_ref - F_d| <= 5 % F_d on every sample of [t_r, t_pre): the reference's own settling", "fixed"),
+    def("settling_time_vs_reference", "s", "[t_r, t_pre)", "smallest t_s - t_r, t_s >= t_r, with |F_n - F_ref| <= 5 % F_d on every sample of [t_s, t_pre); 0 if the force follows the reference that closely when the reference settles", "fixed"),
+    def("overshoot_after_reference", "%", "[t_F, t_pre)", "100 (max F_n - F_d) / F_d after the reference has reached F_d, 0 if never above F_d", "fixed"),
+    def("impact_peak", "N", "[t_c, t_F)", "max F_n while the reference still ramps to F_d (the contact transient)", "fixed"),
+    def("impact_peak_percent_of_reference", "%", "the sample of impact_peak", "100 F_n / F_ref at the impact peak", "fixed"),
+    def("disturbance_response_gust", "1", "[t_dist, t_g + 1 s]", "max |F_n - F_d| / F_d over the whole gust and 1 s after it", "fixed"),
+    def("recovery_time", "s", "[t_g, T]", "smallest t_s - t_g, t_s >= t_g, with |F_n - F_d| <= 5 % F_d on every sample of [t_s, T]; unavailable unless T - t_s >= 0.5 s", "fixed"),
+    def("force_error_rms_gust", "N", "[t_dist, t_g + 1 s]", "RMS of F_n - F_d over the whole gust and 1 s after it", "fixed"),
+];
+
 /// Every metric key of [`ArmMetrics`], in field order.
 pub const ALL: [&str; 16] = [
     "first_contact",
@@ -508,6 +548,30 @@ mod tests {
         assert!(matches!(&m.settling_time, Metric::Unavailable { reason, .. } if reason.contains("never settles")));
         // The rest is still computed: overshoot 20 % (peak 12 N).
         assert!((m.overshoot.value().unwrap() - 20.0).abs() < 0.01);
+    }
+
+    #[test]
+    fn every_metric_has_a_definition_and_every_key_a_field() {
+        // ALL lists the fields in order (the JSON's keys), DEFINITIONS follows it, and get
+        // knows every key (it panics on an unknown one).
+        let t = grid(10);
+        let f = vec![1.0; t.len()];
+        let m = arm_metrics(&signals(&t, &f, &f, None));
+        let json = serde_json::to_value(&m).unwrap();
+        let keys: Vec<&str> = json.as_object().unwrap().keys().map(|k| k.as_str()).collect();
+        let mut all = ALL.to_vec();
+        all.sort();
+        assert_eq!(keys, all, "serde_json's map is sorted");
+        for (d, k) in DEFINITIONS.iter().zip(ALL) {
+            assert_eq!(d.key, k);
+            let _ = m.get(k);
+        }
+        for (k, _, unit, _, _) in TABLE2 {
+            assert_eq!(DEFINITIONS.iter().find(|d| d.key == k).unwrap().unit, unit);
+        }
+        for (k, _, unit) in FIXED {
+            assert_eq!(DEFINITIONS.iter().find(|d| d.key == k).unwrap().unit, unit);
+        }
     }
 
     #[test]

@@ -53,6 +53,8 @@ pub struct Report {
     pub description: String,
     pub comparisons: Vec<ComparisonResult>,
     pub notes: Vec<String>,
+    /// What every metric key of the arms means (window, unit, definition).
+    pub metric_definitions: Vec<crate::metrics::Definition>,
 }
 
 /// `(conventional - hybrid) / conventional` (the paper's Table 2 improvement; its Eq. 18
