@@ -124,6 +124,23 @@ pub fn median(x: &[f64]) -> f64 {
     quantile(&s, 0.5)
 }
 
+/// [`median`] of finite values by selection instead of a sort (O(n); the same two middle
+/// values in the same formula, so the same bits); reorders `x`.
+fn median_in_place(x: &mut [f64]) -> f64 {
+    let n = x.len();
+    if n == 0 {
+        return f64::NAN;
+    }
+    let h = 0.5 * (n - 1) as f64;
+    let lo = h.floor() as usize;
+    let (_, &mut a, upper) = x.select_nth_unstable_by(lo, f64::total_cmp);
+    if lo + 1 >= n {
+        return a;
+    }
+    let b = upper.iter().copied().fold(f64::INFINITY, f64::min);
+    a + (h - lo as f64) * (b - a)
+}
+
 /// The `[2.5 %, 97.5 %]` type 7 quantiles of `values` (sorted in place); NaN if empty.
 pub fn percentile_interval(values: &mut [f64]) -> [f64; 2] {
     values.sort_by(f64::total_cmp);
@@ -327,14 +344,14 @@ pub fn try_paired_comparison(baseline: &[f64], candidate: &[f64], resolution: f6
             |n| rng.index(n),
             |idx| {
                 buf.clear();
-                buf.extend(idx.iter().map(|&i| rel[i]));
-                let m = median(&buf);
+                buf.extend(idx.iter().map(|&i| rel[i]).filter(|r| !r.is_nan()));
+                let m = median_in_place(&mut buf);
                 if !m.is_nan() {
                     rel_medians.push(m);
                 }
                 buf.clear();
                 buf.extend(idx.iter().map(|&i| d[i]));
-                median(&buf)
+                median_in_place(&mut buf)
             },
         );
         ci = percentile_interval(&mut medians);
@@ -388,6 +405,17 @@ mod tests {
         assert_eq!(median(&[3.0, f64::NAN, 1.0, 2.0, f64::INFINITY]), 2.0);
         assert_eq!(median(&[4.0, 1.0]), 2.5);
         assert!(median(&[f64::NAN]).is_nan());
+    }
+
+    #[test]
+    fn median_by_selection_is_the_median_bit_for_bit() {
+        let mut rng = SplitMix64(3);
+        for n in 1..60 {
+            let x: Vec<f64> = (0..n).map(|_| (rng.next_u64() >> 11) as f64 * 1e-16 - 400.0 + (rng.index(3) as f64)).collect();
+            let mut y = x.clone();
+            assert_eq!(median_in_place(&mut y).to_bits(), median(&x).to_bits(), "n = {n}");
+        }
+        assert!(median_in_place(&mut []).is_nan());
     }
 
     #[test]
