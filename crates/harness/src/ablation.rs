@@ -478,6 +478,26 @@ pub struct StudyResult {
     pub pairs: Vec<Pair>,
     /// The arms' prefixes (per-arm records).
     pub arms: Vec<String>,
+    /// Every tuned rung's committed gains: `(rung, gain, value, on a bound: "min"/"max",
+    /// the bound's physical reason)`.
+    pub gains: Vec<(String, String, f64, Option<String>, Option<String>)>,
+}
+
+/// The committed gains of every tuned rung (the preset's values of the gains it has) and
+/// whether each sits on a bound.
+pub fn committed_gains(scenario: &Scenario, fmus: &Fmus, spec: &AblationSpec) -> Result<Vec<(String, String, f64, Option<String>, Option<String>)>, HarnessError> {
+    let mut out = Vec::new();
+    for r in spec.rungs.iter().filter(|r| r.tuned) {
+        for b in rung_gains(scenario, fmus, spec, &r.preset)? {
+            let g = match preset_value(scenario, fmus, &r.preset, &b.name)? {
+                ParamValue::Float(x) => x,
+                ParamValue::Int(i) => i as f64,
+                v => return Err(HarnessError::scenario(format!("{} {}: {v} is not a number", r.preset, b.name))),
+            };
+            out.push((r.preset.clone(), b.name.clone(), g, on_bound(g, b).map(str::to_string), b.physical.clone()));
+        }
+    }
+    Ok(out)
 }
 
 /// Runs the study: every rung on the training draws (in-sample) and on the first `draws`
@@ -495,7 +515,9 @@ pub fn study(scenario: &Scenario, fmus: &Fmus, draws: u64, bar: &indicatif::Prog
     let t = evaluate(fmus, &spec, &training, bar);
     let h = evaluate(fmus, &spec, &heldout, bar);
     let pairs = verdicts(&spec, &h);
-    Ok(StudyResult { spec, heldout_draws: draws, training: t, heldout: h, heldout_parameters: heldout.parameters, pairs, arms: s.metrics.arms.clone() })
+    let gains = committed_gains(scenario, fmus, &spec)?;
+    Ok(StudyResult {
+        gains, spec, heldout_draws: draws, training: t, heldout: h, heldout_parameters: heldout.parameters, pairs, arms: s.metrics.arms.clone() })
 }
 
 fn verdict_word(v: crate::stats::Verdict) -> &'static str {
@@ -592,6 +614,8 @@ impl StudyResult {
         if !failed.is_empty() {
             t += &format!("failed runs (dropped from the pairs): {}\n", failed.join(", "));
         }
+        let on: Vec<String> = self.gains.iter().filter(|g| g.3.is_some()).map(|(r, n, v, side, why)| format!("{r} {n} = {v} on its {} bound ({})", side.as_deref().unwrap_or(""), why.as_deref().unwrap_or("NOT a physical bound"))).collect();
+        t += &format!("tuned gains on a search bound: {}\n", if on.is_empty() { "none".to_string() } else { on.join("; ") });
         t += "\nimprovement d = baseline - candidate over the held-out draws (> 0: the candidate is better; lower is better for every metric): median of d [95 % bootstrap interval], median relative improvement, Wilcoxon signed-rank p, verdict (better/worse: the interval excludes 0 and |median| exceeds the resolution)\n";
         let mut last_baseline = String::new();
         for p in &self.pairs {
@@ -690,6 +714,7 @@ impl StudyResult {
             "bootstrap": {"resamples": sp.bootstrap, "seed": sp.bootstrap_seed},
             "in_sample": summary(&self.training),
             "out_of_sample": summary(&self.heldout),
+            "tuned_gains": self.gains.iter().map(|(r, n, v, side, why)| json!({"rung": r, "gain": n, "value": v, "on_bound": side, "physical_bound": why})).collect::<Vec<_>>(),
             "pairs": pairs,
             "claims": claims,
             "heldout_draws": per_draw,
@@ -777,6 +802,16 @@ impl StudyResult {
                     verdict_word(c.verdict)
                 );
             }
+        }
+        t += "\nThe committed tuned gains (`scenarios/table2.toml`) and their search bounds:\n\n| rung | gain | value | bounds | on a bound |\n|---|---|---|---|---|\n";
+        for (r, n, v, side, why) in &self.gains {
+            let b = sp.bounds.iter().find(|b| &b.name == n).expect("a bounded gain");
+            let on = match (side, why) {
+                (None, _) => "no".to_string(),
+                (Some(s), Some(w)) => format!("{s} (physical: {w})"),
+                (Some(s), None) => format!("{s} (NOT physical)"),
+            };
+            t += &format!("| {r} | `{n}` | {} | [{}, {}] | {on} |\n", num(*v), num(b.min), num(b.max));
         }
         t += "\nThe paper's claims, the full hybrid (C5) against each baseline:\n\n| claim | ";
         t += &sp.baselines.iter().map(|b| format!("vs {b}")).collect::<Vec<_>>().join(" | ");
