@@ -8,6 +8,8 @@
 
 pub mod calibrate;
 pub mod cli;
+pub mod ablation;
+pub mod ablation_plots;
 pub mod error;
 pub mod geometry;
 pub mod master;
@@ -15,6 +17,7 @@ pub mod metrics;
 pub mod outputs;
 pub mod report;
 pub mod scenario;
+pub mod stats;
 pub mod sweep;
 pub mod sweep_plots;
 pub mod tune;
@@ -22,7 +25,7 @@ pub mod tune;
 use error::HarnessError;
 use hydroarm_fmi2_import::Fmu;
 use master::{Plan, RunResult, StartValue};
-use metrics::{arm_metrics, ArmMetrics, ArmSignals, StreamingArm};
+use metrics::{arm_metrics, ArmMetrics, ArmSignals};
 use scenario::{ParamValue, Scenario};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -146,30 +149,49 @@ fn column(trace: &hydroarm_trace::Trace, name: &str) -> Result<Vec<f64>, Harness
 ///
 /// The tangential position error is the controller's own `A.error.s = s_ref - s` (its
 /// measured tip position along the surface, from the measured joint angles and its nominal
-/// kinematics), as recorded; the force is the plant's true normal force.
+/// kinematics), as recorded; the force is the plant's true normal force. The metrics beside
+/// the paper's use the controller's `<arm>.F_ref.n` if the scenario records it and the
+/// gust's end `gust.onset + gust.duration` of the plant.
 pub fn evaluate(scenario: &Scenario, fmus: &Fmus, trace: &hydroarm_trace::Trace, preset: &str, overrides: &[StartValue]) -> Result<Vec<ArmMetrics>, HarnessError> {
     let plant = fmus.get("plant")?;
     let onset = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_onset)?;
     let size = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_size)?;
     let onset = (size != 0.0).then_some(onset - scenario.experiment.start);
+    // The gust's end for the whole-gust metrics: the plant's `gust.duration` after the onset
+    // (`None` if the plant has no such parameter).
+    let end = onset.and_then(|o| geometry::plant_real(scenario, plant, "gust.duration").ok().map(|d| o + d));
     let mut out = Vec::new();
     for arm in &scenario.metrics.arms {
         let f = column(trace, &format!("plant.{arm}.{}", scenario.metrics.force))?;
         let e = column(trace, &format!("controller.{arm}.{}", scenario.metrics.tangential_error))?;
         let fd = controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
+        // The controller's force reference, if recorded (the reference-based metrics).
+        let r = trace.column(&format!("controller.{arm}.F_ref.n"));
         let time: Vec<f64> = trace.time.iter().map(|t| t - scenario.experiment.start).collect();
-        out.push(arm_metrics(&ArmSignals { time: &time, force: &f, tangential_error: &e, desired_force: fd, disturbance_onset: onset }));
+        out.push(arm_metrics(&ArmSignals { time: &time, force: &f, tangential_error: &e, desired_force: fd, disturbance_onset: onset, reference_force: r.as_deref(), disturbance_end: end }));
     }
     Ok(out)
 }
 
-/// The metrics of every arm computed as the run goes, in constant memory ([`StreamingArm`],
-/// bit for bit [`evaluate`] on the whole trace): a recorder for runs too long to keep.
+/// The metrics of every arm of a run that keeps no trace: only the columns the metrics read
+/// (time, and per arm the normal force, the tangential error and the force reference) are kept,
+/// 8 bytes each per communication point, reserved up front for the scenario's step count
+/// (56 bytes per point for two arms: 192 MiB for a simulated hour at 1 ms), and [`metrics`]
+/// evaluates them with [`arm_metrics`] exactly as [`evaluate`] does on a whole trace.
+///
+/// [`metrics`]: MetricsRecorder::metrics
 pub struct MetricsRecorder {
     start: f64,
-    arms: Vec<(String, String, StreamingArm)>,
-    columns: Vec<(usize, usize)>,
-    points: usize,
+    onset: Option<f64>,
+    end: Option<f64>,
+    /// Per arm: the force, error and reference signal names and the desired force.
+    arms: Vec<(String, String, String, f64)>,
+    /// Per arm: the columns of (force, error, reference if recorded) in the recorder's rows.
+    columns: Vec<(usize, usize, Option<usize>)>,
+    time: Vec<f64>,
+    /// Per arm: force, error and reference samples.
+    samples: Vec<(Vec<f64>, Vec<f64>, Option<Vec<f64>>)>,
+    capacity: usize,
 }
 
 impl MetricsRecorder {
@@ -178,41 +200,59 @@ impl MetricsRecorder {
         let onset = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_onset)?;
         let size = geometry::plant_real(scenario, plant, &scenario.metrics.disturbance_size)?;
         let onset = (size != 0.0).then_some(onset - scenario.experiment.start);
+        let end = onset.and_then(|o| geometry::plant_real(scenario, plant, "gust.duration").ok().map(|d| o + d));
         let mut arms = Vec::new();
         for arm in &scenario.metrics.arms {
             let fd = controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
             arms.push((
                 format!("plant.{arm}.{}", scenario.metrics.force),
                 format!("controller.{arm}.{}", scenario.metrics.tangential_error),
-                StreamingArm::new(fd, onset),
+                format!("controller.{arm}.F_ref.n"),
+                fd,
             ));
         }
-        Ok(MetricsRecorder { start: scenario.experiment.start, arms, columns: Vec::new(), points: 0 })
+        let e = &scenario.experiment;
+        // The scenario's validation bounds the step count (scenario::limits).
+        let capacity = (((e.stop - e.start) / e.step).round() as usize).saturating_add(1);
+        Ok(MetricsRecorder { start: e.start, onset, end, arms, columns: Vec::new(), time: Vec::new(), samples: Vec::new(), capacity })
     }
 
     /// The metrics of every arm over the points recorded so far.
     pub fn metrics(&self) -> Vec<ArmMetrics> {
-        self.arms.iter().map(|a| a.2.metrics()).collect()
+        self.arms
+            .iter()
+            .zip(&self.samples)
+            .map(|(&(_, _, _, fd), (f, e, r))| {
+                arm_metrics(&ArmSignals { time: &self.time, force: f, tangential_error: e, desired_force: fd, disturbance_onset: self.onset, reference_force: r.as_deref(), disturbance_end: self.end })
+            })
+            .collect()
     }
 
     /// Communication points recorded.
     pub fn points(&self) -> usize {
-        self.points
+        self.time.len()
     }
 }
 
 impl hydroarm_trace::Recorder for MetricsRecorder {
     fn begin(&mut self, signals: &[hydroarm_trace::Signal]) -> Result<(), String> {
-        let find = |name: &str| signals.iter().position(|s| s.name == name).ok_or_else(|| format!("the metrics need the signal {name}: add it to `record`"));
-        self.columns = self.arms.iter().map(|(f, e, _)| Ok((find(f)?, find(e)?))).collect::<Result<_, String>>()?;
+        let find = |name: &str| signals.iter().position(|s| s.name == name);
+        let need = |name: &str| find(name).ok_or_else(|| format!("the metrics need the signal {name}: add it to `record`"));
+        self.columns = self.arms.iter().map(|(f, e, r, _)| Ok((need(f)?, need(e)?, find(r)))).collect::<Result<_, String>>()?;
+        let n = self.capacity;
+        self.time = Vec::with_capacity(n);
+        self.samples = self.columns.iter().map(|c| (Vec::with_capacity(n), Vec::with_capacity(n), c.2.map(|_| Vec::with_capacity(n)))).collect();
         Ok(())
     }
     fn record(&mut self, t: f64, row: &[f64]) -> Result<(), String> {
-        let t = t - self.start;
-        for ((_, _, arm), &(f, e)) in self.arms.iter_mut().zip(&self.columns) {
-            arm.push(t, row[f], row[e]);
+        self.time.push(t - self.start);
+        for ((f, e, r), &(cf, ce, cr)) in self.samples.iter_mut().zip(&self.columns) {
+            f.push(row[cf]);
+            e.push(row[ce]);
+            if let (Some(r), Some(cr)) = (r.as_mut(), cr) {
+                r.push(row[cr]);
+            }
         }
-        self.points += 1;
         Ok(())
     }
 }
@@ -316,5 +356,5 @@ pub fn compare_with_progress(scenario: &Scenario, fmus: &Fmus, bar: Option<&indi
         "improvement = (conventional - hybrid) / conventional, as in the paper's Table 2. The paper's Eq. (18) writes the overshoot improvement as a division by 7 but prints 41.67 %, which is (12 - 7) / 12; its abstract's 18.5 % and 19 % disagree with Table 2's 20 %.".to_string(),
         "a claim counts as reproduced in direction when the hybrid's mean over both arms is lower than the conventional's; the size of the improvement is printed beside the paper's.".to_string(),
     ];
-    Ok((report::Report { scenario: scenario.name.clone(), description: scenario.description.clone(), comparisons, notes }, runs))
+    Ok((report::Report { scenario: scenario.name.clone(), description: scenario.description.clone(), comparisons, notes, metric_definitions: metrics::DEFINITIONS.to_vec() }, runs))
 }

@@ -53,6 +53,8 @@ pub struct Report {
     pub description: String,
     pub comparisons: Vec<ComparisonResult>,
     pub notes: Vec<String>,
+    /// What every metric key of the arms means (window, unit, definition).
+    pub metric_definitions: Vec<crate::metrics::Definition>,
 }
 
 /// `(conventional - hybrid) / conventional` (the paper's Table 2 improvement; its Eq. 18
@@ -218,7 +220,17 @@ pub fn check_baseline(report: &Report, baseline_json: &str) -> Result<(usize, f6
             }
             for (group, bm, om) in groups {
                 let Some(keys) = om.as_object() else { continue };
+                // A metric the baseline does not know yet (added since it was written) is not
+                // checked; one the baseline has and the report lacks is a failure.
+                if let Some(bkeys) = bm.as_object() {
+                    for key in bkeys.keys().filter(|k| !keys.contains_key(*k)) {
+                        failures.push(format!("{cname} / {who} / {group} / {key}: in the baseline, missing from the report"));
+                    }
+                }
                 for (key, ov) in keys {
+                    if bm.get(key).is_none() {
+                        continue;
+                    }
                     let bv = &bm[key]["value"];
                     let ovv = &ov["value"];
                     let label = format!("{cname} / {who} / {group} / {key}");
