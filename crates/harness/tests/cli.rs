@@ -13,7 +13,7 @@ fn hydroarm(args: &[&str]) -> (i32, String, String) {
 
 #[test]
 fn help_for_every_command() {
-    for cmd in [vec!["--help"], vec!["compare", "--help"], vec!["run", "--help"], vec!["tune", "--help"], vec!["export-ssp", "--help"]] {
+    for cmd in [vec!["--help"], vec!["compare", "--help"], vec!["run", "--help"], vec!["tune", "--help"], vec!["export-ssp", "--help"], vec!["ablation", "tune", "--help"], vec!["ablation", "study", "--help"]] {
         let (code, out, _) = hydroarm(&cmd);
         assert_eq!(code, 0, "{cmd:?}");
         assert!(out.contains("Usage"), "{cmd:?}: {out}");
