@@ -1,25 +1,44 @@
 #!/usr/bin/env python3
-"""docs block claims-answer: for each of the paper's five Table 2 claims, what `hydroarm compare`
-on the default scenario finds, per comparison of the scenario (from its JSON report)."""
+"""docs block claims-answer (README.md): the paper's five Table 2 claims judged on the committed
+ablation study (docs/ablation.md), from the JSON that `hydroarm ablation study` writes:
+
+  claims.py STUDY.json
+
+For each claim: the full hybrid C5 against the documented conventional controller C0 (the
+paper's protocol), against the tuned conventional C1 and against C2 (conventional plus force
+integral action), each as the verdict with the median improvement; then which components'
+pairs are better on that metric (verdict "better": interval excluding 0 and beyond the
+metric's resolution)."""
 import json
-import pathlib
-import subprocess
 import sys
-import tempfile
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-BIN = ROOT / "target" / "release" / "hydroarm"
+doc = json.load(open(sys.argv[1]))
+metrics = {m["key"]: m for m in doc["metrics"]}
 
-with tempfile.TemporaryDirectory() as tmp:
-    out = pathlib.Path(tmp) / "report.json"
-    subprocess.run([str(BIN), "compare", "--json", str(out), "--out", tmp], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
-    report = json.loads(out.read_text())
 
-claims = {}
-for c in report["comparisons"]:
-    for row in c["table"]:
-        claims.setdefault((row["metric"], row["name"], row["paper_improvement"]), []).append((c["name"], row["verdict"]))
-print("| the paper's claim (hybrid better than conventional) | " + " | ".join(c["name"] for c in report["comparisons"]) + " |")
-print("|" + " --- |" * (1 + len(report["comparisons"])))
-for (metric, name, paper), verdicts in claims.items():
-    print(f"| {name} (paper: {100 * paper:.1f} % better) | " + " | ".join(v for _, v in verdicts) + " |")
+def cell(c, unit):
+    d = c["median_difference"]
+    v = c["verdict"].lower()
+    if d is None:
+        return v
+    return f"{v} ({d:+.3g} {unit})"
+
+
+print(f"{doc['heldout']['draws']} held-out draws (seed {doc['heldout']['seed']}), controllers tuned on "
+      f"{doc['training']['draws']} training draws (seed {doc['training']['seed']}), {doc['stop']:g} s runs; "
+      "a verdict is \"better\" only when the 95 % bootstrap interval of the paired median improvement excludes 0 "
+      "and the improvement exceeds the metric's resolution. Improvement = baseline - C5 (> 0: C5 better).")
+print()
+print("| the paper's claim | C5 vs C0 (paper's protocol) | C5 vs C1 (tuned conventional) | C5 vs C2 (conventional + force integral) | components better on it |")
+print("| --- | --- | --- | --- | --- |")
+for c in doc["claims"]:
+    key = c["metric"]
+    unit = metrics[key]["unit"]
+    per = c["full_hybrid_against"]
+    carriers = []
+    for p in doc["pairs"]:
+        m = p["metrics"].get(key)
+        if p.get("component") and m and m["verdict"] == "Better":
+            carriers.append(f"{p['component']} ({p['candidate']} vs {p['baseline']})")
+    print(f"| {c['claim']} (`{key}`) | {cell(per['C0'], unit)} | {cell(per['C1'], unit)} | {cell(per['C2'], unit)} | "
+          + ("; ".join(carriers) if carriers else "none") + " |")
