@@ -99,11 +99,14 @@ WRITTEN = re.compile(r"ITAE objective ([0-9.eE+-]+) \(start ([0-9.eE+-]+)\), (\d
 
 def tuned(scenario):
     """{preset: {"objective", "start", "runs", "gains": {name: value}}} of the `# BEGIN tuned`
-    blocks of scenarios/<scenario>.toml (what `hydroarm tune --write` wrote)."""
+    blocks of scenarios/<scenario>.toml (what `hydroarm tune --write` wrote; the ablation
+    rungs' blocks, written by `hydroarm ablation tune` on another cost, are docs/ablation.md's)."""
     text = (ROOT / "scenarios" / f"{scenario}.toml").read_text()
     out = {}
     for m in TUNED.finditer(text):
         body = m.group(2)
+        if "hydroarm ablation tune" in body.split("\n", 2)[0] + body.split("\n", 2)[1]:
+            continue
         w = WRITTEN.search(body)
         if not w:
             sys.exit(f"scenarios/{scenario}.toml: tuned block {m.group(1)} has no 'ITAE objective ... runs' line")

@@ -547,6 +547,14 @@ mod tests {
             disturbance_response: Metric::of(0.65),
             itae_force: Metric::of(1.0),
             itae_position: Metric::of(1.0),
+            reference_settling_time: Metric::none("not used by the objective"),
+            settling_time_vs_reference: Metric::none("not used by the objective"),
+            overshoot_after_reference: Metric::none("not used by the objective"),
+            impact_peak: Metric::none("not used by the objective"),
+            impact_peak_percent_of_reference: Metric::none("not used by the objective"),
+            disturbance_response_gust: Metric::none("not used by the objective"),
+            recovery_time: Metric::none("not used by the objective"),
+            force_error_rms_gust: Metric::none("not used by the objective"),
         };
         assert!(objective_of(&m).abs() < 1e-24);
         m.settling_time = Metric::of(4.0);

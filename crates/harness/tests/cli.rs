@@ -101,7 +101,7 @@ fn unknown_names_list_the_valid_ones() {
     assert_eq!(code, 2, "compare has no -p: {err}");
     let (code, _, err) = hydroarm(&["run", "-p", "nosuch"]);
     assert_eq!(code, 2);
-    assert!(err.contains("no preset named \"nosuch\" in scenario table2 (its presets: conventional, conventional_itae, hybrid, hybrid_equal_effort, hybrid_itae)"), "{err}");
+    assert!(err.contains("no preset named \"nosuch\" in scenario table2 (its presets: C0, C1, C2, C3, C4, C5, conventional, conventional_itae, hybrid, hybrid_equal_effort, hybrid_itae)"), "{err}");
     let (code, _, err) = hydroarm(&["tune", "-s", "nosuch"]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("flexible_soft"), "{err}");

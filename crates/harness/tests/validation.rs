@@ -71,6 +71,6 @@ fn nonsense_values_exit_2_naming_the_key_in_bounded_time() {
         let (code, err, took) = bounded(&args, Duration::from_secs(30));
         println!("{what}: exit {code:?} in {:.2} s: {}", took.as_secs_f64(), err.trim());
         assert_eq!(code, Some(2), "{what}: {err}");
-        assert!(err.contains("bad scenario") && err.contains(expect), "{what}: {err}");
+        assert!(err.contains("bad input") && err.contains(expect), "{what}: {err}");
     }
 }
