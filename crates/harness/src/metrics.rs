@@ -312,8 +312,17 @@ fn rms(xs: impl Iterator<Item = f64>) -> Option<f64> {
 
 /// `int_a^b t |e(t)| dt` over the samples in `[a, b]`, trapezoidal rule (Eq. 7).
 pub fn itae(t: &[f64], e: &[f64], a: f64, b: f64) -> f64 {
-    let idx: Vec<usize> = window(t, a, b, true).collect();
-    idx.windows(2).map(|w| 0.5 * (t[w[1]] - t[w[0]]) * (t[w[0]] * e[w[0]].abs() + t[w[1]] * e[w[1]].abs())).sum()
+    itae_of(t, |k| e[k], a, b)
+}
+
+/// [`itae`] of the error `e(k)` at sample `k`, without collecting the window (the same terms
+/// in the same order, so the same bits): long runs keep no per-sample temporaries here.
+fn itae_of(t: &[f64], e: impl Fn(usize) -> f64, a: f64, b: f64) -> f64 {
+    let mut previous: Option<usize> = None;
+    window(t, a, b, true)
+        .filter_map(|k| previous.replace(k).map(|i| (i, k)))
+        .map(|(i, j)| 0.5 * (t[j] - t[i]) * (t[i] * e(i).abs() + t[j] * e(j).abs()))
+        .sum()
 }
 
 /// Every metric of one arm.
@@ -352,7 +361,6 @@ pub fn arm_metrics(s: &ArmSignals) -> ArmMetrics {
             Metric::of(m / fd)
         }
     };
-    let fe: Vec<f64> = f.iter().map(|x| x - fd).collect();
     let fixed = fixed_metrics(s, t_c, &pre);
     ArmMetrics {
         first_contact: Metric::of(t_c),
@@ -361,7 +369,7 @@ pub fn arm_metrics(s: &ArmSignals) -> ArmMetrics {
         overshoot,
         trajectory_error,
         disturbance_response,
-        itae_force: Metric::of(itae(t, &fe, t_c, end)),
+        itae_force: Metric::of(itae_of(t, |k| f[k] - fd, t_c, end)),
         itae_position: Metric::of(itae(t, s.tangential_error, t_c, end)),
         ..fixed
     }
