@@ -297,6 +297,9 @@ def report_metrics(report, controller):
         got = {}
         for k, aliases in _ALIASES.items():
             keys = [key for key in c[arm] if any(al in _norm(key) for al in aliases) and "itae" not in _norm(key)]
+            # the paper's metric by its exact name first: the report also holds the fixed
+            # definitions beside it (reference_settling_time, overshoot_after_reference, ...)
+            keys.sort(key=lambda key: _norm(key) != _norm(k))
             if keys:
                 got[k] = _value(c[arm][keys[0]])
         out[arm] = got

@@ -271,9 +271,9 @@ def test_foxglove_definition_catches_a_wrong_field():
 
 def test_figures_are_pngs_of_their_size(produced):
     _, _, figures = produced
-    want = {"contact_state.png": (1200, 500), "normal_force.png": (1200, 500), "tip_position.png": (1200, 800),
+    want = {"contact_state.png": (1200, 500), "normal_force.png": (1200, 800), "tip_position.png": (1200, 800),
             "tip_velocity.png": (1200, 800), "tangential_error.png": (1200, 500), "gust_response.png": (1200, 500),
-            "metrics.png": (1500, 450)}
+            "metrics.png": (1200, 900)}
     assert sorted(os.path.basename(f) for f in figures) == sorted(want)
     for f in figures:
         b = open(f, "rb").read()
