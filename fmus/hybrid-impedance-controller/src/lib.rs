@@ -844,8 +844,8 @@ impl Model {
         &self.ctrl
     }
 
-    /// One controller sample at FMU time `time` with the inputs in `v`.
-    fn sample(ctrl: &mut Controller<PlantNominal>, t: f64, dt: f64, v: &ValueStore, out: &mut Outputs) {
+    /// The controller's inputs as the value store `v` holds them, handed to `f`.
+    fn with_inputs<R>(v: &ValueStore, f: impl FnOnce(&Inputs) -> R) -> R {
         let h = vars();
         let mut q = [[0.0; LINKS]; ARMS];
         let mut qd = [[0.0; LINKS]; ARMS];
@@ -866,22 +866,17 @@ impl Model {
             right: arm(1),
             current: v.boolean(h.current_measured).then(|| [v.real(h.current_vy), v.real(h.current_vz)]),
         };
-        ctrl.sample_into(t, dt, &inputs, out)
+        f(&inputs)
     }
 
+    /// One controller sample at FMU time `time` with the inputs in `v`.
+    fn sample(ctrl: &mut Controller<PlantNominal>, t: f64, dt: f64, v: &ValueStore, out: &mut Outputs) {
+        Self::with_inputs(v, |inputs| ctrl.sample_into(t, dt, inputs, out))
+    }
+
+    /// The approach latched from the start values in `v` (at the end of initialization).
     fn latch(ctrl: &mut Controller<PlantNominal>, t: f64, v: &ValueStore) {
-        let h = vars();
-        let mut q = [[0.0; LINKS]; ARMS];
-        let mut qd = [[0.0; LINKS]; ARMS];
-        for (a, av) in h.arms.iter().enumerate() {
-            for k in 0..LINKS {
-                q[a][k] = v.real(av.q[k]);
-                qd[a][k] = v.real(av.qd[k]);
-            }
-        }
-        let arm = |a: usize| ArmInputs { q: &q[a], qd: &qd[a], force_normal: v.real(h.arms[a].f_n), force_tangential: v.real(h.arms[a].f_t) };
-        let inputs = Inputs { left: arm(0), right: arm(1), current: v.boolean(h.current_measured).then(|| [v.real(h.current_vy), v.real(h.current_vz)]) };
-        ctrl.latch_approach(t, &inputs);
+        Self::with_inputs(v, |inputs| ctrl.latch_approach(t, inputs))
     }
 
     fn write(held: &Held, v: &mut ValueStore) {
