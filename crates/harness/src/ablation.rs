@@ -32,6 +32,12 @@ pub struct AblationSpec {
     /// extends this one inherits the table but not the name, so it runs the study only
     /// if it names itself here.
     pub scenario: String,
+    /// Further scenarios (built-in names or files) whose own study `hydroarm compare`
+    /// runs after this one's, printing the paper's claims on every scenario side by side
+    /// (table2 names paper_calibrated; paper_calibrated, which inherits this table, sets
+    /// `also = []`).
+    #[serde(default)]
+    pub also: Vec<String>,
     /// Stop time of the study's runs, s.
     pub stop: f64,
     pub stop_why: String,
@@ -470,6 +476,8 @@ pub fn verdicts(spec: &AblationSpec, e: &Evaluation) -> Vec<Pair> {
 
 /// What a study run produced.
 pub struct StudyResult {
+    /// The scenario's name.
+    pub scenario: String,
     pub spec: AblationSpec,
     pub heldout_draws: u64,
     pub training: Evaluation,
@@ -517,6 +525,7 @@ pub fn study(scenario: &Scenario, fmus: &Fmus, draws: u64, bar: &indicatif::Prog
     let pairs = verdicts(&spec, &h);
     let gains = committed_gains(scenario, fmus, &spec)?;
     Ok(StudyResult {
+        scenario: scenario.name.clone(),
         gains, spec, heldout_draws: draws, training: t, heldout: h, heldout_parameters: heldout.parameters, pairs, arms: s.metrics.arms.clone() })
 }
 
@@ -644,10 +653,30 @@ impl StudyResult {
                 );
             }
         }
-        t += "\nthe paper's claims, the full hybrid against each baseline (held-out draws):\n";
+        t += &format!("\nthe paper's claims on scenario {}, the full hybrid against each baseline (held-out draws):\n", self.scenario);
         for (claim, _, per) in self.claims() {
             let v: Vec<String> = per.iter().map(|(b, c)| format!("vs {b}: {} ({})", verdict_word(c.verdict), pct(c.median_relative))).collect();
             t += &format!("  {:<28} {}\n", claim, v.join("; "));
+        }
+        t
+    }
+
+    /// The rungs' out-of-sample medians and the claims only (the short form `hydroarm
+    /// compare` prints for a scenario of `also`).
+    pub fn short_text(&self) -> String {
+        let sp = &self.spec;
+        let mut t = format!("\nhydroarm ablation study on scenario {}: {} held-out draws (seed {}), rungs tuned on this scenario's {} training draws; medians over the held-out draws (mean of the arms)\n", self.scenario, self.heldout_draws, sp.heldout.seed, sp.training.draws);
+        t += &format!("{:<30}", "metric");
+        for r in &sp.rungs {
+            t += &format!(" {:>10}", r.preset);
+        }
+        t += "\n";
+        for m in &sp.metrics {
+            t += &format!("{:<30}", format!("{} [{}]", m.name, m.unit));
+            for r in 0..sp.rungs.len() {
+                t += &format!(" {:>10}", num(self.median_of(&self.heldout, r, &m.key)));
+            }
+            t += "\n";
         }
         t
     }
@@ -705,6 +734,7 @@ impl StudyResult {
             })
             .collect();
         json!({
+            "scenario": self.scenario,
             "rungs": sp.rungs.iter().map(|r| json!({"preset": r.preset, "tuned": r.tuned, "what": r.what})).collect::<Vec<_>>(),
             "stop": sp.stop,
             "training": {"seed": sp.training.seed, "draws": sp.training.draws},
@@ -741,6 +771,34 @@ impl StudyResult {
         }
         Ok(files)
     }
+}
+
+/// The paper's claims judged on several scenarios' studies side by side: per claim, the
+/// full hybrid against each baseline on every scenario (verdict and median relative
+/// improvement).
+pub fn claims_side_by_side(results: &[&StudyResult]) -> String {
+    let mut t = String::from("\nthe paper's claims, the full hybrid (last rung) against each baseline, per scenario (held-out draws; verdict, median relative improvement):\n");
+    t += &format!("{:<28}", "claim");
+    for r in results {
+        for b in &r.spec.baselines {
+            t += &format!(" {:>28}", format!("{} vs {b}", r.scenario));
+        }
+    }
+    t += "\n";
+    let Some(first) = results.first() else { return t };
+    for (claim, key, _) in first.claims() {
+        t += &format!("{:<28}", claim);
+        for r in results {
+            let claims = r.claims();
+            let per = claims.iter().find(|(_, k, _)| k == &key).map(|(_, _, p)| p.clone()).unwrap_or_default();
+            for b in &r.spec.baselines {
+                let cell = per.iter().find(|(pb, _)| pb == b).map_or("n/a".to_string(), |(_, c)| format!("{} ({})", verdict_word(c.verdict), pct(c.median_relative)));
+                t += &format!(" {:>28}", cell);
+            }
+        }
+        t += "\n";
+    }
+    t
 }
 
 fn num_json(x: f64) -> Json {
@@ -803,7 +861,8 @@ impl StudyResult {
                 );
             }
         }
-        t += "\nThe committed tuned gains (`scenarios/table2.toml`) and their search bounds:\n\n| rung | gain | value | bounds | on a bound |\n|---|---|---|---|---|\n";
+        t += &format!("\nThe committed tuned gains (scenario `{}`) and their search bounds:", self.scenario);
+        t += "\n\n| rung | gain | value | bounds | on a bound |\n|---|---|---|---|---|\n";
         for (r, n, v, side, why) in &self.gains {
             let b = sp.bounds.iter().find(|b| &b.name == n).expect("a bounded gain");
             let on = match (side, why) {
@@ -851,14 +910,19 @@ mod tests {
         let heldout = set(spec.heldout.seed, spec.heldout.draws);
         assert_eq!((training.len() as u64, heldout.len() as u64), (spec.training.draws, spec.heldout.draws));
         assert!(spec.heldout.draws >= 200, "the committed study has at least 200 held-out draws");
+        // A `choice` law (the control period) has few values, so those repeat by design;
+        // every other number is continuous or a 31-bit seed.
+        let continuous: Vec<bool> = sweep.parameters.iter().map(|p| !matches!(p.law, crate::sweep::Law::Choice { .. })).collect();
+        assert!(continuous.iter().filter(|c| !**c).count() <= 1, "one discrete law (the control period)");
         let mut shared = 0;
         for t in &training {
             for h in &heldout {
-                // Any single shared number (not only a whole draw) would be suspicious.
-                shared += t.iter().zip(h).filter(|(a, b)| a == b).count();
+                // Any single shared continuous number (not only a whole draw) would be suspicious.
+                shared += t.iter().zip(h).zip(&continuous).filter(|((a, b), c)| **c && a == b).count();
+                assert_ne!(t, h, "a held-out draw equals a training draw");
             }
         }
-        println!("{} training x {} held-out draws of {} numbers: {shared} numbers shared", training.len(), heldout.len(), training[0].len());
+        println!("{} training x {} held-out draws of {} numbers: {shared} continuous numbers shared", training.len(), heldout.len(), training[0].len());
         assert_eq!(shared, 0, "training and held-out draws share numbers");
         // The check refuses a spec whose sets share a seed.
         let mut same = spec.clone();

@@ -349,7 +349,7 @@ fn dispatch(command: Command) -> Result<(), HarnessError> {
                 println!("regression check: {n} metrics within the tolerance of {} (largest relative deviation {worst:.1e})", path.display());
             }
             if !no_ablation {
-                compare_ablation(&s, &fmus, &report.json(), &json, &out, ablation_draws)?;
+                compare_ablation(&s, &fmus, &common.fmu_dir, &report.json(), &json, &out, ablation_draws)?;
             }
             println!("wall time {:.2} s", wall.elapsed().as_secs_f64());
             Ok(())
@@ -684,7 +684,8 @@ fn ablation_command(command: AblationCommand) -> Result<(), HarnessError> {
             println!("forest plots: {} files in {}", files.len(), plots.display());
             if let Some(md) = markdown {
                 let text = std::fs::read_to_string(&md).map_err(|e| HarnessError::io(format!("cannot read {}: {e}", md.display())))?;
-                let command = format!("hydroarm ablation study --draws {n} --markdown {}", md.display());
+                // The command as a user reruns it (the Markdown file is often a temporary one).
+                let command = format!("hydroarm ablation study --scenario {} --draws {n}", common.scenario);
                 write(&md, &hydroarm::ablation::replace_generated(&text, &r.markdown(&command))?)?;
                 println!("generated block written into {}", md.display());
             }
@@ -706,15 +707,39 @@ fn ablation_run(s: &Scenario, fmus: &Fmus, draws: u64) -> Result<hydroarm::ablat
 /// The ablation part of `hydroarm compare`: the study on the scenario's `main_draws`
 /// held-out draws (when the scenario's `[ablation].scenario` names it), its text, the
 /// `ablation` key of the JSON report and the forest plots under `<out>/plots/ablation`.
-fn compare_ablation(s: &Scenario, fmus: &Fmus, report_json: &str, json: &Path, out: &Path, draws: Option<u64>) -> Result<(), HarnessError> {
+///
+/// Then the same study on every scenario of `[ablation].also` (each on its own FMUs from
+/// `fmu_dir`, with its own tuned rungs), printed short, its JSON under the report's
+/// `ablation_also.<scenario>`, its plots under `<out>/plots/ablation-<scenario>`, and the
+/// paper's claims on all of them side by side.
+fn compare_ablation(s: &Scenario, fmus: &Fmus, fmu_dir: &Path, report_json: &str, json: &Path, out: &Path, draws: Option<u64>) -> Result<(), HarnessError> {
     let Some(spec) = s.ablation.as_ref().filter(|a| a.scenario == s.name) else { return Ok(()) };
     let r = ablation_run(s, fmus, draws.unwrap_or(spec.main_draws))?;
     print!("{}", r.text());
     let mut doc: serde_json::Value = serde_json::from_str(report_json).expect("the report is JSON");
     doc["ablation"] = r.json();
-    write(json, &serde_json::to_string_pretty(&doc).expect("JSON"))?;
     let dir = out.join("plots").join("ablation");
     let files = r.plots(&dir)?;
     println!("ablation forest plots: {} files in {}", files.len(), dir.display());
+    let mut others = Vec::new();
+    for name in spec.also.iter().filter(|n| **n != s.name) {
+        let (o, _, _) = hydroarm::cli::lookup(name)?;
+        let Some(ospec) = o.ablation.as_ref().filter(|a| a.scenario == o.name) else {
+            return Err(HarnessError::scenario(format!("ablation.also: scenario {name} has no [ablation] table that names itself (ablation.scenario = \"{}\")", o.name)));
+        };
+        let ofmus = Fmus::open(&o, fmu_dir)?;
+        let or = ablation_run(&o, &ofmus, draws.unwrap_or(ospec.main_draws))?;
+        print!("{}", or.short_text());
+        doc["ablation_also"][&o.name] = or.json();
+        let dir = out.join("plots").join(format!("ablation-{}", o.name));
+        let files = or.plots(&dir)?;
+        println!("ablation forest plots of {}: {} files in {}", o.name, files.len(), dir.display());
+        others.push(or);
+    }
+    if !others.is_empty() {
+        let all: Vec<&hydroarm::ablation::StudyResult> = std::iter::once(&r).chain(&others).collect();
+        print!("{}", hydroarm::ablation::claims_side_by_side(&all));
+    }
+    write(json, &serde_json::to_string_pretty(&doc).expect("JSON"))?;
     Ok(())
 }

@@ -378,12 +378,14 @@ pub mod limits {
     pub const MIN_TRUNCATED_MASS: f64 = 1e-3;
     /// Most Nelder-Mead restarts and iterations per restart of `hydroarm tune`.
     pub const MAX_RESTARTS: usize = 1024;
+    /// Values of one `choice` sweep law.
+    pub const MAX_CHOICES: usize = 1000;
     pub const MAX_ITERATIONS: u64 = 1_000_000;
 }
 
 impl Scenario {
     /// Every number checked for range and consistency, with the TOML key in the message.
-    fn check_values(&self) -> Result<(), String> {
+    pub(crate) fn check_values(&self) -> Result<(), String> {
         use limits::*;
         let e = &self.experiment;
         for (key, x) in [("experiment.start", e.start), ("experiment.stop", e.stop), ("experiment.step", e.step)] {

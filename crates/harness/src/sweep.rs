@@ -5,7 +5,8 @@
 //! The scenario's `[sweep]` table states the draws (`seed`, `draws`) and the laws of the
 //! parameters; each `[[sweep.parameters]]` entry is one random number applied to one or
 //! more `component.variable` targets (`relative = true`: it multiplies each target's
-//! nominal value). Model mismatch is written as the plant's value drawn while the
+//! nominal value; `additive = true`: it is added to it), or to the scenario's own
+//! `posture.gap` and `experiment.step` ([`SCENARIO_TARGETS`]). Model mismatch is written as the plant's value drawn while the
 //! controller's `nominal.*` value stays, or as two entries drawn independently.
 //!
 //! Draw `i`'s numbers come from the ChaCha8 stream `i` of the key `seed`, in the order of
@@ -82,6 +83,9 @@ impl SweepSpec {
             if p.targets.is_empty() {
                 return Err(format!("{key}.targets: no targets"));
             }
+            if p.relative && p.additive {
+                return Err(format!("{key}: relative and additive exclude each other (the number either multiplies or is added to the nominal)"));
+            }
         }
         Ok(())
     }
@@ -107,6 +111,10 @@ pub struct SweepParameter {
     /// start value) instead of replacing it.
     #[serde(default)]
     pub relative: bool,
+    /// The number is added to each target's nominal value (e.g. a direction drawn around
+    /// the scenario's own), instead of replacing it.
+    #[serde(default)]
+    pub additive: bool,
     pub why: String,
 }
 
@@ -122,6 +130,9 @@ pub enum Law {
     TruncatedNormal { mean: f64, std: f64, min: f64, max: f64 },
     /// An integer uniform on `min..=max` (Integer variables, e.g. a noise seed).
     IntegerUniform { min: i64, max: i64 },
+    /// One of `values`, each with probability `1 / values.len()` (a discrete design
+    /// choice, e.g. the control period).
+    Choice { values: Vec<f64> },
 }
 
 /// `erfc(x)` with a relative error below 1.2e-7 everywhere (Numerical Recipes' `erfcc`, a
@@ -152,6 +163,13 @@ impl Law {
         use crate::scenario::limits::MIN_TRUNCATED_MASS;
         let finite = |x: &[f64]| x.iter().all(|v| v.is_finite());
         let why: Option<String> = match *self {
+            Law::Choice { ref values } => {
+                if values.is_empty() || values.len() > crate::scenario::limits::MAX_CHOICES {
+                    Some(format!("need 1 to {} values (got {})", crate::scenario::limits::MAX_CHOICES, values.len()))
+                } else {
+                    values.iter().find(|v| !v.is_finite()).map(|v| format!("every value must be finite (got {v})"))
+                }
+            }
             Law::Uniform { min, max } => {
                 if !finite(&[min, max]) || !(min < max) {
                     Some("need finite bounds with min < max".into())
@@ -201,6 +219,7 @@ impl Law {
 
     fn sample(&self, rng: &mut ChaCha8Rng) -> ParamValue {
         match *self {
+            Law::Choice { ref values } => ParamValue::Float(values[rng.gen_range(0..values.len())]),
             Law::Uniform { min, max } => ParamValue::Float(rng.gen_range(min..max)),
             Law::Normal { mean, std } => ParamValue::Float(rand_distr::Normal::new(mean, std).expect("checked").sample(rng)),
             Law::Lognormal { median, sigma } => ParamValue::Float(rand_distr::LogNormal::new(median.ln(), sigma).expect("checked").sample(rng)),
@@ -215,6 +234,26 @@ impl Law {
             }
             Law::IntegerUniform { min, max } => ParamValue::Int(rng.gen_range(min..=max)),
         }
+    }
+}
+
+/// Sweep targets that are the scenario's own numbers rather than FMU start values: the
+/// tips' start gap to the surface (`posture.gap`, the approach length) and the
+/// communication step (`experiment.step`, the controller's sample period).
+pub const SCENARIO_TARGETS: [&str; 2] = ["posture.gap", "experiment.step"];
+
+/// Whether `target` is one of [`SCENARIO_TARGETS`].
+pub fn is_scenario_target(target: &str) -> bool {
+    SCENARIO_TARGETS.contains(&target)
+}
+
+/// The scenario number a [`SCENARIO_TARGETS`] entry names (`None`: not one, or the
+/// scenario has no posture).
+fn scenario_number<'s>(s: &'s mut Scenario, target: &str) -> Option<&'s mut f64> {
+    match target {
+        "posture.gap" => s.posture.as_mut().map(|p| &mut p.gap),
+        "experiment.step" => Some(&mut s.experiment.step),
+        _ => None,
     }
 }
 
@@ -266,7 +305,19 @@ impl<'a> Sweep<'a> {
         for p in &spec.parameters {
             let bad = |m: String| HarnessError::scenario(format!("sweep parameter \"{}\": {m}", p.name));
             for t in &p.targets {
+                if is_scenario_target(t) {
+                    if matches!(p.law, Law::IntegerUniform { .. }) {
+                        return Err(bad(format!("{t} is a real number of the scenario: a real law needs it")));
+                    }
+                    if scenario_number(&mut scenario.clone(), t).is_none() {
+                        return Err(bad(format!("{t}: the scenario has no such value (posture.gap needs a [posture] table)")));
+                    }
+                    continue;
+                }
                 let (c, v) = crate::scenario::split_signal(t).map_err(bad)?;
+                if (c == "posture" || c == "experiment") && !scenario.components.contains_key(c) {
+                    return Err(bad(format!("{t} is not a scenario number a sweep can draw (those are {})", SCENARIO_TARGETS.join(", "))));
+                }
                 let var = fmus.get(c).map_err(|e| bad(e.message))?.variable(v).map_err(bad)?;
                 let real = matches!(var.kind, hydroarm_fmi2_schema::VariableKind::Real(_));
                 use hydroarm_fmi2_schema::{Causality, Variability};
@@ -274,8 +325,8 @@ impl<'a> Sweep<'a> {
                     return Err(bad(format!("{t} is not a parameter or input that takes a start value")));
                 }
                 if let Law::IntegerUniform { min, max } = p.law {
-                    if p.relative {
-                        return Err(bad("an integer law cannot be relative".into()));
+                    if p.relative || p.additive {
+                        return Err(bad("an integer law cannot be relative or additive".into()));
                     }
                     if !real && (i32::try_from(min).is_err() || i32::try_from(max).is_err()) {
                         return Err(bad(format!("{t} is a 32-bit Integer: the law's bounds {min}..={max} must fit it")));
@@ -313,21 +364,36 @@ impl<'a> Sweep<'a> {
     /// metrics see the drawn values too.
     pub fn drawn_scenario(&self, index: u64, values: &[ParamValue]) -> Result<Scenario, HarnessError> {
         let mut s = self.scenario.clone();
+        let mut scenario_values = false;
         for (p, v) in self.spec.parameters.iter().zip(values) {
             for t in &p.targets {
+                if is_scenario_target(t) {
+                    let ParamValue::Float(x) = *v else { return Err(HarnessError::scenario(format!("{t}: a real number is needed (got {v})"))) };
+                    let slot = scenario_number(&mut s, t).ok_or_else(|| HarnessError::scenario(format!("{t}: the scenario has no such value")))?;
+                    *slot = if p.relative {
+                        *slot * x
+                    } else if p.additive {
+                        *slot + x
+                    } else {
+                        x
+                    };
+                    scenario_values = true;
+                    continue;
+                }
                 let (c, name) = crate::scenario::split_signal(t).map_err(HarnessError::scenario)?;
-                let value = match (v, p.relative) {
-                    (ParamValue::Float(x), true) => {
-                        let nominal = match self.scenario.real(c, None, name) {
-                            Some(n) => n,
-                            None => {
-                                let var = self.fmus.get(c)?.variable(name).map_err(HarnessError::scenario)?;
-                                var.kind.start().and_then(|s| s.trim().parse::<f64>().ok()).ok_or_else(|| HarnessError::scenario(format!("{t} has no numeric start value to scale")))?
-                            }
-                        };
-                        ParamValue::Float(nominal * x)
+                let nominal = || -> Result<f64, HarnessError> {
+                    match self.scenario.real(c, None, name) {
+                        Some(n) => Ok(n),
+                        None => {
+                            let var = self.fmus.get(c)?.variable(name).map_err(HarnessError::scenario)?;
+                            var.kind.start().and_then(|s| s.trim().parse::<f64>().ok()).ok_or_else(|| HarnessError::scenario(format!("{t} has no numeric start value to scale or add to")))
+                        }
                     }
-                    (v, _) => v.clone(),
+                };
+                let value = match v {
+                    ParamValue::Float(x) if p.relative => ParamValue::Float(nominal()? * x),
+                    ParamValue::Float(x) if p.additive => ParamValue::Float(nominal()? + x),
+                    v => v.clone(),
                 };
                 let why = format!("sweep draw {index}: {} = {v}", p.name);
                 let entry = Value { value: value.clone(), why };
@@ -341,6 +407,10 @@ impl<'a> Sweep<'a> {
                     }
                 }
             }
+        }
+        if scenario_values {
+            // A drawn step or gap is checked like the file's own (a step must divide the run).
+            s.check_values().map_err(|e| HarnessError::scenario(format!("sweep draw {index}: {e}")))?;
         }
         Ok(s)
     }
@@ -390,7 +460,7 @@ impl<'a> Sweep<'a> {
             .spec
             .parameters
             .iter()
-            .map(|p| json!({"name": p.name, "targets": p.targets, "law": p.law, "relative": p.relative, "why": p.why}))
+            .map(|p| json!({"name": p.name, "targets": p.targets, "law": p.law, "relative": p.relative, "additive": p.additive, "why": p.why}))
             .collect();
         let comparisons: Vec<Json> = self.comparisons.iter().map(|(n, c, h)| json!({"name": n, "conventional": c, "hybrid": h})).collect();
         let fmus: BTreeMap<&String, Json> = self
@@ -753,6 +823,7 @@ pub fn spec_from_header(header: &Json) -> Result<SweepSpec, String> {
             targets: serde_json::from_value(p["targets"].clone()).map_err(|e| format!("header parameter targets: {e}"))?,
             law: serde_json::from_value(p["law"].clone()).map_err(|e| format!("header parameter law: {e}"))?,
             relative: p["relative"].as_bool().unwrap_or(false),
+            additive: p["additive"].as_bool().unwrap_or(false),
             why: p["why"].as_str().unwrap_or("").to_string(),
         });
     }
@@ -1115,7 +1186,7 @@ mod tests {
             comparisons: vec![],
             bootstrap: 0,
             worst: 0,
-            parameters: vec![SweepParameter { name: "x".into(), targets: vec![], law, relative: false, why: String::new() }],
+            parameters: vec![SweepParameter { name: "x".into(), targets: vec![], law, relative: false, additive: false, why: String::new() }],
             why: String::new(),
         };
         let sample = |law: Law| -> Vec<f64> {
@@ -1160,8 +1231,8 @@ mod tests {
             bootstrap: 0,
             worst: 0,
             parameters: vec![
-                SweepParameter { name: "a".into(), targets: vec![], law: Law::Normal { mean: 0.0, std: 1.0 }, relative: false, why: String::new() },
-                SweepParameter { name: "b".into(), targets: vec![], law: Law::Uniform { min: 0.0, max: 1.0 }, relative: false, why: String::new() },
+                SweepParameter { name: "a".into(), targets: vec![], law: Law::Normal { mean: 0.0, std: 1.0 }, relative: false, additive: false, why: String::new() },
+                SweepParameter { name: "b".into(), targets: vec![], law: Law::Uniform { min: 0.0, max: 1.0 }, relative: false, additive: false, why: String::new() },
             ],
             why: String::new(),
         };
@@ -1205,8 +1276,8 @@ mod tests {
             bootstrap: 10,
             worst: 1,
             parameters: vec![
-                SweepParameter { name: "a".into(), targets: vec!["plant.x".into()], law: Law::Normal { mean: 1.0, std: 0.1 }, relative: false, why: "t".into() },
-                SweepParameter { name: "b".into(), targets: vec!["plant.y".into()], law: Law::Uniform { min: 0.0, max: 1.0 }, relative: false, why: "t".into() },
+                SweepParameter { name: "a".into(), targets: vec!["plant.x".into()], law: Law::Normal { mean: 1.0, std: 0.1 }, relative: false, additive: false, why: "t".into() },
+                SweepParameter { name: "b".into(), targets: vec!["plant.y".into()], law: Law::Uniform { min: 0.0, max: 1.0 }, relative: false, additive: false, why: "t".into() },
             ],
             why: "t".into(),
         };

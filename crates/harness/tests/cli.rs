@@ -273,6 +273,24 @@ fn compare_runs_the_ablation_after_table2() {
         let png = out_dir.join("plots/ablation").join(format!("{}.png", m.key));
         assert!(png.is_file() && std::fs::metadata(&png).unwrap().len() > 1000, "{}", png.display());
     }
+    // Then the same study on paper_calibrated ([ablation].also), with its own tuned rungs,
+    // and the claims of both side by side.
+    assert_eq!(spec.also, vec!["paper_calibrated".to_string()]);
+    let also = out.find("hydroarm ablation study on scenario paper_calibrated").expect("the calibrated study after table2's");
+    let side = out.find("per scenario (held-out draws").expect("the claims side by side");
+    assert!(ablation < also && also < side, "{out}");
+    let header = out[side..].lines().nth(1).unwrap();
+    for col in ["table2 vs C0", "table2 vs C2", "paper_calibrated vs C0", "paper_calibrated vs C1", "paper_calibrated vs C2"] {
+        assert!(header.contains(col), "{col}: {header}");
+    }
+    let c = &v["ablation_also"]["paper_calibrated"];
+    assert_eq!(c["scenario"], "paper_calibrated");
+    assert_eq!(c["heldout"]["draws"], 2);
+    assert_eq!(c["claims"].as_array().unwrap().len(), 5);
+    // Its rungs are its own: C5's committed gains differ from table2's.
+    let gain = |a: &serde_json::Value, g: &str| a["tuned_gains"].as_array().unwrap().iter().find(|x| x["rung"] == "C5" && x["gain"] == g).unwrap()["value"].as_f64().unwrap();
+    assert_ne!(gain(a, "impedance.K_p.n"), gain(c, "impedance.K_p.n"));
+    assert!(out_dir.join("plots/ablation-paper_calibrated/force_error.png").is_file());
 }
 
 /// `hydroarm tune --write` on a file that extends table2 and has a tuned block for

@@ -376,3 +376,81 @@ fn a_sweep_whose_every_draw_failed_exits_non_zero_and_damaged_shards_are_refused
     assert_eq!(code, 1);
     assert!(err.contains(&format!("{}: not valid UTF-8", utf.display())), "{err}");
 }
+
+/// The scenario targets (`posture.gap`, `experiment.step`), the `choice` law and `additive`
+/// reach the drawn scenario as written: the gap is the drawn number, the step one of the two
+/// choices (each drawn), the gust direction the scenario's own plus the draw; a drawn step
+/// that does not divide the run is that draw's error, and the run at a drawn 2 ms step and
+/// a drawn gap goes through (its record is ok).
+#[test]
+fn scenario_targets_choice_and_additive_laws_reach_the_drawn_scenario() {
+    use hydroarm::scenario::{ParamValue, Scenario};
+    use hydroarm::sweep::{draw, Sweep};
+    let extra = r#"
+[[sweep.parameters]]
+name = "gap"
+targets = ["posture.gap"]
+law = { type = "uniform", min = 0.035, max = 0.065 }
+why = "test"
+[[sweep.parameters]]
+name = "period"
+targets = ["experiment.step"]
+law = { type = "choice", values = [0.001, 0.002] }
+why = "test"
+[[sweep.parameters]]
+name = "direction"
+targets = ["plant.gust.direction"]
+law = { type = "normal", mean = 0.0, std = 0.35 }
+additive = true
+why = "test"
+[components.plant.parameters."gust.direction"]
+value = 0.25
+why = "test: a nominal that is not 0, so adding differs from replacing"
+"#;
+    let text = format!("{SMALL}{extra}");
+    let s = Scenario::from_toml(&text).unwrap();
+    let fmus = hydroarm::Fmus::open(&s, &common::fmu_dir()).unwrap();
+    let sweep = Sweep::new(&s, &fmus, Some(40), None).unwrap();
+    let k = |name: &str| sweep.spec.parameters.iter().position(|p| p.name == name).unwrap();
+    let (kg, kp, kd) = (k("gap"), k("period"), k("direction"));
+    let mut steps = std::collections::BTreeMap::<u64, usize>::new();
+    for i in 0..40 {
+        let v = draw(&sweep.spec, i);
+        let d = sweep.drawn_scenario(i, &v).unwrap();
+        let f = |x: &ParamValue| match x {
+            ParamValue::Float(x) => *x,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(d.posture.as_ref().unwrap().gap, f(&v[kg]));
+        assert!((0.035..0.065).contains(&d.posture.as_ref().unwrap().gap));
+        assert_eq!(d.experiment.step, f(&v[kp]));
+        *steps.entry(d.experiment.step.to_bits()).or_default() += 1;
+        assert_eq!(d.real("plant", None, "gust.direction").unwrap(), 0.25 + f(&v[kd]));
+        // The nominal scenario is untouched.
+        assert_eq!(s.experiment.step, 0.001);
+    }
+    println!("steps drawn: {steps:?}");
+    assert_eq!(steps.len(), 2, "both choices drawn in 40 draws");
+    assert_eq!(steps.keys().map(|b| f64::from_bits(*b)).collect::<Vec<_>>(), vec![0.001, 0.002]);
+    // 0.0007 s does not divide the 2.4 s run: that draw's error, named.
+    let bad = Scenario::from_toml(&text.replace("values = [0.001, 0.002]", "values = [0.0007]")).unwrap();
+    let sw = Sweep::new(&bad, &fmus, Some(1), None).unwrap();
+    let e = sw.drawn_scenario(0, &draw(&sw.spec, 0)).unwrap_err();
+    assert!(e.message.contains("sweep draw 0") && e.message.contains("not a whole number of steps"), "{}", e.message);
+    // Relative and additive together, an unknown scenario number, an empty choice: refused.
+    for (from, to, expect) in [
+        ("additive = true", "additive = true\nrelative = true", "relative and additive exclude each other"),
+        ("targets = [\"posture.gap\"]", "targets = [\"posture.nope\"]", "posture.nope is not a scenario number a sweep can draw"),
+        ("values = [0.001, 0.002]", "values = []", "need 1 to 1000 values"),
+    ] {
+        let dir = common::scratch("sweep-targets-bad");
+        let p = scenario(&dir, "bad.toml", &text.replacen(from, to, 1));
+        let (code, _, err) = hydroarm(&["sweep", "-s", p.to_str().unwrap(), "--no-plots", "--out", dir.join("x.json").to_str().unwrap()]);
+        assert_eq!(code, 2, "{err}");
+        assert!(err.contains(expect), "{expect}: {err}");
+    }
+    // A draw at 2 ms with a drawn gap runs (draw index chosen from the 40 above).
+    let i2 = (0..40).find(|&i| draw(&sweep.spec, i)[kp] == ParamValue::Float(0.002)).unwrap();
+    let r = sweep.run_draw(i2);
+    assert_eq!(r["status"], "ok", "{r}");
+}
