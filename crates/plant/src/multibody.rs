@@ -37,7 +37,7 @@
 use hydroarm_elementary::{sin_cos, sin_cos_pair, sin_cos_small};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::lanes::Lanes;
-use crate::strip::{steady_flow_exact, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
+use crate::strip::{steady_flow_exact, strip_load_pair, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -296,7 +296,7 @@ fn gravity_buoyancy(lb: &LinkBody, pose: &LinkPose, buoyancy: bool) -> V3 {
 }
 
 /// The constants of two link bodies side by side (link `i` in lane `i`) for
-/// [`steady_link_loads`].
+/// [`uniform_link_loads`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 struct LinkPair {
     /// Their strip-law constants.
@@ -357,14 +357,20 @@ fn strip_kinematics(pose: &LinkPose, velocity: &V3) -> StripKinematics {
 /// `Some(buoyancy)`), as [`Multibody::add_link_loads`] does link by link: two links at a time
 /// (the constants of `pairs`) through [`gravity_buoyancy_pair`] and, when both are
 /// [`steady_flow_exact`], [`strip_load_steady_pair`]; otherwise (and for an odd last link)
-/// [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`. The powers are summed in
-/// link order. Returns (drag power, Froude-Krylov power).
+/// [`strip_load_steady`] or [`strip_load_with`] at `du = (+0, +0)`. With `Some(du)` (water
+/// that accelerates, the gust's ramps) the full law [`strip_load_with`] at `du` instead, two
+/// links at a time through [`strip_load_pair`] (bit for bit the scalar law, for any links) and
+/// the odd last link by [`strip_load_with`]. The powers are summed in link order. Returns
+/// (drag power, Froude-Krylov power).
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
-fn steady_link_loads(links: &[LinkBody], pairs: &[LinkPair], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, gravity: Option<bool>) -> (f64, f64) {
+fn uniform_link_loads(links: &[LinkBody], pairs: &[LinkPair], poses: &[LinkPose], v: &[V3], fext: &mut [V3], u: V2, du: Option<V2>, gravity: Option<bool>) -> (f64, f64) {
     let (mut pd, mut pf) = (0.0, 0.0);
     let scalar = |lb: &LinkBody, k: &StripKinematics| {
         let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
-        if lb.consts.steady_exact {
+        if let Some(du) = du {
+            strip_load_with(len, c, k, u, du)
+        } else if lb.consts.steady_exact {
             strip_load_steady(len, c, k, u)
         } else {
             strip_load_with(len, c, k, u, V2::zeros())
@@ -383,7 +389,9 @@ fn steady_link_loads(links: &[LinkBody], pairs: &[LinkPair], poses: &[LinkPose],
     for ((((lb, pair), pose), v), f) in lc.zip(pairs).zip(pc).zip(vc).zip(&mut fc) {
         let kinematics = |j: usize| strip_kinematics(&pose[j], &v[j]);
         let g = gravity.map(|buoyancy| gravity_buoyancy_pair(&pair.gravity, lb, pose, buoyancy));
-        let s = if pair.steady_exact {
+        let s = if let Some(du) = du {
+            strip_load_pair(&pair.strip, [&kinematics(0), &kinematics(1)], u, du)
+        } else if pair.steady_exact {
             strip_load_steady_pair(&pair.strip, [&kinematics(0), &kinematics(1)], u)
         } else {
             [scalar(&lb[0], &kinematics(0)), scalar(&lb[1], &kinematics(1))]
@@ -892,7 +900,7 @@ pub struct Multibody {
     gl_w: Vec<f64>,
     /// The link bodies `nbase..nq` in order (arm by arm).
     links: Vec<LinkBody>,
-    /// The constants of the links `2j` and `2j + 1` side by side ([`steady_link_loads`]),
+    /// The constants of the links `2j` and `2j + 1` side by side ([`uniform_link_loads`]),
     /// kept with `links`.
     strip_pairs: Vec<LinkPair>,
     /// Per arm: the body of its last link and that link's length (`None`: no links).
@@ -1676,14 +1684,11 @@ impl Multibody {
         match water.uniform(t) {
             Some((u, du)) if du.x.to_bits() == 0 && du.y.to_bits() == 0 => {
                 let (links, poses, v, fext) = (&self.links[..], &self.poses[..], &self.v[nb..], &mut self.fext[nb..]);
-                return steady_link_loads(links, &self.strip_pairs, poses, v, fext, u, gravity);
+                return uniform_link_loads(links, &self.strip_pairs, poses, v, fext, u, None, gravity);
             }
             Some((u, du)) => {
-                for (((lb, pose), velocity), fext) in bodies {
-                    let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
-                    let k = strip_kinematics(pose, velocity);
-                    add(fext, g, strip_load_with(&lb.consts.lengths, &lb.consts.strip, &k, u, du));
-                }
+                let (links, poses, v, fext) = (&self.links[..], &self.poses[..], &self.v[nb..], &mut self.fext[nb..]);
+                return uniform_link_loads(links, &self.strip_pairs, poses, v, fext, u, Some(du), gravity);
             }
             None => {
                 for (((lb, pose), velocity), fext) in bodies {
@@ -2252,23 +2257,37 @@ mod tests {
         assert!(nonzero > compared / 2);
     }
 
-    /// In water that does not accelerate, `apply_link_loads` (two links at a time through
-    /// the paired strip law) must leave the external forces and return the powers of the
+    /// In uniform water, still or accelerating (the gust), `apply_link_loads` (two links at a
+    /// time through the paired strip laws) must leave the external forces and return the powers of the
     /// link-by-link law bit for bit: each link's gravity and buoyancy, then its scalar
     /// `strip_load_steady` (`strip_load_with` at `du = (+0, +0)` for a link that is not
     /// `steady_flow_exact`), the powers summed in link order; fixed and planar bases with one
     /// or two arms of 1 to 5 links (an odd count leaves a last link out of the pairs, and a
     /// pair may span the two arms), buoyancy on and off, still water and a current, joint
     /// rates that put the normal velocity's root inside some links, and a link made not
-    /// `steady_flow_exact` (a negative `c_fk` or an infinite `c_am`).
+    /// `steady_flow_exact` (a negative `c_fk` or an infinite `c_am`); in accelerating water
+    /// every link takes the full law `strip_load_with` at `du`.
     #[test]
-    fn paired_steady_link_loads_are_the_link_by_link_law_bit_for_bit() {
+    fn paired_uniform_link_loads_are_the_link_by_link_law_bit_for_bit() {
         use crate::water::UniformCurrent;
         let pose = BasePose { y: 0.1, z: -0.05, psi: 0.2 };
         let planar = BaseInertia { mass: 30.0, inertia: 2.0, added: [10.0, 12.0, 0.5] };
         let no_buoyancy = ForceFamilies { buoyancy: false, ..ForceFamilies::ALL };
         let bits = |f: &[V3]| f.iter().flat_map(|v| v.iter().map(|x| x.to_bits())).collect::<Vec<_>>();
-        let (mut compared, mut nonzero, mut not_exact, mut odd) = (0, 0, 0, 0);
+        /// Uniform water accelerating at `.1` (the gust's ramps).
+        struct Accelerating(V2, V2);
+        impl WaterField for Accelerating {
+            fn velocity(&self, _t: f64, _p: V2) -> V2 {
+                self.0
+            }
+            fn acceleration(&self, _t: f64, _p: V2) -> V2 {
+                self.1
+            }
+            fn uniform(&self, _t: f64) -> Option<(V2, V2)> {
+                Some((self.0, self.1))
+            }
+        }
+        let (mut compared, mut nonzero, mut not_exact, mut odd, mut accelerating) = (0, 0, 0, 0, 0);
         for base in [BaseDofs::Fixed(pose), BaseDofs::Planar(planar)] {
             for (n, two_arms) in (1..=5).flat_map(|n| [(n, false), (n, true)]) {
                 let arms: Vec<ArmModel> = [ArmModel::default_left(), ArmModel::default_right()].into_iter().take(1 + usize::from(two_arms)).map(|a| ArmModel::uniform(a.r, a.beta, n, LinkParams::default())).collect();
@@ -2294,16 +2313,18 @@ mod tests {
                         let q: Vec<f64> = (0..nq).map(|i| 0.3 * (i as f64 + 1.0) * (k as f64 - 2.5) + 0.1).collect();
                         let qd: Vec<f64> = (0..nq).map(|i| if k == 0 { 0.0 } else { 2.0 * ((i * 5 + k) as f64).sin() }).collect();
                         mb.update(&q, &qd);
-                        for water in [&crate::water::StillWater as &dyn WaterField, &UniformCurrent(V2::new(0.3, -0.1)), &UniformCurrent(V2::new(-0.0, 0.0))] {
+                        let (gust, still_gust) = (Accelerating(V2::new(0.35, 0.02), V2::new(0.6, -0.1)), Accelerating(V2::new(-0.0, 0.0), V2::new(0.0, -0.79)));
+                        for water in [&crate::water::StillWater as &dyn WaterField, &UniformCurrent(V2::new(0.3, -0.1)), &UniformCurrent(V2::new(-0.0, 0.0)), &gust, &still_gust] {
                             let (u, du) = water.uniform(0.0).expect("uniform water");
-                            assert_eq!((du.x.to_bits(), du.y.to_bits()), (0, 0));
+                            let steady = du.x.to_bits() == 0 && du.y.to_bits() == 0;
+                            accelerating += usize::from(!steady);
                             let mut fext = vec![V3::zeros(); nq];
                             let (mut pd, mut pf) = (0.0, 0.0);
                             for (i, (lb, pose)) in mb.links.iter().zip(&mb.poses).enumerate() {
                                 fext[nb + i] += gravity_buoyancy(lb, pose, families.buoyancy);
                                 let k = strip_kinematics(pose, &mb.v[nb + i]);
                                 let (len, c) = (&lb.consts.lengths, &lb.consts.strip);
-                                let s = if lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
+                                let s = if steady && lb.consts.steady_exact { strip_load_steady(len, c, &k, u) } else { strip_load_with(len, c, &k, u, du) };
                                 fext[nb + i] += s.wrench;
                                 pd += s.drag_power;
                                 pf += s.froude_krylov_power;
@@ -2320,8 +2341,8 @@ mod tests {
                 }
             }
         }
-        println!("{compared} external-force components and powers ({nonzero} nonzero, {not_exact} links not steady-exact, {odd} trees with an odd number of links) bit-identical to the link-by-link law");
-        assert!(nonzero > compared / 2 && not_exact > 0 && odd > 0);
+        println!("{compared} external-force components and powers ({nonzero} nonzero, {not_exact} links not steady-exact, {odd} trees with an odd number of links, {accelerating} cases in accelerating water) bit-identical to the link-by-link law");
+        assert!(nonzero > compared / 2 && not_exact > 0 && odd > 0 && accelerating > 0);
     }
 
     /// The fixed base's chain-by-chain `added_mass_matrix` must equal the tree CRBA over the

@@ -264,6 +264,8 @@ pub(crate) struct StripPairConstants {
     half_sq: Lanes,
     c_n: Lanes,
     c_t: Lanes,
+    c_fk: Lanes,
+    c_am: Lanes,
 }
 
 impl StripPairConstants {
@@ -279,6 +281,8 @@ impl StripPairConstants {
             half_sq: two(&|i| len[i].half_sq),
             c_n: two(&|i| c[i].c_n),
             c_t: two(&|i| c[i].c_t),
+            c_fk: two(&|i| c[i].c_fk),
+            c_am: two(&|i| c[i].c_am),
         }
     }
 }
@@ -299,6 +303,24 @@ pub(crate) fn strip_load_steady_pair(p: &StripPairConstants, k: [&StripKinematic
         let len = StripLengths { l: p.l.0[i], l2: p.l2.0[i], l3: p.l3.0[i], l4: p.l4.0[i], half: p.half.0[i], half_sq: p.half_sq.0[i] };
         let c = StripCoefficients { c_n: p.c_n.0[i], c_t: p.c_t.0[i], c_fk: 0.0, c_am: 0.0 };
         strip_load_steady(&len, &c, k[i], u)
+    })
+}
+
+/// [`strip_load_with`] of two links at once in water of uniform velocity `u` and
+/// acceleration `du`, `[strip_load_with(len[0], c[0], k[0], u, du), strip_load_with(len[1],
+/// c[1], k[1], u, du)]` bit for bit for the links' constants `StripPairConstants::new(len,
+/// c)`, for any `du` (the gust's ramps): on x86_64 the two lanes of SSE2 registers as in
+/// [`strip_load_steady_pair`], with the Froude-Krylov and flow-acceleration terms of the
+/// full law added in the scalar law's order. Elsewhere it is the scalar law twice.
+#[inline(always)]
+pub(crate) fn strip_load_pair(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2, du: V2) -> [StripLoad; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    return pair::strip_load_full(p, k, u, du);
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    std::array::from_fn(|i| {
+        let len = StripLengths { l: p.l.0[i], l2: p.l2.0[i], l3: p.l3.0[i], l4: p.l4.0[i], half: p.half.0[i], half_sq: p.half_sq.0[i] };
+        let c = StripCoefficients { c_n: p.c_n.0[i], c_t: p.c_t.0[i], c_fk: p.c_fk.0[i], c_am: p.c_am.0[i] };
+        strip_load_with(&len, &c, k[i], u, du)
     })
 }
 
@@ -367,6 +389,61 @@ mod pair {
         let power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
         let (n_o, fx, fy, power) = (split(n_o), split(fx), split(fy), split(power));
         std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: -0.0 })
+    }
+
+    /// [`super::strip_load_with`] of links 0 and 1 in lanes 0 and 1 (the full law of
+    /// [`super::strip_load_in`], `du` any).
+    #[inline(always)]
+    pub(super) fn strip_load_full(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2, du: V2) -> [StripLoad; 2] {
+        let [k0, k1] = k;
+        let (px, py) = (lanes(k0.joint.x, k1.joint.x), lanes(k0.joint.y, k1.joint.y));
+        let (axx, axy) = (lanes(k0.axis.x, k1.axis.x), lanes(k0.axis.y, k1.axis.y));
+        let (nmx, nmy) = (lanes(k0.normal.x, k1.normal.x), lanes(k0.normal.y, k1.normal.y));
+        let (w, vy, vz) = (lanes(k0.velocity[0], k1.velocity[0]), lanes(k0.velocity[1], k1.velocity[1]), lanes(k0.velocity[2], k1.velocity[2]));
+        let (ll, l2, l3, l4) = (load(&p.l), load(&p.l2), load(&p.l3), load(&p.l4));
+        let (half, half_sq) = (load(&p.half), load(&p.half_sq));
+        let (cn, ct, cfk, cam) = (load(&p.c_n), load(&p.c_t), load(&p.c_fk), load(&p.c_am));
+        let (ux, uy) = (splat(u.x), splat(u.y));
+        let (dux, duy) = (splat(du.x), splat(du.y));
+        // v0 = point_velocity(v, joint), vr0 = v0 - u, its axial and normal components
+        let (v0x, v0y) = (add(vy, mul(w, py)), sub(vz, mul(w, px)));
+        let (rx, ry) = (sub(v0x, ux), sub(v0y, uy));
+        let vt = add(mul(axx, rx), mul(axy, ry));
+        let a = add(mul(nmx, rx), mul(nmy, ry));
+        // normal_drag_integrals_with(a, b = omega): both branches, selected by `inside`
+        let b = w;
+        let root = div(neg(a), b);
+        let fl = antiderivatives(a, b, ll, l2, l3, l4);
+        let zero = splat(0.0);
+        // SAFETY: SSE2 intrinsics, enabled (the module's cfg)
+        let inside = unsafe { _mm_and_pd(_mm_cmpgt_pd(root, zero), _mm_cmplt_pd(root, ll)) };
+        let r2 = mul(root, root);
+        let fr = antiderivatives(a, b, root, r2, mul(r2, root), mul(r2, r2));
+        let s1 = sign(a);
+        let s = sign(add(a, mul(b, half)));
+        let j = |i: usize| select(inside, sub(mul(mul(splat(2.0), s1), fr[i]), mul(s1, fl[i])), mul(s, fl[i]));
+        let (j0, j1, j3) = (j(0), j(1), j(2));
+        // strip_load_in's full case
+        let ft = mul(mul(mul(neg(ct), abs(vt)), vt), ll);
+        let cnj0 = mul(neg(cn), j0);
+        let fdx = add(mul(nmx, cnj0), mul(axx, ft));
+        let fdy = add(mul(nmy, cnj0), mul(axy, ft));
+        // ff = du c_fk + n (c_am (du . n))
+        let dun = mul(cam, add(mul(dux, nmx), mul(duy, nmy)));
+        let (ffx, ffy) = (add(mul(dux, cfk), mul(nmx, dun)), add(mul(duy, cfk), mul(nmy, dun)));
+        let (fx, fy) = (add(fdx, mul(ffx, ll)), add(fdy, mul(ffy, ll)));
+        let joint_moment = sub(mul(py, fx), mul(px, fy));
+        let axis_moment = sub(mul(axy, nmx), mul(axx, nmy));
+        let ff_moment = sub(mul(axy, ffx), mul(axx, ffy));
+        let n_o = add(add(joint_moment, mul(axis_moment, mul(neg(cn), j1))), mul(ff_moment, half_sq));
+        let friction_power = mul(mul(mul(mul(ct, abs(vt)), vt), vt), ll);
+        let power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
+        // ff . (v0 L + n (omega 0.5 L L))
+        let wl = mul(mul(mul(w, splat(0.5)), ll), ll);
+        let (qx, qy) = (add(mul(v0x, ll), mul(nmx, wl)), add(mul(v0y, ll), mul(nmy, wl)));
+        let fk_power = add(mul(ffx, qx), mul(ffy, qy));
+        let (n_o, fx, fy, power, fk_power) = (split(n_o), split(fx), split(fy), split(power), split(fk_power));
+        std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: fk_power[i] })
     }
 }
 
@@ -619,5 +696,68 @@ mod tests {
         }
         println!("{cases} links: root inside {inside}, outside {outside}; {zero_wrench} wrench components +-0");
         assert!(inside > cases / 10 && outside > cases / 10 && zero_wrench > cases / 20);
+    }
+
+    /// The paired full strip law gives each lane's scalar [`strip_load_with`] bit for bit
+    /// (wrench, drag power and Froude-Krylov power) in water that accelerates: the links of
+    /// [`paired_steady_strip_law_is_the_scalar_one_bit_for_bit`] (roots of `v_n` inside, at
+    /// and beyond the ends, signed zeros everywhere, zero drag coefficients) with zero
+    /// Froude-Krylov or added-mass coefficients in some lanes and `du` random, a signed zero
+    /// in either component, or `(+0, +0)`.
+    #[test]
+    fn paired_full_strip_law_is_the_scalar_one_bit_for_bit() {
+        let mut next = split_mix(0xbb67_ae85_84ca_a73b);
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.2);
+        let link = |next: &mut dyn FnMut() -> f64| {
+            let length = 0.1 + next();
+            let len = StripLengths::new(length);
+            let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
+            let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
+            match (next() * 10.0) as usize {
+                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
+                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
+                2 => c.c_fk = [0.0, -0.0][usize::from(next() < 0.5)],
+                3 => c.c_am = [0.0, -0.0][usize::from(next() < 0.5)],
+                4 => (c.c_n, c.c_t) = (0.0, 0.0),
+                _ => {}
+            }
+            let axis = random_axis(next);
+            let normal = V2::new(axis.y, -axis.x);
+            let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
+            let omega = pick(next, 3.0);
+            let a = match (next() * 4.0) as usize {
+                0 | 1 => pick(next, 2.0),
+                2 => -omega * length * (1.5 * next() - 0.25),
+                _ => -omega * [0.0, length, -0.0, 2.0 * length][(next() * 4.0) as usize],
+            };
+            let vt = pick(next, 1.0);
+            let v0 = axis * vt + normal * a;
+            let velocity = V3::new(omega, v0.x - omega * joint.y, v0.y + omega * joint.x);
+            (len, c, StripKinematics { joint, axis, normal, velocity })
+        };
+        let bits = |s: &StripLoad| [s.wrench[0].to_bits(), s.wrench[1].to_bits(), s.wrench[2].to_bits(), s.drag_power.to_bits(), s.froude_krylov_power.to_bits()];
+        let (mut inside, mut cases, mut zero_fk, mut nonzero_fk) = (0, 0, 0, 0);
+        for _ in 0..100_000 {
+            let (l0, c0, k0) = link(&mut next);
+            let (l1, c1, k1) = link(&mut next);
+            let u = V2::new(pick(&mut next, 0.5), pick(&mut next, 0.5));
+            let du = if next() < 0.1 { V2::zeros() } else { V2::new(pick(&mut next, 0.8), pick(&mut next, 0.8)) };
+            let pair = strip_load_pair(&StripPairConstants::new([&l0, &l1], [&c0, &c1]), [&k0, &k1], u, du);
+            for (lane, (len, c, k)) in [(l0, c0, k0), (l1, c1, k1)].iter().enumerate() {
+                let full = strip_load_with(len, c, k, u, du);
+                assert_eq!(bits(&pair[lane]), bits(&full), "lane {lane}: {len:?}, {c:?}, {k:?}, u {u:?}, du {du:?}");
+                let vr = point_velocity(&k.velocity, k.joint) - u;
+                let root = -k.normal.dot(&vr) / k.velocity[0];
+                inside += usize::from(root > 0.0 && root < len.l);
+                if full.froude_krylov_power == 0.0 {
+                    zero_fk += 1;
+                } else {
+                    nonzero_fk += 1;
+                }
+                cases += 1;
+            }
+        }
+        println!("{cases} links: root inside {inside}; Froude-Krylov power +-0 in {zero_fk}, nonzero in {nonzero_fk}");
+        assert!(inside > cases / 10 && zero_fk > cases / 20 && nonzero_fk > cases / 2);
     }
 }
