@@ -1,7 +1,7 @@
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 
 mod trajectories;
-use trajectories::{free, pressing};
+use trajectories::{free, pressing, pressing_in_gust};
 
 fn bench(c: &mut Criterion) {
     for n in [1usize, 2, 3, 6, 12] {
@@ -31,6 +31,24 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    c.bench_function("plant step 1 ms, default model pressing in the gust's up-ramp", |b| {
+        let base = pressing_in_gust(2);
+        let mut plant = base.clone();
+        let mut t = plant.time();
+        let mut i = 0;
+        b.iter(|| {
+            if i == 1000 {
+                // stay inside the 1 s up-ramp
+                plant = base.clone();
+                t = plant.time();
+                i = 0;
+            }
+            plant.step(t, 1e-3).unwrap();
+            t += 1e-3;
+            i += 1;
+            black_box(plant.outputs().arms[0].tip)
+        })
+    });
     for n in [2usize, 1, 3, 6, 12] {
         let name = if n == 2 { "plant step 1 ms, default model (2 links/arm, passive foundation)".to_string() } else { format!("plant step 1 ms, {n} links/arm") };
         c.bench_function(&name, |b| {

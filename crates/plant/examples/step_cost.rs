@@ -1,6 +1,7 @@
 //! The plant's cost per 1 ms step as an instruction count, independent of the machine's load:
 //! runs `STEPS` steps of one of the benchmarks' trajectories (`crates/plant/benches`:
-//! `press N` both tips pressing with N links per arm, `free N` free motion, `flex n` all four
+//! `press N` both tips pressing with N links per arm, `gust N` the same in the gust's
+//! up-ramp (uniform accelerating water), `free N` free motion, `flex n` all four
 //! links flexible with n segments, aluminium EI) inside `measured`, and prints the internal
 //! integrator steps. Under callgrind:
 //!
@@ -15,7 +16,7 @@ use hydroarm_plant::{Integrator, Plant};
 
 #[path = "../benches/trajectories/mod.rs"]
 mod trajectories;
-use trajectories::{flexible, free, pressing, EI_ALUMINIUM};
+use trajectories::{flexible, free, pressing, pressing_in_gust, EI_ALUMINIUM};
 
 /// Joint PD torques towards `target`.
 fn pd(plant: &mut Plant, target: &[Vec<f64>], kp: f64, kd: f64) {
@@ -40,7 +41,7 @@ fn measured(plant: &mut Plant, target: Option<&[Vec<f64>]>, steps: usize) {
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    let usage = "usage: step_cost press|free|flex N STEPS";
+    let usage = "usage: step_cost press|gust|free|flex N STEPS";
     if a.len() != 4 {
         eprintln!("{usage}");
         std::process::exit(2);
@@ -48,6 +49,7 @@ fn main() {
     let (kind, n, steps): (&str, usize, usize) = (&a[1], a[2].parse().expect(usage), a[3].parse().expect(usage));
     let (mut plant, target) = match kind {
         "press" => (pressing(n), None),
+        "gust" => (pressing_in_gust(n), None),
         "free" => {
             let (plant, target) = free(n);
             (plant, Some(target))

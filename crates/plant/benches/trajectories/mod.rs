@@ -13,7 +13,21 @@ use nalgebra::Vector2;
 /// (`posture_at_gap`), the PD (gains times N/2 for the longer lever) towards 5 cm inside, so
 /// that every N presses (4-90 N per tip) and the figures compare the cost per body.
 pub fn pressing(n: usize) -> Plant {
+    pressing_with(n, None)
+}
+
+/// [`pressing`] with the Table 2 gust (0.5 m/s, 1 s raised-cosine ramps) starting at 0.5 s,
+/// when the set-up ends: the steps that follow lie in the gust's up-ramp (0.5-1.5 s), where
+/// the water accelerates uniformly and the plant takes the full strip law.
+pub fn pressing_in_gust(n: usize) -> Plant {
+    pressing_with(n, Some(0.5))
+}
+
+fn pressing_with(n: usize, gust_onset: Option<f64>) -> Plant {
     let mut p = PlantParams::with_links(n);
+    if let Some(onset) = gust_onset {
+        p.gust.onset = onset;
+    }
     if n <= 2 {
         p.surface.offset += 0.04;
     } else {
