@@ -158,13 +158,16 @@ pub struct Fluid {
     pub g: f64,
     /// Water on: added mass, buoyancy, drag and Froude-Krylov forces; off: the arm is in air (vacuum).
     pub water: bool,
-    /// Gauss-Legendre points per link for the drag strip integral.
+    /// The strip integrals in a field that varies along the links (waves): 0 (the default)
+    /// the law linearised about each link's mid-length, in closed form
+    /// ([`crate::strip::strip_load_linearised`]); 1..=64 Gauss-Legendre points per link.
+    /// Uniform water (current, gust) always takes the exact closed form.
     pub quadrature_points: usize,
 }
 
 impl Default for Fluid {
     fn default() -> Self {
-        Fluid { rho: 1025.0, g: 9.81, water: true, quadrature_points: 8 }
+        Fluid { rho: 1025.0, g: 9.81, water: true, quadrature_points: 0 }
     }
 }
 

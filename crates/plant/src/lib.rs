@@ -47,4 +47,4 @@ pub use plant::{
 };
 pub use plant::{bent_posture, default_q0, posture_at_gap, INITIAL_GAP,
 };
-pub use water::{AiryWave, Gust, GustChange, GustSchedule, StillWater, UniformCurrent, Water, WaterField, MIN_GUST_RAMP};
+pub use water::{AiryWave, Gust, GustChange, GustSchedule, StillWater, UniformCurrent, Water, WaterField, WaterLine, MIN_GUST_RAMP};

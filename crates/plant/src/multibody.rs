@@ -37,7 +37,7 @@
 use hydroarm_elementary::{sin_cos, sin_cos_pair, sin_cos_small};
 use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::lanes::Lanes;
-use crate::strip::{steady_flow_exact, strip_load_pair, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
+use crate::strip::{steady_flow_exact, strip_load_linearised, strip_load_pair, strip_load_quadrature, strip_load_steady, strip_load_steady_pair, strip_load_with, StripCoefficients, StripKinematics, StripLengths, StripLoad, StripPairConstants};
 use crate::water::WaterField;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
@@ -1653,8 +1653,10 @@ impl Multibody {
 
     /// Morison strip theory on every link ([`crate::strip`]; DNV-RP-C205 Sec. 6.2; each
     /// term only if its family of [`ForceFamilies`] is on): in closed form when the water is
-    /// uniform over the links ([`WaterField::uniform`]: current and gust), by Gauss-Legendre
-    /// quadrature with `fluid.quadrature_points` otherwise (waves). Returns (drag power,
+    /// uniform over the links ([`WaterField::uniform`]: current and gust); otherwise (waves)
+    /// linearised about each link's mid-length with `fluid.quadrature_points = 0`
+    /// ([`crate::strip::strip_load_linearised`], the default) or by Gauss-Legendre quadrature
+    /// with `fluid.quadrature_points` points. Returns (drag power,
     /// Froude-Krylov power). Requires `update`; does nothing when water is off.
     pub fn apply_hydrodynamics<W: WaterField + ?Sized>(&mut self, t: f64, water: &W) -> (f64, f64) {
         if !self.fluid.water {
@@ -1689,6 +1691,15 @@ impl Multibody {
             Some((u, du)) => {
                 let (links, poses, v, fext) = (&self.links[..], &self.poses[..], &self.v[nb..], &mut self.fext[nb..]);
                 return uniform_link_loads(links, &self.strip_pairs, poses, v, fext, u, Some(du), gravity);
+            }
+            None if self.fluid.quadrature_points == 0 => {
+                for (((lb, pose), velocity), fext) in bodies {
+                    let g = gravity.map(|buoyancy| gravity_buoyancy(lb, pose, buoyancy));
+                    let k = strip_kinematics(pose, velocity);
+                    let half = lb.consts.lengths.half;
+                    let line = water.line(t, k.joint + k.axis * half, k.axis, half);
+                    add(fext, g, strip_load_linearised(&lb.consts.lengths, &lb.consts.strip, &k, &line));
+                }
             }
             None => {
                 for (((lb, pose), velocity), fext) in bodies {

@@ -17,7 +17,7 @@ use crate::chain::{ArmModel, BasePose, Fluid, ForceFamilies, LinkParams};
 use crate::strip::LinkKinematics;
 use crate::contact::{ContactState, ForceSensor, SplitMix64, Surface, SurfaceFrame};
 use crate::multibody::{point_force, point_velocity, ArticulatedFactor, BaseDofs, BaseInertia, Multibody, V2, V3};
-use crate::water::{AiryWave, Gust, GustSchedule, WaterField};
+use crate::water::{AiryWave, Gust, GustSchedule, WaterField, WaterLine};
 use hydroarm_elementary::{sin_cos, tanh};
 use hydroarm_ode::{all_finite, Dopri5, LinearlyImplicit, OdeError, OdeSystem, RhsError, Rosenbrock23, Tolerances, WarmStart};
 use nalgebra::{Matrix2, Vector2};
@@ -430,6 +430,10 @@ impl WaterField for WaterEval {
     }
     fn uniform(&self, _t: f64) -> Option<(V2, V2)> {
         (self.wave.height == 0.0).then_some((self.uniform_v, self.uniform_a))
+    }
+    fn line(&self, t: f64, p: V2, a: V2, _half: f64) -> WaterLine {
+        let w = self.wave.line_with_k(self.k, t, p, a);
+        WaterLine { u: self.uniform_v + w.u, du: self.uniform_a + w.du, u_s: w.u_s, du_s: w.du_s }
     }
 }
 
@@ -1088,8 +1092,8 @@ fn validate(p: &PlantParams) -> Result<(), PlantError> {
     }
     positive(p.fluid.rho, "rho")?;
     finite(p.fluid.g, "g")?;
-    if p.fluid.quadrature_points == 0 || p.fluid.quadrature_points > 64 {
-        return Err(PlantError::InvalidParameter("quadrature_points in 1..=64".into()));
+    if p.fluid.quadrature_points > 64 {
+        return Err(PlantError::InvalidParameter("quadrature_points in 0..=64 (0: the strip law linearised about each link's mid-length)".into()));
     }
     for (a, arm) in p.arms.iter().enumerate() {
         if arm.links.is_empty() {

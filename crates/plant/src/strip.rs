@@ -26,7 +26,7 @@ use crate::chain::{ForceFamilies, LinkParams};
 use crate::lanes::Lanes;
 use crate::multibody::{moment, point_force, point_velocity, V2, V3};
 use crate::plant::ExternalWrench;
-use crate::water::WaterField;
+use crate::water::{WaterField, WaterLine};
 use hydroarm_elementary::sin_cos;
 use std::f64::consts::PI;
 
@@ -447,6 +447,63 @@ mod pair {
     }
 }
 
+/// Strip load of a link with the length powers `len` in a water field linearised about its
+/// mid-length point `p_m = p_0 + a L/2`: `w` ([`WaterField::line`] at `p_m` along the axis
+/// `a`) gives `u(s) = u_m + (s - L/2) u_s` and `du(s) = du_m + (s - L/2) du_s`, so that with
+/// `u_0 = u_m - (L/2) u_s`, the water velocity extrapolated to the joint, and `v(s) = v_0 +
+/// omega s n` the relative velocity is linear in `s` as in uniform water:
+///
+/// `v_r(s) = (v_0 - u_0) + s (omega n - u_s)`, `v_n(s) = a_n + b_n s`, `v_t(s) = a_t + b_t s`
+/// with `a_n = n . (v_0 - u_0)`, `b_n = omega - n . u_s`, `a_t = a . (v_0 - u_0)`,
+/// `b_t = -a . u_s`. With `(J0, J1, J3)` of [`normal_drag_integrals`] for `(a_n, b_n)` and
+/// `(K0, K1, K3)` the same integrals for `(a_t, b_t)` (exact, split at a sign change):
+///
+/// * drag force `F_d = -c_n J0 n - c_t K0 a`; its moment about the origin
+///   `n_O(p_0, F_d) - c_n J1 n_O(a, n)` (skin friction acts along `a`, through the joint:
+///   `n_O(a, a) = 0`);
+/// * drag power `int f_d . v ds` with `v = v_r + u(s)`, `n . u(s) = n . u_0 + s n . u_s`:
+///   `-c_n (J3 + (n . u_0) J0 + (n . u_s) J1) - c_t (K3 + (a . u_0) K0 + (a . u_s) K1)`;
+/// * Froude-Krylov and flow-acceleration force per length `f(s) = f_m + (s - L/2) f_s`,
+///   `f_m = c_fk du_m + c_am (du_m . n) n`, `f_s` the same of `du_s`; over the link the odd
+///   terms in `sigma = s - L/2` vanish: force `f_m L`, moment `n_O(p_m, f_m) L +
+///   n_O(a, f_s) L^3/12`, power (with `v = v_m + omega sigma n`, `v_m = v(L/2)`)
+///   `f_m . v_m L + (f_s . n) omega L^3/12`.
+///
+/// Every integral is exact for the linearised field; the law reduces to [`strip_load_with`]
+/// (to rounding) when `u_s = du_s = 0`. Error against the true field: along a straight link
+/// the Airy field's second derivative along any direction has the magnitude `k^2 |u|`
+/// (`u_y - i u_z` is an analytic function of `y + i z`, proportional to `cosh` or `exp` of `k`
+/// times it), so the neglected curvature is `|u(s) - u_lin(s)| <= k^2 sigma^2 U / 2
+/// <= (k L)^2 / 8 U` (`U` the largest velocity amplitude on the link, and likewise for the
+/// acceleration with `omega U`); for periods of at least 4 s (`k <= 0.252 /m` in deep water)
+/// and `L = 0.4 m` that is 1.3e-3 of the amplitude. The test
+/// `linearised_law_is_within_the_curvature_bound_of_quadrature` (tests/linearised.rs)
+/// integrates the bound into one on the wrench.
+pub fn strip_load_linearised(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, w: &WaterLine) -> StripLoad {
+    let (ax, nm, v) = (k.axis, k.normal, k.velocity);
+    let (ll, half) = (len.l, len.half);
+    let (cn, ct) = (c.c_n, c.c_t);
+    let u0 = w.u - w.u_s * half;
+    let v0 = point_velocity(&v, k.joint);
+    let vr0 = v0 - u0;
+    let (j0, j1, j3) = normal_drag_integrals_with(nm.dot(&vr0), v[0] - nm.dot(&w.u_s), len);
+    let (k0, k1, k3) = normal_drag_integrals_with(ax.dot(&vr0), -ax.dot(&w.u_s), len);
+    let fdrag = nm * (-cn * j0) + ax * (-ct * k0);
+    let drag_power = -cn * (j3 + nm.dot(&u0) * j0 + nm.dot(&w.u_s) * j1) - ct * (k3 + ax.dot(&u0) * k0 + ax.dot(&w.u_s) * k1);
+    let fm = w.du * c.c_fk + nm * (c.c_am * w.du.dot(&nm));
+    let fs = w.du_s * c.c_fk + nm * (c.c_am * w.du_s.dot(&nm));
+    let l3_12 = len.l3 / 12.0;
+    let pm = k.joint + ax * half;
+    let vm = v0 + nm * (v[0] * half);
+    let f = fdrag + fm * ll;
+    let n_o = moment(k.joint, fdrag) + moment(ax, nm) * (-cn * j1) + moment(pm, fm) * ll + moment(ax, fs) * l3_12;
+    StripLoad {
+        wrench: V3::new(n_o, f.x, f.y),
+        drag_power,
+        froude_krylov_power: fm.dot(&vm) * ll + fs.dot(&nm) * v[0] * l3_12,
+    }
+}
+
 /// Strip load of link `l` in any water field at time `t` by Gauss-Legendre quadrature with
 /// nodes `x` and weights `w` on [-1, 1] (exact for uniform water while `v_n` keeps its sign
 /// along the link; the kink of `|v_n| v_n` at a sign change limits its accuracy).
@@ -482,8 +539,9 @@ pub fn strip_load_quadrature<W: WaterField + ?Sized>(
 }
 
 /// The plant's strip law for an external hydrodynamics unit: normal drag and skin friction
-/// of one link from its mid-length kinematics, in closed form in uniform water and by this
-/// Gauss-Legendre rule otherwise, exactly as the plant integrates them itself.
+/// of one link from its mid-length kinematics, in closed form in uniform water and otherwise
+/// linearised about the mid-length (0 points) or by this Gauss-Legendre rule, as the plant
+/// integrates them itself (the linearised law with the field's [`WaterField::line`]).
 #[derive(Debug, Clone)]
 pub struct StripDrag {
     x: Vec<f64>,
@@ -491,13 +549,18 @@ pub struct StripDrag {
 }
 
 impl StripDrag {
-    /// A rule of `points` Gauss-Legendre points per link (at least 1) for non-uniform water.
+    /// A rule of `points` Gauss-Legendre points per link for non-uniform water, or with
+    /// `points = 0` the law linearised about each link's mid-length
+    /// ([`strip_load_linearised`], the plant's default).
     pub fn new(points: usize) -> Self {
-        let (x, w) = crate::quadrature::gauss_legendre(points.max(1));
+        if points == 0 {
+            return StripDrag { x: Vec::new(), w: Vec::new() };
+        }
+        let (x, w) = crate::quadrature::gauss_legendre(points);
         StripDrag { x, w }
     }
 
-    /// Number of quadrature points.
+    /// Number of quadrature points (0: the linearised law).
     pub fn points(&self) -> usize {
         self.x.len()
     }
@@ -524,6 +587,7 @@ impl StripDrag {
         let sk = StripKinematics::from_mid_length(k, l.length);
         let s = match water.uniform(t) {
             Some((u, du)) => strip_load(l, &c, &sk, u, du),
+            None if self.x.is_empty() => strip_load_linearised(&StripLengths::new(l.length), &c, &sk, &water.line(t, k.position, sk.axis, 0.5 * l.length)),
             None => strip_load_quadrature(l, &c, &sk, water, t, &self.x, &self.w),
         };
         let force = V2::new(s.wrench[1], s.wrench[2]);

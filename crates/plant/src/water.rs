@@ -16,6 +16,25 @@
 use hydroarm_elementary::{sin_cos, tanh};
 use nalgebra::Vector2;
 
+/// The water's velocity and local acceleration at a point and their derivatives along a unit
+/// direction `a` (world frame, components (Y, Z)): `u`, `du/dt`, `u_s = (a . grad) u`,
+/// `du_s = (a . grad) du/dt`. The strip law linearised about a link's mid-length
+/// ([`crate::strip::strip_load_linearised`]) takes `u(s) = u + (s - L/2) u_s` along the link.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WaterLine {
+    pub u: Vector2<f64>,
+    pub du: Vector2<f64>,
+    pub u_s: Vector2<f64>,
+    pub du_s: Vector2<f64>,
+}
+
+impl WaterLine {
+    /// Uniform water: `u`, `du`, no gradient.
+    pub fn uniform(u: Vector2<f64>, du: Vector2<f64>) -> Self {
+        WaterLine { u, du, u_s: Vector2::zeros(), du_s: Vector2::zeros() }
+    }
+}
+
 /// A water velocity field (world frame, components (Y, Z)).
 pub trait WaterField {
     /// Water velocity at time `t`, point `p` = (y, z).
@@ -33,6 +52,19 @@ pub trait WaterField {
     /// if it may vary along a link.
     fn uniform(&self, _t: f64) -> Option<(Vector2<f64>, Vector2<f64>)> {
         None
+    }
+    /// Velocity and acceleration at `p` and their derivatives along the unit direction `a`
+    /// ([`WaterLine`]) at time `t`, for the strip law linearised about a link's mid-length
+    /// `p` (half-length `half`). The default takes the value at `p` and the secants over
+    /// `p -+ half a` (three [`WaterField::kinematics`] evaluations), exact for a field that is
+    /// linear in space; the plant's fields give the analytic gradient
+    /// ([`AiryWave::line_with_k`]).
+    fn line(&self, t: f64, p: Vector2<f64>, a: Vector2<f64>, half: f64) -> WaterLine {
+        let (u, du) = self.kinematics(t, p);
+        let (u0, du0) = self.kinematics(t, p - a * half);
+        let (u1, du1) = self.kinematics(t, p + a * half);
+        let inv = 0.5 / half;
+        WaterLine { u, du, u_s: (u1 - u0) * inv, du_s: (du1 - du0) * inv }
     }
 }
 
@@ -157,6 +189,51 @@ impl AiryWave {
         let az = -a * w * w * sh * cs;
         let dir = self.direction.signum();
         (Vector2::new(dir * us, uz), Vector2::new(dir * as_, az))
+    }
+}
+
+impl AiryWave {
+    /// [`AiryWave::kinematics_with_k`] at `p` (the same values, bit for bit) and the
+    /// derivatives along the unit direction `a = (a_y, a_z)`, `d/ds = a_y d/dy + a_z d/dz`,
+    /// from the analytic gradient: with `C`, `S` the depth factors, `dC/dz = k S`,
+    /// `dS/dz = k C` (0 where [`AiryWave::depth_factors`] clamps the depth: above the mean
+    /// surface, below the bed) and `d theta / dy = k dir`,
+    /// `du_y/dy = -A w k C sin(theta)`, `du_y/dz = dir A w C_z cos(theta)`,
+    /// `du_z/dy = dir A w k S cos(theta)`, `du_z/dz = A w S_z sin(theta)`,
+    /// `da_y/dy = A w^2 k C cos(theta)`, `da_y/dz = dir A w^2 C_z sin(theta)`,
+    /// `da_z/dy = dir A w^2 k S sin(theta)`, `da_z/dz = -A w^2 S_z cos(theta)`
+    /// (`A = H/2`, `w = omega`, `u_y = dir A w C cos(theta)`, `u_z = A w S sin(theta)`,
+    /// `a_y = dir A w^2 C sin(theta)`, `a_z = -A w^2 S cos(theta)`).
+    pub fn line_with_k(&self, k: f64, t: f64, p: Vector2<f64>, a: Vector2<f64>) -> WaterLine {
+        if self.height == 0.0 {
+            return WaterLine::default();
+        }
+        let w = self.omega();
+        let amp = 0.5 * self.height;
+        let s = self.direction.signum() * p.x;
+        let th = k * s - w * t + self.phase;
+        let zeta = p.y - self.surface_z;
+        let (ch, sh) = self.depth_factors(k, zeta);
+        let (sn, cs) = sin_cos(th);
+        let us = amp * w * ch * cs;
+        let uz = amp * w * sh * sn;
+        let as_ = amp * w * w * ch * sn;
+        let az = -amp * w * w * sh * cs;
+        let dir = self.direction.signum();
+        // the z-derivatives of the depth factors, 0 where they are clamped
+        let graded = zeta < 0.0 && (!self.depth.is_finite() || zeta + self.depth > 0.0);
+        let (ch_z, sh_z) = if graded { (k * sh, k * ch) } else { (0.0, 0.0) };
+        let (aw, aw2) = (amp * w, amp * w * w);
+        let uy_s = a.x * (-aw * k * ch * sn) + a.y * (dir * aw * ch_z * cs);
+        let uz_s = a.x * (dir * aw * k * sh * cs) + a.y * (aw * sh_z * sn);
+        let ay_s = a.x * (aw2 * k * ch * cs) + a.y * (dir * aw2 * ch_z * sn);
+        let az_s = a.x * (dir * aw2 * k * sh * sn) + a.y * (-aw2 * sh_z * cs);
+        WaterLine {
+            u: Vector2::new(dir * us, uz),
+            du: Vector2::new(dir * as_, az),
+            u_s: Vector2::new(uy_s, uz_s),
+            du_s: Vector2::new(ay_s, az_s),
+        }
     }
 }
 
@@ -412,5 +489,10 @@ impl WaterField for Water {
         }
         let (gu, ga) = self.gust.kinematics(t);
         Some((self.current + gu, ga))
+    }
+    fn line(&self, t: f64, p: Vector2<f64>, a: Vector2<f64>, _half: f64) -> WaterLine {
+        let (gu, ga) = self.gust.kinematics(t);
+        let w = self.wave.line_with_k(self.wave.wave_number(), t, p, a);
+        WaterLine { u: self.current + gu + w.u, du: ga + w.du, u_s: w.u_s, du_s: w.du_s }
     }
 }
