@@ -433,7 +433,7 @@ impl WaterField for WaterEval {
     }
     fn line(&self, t: f64, p: V2, a: V2, _half: f64) -> WaterLine {
         let w = self.wave.line_with_k(self.k, t, p, a);
-        WaterLine { u: self.uniform_v + w.u, du: self.uniform_a + w.du, u_s: w.u_s, du_s: w.du_s }
+        WaterLine { u: self.uniform_v + w.u, du: self.uniform_a + w.du, ..w }
     }
 }
 

@@ -463,22 +463,25 @@ mod pair {
 ///   `n_O(a, a) = 0`);
 /// * drag power `int f_d . v ds` with `v = v_r + u(s)`, `n . u(s) = n . u_0 + s n . u_s`:
 ///   `-c_n (J3 + (n . u_0) J0 + (n . u_s) J1) - c_t (K3 + (a . u_0) K0 + (a . u_s) K1)`;
-/// * Froude-Krylov and flow-acceleration force per length `f(s) = f_m + (s - L/2) f_s`,
-///   `f_m = c_fk du_m + c_am (du_m . n) n`, `f_s` the same of `du_s`; over the link the odd
-///   terms in `sigma = s - L/2` vanish: force `f_m L`, moment `n_O(p_m, f_m) L +
-///   n_O(a, f_s) L^3/12`, power (with `v = v_m + omega sigma n`, `v_m = v(L/2)`)
-///   `f_m . v_m L + (f_s . n) omega L^3/12`.
+/// * Froude-Krylov and flow-acceleration force per length, the acceleration taken to second
+///   order (its curvature `du_ss` comes from the same evaluation and costs no transcendental
+///   function): `f(s) = f_m + sigma f_s + sigma^2/2 f_ss`, `f_m = c_fk du_m + c_am (du_m . n)
+///   n`, `f_s`, `f_ss` the same of `du_s`, `du_ss`; over the link the odd powers of
+///   `sigma = s - L/2` vanish (`int sigma^2 = L^3/12`): force `f_m L + f_ss L^3/24`, moment
+///   `n_O(p_m, f_m) L + n_O(a, f_s) L^3/12 + n_O(p_m, f_ss) L^3/24`, power (with `v = v_m +
+///   omega sigma n`, `v_m = v(L/2)`) `f_m . v_m L + (f_s . n) omega L^3/12 + f_ss . v_m L^3/24`.
 ///
-/// Every integral is exact for the linearised field; the law reduces to [`strip_load_with`]
-/// (to rounding) when `u_s = du_s = 0`. Error against the true field: along a straight link
-/// the Airy field's second derivative along any direction has the magnitude `k^2 |u|`
-/// (`u_y - i u_z` is an analytic function of `y + i z`, proportional to `cosh` or `exp` of `k`
-/// times it), so the neglected curvature is `|u(s) - u_lin(s)| <= k^2 sigma^2 U / 2
-/// <= (k L)^2 / 8 U` (`U` the largest velocity amplitude on the link, and likewise for the
-/// acceleration with `omega U`); for periods of at least 4 s (`k <= 0.252 /m` in deep water)
-/// and `L = 0.4 m` that is 1.3e-3 of the amplitude. The test
+/// Every integral is exact for the field so expanded; the law reduces to [`strip_load_with`]
+/// (to rounding) when `u_s = du_s = du_ss = 0`. Error against the true field: along a
+/// straight link the Airy field's `j`-th derivative along any direction has the magnitude
+/// `k^j |u|` (`u_y - i u_z` is an analytic function of `y + i z`, proportional to `cosh` or
+/// `exp` of `k` times it), so the neglected velocity curvature is `|u(s) - u_lin(s)| <= k^2
+/// sigma^2 U / 2 <= (k L)^2 / 8 U` (`U` the largest velocity amplitude on the link) and the
+/// neglected acceleration term `<= k^3 |sigma|^3 omega U / 6 <= (k L)^3 / 48 omega U`; for
+/// periods of at least 4 s (`k <= 0.252 /m` in deep water) and `L = 0.4 m` these are 1.3e-3
+/// and 2.1e-5 of the amplitudes. The test
 /// `linearised_law_is_within_the_curvature_bound_of_quadrature` (tests/linearised.rs)
-/// integrates the bound into one on the wrench.
+/// integrates the bounds into one on the wrench.
 pub fn strip_load_linearised(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, w: &WaterLine) -> StripLoad {
     let (ax, nm, v) = (k.axis, k.normal, k.velocity);
     let (ll, half) = (len.l, len.half);
@@ -492,15 +495,17 @@ pub fn strip_load_linearised(len: &StripLengths, c: &StripCoefficients, k: &Stri
     let drag_power = -cn * (j3 + nm.dot(&u0) * j0 + nm.dot(&w.u_s) * j1) - ct * (k3 + ax.dot(&u0) * k0 + ax.dot(&w.u_s) * k1);
     let fm = w.du * c.c_fk + nm * (c.c_am * w.du.dot(&nm));
     let fs = w.du_s * c.c_fk + nm * (c.c_am * w.du_s.dot(&nm));
+    let fss = w.du_ss * c.c_fk + nm * (c.c_am * w.du_ss.dot(&nm));
     let l3_12 = len.l3 / 12.0;
+    let l3_24 = 0.5 * l3_12;
     let pm = k.joint + ax * half;
     let vm = v0 + nm * (v[0] * half);
-    let f = fdrag + fm * ll;
-    let n_o = moment(k.joint, fdrag) + moment(ax, nm) * (-cn * j1) + moment(pm, fm) * ll + moment(ax, fs) * l3_12;
+    let f = fdrag + fm * ll + fss * l3_24;
+    let n_o = moment(k.joint, fdrag) + moment(ax, nm) * (-cn * j1) + moment(pm, fm) * ll + moment(ax, fs) * l3_12 + moment(pm, fss) * l3_24;
     StripLoad {
         wrench: V3::new(n_o, f.x, f.y),
         drag_power,
-        froude_krylov_power: fm.dot(&vm) * ll + fs.dot(&nm) * v[0] * l3_12,
+        froude_krylov_power: fm.dot(&vm) * ll + fs.dot(&nm) * v[0] * l3_12 + fss.dot(&vm) * l3_24,
     }
 }
 

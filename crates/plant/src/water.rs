@@ -18,20 +18,22 @@ use nalgebra::Vector2;
 
 /// The water's velocity and local acceleration at a point and their derivatives along a unit
 /// direction `a` (world frame, components (Y, Z)): `u`, `du/dt`, `u_s = (a . grad) u`,
-/// `du_s = (a . grad) du/dt`. The strip law linearised about a link's mid-length
-/// ([`crate::strip::strip_load_linearised`]) takes `u(s) = u + (s - L/2) u_s` along the link.
+/// `du_s = (a . grad) du/dt` and `du_ss = (a . grad)^2 du/dt`. The strip law about a link's
+/// mid-length ([`crate::strip::strip_load_linearised`]) takes `u(s) = u + sigma u_s` and
+/// `du(s) = du + sigma du_s + sigma^2/2 du_ss` along the link (`sigma = s - L/2`).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WaterLine {
     pub u: Vector2<f64>,
     pub du: Vector2<f64>,
     pub u_s: Vector2<f64>,
     pub du_s: Vector2<f64>,
+    pub du_ss: Vector2<f64>,
 }
 
 impl WaterLine {
     /// Uniform water: `u`, `du`, no gradient.
     pub fn uniform(u: Vector2<f64>, du: Vector2<f64>) -> Self {
-        WaterLine { u, du, u_s: Vector2::zeros(), du_s: Vector2::zeros() }
+        WaterLine { u, du, ..WaterLine::default() }
     }
 }
 
@@ -55,16 +57,17 @@ pub trait WaterField {
     }
     /// Velocity and acceleration at `p` and their derivatives along the unit direction `a`
     /// ([`WaterLine`]) at time `t`, for the strip law linearised about a link's mid-length
-    /// `p` (half-length `half`). The default takes the value at `p` and the secants over
-    /// `p -+ half a` (three [`WaterField::kinematics`] evaluations), exact for a field that is
-    /// linear in space; the plant's fields give the analytic gradient
+    /// `p` (half-length `half`). The default takes the value at `p`, the secants over
+    /// `p -+ half a` and the second difference of the acceleration over the three points
+    /// (three [`WaterField::kinematics`] evaluations), exact for a velocity linear and an
+    /// acceleration quadratic in space; the plant's fields give the analytic derivatives
     /// ([`AiryWave::line_with_k`]).
     fn line(&self, t: f64, p: Vector2<f64>, a: Vector2<f64>, half: f64) -> WaterLine {
         let (u, du) = self.kinematics(t, p);
         let (u0, du0) = self.kinematics(t, p - a * half);
         let (u1, du1) = self.kinematics(t, p + a * half);
         let inv = 0.5 / half;
-        WaterLine { u, du, u_s: (u1 - u0) * inv, du_s: (du1 - du0) * inv }
+        WaterLine { u, du, u_s: (u1 - u0) * inv, du_s: (du1 - du0) * inv, du_ss: (du1 - du * 2.0 + du0) / (half * half) }
     }
 }
 
@@ -203,7 +206,12 @@ impl AiryWave {
     /// `da_y/dy = A w^2 k C cos(theta)`, `da_y/dz = dir A w^2 C_z sin(theta)`,
     /// `da_z/dy = dir A w^2 k S sin(theta)`, `da_z/dz = -A w^2 S_z cos(theta)`
     /// (`A = H/2`, `w = omega`, `u_y = dir A w C cos(theta)`, `u_z = A w S sin(theta)`,
-    /// `a_y = dir A w^2 C sin(theta)`, `a_z = -A w^2 S cos(theta)`).
+    /// `a_y = dir A w^2 C sin(theta)`, `a_z = -A w^2 S cos(theta)`). The second derivative
+    /// of the acceleration along `a` applies `d/ds` twice to the components written in the
+    /// basis `(C cos, C sin, S cos, S sin)` of `theta`, which the rules above map into itself:
+    /// `d/ds (C cos) = -a_y k dir C sin + a_z m k S cos`, `d/ds (C sin) = a_y k dir C cos +
+    /// a_z m k S sin`, `d/ds (S cos) = -a_y k dir S sin + a_z m k C cos`, `d/ds (S sin) =
+    /// a_y k dir S cos + a_z m k C sin` (`m` 1, or 0 where the depth is clamped).
     pub fn line_with_k(&self, k: f64, t: f64, p: Vector2<f64>, a: Vector2<f64>) -> WaterLine {
         if self.height == 0.0 {
             return WaterLine::default();
@@ -228,11 +236,17 @@ impl AiryWave {
         let uz_s = a.x * (dir * aw * k * sh * cs) + a.y * (aw * sh_z * sn);
         let ay_s = a.x * (aw2 * k * ch * cs) + a.y * (dir * aw2 * ch_z * sn);
         let az_s = a.x * (dir * aw2 * k * sh * sn) + a.y * (-aw2 * sh_z * cs);
+        // d/ds on the coefficients of (C cos, C sin, S cos, S sin)
+        let (ky, kz) = (a.x * k * dir, if graded { a.y * k } else { 0.0 });
+        let d = |c: [f64; 4]| [ky * c[1] + kz * c[2], -ky * c[0] + kz * c[3], kz * c[0] + ky * c[3], kz * c[1] - ky * c[2]];
+        let eval = |c: [f64; 4]| c[0] * ch * cs + c[1] * ch * sn + c[2] * sh * cs + c[3] * sh * sn;
+        let (ay2, az2) = (d(d([0.0, dir * aw2, 0.0, 0.0])), d(d([0.0, 0.0, -aw2, 0.0])));
         WaterLine {
             u: Vector2::new(dir * us, uz),
             du: Vector2::new(dir * as_, az),
             u_s: Vector2::new(uy_s, uz_s),
             du_s: Vector2::new(ay_s, az_s),
+            du_ss: Vector2::new(eval(ay2), eval(az2)),
         }
     }
 }
@@ -493,6 +507,6 @@ impl WaterField for Water {
     fn line(&self, t: f64, p: Vector2<f64>, a: Vector2<f64>, _half: f64) -> WaterLine {
         let (gu, ga) = self.gust.kinematics(t);
         let w = self.wave.line_with_k(self.wave.wave_number(), t, p, a);
-        WaterLine { u: self.current + gu + w.u, du: ga + w.du, u_s: w.u_s, du_s: w.du_s }
+        WaterLine { u: self.current + gu + w.u, du: ga + w.du, ..w }
     }
 }

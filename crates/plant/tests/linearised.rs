@@ -24,13 +24,15 @@ fn split_mix(seed: u64) -> impl FnMut() -> f64 {
     }
 }
 
-/// A water field exactly linear in space: `u(p) = u0 + G p`, `du(p) = du0 + H p` (the default
-/// [`WaterField::line`], secants over the link, is then exact).
+/// A water field whose velocity is exactly linear in space, `u(p) = u0 + G p`, and whose
+/// acceleration is quadratic, `du(p) = du0 + H p + (p^T Q_y p, p^T Q_z p)` (the default
+/// [`WaterField::line`], secants and a second difference over the link, is then exact).
 struct Linear {
     u0: V2,
     g: Matrix2<f64>,
     du0: V2,
     h: Matrix2<f64>,
+    q: [Matrix2<f64>; 2],
 }
 
 impl WaterField for Linear {
@@ -38,11 +40,12 @@ impl WaterField for Linear {
         self.u0 + self.g * p
     }
     fn acceleration(&self, _t: f64, p: V2) -> V2 {
-        self.du0 + self.h * p
+        self.du0 + self.h * p + Vector2::new(p.dot(&(self.q[0] * p)), p.dot(&(self.q[1] * p)))
     }
 }
 
-/// The same field with its analytic derivative along `a` (`G a`, `H a`).
+/// The same field with its analytic derivatives along `a` (`G a`, `H a + 2 (Q_y p . a, Q_z p
+/// . a)` for symmetric `Q`, `2 (a^T Q_y a, a^T Q_z a)`).
 struct LinearAnalytic(Linear);
 
 impl WaterField for LinearAnalytic {
@@ -53,7 +56,14 @@ impl WaterField for LinearAnalytic {
         self.0.acceleration(t, p)
     }
     fn line(&self, t: f64, p: V2, a: V2, _half: f64) -> WaterLine {
-        WaterLine { u: self.0.velocity(t, p), du: self.0.acceleration(t, p), u_s: self.0.g * a, du_s: self.0.h * a }
+        let q = &self.0.q;
+        WaterLine {
+            u: self.0.velocity(t, p),
+            du: self.0.acceleration(t, p),
+            u_s: self.0.g * a,
+            du_s: self.0.h * a + Vector2::new((q[0] * p).dot(&a), (q[1] * p).dot(&a)) * 2.0,
+            du_ss: Vector2::new(a.dot(&(q[0] * a)), a.dot(&(q[1] * a))) * 2.0,
+        }
     }
 }
 
@@ -169,10 +179,15 @@ fn linear_field(next: &mut dyn FnMut() -> f64) -> Linear {
         g: Matrix2::new(r(1.5), r(1.5), r(1.5), r(1.5)),
         du0: Vector2::new(r(0.8), r(0.8)),
         h: Matrix2::new(r(2.0), r(2.0), r(2.0), r(2.0)),
+        q: [0, 1].map(|_| {
+            let off = r(3.0);
+            Matrix2::new(r(3.0), off, off, r(3.0))
+        }),
     }
 }
 
-/// (a) In a field exactly linear in space the linearised law is exact: it equals the split
+/// (a) In a field of velocity exactly linear in space (its acceleration quadratic) the law is
+/// exact: it equals the split
 /// 64-point quadrature to rounding (1e-12 relative on the wrench and the powers), over random
 /// links, kinematics and gradients, with the default secant `line` and with the analytic one;
 /// a sign change of `v_n` inside the link in a good share of the cases, of `v_t` in some.
@@ -226,7 +241,7 @@ fn linearised_law_without_gradient_is_the_uniform_closed_form() {
         // a wave of height 0 adds nothing, gradient included
         let still = AiryWave { height: 0.0, ..AiryWave::default() }.line_with_k(0.25, 1.0, k.joint, k.axis);
         assert_eq!(still, WaterLine::default());
-        let line = WaterLine { u: u + still.u, du: du + still.du, u_s: still.u_s, du_s: still.du_s };
+        let line = WaterLine { u: u + still.u, du: du + still.du, ..still };
         let (ew, ep) = rel(&strip_load_linearised(&len, &c, &k, &line), &want);
         assert!(ew < 1e-13 && ep < 1e-13, "case {i}: wrench {ew:e}, power {ep:e}");
         worst = worst.max(ew).max(ep);
@@ -234,14 +249,16 @@ fn linearised_law_without_gradient_is_the_uniform_closed_form() {
     println!("largest relative difference to strip_load_with: {worst:e}");
 }
 
-/// The analytic derivative along a direction of [`AiryWave::line_with_k`] equals central
+/// The analytic derivatives along a direction of [`AiryWave::line_with_k`] equal central
 /// differences of `kinematics_with_k` (step 1e-3 m: truncation `k^2 h^2 / 6 ~ 1e-8`
-/// relative), deep and finite depth, both directions, at points below the surface; and the
-/// values equal `kinematics_with_k` bit for bit.
+/// relative; for the second difference of the acceleration step 3e-3 m, truncation
+/// `k^2 h^2 / 12 ~ 6e-8` and the kinematics' rounding (about 1e-14 relative) over
+/// `(k h)^2`, ~1e-7), deep and finite depth, both directions, at points
+/// below the surface; and the values equal `kinematics_with_k` bit for bit.
 #[test]
 fn airy_line_is_the_derivative_of_the_kinematics() {
     let mut next = split_mix(0x510e_527f_ade6_82d1);
-    let mut worst = 0.0f64;
+    let (mut worst, mut worst2) = (0.0f64, 0.0f64);
     for i in 0..500 {
         let wave = AiryWave { height: 0.2 + next(), period: 4.0 + 6.0 * next(), direction: if next() < 0.5 { 1.0 } else { -1.0 }, depth: if next() < 0.5 { f64::INFINITY } else { 5.0 + 40.0 * next() }, surface_z: 0.5 + 3.0 * next(), phase: 6.0 * next(), g: 9.81 };
         let k = wave.wave_number();
@@ -259,8 +276,14 @@ fn airy_line_is_the_derivative_of_the_kinematics() {
         let e = (line.u_s - fu).norm().max((line.du_s - fdu).norm() / wave.omega()) / amp;
         assert!(e < 1e-7, "case {i}: {e:e}, {line:?} vs {fu:?} {fdu:?}");
         worst = worst.max(e);
+        let h2 = 3e-3;
+        let (dup2, dum2) = (wave.kinematics_with_k(k, t, p + a * h2).1, wave.kinematics_with_k(k, t, p - a * h2).1);
+        let fdd = (dup2 - du * 2.0 + dum2) / (h2 * h2);
+        let e2 = (line.du_ss - fdd).norm() / (amp * wave.omega() * k);
+        assert!(e2 < 1e-6, "case {i}: second derivative {e2:e}, {:?} vs {fdd:?}", line.du_ss);
+        worst2 = worst2.max(e2);
     }
-    println!("largest difference to central differences / (A omega k): {worst:e}");
+    println!("largest difference to central differences / (A omega k): {worst:e}; of the acceleration's second difference / (A omega^2 k^2): {worst2:e}");
 }
 
 /// (b) In Airy waves at the top of the sweep's range (H 1 m, T 4 s, deep water, the mean
@@ -268,9 +291,10 @@ fn airy_line_is_the_derivative_of_the_kinematics() {
 /// difference to the split 64-point quadrature is within the bound of the neglected
 /// curvature: with `U` the largest velocity amplitude `A omega e^(k zeta)` on the link, `V`
 /// the largest relative speed on it and `sigma = s - L/2`, `|u - u_lin| <= k^2 sigma^2 U / 2`
-/// and `|du - du_lin| <= k^2 sigma^2 omega U / 2`, so (`|g(x + d) - g(x)| <= |d| (2 |x| +
-/// |d|)` for `g(x) = |x| x`, `int sigma^2 = L^3/12`, `int sigma^4 = L^5/80`)
-/// `|dF| <= (c_n + c_t) (V k^2 U L^3/12 + k^4 U^2 L^5/320) + (c_fk + c_am) k^2 omega U L^3/24`
+/// and for the acceleration to second order `|du - du_quad| <= k^3 |sigma|^3 omega U / 6`, so
+/// (`|g(x + d) - g(x)| <= |d| (2 |x| + |d|)` for `g(x) = |x| x`, `int sigma^2 = L^3/12`,
+/// `int sigma^4 = L^5/80`, `int |sigma|^3 = L^4/32`)
+/// `|dF| <= (c_n + c_t) (V k^2 U L^3/12 + k^4 U^2 L^5/320) + (c_fk + c_am) k^3 omega U L^4/192`
 /// and `|dn_O| <= max |p| |dF|`. Prints the linearised law's and the 8-point rule's errors.
 #[test]
 fn linearised_law_is_within_the_curvature_bound_of_quadrature() {
@@ -304,7 +328,7 @@ fn linearised_law_is_within_the_curvature_bound_of_quadrature() {
             r.0.hypot(r.1)
         }).fold(0.0, f64::max);
         let (ll, k2) = (l.length, kw * kw);
-        let bound_f = (c.c_n + c.c_t) * (v_max * k2 * u_amp * ll.powi(3) / 12.0 + k2 * k2 * u_amp * u_amp * ll.powi(5) / 320.0) + (c.c_fk + c.c_am) * k2 * wave.omega() * u_amp * ll.powi(3) / 24.0;
+        let bound_f = (c.c_n + c.c_t) * (v_max * k2 * u_amp * ll.powi(3) / 12.0 + k2 * k2 * u_amp * u_amp * ll.powi(5) / 320.0) + (c.c_fk + c.c_am) * k2 * kw * wave.omega() * u_amp * ll.powi(4) / 192.0;
         let p_max = ends[0].norm().max(ends[1].norm());
         let df = Vector2::new(got.wrench[1] - want.wrench[1], got.wrench[2] - want.wrench[2]).norm();
         let dn = (got.wrench[0] - want.wrench[0]).abs();

@@ -520,7 +520,7 @@ fn build() -> (Interface, Vars) {
     let nominal_rho = t.parameter("nominal.water.rho", fl.rho, "kg/m3", "Nominal water density");
     let nominal_g = t.parameter("nominal.g", fl.g, "m/s2", "Nominal gravitational acceleration");
     let nominal_water = t.boolean_parameter("nominal.water.enabled", fl.water, "Nominal model in water (added mass, buoyancy, drag) or in vacuum");
-    let nominal_quadrature = t.integer_parameter("nominal.water.quadrature_points", fl.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link of the nominal drag strip integral");
+    let nominal_quadrature = t.integer_parameter("nominal.water.quadrature_points", fl.quadrature_points as i32, 0, 64, "nominal drag strip integral in a field varying along a link: 0 = closed form linearised about each link's mid-length, 1..=64 = Gauss-Legendre points per link (the nominal water is uniform: exact closed form)");
     let nominal_base = [("y", "m", "Y"), ("z", "m", "Z"), ("psi", "rad", "angle psi")]
         .map(|(n, u, w)| t.parameter(&format!("nominal.base.{n}"), 0.0, u, &format!("Nominal (fixed) base pose: {w}; the controller does not measure base motion")));
 

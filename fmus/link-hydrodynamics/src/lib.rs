@@ -103,7 +103,7 @@ fn build() -> (Interface, Vars) {
     }
     let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
     let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (for the wave dispersion relation)");
-    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link for the drag strip integral, used only with waves (in a uniform current and gust the integral is exact, in closed form)");
+    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 0, 64, "drag strip integral with waves: 0 = closed form of the law linearised about each link's mid-length (water velocity linear along the link), 1..=64 = Gauss-Legendre points per link (in a uniform current and gust the integral is exact, in closed form)");
     let drag_on = t.boolean_parameter("water.drag.enabled", true, "Morison normal drag 1/2 rho C_d D |v_rn| v_rn, relative to the water");
     let friction_on = t.boolean_parameter("water.skin_friction.enabled", true, "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt, relative to the water");
     let w = &d.wave;
@@ -265,8 +265,8 @@ impl Model {
         let gust = Gust { onset, duration, speed, direction: dir, ramp };
         gust.validate().map_err(|e| format!("gust.*: {e}"))?;
         let points = v.integer(h.quadrature);
-        if !(1..=64).contains(&points) {
-            return Err(format!("water.quadrature_points must be in 1..=64 (got {points})"));
+        if !(0..=64).contains(&points) {
+            return Err(format!("water.quadrature_points must be in 0..=64 (0: the law linearised about each link's mid-length; got {points})"));
         }
         let k = if height != 0.0 { wave.wave_number() } else { 0.0 };
         Ok(Model {

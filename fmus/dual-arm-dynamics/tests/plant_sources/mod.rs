@@ -43,7 +43,7 @@ pub fn source(name: &str) -> &'static str {
         "water.rho" | "g" => "sea water, 1025 kg/m^3 (typical at salinity 35 and 10-20 deg C); gravity 9.81 m/s^2",
         "water.enabled" => "underwater arm",
         n if n.starts_with("water.") && n.ends_with(".enabled") => "every link force family on: the plant's own hydrodynamics; switch one off to supply it through the link wrench inputs (README, Coupling your own hydrodynamics)",
-        "water.quadrature_points" => "8 Gauss-Legendre points per link, used only with waves (in a uniform current and gust the strip integral is exact, in closed form)",
+        "water.quadrature_points" => "0: with waves the strip law linearised about each link's mid-length, in closed form (error (k L)^2/8 of the orbital velocity, crates/plant/tests/linearised.rs); in a uniform current and gust the strip integral is exact, in closed form",
         n if n.starts_with("wave.") => "waves off by default; when enabled T = 6 s, 50 m depth, mean surface 10 m above the base (our choice); linear Airy theory (Dean & Dalrymple, Water Wave Mechanics Ch. 3-4; DNV-RP-C205 Sec. 3.2)",
         "gust.onset" => "hydroarm's Table 2 scenario (our choice: after the force has settled, so that the paper's 'maximum disturbance response' is measured on [3 s, 4 s])",
         "gust.duration" | "gust.ramp" => "1 s raised-cosine ramps up and down: peak flow acceleration pi U / (2 ramp) = 0.79 m/s^2, that of a 0.5 m/s fluctuation at the shortest period (4 s) of the tidal turbulence measured by Kim & Hong 2014 (J. Korean Soc. Fish. Ocean Technol. 50(4) 435-446: 0.1-0.6 m/s amplitudes, 4-10 s periods); at least 1 ms (MIN_GUST_RAMP) so that a gust keeps its inertial impulse",
