@@ -346,7 +346,7 @@ fn build() -> (Interface, Vars) {
     let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
     let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (acts along -Z)");
     let water_on = t.boolean_parameter("water.enabled", d.fluid.water, "Water on: added mass, buoyancy, drag and Froude-Krylov forces; off: the arms are in vacuum");
-    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 0, 64, "strip integral with waves: 0 = closed form of the law linearised about each link's mid-length (water velocity and acceleration linear along the link), 1..=64 = Gauss-Legendre points per link (uniform water: exact closed form)");
+    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 0, 64, "strip integral with waves: 0 = closed form of the law linearised about each link's mid-length (water velocity linear, acceleration quadratic along the link), 1..=64 = Gauss-Legendre points per link (uniform water: exact closed form)");
     let wave_height = t.parameter("wave.height", d.wave.height, "m", "Airy wave height H, crest to trough (0 = no waves)");
     nonneg(&mut t);
     let wave_period = t.parameter("wave.period", d.wave.period, "s", "Airy wave period T");
