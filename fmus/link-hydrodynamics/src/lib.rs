@@ -29,7 +29,7 @@ use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
 use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
-use hydroarm_plant::water::WaterField;
+use hydroarm_plant::water::{WaterField, WaterLine};
 use hydroarm_plant::{AiryWave, ExternalWrench, Gust, LinkKinematics, LinkParams, PlantParams, StripDrag, MIN_GUST_RAMP};
 use std::sync::OnceLock;
 
@@ -197,6 +197,12 @@ impl WaterField for WaterModel {
         }
         let (gu, ga) = self.gust.kinematics(t);
         Some((self.current + gu, ga))
+    }
+    /// The plant's analytic derivatives along a link (the linearised strip law, points 0).
+    fn line(&self, t: f64, p: V2, a: V2, _half: f64) -> WaterLine {
+        let (gu, ga) = self.gust.kinematics(t);
+        let w = self.wave.line_with_k(self.k, t, p, a);
+        WaterLine { u: self.current + gu + w.u, du: ga + w.du, ..w }
     }
 }
 
