@@ -26,7 +26,7 @@ use crate::chain::{ForceFamilies, LinkParams};
 use crate::lanes::Lanes;
 use crate::multibody::{moment, point_force, point_velocity, V2, V3};
 use crate::plant::ExternalWrench;
-use crate::water::WaterField;
+use crate::water::{WaterField, WaterLine};
 use hydroarm_elementary::sin_cos;
 use std::f64::consts::PI;
 
@@ -264,6 +264,8 @@ pub(crate) struct StripPairConstants {
     half_sq: Lanes,
     c_n: Lanes,
     c_t: Lanes,
+    c_fk: Lanes,
+    c_am: Lanes,
 }
 
 impl StripPairConstants {
@@ -279,6 +281,8 @@ impl StripPairConstants {
             half_sq: two(&|i| len[i].half_sq),
             c_n: two(&|i| c[i].c_n),
             c_t: two(&|i| c[i].c_t),
+            c_fk: two(&|i| c[i].c_fk),
+            c_am: two(&|i| c[i].c_am),
         }
     }
 }
@@ -299,6 +303,24 @@ pub(crate) fn strip_load_steady_pair(p: &StripPairConstants, k: [&StripKinematic
         let len = StripLengths { l: p.l.0[i], l2: p.l2.0[i], l3: p.l3.0[i], l4: p.l4.0[i], half: p.half.0[i], half_sq: p.half_sq.0[i] };
         let c = StripCoefficients { c_n: p.c_n.0[i], c_t: p.c_t.0[i], c_fk: 0.0, c_am: 0.0 };
         strip_load_steady(&len, &c, k[i], u)
+    })
+}
+
+/// [`strip_load_with`] of two links at once in water of uniform velocity `u` and
+/// acceleration `du`, `[strip_load_with(len[0], c[0], k[0], u, du), strip_load_with(len[1],
+/// c[1], k[1], u, du)]` bit for bit for the links' constants `StripPairConstants::new(len,
+/// c)`, for any `du` (the gust's ramps): on x86_64 the two lanes of SSE2 registers as in
+/// [`strip_load_steady_pair`], with the Froude-Krylov and flow-acceleration terms of the
+/// full law added in the scalar law's order. Elsewhere it is the scalar law twice.
+#[inline(always)]
+pub(crate) fn strip_load_pair(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2, du: V2) -> [StripLoad; 2] {
+    #[cfg(all(target_arch = "x86_64", target_feature = "sse2"))]
+    return pair::strip_load_full(p, k, u, du);
+    #[cfg(not(all(target_arch = "x86_64", target_feature = "sse2")))]
+    std::array::from_fn(|i| {
+        let len = StripLengths { l: p.l.0[i], l2: p.l2.0[i], l3: p.l3.0[i], l4: p.l4.0[i], half: p.half.0[i], half_sq: p.half_sq.0[i] };
+        let c = StripCoefficients { c_n: p.c_n.0[i], c_t: p.c_t.0[i], c_fk: p.c_fk.0[i], c_am: p.c_am.0[i] };
+        strip_load_with(&len, &c, k[i], u, du)
     })
 }
 
@@ -368,6 +390,123 @@ mod pair {
         let (n_o, fx, fy, power) = (split(n_o), split(fx), split(fy), split(power));
         std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: -0.0 })
     }
+
+    /// [`super::strip_load_with`] of links 0 and 1 in lanes 0 and 1 (the full law of
+    /// [`super::strip_load_in`], `du` any).
+    #[inline(always)]
+    pub(super) fn strip_load_full(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2, du: V2) -> [StripLoad; 2] {
+        let [k0, k1] = k;
+        let (px, py) = (lanes(k0.joint.x, k1.joint.x), lanes(k0.joint.y, k1.joint.y));
+        let (axx, axy) = (lanes(k0.axis.x, k1.axis.x), lanes(k0.axis.y, k1.axis.y));
+        let (nmx, nmy) = (lanes(k0.normal.x, k1.normal.x), lanes(k0.normal.y, k1.normal.y));
+        let (w, vy, vz) = (lanes(k0.velocity[0], k1.velocity[0]), lanes(k0.velocity[1], k1.velocity[1]), lanes(k0.velocity[2], k1.velocity[2]));
+        let (ll, l2, l3, l4) = (load(&p.l), load(&p.l2), load(&p.l3), load(&p.l4));
+        let (half, half_sq) = (load(&p.half), load(&p.half_sq));
+        let (cn, ct, cfk, cam) = (load(&p.c_n), load(&p.c_t), load(&p.c_fk), load(&p.c_am));
+        let (ux, uy) = (splat(u.x), splat(u.y));
+        let (dux, duy) = (splat(du.x), splat(du.y));
+        // v0 = point_velocity(v, joint), vr0 = v0 - u, its axial and normal components
+        let (v0x, v0y) = (add(vy, mul(w, py)), sub(vz, mul(w, px)));
+        let (rx, ry) = (sub(v0x, ux), sub(v0y, uy));
+        let vt = add(mul(axx, rx), mul(axy, ry));
+        let a = add(mul(nmx, rx), mul(nmy, ry));
+        // normal_drag_integrals_with(a, b = omega): both branches, selected by `inside`
+        let b = w;
+        let root = div(neg(a), b);
+        let fl = antiderivatives(a, b, ll, l2, l3, l4);
+        let zero = splat(0.0);
+        // SAFETY: SSE2 intrinsics, enabled (the module's cfg)
+        let inside = unsafe { _mm_and_pd(_mm_cmpgt_pd(root, zero), _mm_cmplt_pd(root, ll)) };
+        let r2 = mul(root, root);
+        let fr = antiderivatives(a, b, root, r2, mul(r2, root), mul(r2, r2));
+        let s1 = sign(a);
+        let s = sign(add(a, mul(b, half)));
+        let j = |i: usize| select(inside, sub(mul(mul(splat(2.0), s1), fr[i]), mul(s1, fl[i])), mul(s, fl[i]));
+        let (j0, j1, j3) = (j(0), j(1), j(2));
+        // strip_load_in's full case
+        let ft = mul(mul(mul(neg(ct), abs(vt)), vt), ll);
+        let cnj0 = mul(neg(cn), j0);
+        let fdx = add(mul(nmx, cnj0), mul(axx, ft));
+        let fdy = add(mul(nmy, cnj0), mul(axy, ft));
+        // ff = du c_fk + n (c_am (du . n))
+        let dun = mul(cam, add(mul(dux, nmx), mul(duy, nmy)));
+        let (ffx, ffy) = (add(mul(dux, cfk), mul(nmx, dun)), add(mul(duy, cfk), mul(nmy, dun)));
+        let (fx, fy) = (add(fdx, mul(ffx, ll)), add(fdy, mul(ffy, ll)));
+        let joint_moment = sub(mul(py, fx), mul(px, fy));
+        let axis_moment = sub(mul(axy, nmx), mul(axx, nmy));
+        let ff_moment = sub(mul(axy, ffx), mul(axx, ffy));
+        let n_o = add(add(joint_moment, mul(axis_moment, mul(neg(cn), j1))), mul(ff_moment, half_sq));
+        let friction_power = mul(mul(mul(mul(ct, abs(vt)), vt), vt), ll);
+        let power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
+        // ff . (v0 L + n (omega 0.5 L L))
+        let wl = mul(mul(mul(w, splat(0.5)), ll), ll);
+        let (qx, qy) = (add(mul(v0x, ll), mul(nmx, wl)), add(mul(v0y, ll), mul(nmy, wl)));
+        let fk_power = add(mul(ffx, qx), mul(ffy, qy));
+        let (n_o, fx, fy, power, fk_power) = (split(n_o), split(fx), split(fy), split(power), split(fk_power));
+        std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: fk_power[i] })
+    }
+}
+
+/// Strip load of a link with the length powers `len` in a water field linearised about its
+/// mid-length point `p_m = p_0 + a L/2`: `w` ([`WaterField::line`] at `p_m` along the axis
+/// `a`) gives `u(s) = u_m + (s - L/2) u_s` and `du(s) = du_m + (s - L/2) du_s`, so that with
+/// `u_0 = u_m - (L/2) u_s`, the water velocity extrapolated to the joint, and `v(s) = v_0 +
+/// omega s n` the relative velocity is linear in `s` as in uniform water:
+///
+/// `v_r(s) = (v_0 - u_0) + s (omega n - u_s)`, `v_n(s) = a_n + b_n s`, `v_t(s) = a_t + b_t s`
+/// with `a_n = n . (v_0 - u_0)`, `b_n = omega - n . u_s`, `a_t = a . (v_0 - u_0)`,
+/// `b_t = -a . u_s`. With `(J0, J1, J3)` of [`normal_drag_integrals`] for `(a_n, b_n)` and
+/// `(K0, K1, K3)` the same integrals for `(a_t, b_t)` (exact, split at a sign change):
+///
+/// * drag force `F_d = -c_n J0 n - c_t K0 a`; its moment about the origin
+///   `n_O(p_0, F_d) - c_n J1 n_O(a, n)` (skin friction acts along `a`, through the joint:
+///   `n_O(a, a) = 0`);
+/// * drag power `int f_d . v ds` with `v = v_r + u(s)`, `n . u(s) = n . u_0 + s n . u_s`:
+///   `-c_n (J3 + (n . u_0) J0 + (n . u_s) J1) - c_t (K3 + (a . u_0) K0 + (a . u_s) K1)`;
+/// * Froude-Krylov and flow-acceleration force per length, the acceleration taken to second
+///   order (its curvature `du_ss` comes from the same evaluation and costs no transcendental
+///   function): `f(s) = f_m + sigma f_s + sigma^2/2 f_ss`, `f_m = c_fk du_m + c_am (du_m . n)
+///   n`, `f_s`, `f_ss` the same of `du_s`, `du_ss`; over the link the odd powers of
+///   `sigma = s - L/2` vanish (`int sigma^2 = L^3/12`): force `f_m L + f_ss L^3/24`, moment
+///   `n_O(p_m, f_m) L + n_O(a, f_s) L^3/12 + n_O(p_m, f_ss) L^3/24`, power (with `v = v_m +
+///   omega sigma n`, `v_m = v(L/2)`) `f_m . v_m L + (f_s . n) omega L^3/12 + f_ss . v_m L^3/24`.
+///
+/// Every integral is exact for the field so expanded; the law reduces to [`strip_load_with`]
+/// (to rounding) when `u_s = du_s = du_ss = 0`. Error against the true field: along a
+/// straight link the Airy field's `j`-th derivative along any direction has the magnitude
+/// `k^j |u|` (`u_y - i u_z` is an analytic function of `y + i z`, proportional to `cosh` or
+/// `exp` of `k` times it), so the neglected velocity curvature is `|u(s) - u_lin(s)| <= k^2
+/// sigma^2 U / 2 <= (k L)^2 / 8 U` (`U` the largest velocity amplitude on the link) and the
+/// neglected acceleration term `<= k^3 |sigma|^3 omega U / 6 <= (k L)^3 / 48 omega U`; for
+/// periods of at least 4 s (`k <= 0.252 /m` in deep water) and `L = 0.4 m` these are 1.3e-3
+/// and 2.1e-5 of the amplitudes. The test
+/// `linearised_law_is_within_the_curvature_bound_of_quadrature` (tests/linearised.rs)
+/// integrates the bounds into one on the wrench.
+pub fn strip_load_linearised(len: &StripLengths, c: &StripCoefficients, k: &StripKinematics, w: &WaterLine) -> StripLoad {
+    let (ax, nm, v) = (k.axis, k.normal, k.velocity);
+    let (ll, half) = (len.l, len.half);
+    let (cn, ct) = (c.c_n, c.c_t);
+    let u0 = w.u - w.u_s * half;
+    let v0 = point_velocity(&v, k.joint);
+    let vr0 = v0 - u0;
+    let (j0, j1, j3) = normal_drag_integrals_with(nm.dot(&vr0), v[0] - nm.dot(&w.u_s), len);
+    let (k0, k1, k3) = normal_drag_integrals_with(ax.dot(&vr0), -ax.dot(&w.u_s), len);
+    let fdrag = nm * (-cn * j0) + ax * (-ct * k0);
+    let drag_power = -cn * (j3 + nm.dot(&u0) * j0 + nm.dot(&w.u_s) * j1) - ct * (k3 + ax.dot(&u0) * k0 + ax.dot(&w.u_s) * k1);
+    let fm = w.du * c.c_fk + nm * (c.c_am * w.du.dot(&nm));
+    let fs = w.du_s * c.c_fk + nm * (c.c_am * w.du_s.dot(&nm));
+    let fss = w.du_ss * c.c_fk + nm * (c.c_am * w.du_ss.dot(&nm));
+    let l3_12 = len.l3 / 12.0;
+    let l3_24 = 0.5 * l3_12;
+    let pm = k.joint + ax * half;
+    let vm = v0 + nm * (v[0] * half);
+    let f = fdrag + fm * ll + fss * l3_24;
+    let n_o = moment(k.joint, fdrag) + moment(ax, nm) * (-cn * j1) + moment(pm, fm) * ll + moment(ax, fs) * l3_12 + moment(pm, fss) * l3_24;
+    StripLoad {
+        wrench: V3::new(n_o, f.x, f.y),
+        drag_power,
+        froude_krylov_power: fm.dot(&vm) * ll + fs.dot(&nm) * v[0] * l3_12 + fss.dot(&vm) * l3_24,
+    }
 }
 
 /// Strip load of link `l` in any water field at time `t` by Gauss-Legendre quadrature with
@@ -405,8 +544,9 @@ pub fn strip_load_quadrature<W: WaterField + ?Sized>(
 }
 
 /// The plant's strip law for an external hydrodynamics unit: normal drag and skin friction
-/// of one link from its mid-length kinematics, in closed form in uniform water and by this
-/// Gauss-Legendre rule otherwise, exactly as the plant integrates them itself.
+/// of one link from its mid-length kinematics, in closed form in uniform water and otherwise
+/// linearised about the mid-length (0 points) or by this Gauss-Legendre rule, as the plant
+/// integrates them itself (the linearised law with the field's [`WaterField::line`]).
 #[derive(Debug, Clone)]
 pub struct StripDrag {
     x: Vec<f64>,
@@ -414,13 +554,18 @@ pub struct StripDrag {
 }
 
 impl StripDrag {
-    /// A rule of `points` Gauss-Legendre points per link (at least 1) for non-uniform water.
+    /// A rule of `points` Gauss-Legendre points per link for non-uniform water, or with
+    /// `points = 0` the law linearised about each link's mid-length
+    /// ([`strip_load_linearised`], the plant's default).
     pub fn new(points: usize) -> Self {
-        let (x, w) = crate::quadrature::gauss_legendre(points.max(1));
+        if points == 0 {
+            return StripDrag { x: Vec::new(), w: Vec::new() };
+        }
+        let (x, w) = crate::quadrature::gauss_legendre(points);
         StripDrag { x, w }
     }
 
-    /// Number of quadrature points.
+    /// Number of quadrature points (0: the linearised law).
     pub fn points(&self) -> usize {
         self.x.len()
     }
@@ -447,6 +592,7 @@ impl StripDrag {
         let sk = StripKinematics::from_mid_length(k, l.length);
         let s = match water.uniform(t) {
             Some((u, du)) => strip_load(l, &c, &sk, u, du),
+            None if self.x.is_empty() => strip_load_linearised(&StripLengths::new(l.length), &c, &sk, &water.line(t, k.position, sk.axis, 0.5 * l.length)),
             None => strip_load_quadrature(l, &c, &sk, water, t, &self.x, &self.w),
         };
         let force = V2::new(s.wrench[1], s.wrench[2]);
@@ -619,5 +765,68 @@ mod tests {
         }
         println!("{cases} links: root inside {inside}, outside {outside}; {zero_wrench} wrench components +-0");
         assert!(inside > cases / 10 && outside > cases / 10 && zero_wrench > cases / 20);
+    }
+
+    /// The paired full strip law gives each lane's scalar [`strip_load_with`] bit for bit
+    /// (wrench, drag power and Froude-Krylov power) in water that accelerates: the links of
+    /// [`paired_steady_strip_law_is_the_scalar_one_bit_for_bit`] (roots of `v_n` inside, at
+    /// and beyond the ends, signed zeros everywhere, zero drag coefficients) with zero
+    /// Froude-Krylov or added-mass coefficients in some lanes and `du` random, a signed zero
+    /// in either component, or `(+0, +0)`.
+    #[test]
+    fn paired_full_strip_law_is_the_scalar_one_bit_for_bit() {
+        let mut next = split_mix(0xbb67_ae85_84ca_a73b);
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.2);
+        let link = |next: &mut dyn FnMut() -> f64| {
+            let length = 0.1 + next();
+            let len = StripLengths::new(length);
+            let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
+            let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
+            match (next() * 10.0) as usize {
+                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
+                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
+                2 => c.c_fk = [0.0, -0.0][usize::from(next() < 0.5)],
+                3 => c.c_am = [0.0, -0.0][usize::from(next() < 0.5)],
+                4 => (c.c_n, c.c_t) = (0.0, 0.0),
+                _ => {}
+            }
+            let axis = random_axis(next);
+            let normal = V2::new(axis.y, -axis.x);
+            let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
+            let omega = pick(next, 3.0);
+            let a = match (next() * 4.0) as usize {
+                0 | 1 => pick(next, 2.0),
+                2 => -omega * length * (1.5 * next() - 0.25),
+                _ => -omega * [0.0, length, -0.0, 2.0 * length][(next() * 4.0) as usize],
+            };
+            let vt = pick(next, 1.0);
+            let v0 = axis * vt + normal * a;
+            let velocity = V3::new(omega, v0.x - omega * joint.y, v0.y + omega * joint.x);
+            (len, c, StripKinematics { joint, axis, normal, velocity })
+        };
+        let bits = |s: &StripLoad| [s.wrench[0].to_bits(), s.wrench[1].to_bits(), s.wrench[2].to_bits(), s.drag_power.to_bits(), s.froude_krylov_power.to_bits()];
+        let (mut inside, mut cases, mut zero_fk, mut nonzero_fk) = (0, 0, 0, 0);
+        for _ in 0..100_000 {
+            let (l0, c0, k0) = link(&mut next);
+            let (l1, c1, k1) = link(&mut next);
+            let u = V2::new(pick(&mut next, 0.5), pick(&mut next, 0.5));
+            let du = if next() < 0.1 { V2::zeros() } else { V2::new(pick(&mut next, 0.8), pick(&mut next, 0.8)) };
+            let pair = strip_load_pair(&StripPairConstants::new([&l0, &l1], [&c0, &c1]), [&k0, &k1], u, du);
+            for (lane, (len, c, k)) in [(l0, c0, k0), (l1, c1, k1)].iter().enumerate() {
+                let full = strip_load_with(len, c, k, u, du);
+                assert_eq!(bits(&pair[lane]), bits(&full), "lane {lane}: {len:?}, {c:?}, {k:?}, u {u:?}, du {du:?}");
+                let vr = point_velocity(&k.velocity, k.joint) - u;
+                let root = -k.normal.dot(&vr) / k.velocity[0];
+                inside += usize::from(root > 0.0 && root < len.l);
+                if full.froude_krylov_power == 0.0 {
+                    zero_fk += 1;
+                } else {
+                    nonzero_fk += 1;
+                }
+                cases += 1;
+            }
+        }
+        println!("{cases} links: root inside {inside}; Froude-Krylov power +-0 in {zero_fk}, nonzero in {nonzero_fk}");
+        assert!(inside > cases / 10 && zero_fk > cases / 20 && nonzero_fk > cases / 2);
     }
 }
