@@ -18,116 +18,12 @@ use crate::master::StartValue;
 use crate::metrics::ArmMetrics;
 use crate::scenario::{ParamValue, Scenario};
 use crate::sweep::Sweep;
-use crate::tune::{CostTerms, CostWeights, PENALTY};
-use crate::Fmus;
+use crate::tune::{CostTerms, PENALTY};
+
+pub use crate::scenario::ablation_spec::{AblationSpec, Attribution, Bound, CostWeights, DrawSet, Rung, StudyMetric};
+use crate::run::Fmus;
 use rayon::prelude::*;
-use serde::Deserialize;
 use serde_json::{json, Value as Json};
-
-/// The `[ablation]` table of a scenario.
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct AblationSpec {
-    /// The scenario (by name) whose `hydroarm compare` runs the study. A scenario that
-    /// extends this one inherits the table but not the name, so it runs the study only
-    /// if it names itself here.
-    pub scenario: String,
-    /// Further scenarios (built-in names or files) whose own study `hydroarm compare`
-    /// runs after this one's, printing the paper's claims on every scenario side by side
-    /// (table2 names paper_calibrated; paper_calibrated, which inherits this table, sets
-    /// `also = []`).
-    #[serde(default)]
-    pub also: Vec<String>,
-    /// Stop time of the study's runs, s.
-    pub stop: f64,
-    pub stop_why: String,
-    /// The preset whose values are every tuned rung's start (the documented impedance gains
-    /// and the hand-set PID gains).
-    pub start: String,
-    pub rungs: Vec<Rung>,
-    /// The presets every other rung is compared with.
-    pub baselines: Vec<String>,
-    /// Further comparisons that isolate one component (baseline -> candidate).
-    pub attributions: Vec<Attribution>,
-    pub training: DrawSet,
-    pub heldout: DrawSet,
-    /// Held-out draws of `hydroarm compare` (fewer than the committed study's; it says so).
-    pub main_draws: u64,
-    /// Bootstrap resamples of every interval.
-    pub bootstrap: usize,
-    /// Seed of the bootstrap (each comparison its own stream of it).
-    pub bootstrap_seed: u64,
-    /// Nelder-Mead restarts per tuned rung; restart 0 from the start, the others from a
-    /// seeded perturbation of up to a factor 3 per gain.
-    pub restarts: usize,
-    /// Objective evaluations per restart (each one run per training draw).
-    pub evaluations: usize,
-    pub tuning_seed: u64,
-    pub tuning_why: String,
-    pub cost: CostWeights,
-    /// Search bounds of every gain any rung tunes (log-scale search between them).
-    pub bounds: Vec<Bound>,
-    /// The metrics judged, with their practical resolutions.
-    pub metrics: Vec<StudyMetric>,
-    pub why: String,
-}
-
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Rung {
-    /// The preset (also the rung's label).
-    pub preset: String,
-    /// Whether `hydroarm ablation tune` tunes its gains (C0 keeps the documented ones).
-    pub tuned: bool,
-    /// Which components it has, in words.
-    pub what: String,
-}
-
-#[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Attribution {
-    /// The component the difference isolates, in words.
-    pub component: String,
-    pub baseline: String,
-    pub candidate: String,
-}
-
-#[derive(Clone, Debug, Deserialize, serde::Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct DrawSet {
-    pub seed: u64,
-    pub draws: u64,
-    pub why: String,
-}
-
-#[derive(Clone, Debug, Deserialize, serde::Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct Bound {
-    pub name: String,
-    pub min: f64,
-    pub max: f64,
-    /// Why a gain may end on this bound (a physical limit), or absent: the bound is only
-    /// the search box, and a tuned gain on it is a defect (widen the bound).
-    #[serde(default)]
-    pub physical: Option<String>,
-    pub why: String,
-}
-
-#[derive(Clone, Debug, Deserialize, serde::Serialize)]
-#[serde(deny_unknown_fields)]
-pub struct StudyMetric {
-    /// A key of [`ArmMetrics`] (the mean of the arms) or of the cost terms
-    /// (`torque_variation`, `saturation_time`, `cost`, summed over the arms).
-    pub key: String,
-    pub name: String,
-    pub unit: String,
-    /// The smallest median improvement that counts, in `unit`.
-    pub resolution: f64,
-    /// The paper's claim this metric judges (its fixed definition), if any.
-    #[serde(default)]
-    pub claim: Option<String>,
-    pub why: String,
-}
 
 /// The keys of the cost terms a study metric may name.
 pub const COST_KEYS: [&str; 3] = ["torque_variation", "saturation_time", "cost"];
@@ -256,8 +152,8 @@ pub struct DrawRun {
 
 /// Runs `preset` with `overrides` on one drawn scenario.
 pub fn run_draw(s: &Scenario, fmus: &Fmus, preset: &str, overrides: &[StartValue]) -> Result<DrawRun, HarnessError> {
-    let run = crate::run_preset(s, fmus, preset, overrides)?;
-    let arms = crate::evaluate(s, fmus, &run.trace, preset, overrides)?;
+    let run = crate::run::run_preset(s, fmus, preset, overrides)?;
+    let arms = crate::run::evaluate(s, fmus, &run.trace, preset, overrides)?;
     let terms = crate::tune::cost_terms(s, fmus, &run.trace, &arms, preset, overrides)?;
     Ok(DrawRun { arms, terms, retried_steps: run.retries.len() })
 }

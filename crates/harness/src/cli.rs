@@ -4,7 +4,7 @@
 
 use crate::error::HarnessError;
 use crate::scenario::{split_signal, ParamValue, Scenario, Value, BUILTIN};
-use crate::Fmus;
+use crate::run::Fmus;
 use hydroarm_fmi2_schema::{Causality, Variability, VariableKind};
 use std::path::{Path, PathBuf};
 

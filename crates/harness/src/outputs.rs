@@ -6,7 +6,7 @@ use crate::geometry::{arm, plant_real};
 use crate::metrics::TABLE2;
 use crate::report::Report;
 use crate::scenario::Scenario;
-use crate::{Fmus, PresetRun};
+use crate::run::{Fmus, PresetRun};
 use hydroarm_trace::{draw_figures, write_mcap, ArmGeometry, LinkGeometry, MetricBar, PlotSpec, Run, Scene, SurfaceGeometry};
 use std::path::Path;
 
@@ -45,7 +45,7 @@ pub fn write_outputs(scenario: &Scenario, fmus: &Fmus, report: &Report, runs: &[
     let plant = fmus.get("plant")?;
     let t_dist = plant_real(scenario, plant, &scenario.metrics.disturbance_onset)? - scenario.experiment.start;
     let duration = plant_real(scenario, plant, "gust.duration").unwrap_or(0.0);
-    let fd = crate::controller_real(scenario, fmus, &scenario.comparisons[0].hybrid, &[], &format!("{}.{}", scenario.metrics.arms[0], scenario.metrics.desired_force))?;
+    let fd = crate::run::controller_real(scenario, fmus, &scenario.comparisons[0].hybrid, &[], &format!("{}.{}", scenario.metrics.arms[0], scenario.metrics.desired_force))?;
     for (k, c) in report.comparisons.iter().enumerate() {
         let pick = |p: &str| runs.iter().find(|r| r.preset == p).expect("every preset ran");
         let (conv, hyb) = (pick(&c.conventional.preset), pick(&c.hybrid.preset));
@@ -71,7 +71,7 @@ pub fn run_figures(scenario: &Scenario, fmus: &Fmus, preset: &str, run: &crate::
     let plant = fmus.get("plant")?;
     let t_dist = plant_real(scenario, plant, &scenario.metrics.disturbance_onset)? - scenario.experiment.start;
     let duration = plant_real(scenario, plant, "gust.duration").unwrap_or(0.0);
-    let fd = crate::controller_real(scenario, fmus, preset, &[], &format!("{}.{}", scenario.metrics.arms[0], scenario.metrics.desired_force))?;
+    let fd = crate::run::controller_real(scenario, fmus, preset, &[], &format!("{}.{}", scenario.metrics.arms[0], scenario.metrics.desired_force))?;
     let hybrid = scenario.presets.get(preset).map(|p| p.kind) == Some(crate::scenario::ControllerKind::Hybrid);
     let mean = crate::metrics::ArmMetrics::mean(arms);
     let metrics = TABLE2
@@ -148,7 +148,7 @@ pub fn export_ssp(scenario: &Scenario, fmus: &Fmus, fmu_dir: &Path, preset: &str
     if !scenario.coupling.sources.is_empty() {
         return Err(HarnessError::scenario("export-ssp: the scenario feeds harness sources into inputs, which SSP 1.0 cannot describe"));
     }
-    let plan = crate::plan(scenario, fmus, preset, &[])?;
+    let plan = crate::run::plan(scenario, fmus, preset, &[])?;
     let mut components = Vec::new();
     for name in &scenario.experiment.order {
         let c = &scenario.components[name];

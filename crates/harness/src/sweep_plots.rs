@@ -1,4 +1,4 @@
-//! PNG figures of a sweep's result document ([`crate::sweep::summarize`]):
+//! PNG figures of a sweep's result document (what `hydroarm sweep` writes, `sweep::summarize`):
 //!
 //! | file | what |
 //! | --- | --- |
@@ -35,7 +35,7 @@ fn range(v: &[f64]) -> (f64, f64) {
     if s.is_empty() {
         return (0.0, 1.0);
     }
-    let (lo, hi) = if s.len() >= 100 { (crate::sweep::quantile(&s, 0.01), crate::sweep::quantile(&s, 0.99)) } else { (s[0], s[s.len() - 1]) };
+    let (lo, hi) = if s.len() >= 100 { (crate::stats::quantile(&s, 0.01), crate::stats::quantile(&s, 0.99)) } else { (s[0], s[s.len() - 1]) };
     if hi > lo {
         (lo, hi)
     } else {

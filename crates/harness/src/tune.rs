@@ -10,7 +10,9 @@
 use crate::error::HarnessError;
 use crate::master::StartValue;
 use crate::scenario::{ParamValue, Scenario, TunedParameter};
-use crate::Fmus;
+use crate::run::Fmus;
+
+pub use crate::scenario::ablation_spec::CostWeights;
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -21,11 +23,11 @@ pub const PENALTY: f64 = 1e6;
 
 /// The ITAE objective of one preset with `overrides`.
 pub fn objective(scenario: &Scenario, fmus: &Fmus, preset: &str, overrides: &[StartValue]) -> f64 {
-    let Ok(run) = crate::run_preset(scenario, fmus, preset, overrides) else { return PENALTY };
-    let Ok(arms) = crate::evaluate(scenario, fmus, &run.trace, preset, overrides) else { return PENALTY };
+    let Ok(run) = crate::run::run_preset(scenario, fmus, preset, overrides) else { return PENALTY };
+    let Ok(arms) = crate::run::evaluate(scenario, fmus, &run.trace, preset, overrides) else { return PENALTY };
     let mut j = 0.0;
     for (arm, m) in scenario.metrics.arms.iter().zip(&arms) {
-        let fd = crate::controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force)).unwrap_or(1.0);
+        let fd = crate::run::controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force)).unwrap_or(1.0);
         match (m.itae_force.value(), m.itae_position.value()) {
             (Some(f), Some(s)) => j += f / fd + s / scenario.metrics.itae_position_scale,
             _ => return PENALTY,
@@ -96,7 +98,7 @@ pub fn tune(scenario: &Scenario, fmus: &Fmus, preset: &str, base: &[StartValue],
                 .rev()
                 .find(|(c, n, _)| c == "controller" && *n == p.name)
                 .and_then(|(_, _, v)| if let ParamValue::Float(x) = v { Some(*x) } else { None })
-                .map_or_else(|| crate::controller_real(scenario, fmus, preset, &[], &p.name), Ok)?;
+                .map_or_else(|| crate::run::controller_real(scenario, fmus, preset, &[], &p.name), Ok)?;
             if !(v > 0.0) {
                 return Err(HarnessError::scenario(format!("tuning {}: the start value {v} must be positive (log-scale search)", p.name)));
             }
@@ -157,7 +159,7 @@ pub fn presets_with_blocks(text: &str) -> Vec<&'static str> {
 /// The values `preset` runs with for `params` (the scenario's preset, its components, the
 /// FMU's start values).
 pub fn preset_values(scenario: &Scenario, fmus: &Fmus, preset: &str, params: &[TunedParameter]) -> Result<Vec<(String, f64)>, HarnessError> {
-    params.iter().map(|p| Ok((p.name.clone(), crate::controller_real(scenario, fmus, preset, &[], &p.name)?))).collect()
+    params.iter().map(|p| Ok((p.name.clone(), crate::run::controller_real(scenario, fmus, preset, &[], &p.name)?))).collect()
 }
 
 /// Replaces the text between `# BEGIN tuned <preset>` and `# END tuned <preset>` in a
@@ -175,20 +177,6 @@ pub fn write_into(text: &str, tuned: &Tuned, command: &str) -> Result<String, Ha
 }
 
 // ---- The ablation study's cost (docs/ablation.md, "The cost") ----
-
-/// Weights of the ablation cost's penalties (the scenario's `[ablation.cost]`).
-#[derive(Clone, Debug, serde::Deserialize, serde::Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct CostWeights {
-    /// Per percent of overshoot after the reference has reached F_d, per arm.
-    pub overshoot: f64,
-    /// Per N m/s of the commanded torques' total variation (summed over joints and arms,
-    /// divided by the run's length).
-    pub effort: f64,
-    /// Per second of torque saturation (`saturation_scale < 1`), summed over arms.
-    pub saturation: f64,
-    pub why: String,
-}
 
 /// The terms of the ablation cost of one run, summed over the arms.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
@@ -248,7 +236,7 @@ pub fn cost_terms(scenario: &Scenario, fmus: &Fmus, trace: &hydroarm_trace::Trac
     let span = time.last().copied().unwrap_or(0.0) - time.first().copied().unwrap_or(0.0);
     let col = |name: String| trace.column(&name).ok_or_else(|| HarnessError::scenario(format!("the ablation cost needs the signal {name}: add it to `record`")));
     for (arm, m) in scenario.metrics.arms.iter().zip(arms) {
-        let fd = crate::controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
+        let fd = crate::run::controller_real(scenario, fmus, preset, overrides, &format!("{arm}.{}", scenario.metrics.desired_force))?;
         let (Some(itf), Some(its)) = (m.itae_force.value(), m.itae_position.value()) else {
             return Err(HarnessError::scenario(format!("{arm}: no contact, so no ITAE")));
         };

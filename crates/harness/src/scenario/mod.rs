@@ -4,23 +4,28 @@
 //! The format is TOML; see `scenarios/table2.toml`, the default scenario, for every field.
 
 use serde::Deserialize;
+
+pub mod ablation_spec;
+pub mod calibration_spec;
+pub mod limits;
+pub mod sweep_spec;
 use std::collections::BTreeMap;
 use std::path::Path;
 
 /// The default scenario, `scenarios/table2.toml`.
-pub const TABLE2: &str = include_str!("../../../scenarios/table2.toml");
+pub const TABLE2: &str = include_str!("../../../../scenarios/table2.toml");
 
 /// The scenario files shipped in `scenarios/`, by name.
 pub const BUILTIN: &[(&str, &str)] = &[
     ("table2", TABLE2),
-    ("fixed_base", include_str!("../../../scenarios/fixed_base.toml")),
-    ("floating_base", include_str!("../../../scenarios/floating_base.toml")),
-    ("no_gust", include_str!("../../../scenarios/no_gust.toml")),
-    ("stiff_surface", include_str!("../../../scenarios/stiff_surface.toml")),
-    ("three_links", include_str!("../../../scenarios/three_links.toml")),
-    ("flexible_aluminium", include_str!("../../../scenarios/flexible_aluminium.toml")),
-    ("flexible_soft", include_str!("../../../scenarios/flexible_soft.toml")),
-    ("paper_calibrated", include_str!("../../../scenarios/paper_calibrated.toml")),
+    ("fixed_base", include_str!("../../../../scenarios/fixed_base.toml")),
+    ("floating_base", include_str!("../../../../scenarios/floating_base.toml")),
+    ("no_gust", include_str!("../../../../scenarios/no_gust.toml")),
+    ("stiff_surface", include_str!("../../../../scenarios/stiff_surface.toml")),
+    ("three_links", include_str!("../../../../scenarios/three_links.toml")),
+    ("flexible_aluminium", include_str!("../../../../scenarios/flexible_aluminium.toml")),
+    ("flexible_soft", include_str!("../../../../scenarios/flexible_soft.toml")),
+    ("paper_calibrated", include_str!("../../../../scenarios/paper_calibrated.toml")),
 ];
 
 /// A start value with the reason it was chosen.
@@ -249,13 +254,13 @@ pub struct Scenario {
     pub tuning: Option<Tuning>,
     /// Monte Carlo sweep of `hydroarm sweep` (laws of the uncertain parameters).
     #[serde(default)]
-    pub sweep: Option<crate::sweep::SweepSpec>,
+    pub sweep: Option<sweep_spec::SweepSpec>,
     /// Free quantities of `hydroarm calibrate` (matched to the paper's conventional column).
     #[serde(default)]
-    pub calibration: Option<crate::calibrate::CalibrationSpec>,
+    pub calibration: Option<calibration_spec::CalibrationSpec>,
     /// The ablation study of `hydroarm compare` and `hydroarm ablation` (docs/ablation.md).
     #[serde(default)]
-    pub ablation: Option<crate::ablation::AblationSpec>,
+    pub ablation: Option<ablation_spec::AblationSpec>,
 }
 
 impl Scenario {
@@ -312,7 +317,7 @@ impl Scenario {
             return Err("presets set the component named \"controller\", which the scenario lacks".into());
         }
         if let Some(c) = &self.calibration {
-            crate::calibrate::check_spec(self, c)?;
+            calibration_spec::check_spec(self, c)?;
         }
         for (what, v) in self.all_values() {
             if v.why.trim().is_empty() {
@@ -352,36 +357,6 @@ impl Scenario {
     }
 }
 
-/// The limits the scenario reader enforces (see `docs/scenario-validation.md`).
-pub mod limits {
-    /// Most communication steps `(stop - start) / step` of one run.
-    pub const MAX_STEPS: f64 = 1e8;
-    /// Largest communication step, s: the controller samples its inputs once per
-    /// communication step (zero-order hold), so the step is its sample period; beyond 0.1 s
-    /// (10 Hz) it cannot track the 4 s approach nor resolve the settling metrics.
-    pub const MAX_STEP: f64 = 0.1;
-    /// `(stop - start) / step` must be within this relative distance of a whole number.
-    pub const STEP_ROUNDING: f64 = 1e-9;
-    /// Most retry levels after a discarded step: sub-steps 2, 4, ... 2^16 (65536; the
-    /// retries of one step then cost at most 131070 `fmi2DoStep` calls).
-    pub const MAX_REFINEMENTS: u32 = 16;
-    /// The trace a run holds in memory: (steps + 1) x (recorded signals x 8 + 32) bytes
-    /// must stay within this budget (4 GiB), checked before the run allocates.
-    pub const TRACE_MEMORY_BUDGET: u64 = 4 << 30;
-    /// Most sweep draws (the results of every draw are held in memory to summarize them).
-    pub const MAX_DRAWS: u64 = 1_000_000;
-    /// Most bootstrap resamples, and most resample-values `bootstrap x draws` per series.
-    pub const MAX_BOOTSTRAP: usize = 100_000;
-    pub const MAX_BOOTSTRAP_WORK: f64 = 1e9;
-    /// A truncated normal law must keep at least this probability mass in its window (it
-    /// is sampled by rejection: at most 1000 tries per number on average).
-    pub const MIN_TRUNCATED_MASS: f64 = 1e-3;
-    /// Most Nelder-Mead restarts and iterations per restart of `hydroarm tune`.
-    pub const MAX_RESTARTS: usize = 1024;
-    /// Values of one `choice` sweep law.
-    pub const MAX_CHOICES: usize = 1000;
-    pub const MAX_ITERATIONS: u64 = 1_000_000;
-}
 
 impl Scenario {
     /// Every number checked for range and consistency, with the TOML key in the message.
@@ -584,7 +559,7 @@ mod tests {
     #[test]
     fn extends_resolves_through_a_built_in_that_extends_another() {
         // scenarios/flexible_soft_unfiltered.toml -> flexible_soft -> table2
-        let s = Scenario::from_toml(include_str!("../../../scenarios/flexible_soft_unfiltered.toml")).unwrap();
+        let s = Scenario::from_toml(include_str!("../../../../scenarios/flexible_soft_unfiltered.toml")).unwrap();
         assert_eq!(s.components["plant"].fmu, "DualArmDynamicsFlexible.fmu", "flexible_soft's plant");
         assert!(s.components["plant"].parameters.contains_key("arm_left.link[1].EI"), "flexible_soft's beams");
         assert!(s.components["controller"].parameters.contains_key("surface.tilt"), "table2's controller values");
@@ -674,7 +649,7 @@ mod tests {
 
     #[test]
     fn the_truncation_mass_is_the_normal_probability_of_the_window() {
-        use crate::sweep::{normal_mass, Law};
+        use crate::scenario::sweep_spec::{normal_mass, Law};
         // Phi(1) - Phi(0) = 0.3413447461; Phi(-1.96) = 0.0249978951; Phi(6) - Phi(5) = 2.8566e-7.
         let m = normal_mass(0.0, 1.0, 0.0, 1.0);
         assert!((m - 0.341_344_746_1).abs() < 1e-7, "{m}");
