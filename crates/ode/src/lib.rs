@@ -145,7 +145,12 @@ pub struct Stats {
 pub struct WarmStart {
     /// Next step size to try (0 = choose automatically, HNW I Sec. II.4 "starting step size").
     pub h: f64,
-    /// Previous accepted error norm of the PI controller.
+    /// Previous accepted error norm of the PI controller ([`Dopri5`]). [`Rosenbrock23`]
+    /// keeps in this slot its first-step prediction instead: the step size proposed after
+    /// the first accepted step of the last call (0 = none), so that a call that begins at an
+    /// input jump (new torques every communication step) starts from the step size that the
+    /// last such start needed, not from the larger one that the smooth rest of the last call
+    /// grew to.
     pub err_old: f64,
 }
 

@@ -25,6 +25,16 @@
 //!
 //! Step-size control: the error norm is the weighted RMS of [`crate::Dopri5`]; the next step
 //! is `h min(5, max(0.2, 0.9 err^(-1/3)))`. FSAL: `F2` is the next step's `F0`.
+//!
+//! First step of a call: the smaller of the warm-start step (the proposal after the last
+//! step of the previous call) and the *first-step prediction*, the proposal after the first
+//! accepted step of the previous call (kept in [`WarmStart::err_old`]). A system driven
+//! by inputs held over communication steps starts every call at an input jump, whose
+//! transient in the stiff modes needs a smaller step than the smooth end of the previous
+//! call; starting there saves the rejected trials that would shrink the warm-start step to
+//! it each time. (The prediction adapts as any proposal: after an accepted first step it is
+//! `h min(5, max(0.2, 0.9 err^(-1/3)))` of that step, never larger than the step if a
+//! rejection preceded it.)
 
 use crate::{all_finite, begin, check_atol, rms_norm, rms_norm_of, OdeError, OdeSystem, RhsError, Stats, Tolerances, WarmStart};
 
@@ -190,9 +200,15 @@ impl Rosenbrock23 {
             h = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
             h = h.min(t1 - t0);
         }
+        let h_first = self.warm.err_old;
+        if h_first.is_finite() && h_first > 0.0 {
+            h = h.min(h_first);
+        }
         h = h.min(tol.h_max);
         let mut last_rejected = false;
         let mut steps: u64 = 0;
+        // the first-step prediction for the next call (set at the first accepted step)
+        let mut first_pred = 0.0;
         loop {
             if steps >= tol.max_steps {
                 self.warm = WarmStart { h, err_old: 0.0 };
@@ -220,12 +236,17 @@ impl Rosenbrock23 {
                 }
                 x.copy_from_slice(&self.xn);
                 std::mem::swap(&mut self.f0, &mut self.f2);
+                // (a step clipped to the end of the interval proposes at least the step it was
+                // clipped from, as the warm start below)
+                let proposal = if last && hs < h_unclipped && h_new >= hs { h_new.max(h_unclipped) } else { h_new };
+                if stats.accepted == 0 {
+                    first_pred = proposal.min(tol.h_max);
+                }
                 stats.accepted += 1;
                 last_rejected = false;
                 if last {
-                    let warm_h = if hs < h_unclipped && h_new >= hs { h_new.max(h_unclipped) } else { h_new };
-                    let warm_h = warm_h.min(tol.h_max);
-                    self.warm = WarmStart { h: warm_h, err_old: 0.0 };
+                    let warm_h = proposal.min(tol.h_max);
+                    self.warm = WarmStart { h: warm_h, err_old: first_pred };
                     stats.h_next = warm_h;
                     return Ok(stats);
                 }

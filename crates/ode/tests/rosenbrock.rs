@@ -121,3 +121,82 @@ fn cost_stays_bounded_as_the_stiffness_grows() {
     assert!(counts[3] <= 2 * counts[0], "Rosenbrock-W cost grows with k: {counts:?}");
     assert!(explicit[3] > 100 * explicit[0], "Dopri5 should be stability-bound: {explicit:?}");
 }
+
+/// A stiff damped oscillator driven by an input held over each interval (a joint hub on its
+/// segment spring under torques that change every communication step):
+/// `y'' = -k (y - u) - c y'`, `u` constant over each interval.
+struct HeldInput {
+    k: f64,
+    c: f64,
+    u: f64,
+}
+impl OdeSystem for HeldInput {
+    fn dim(&self) -> usize {
+        2
+    }
+    fn rhs(&mut self, _t: f64, x: &[f64], d: &mut [f64]) -> Result<(), RhsError> {
+        d[0] = x[1];
+        d[1] = -self.k * (x[0] - self.u) - self.c * x[1];
+        Ok(())
+    }
+}
+
+/// The exact state of [`HeldInput`] after `h` from `(y, v)` under `u`: `e = y - u` is the
+/// free underdamped oscillator `e(t) = exp(-s t) (e0 cos(w t) + (v0 + s e0) / w sin(w t))`.
+fn held_input_exact(k: f64, c: f64, u: f64, y: f64, v: f64, h: f64) -> (f64, f64) {
+    let s = 0.5 * c;
+    let w = (k - s * s).sqrt();
+    let (e0, b) = (y - u, (v + s * (y - u)) / w);
+    let (ex, co, si) = ((-s * h).exp(), (w * h).cos(), (w * h).sin());
+    let e = ex * (e0 * co + b * si);
+    let ed = ex * (-s * (e0 * co + b * si) + w * (-e0 * si + b * co));
+    (u + e, ed)
+}
+
+/// The first-step prediction: every interval of `HeldInput` starts at an input jump, whose
+/// stiff transient needs a smaller first step than the smooth end of the interval before.
+/// Starting each call from the proposal after the previous call's first accepted step must
+/// save the rejected trials that shrink the warm-start step down to it every time, at the
+/// same accuracy against the closed form.
+#[test]
+fn first_step_prediction_saves_the_rejections_at_input_jumps() {
+    // 1.6 kHz, 14 % damping (the aluminium hub mode of hydroarm-plant's flexible link)
+    let (k, zeta) = (1e8f64, 0.3);
+    let c = 2.0 * zeta * k.sqrt();
+    let tol = Tolerances { rtol: 1e-5, atol: 1e-9, h_max: 2e-3, h_min: 1e-14, max_steps: 100_000 };
+    let (h, n) = (1e-3, 300);
+    let input = |j: usize| 1.0 + 0.02 * (2.0 * std::f64::consts::PI * j as f64 * h).sin();
+    let mut results = vec![];
+    for predict in [true, false] {
+        let mut ode = Rosenbrock23::new(2, tol);
+        // angle and rate errors weigh alike in the oscillator's energy (as the plant's hubs)
+        ode.set_atol_components(&[1e-9, 1e-9 * k.sqrt()]).unwrap();
+        let mut sys = DenseJacobian::new(HeldInput { k, c, u: 0.0 });
+        let (mut x, mut xe) = ([1.0, 0.0], (1.0, 0.0));
+        let (mut trials, mut rejected, mut worst) = (0, 0, 0.0f64);
+        for j in 0..n {
+            let u = input(j);
+            sys.sys.u = u;
+            if !predict {
+                // the warm start without the prediction: the step proposed at the end of the last call
+                let w = ode.warm_start();
+                ode.set_warm_start(WarmStart { h: w.h, err_old: 0.0 });
+            }
+            let s = ode.integrate(&mut sys, j as f64 * h, (j + 1) as f64 * h, &mut x).unwrap();
+            trials += s.accepted + s.rejected;
+            rejected += s.rejected;
+            xe = held_input_exact(k, c, u, xe.0, xe.1, h);
+            worst = worst.max((x[0] - xe.0).abs());
+        }
+        println!("first-step prediction {predict}: {trials} trial steps ({rejected} rejected) over {n} intervals, largest |y - exact| {worst:.2e}");
+        results.push((trials, rejected, worst));
+    }
+    let ((t_on, r_on, e_on), (t_off, r_off, e_off)) = (results[0], results[1]);
+    // (measured: 1367 against 1830 rejected, 21326 against 21776 trials: 1.5 rejections saved
+    // per interval; asserted: at least 0.5 per interval, none lost elsewhere)
+    assert!(r_on + n as u64 / 2 <= r_off, "rejections with the prediction {r_on}, without {r_off}");
+    assert!(t_on + n as u64 / 2 <= t_off, "trial steps with the prediction {t_on}, without {t_off}");
+    // the same accuracy: both within the tolerance's order of the closed form
+    assert!(e_on < 1e-4 && e_off < 1e-4, "errors {e_on:.2e} / {e_off:.2e}");
+    assert!(e_on < 3.0 * e_off + 1e-9, "the prediction must not cost accuracy: {e_on:.2e} against {e_off:.2e}");
+}
