@@ -1324,14 +1324,6 @@ impl Plant {
         if p.base_mode == BaseMode::PassiveFoundation {
             w_k[..3].copy_from_slice(&p.foundation.stiffness);
             w_c[..3].copy_from_slice(&p.foundation.damping);
-            // the foundation's rates likewise (Rosenbrock-W only): `atol omega_i` with
-            // `omega_i = sqrt(k_i / m_i)` the base (its own mass and inertia) on its spring, at
-            // least `atol`
-            let f = &p.foundation;
-            for (i, m) in [f.mass, f.mass, f.inertia].into_iter().enumerate() {
-                let omega = (f.stiffness[i] / m).sqrt();
-                atol[nq + i] = p.atol * if omega.is_finite() { omega.max(1.0) } else { 1.0 };
-            }
         }
         let dim = 2 * nq + 2 * na + NWORK + usize::from(!passive.is_empty());
         atol.truncate(dim);
