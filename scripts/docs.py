@@ -73,13 +73,17 @@ def inputs_hash(spec):
     return h.hexdigest()[:16]
 
 
+class BlockFailed(Exception):
+    """A block's command failed: the block keeps its text, the others are still written."""
+
+
 def render(name, spec):
     """The block's body: the command's standard output, fenced if the registry says so."""
     cmd = spec["command"]
     print(f"[docs] {name}: {cmd}", file=sys.stderr, flush=True)
     r = subprocess.run(["bash", "-c", cmd], cwd=ROOT, capture_output=True, text=True, env=ENV)
     if r.returncode != 0:
-        sys.exit(f"block {name}: `{cmd}` exited with {r.returncode}:\n{r.stderr[-4000:]}")
+        raise BlockFailed(f"block {name}: `{cmd}` exited with {r.returncode}:\n{r.stderr[-4000:]}")
     body = r.stdout
     if not body.endswith("\n"):
         body += "\n"
@@ -130,7 +134,13 @@ def run(argv):
         todo = list(registry)
     else:
         todo = [n for n, s in registry.items() if s.get("check", "ci") == "ci"]
-    bodies = {n: render(n, registry[n]) for n in todo}
+    bodies, failed = {}, []
+    for n in todo:
+        try:
+            bodies[n] = render(n, registry[n])
+        except BlockFailed as e:
+            print(e, file=sys.stderr, flush=True)
+            failed.append(str(e))
     stale = []
     for f, text in files.items():
         new, pos = [], 0
@@ -141,6 +151,9 @@ def run(argv):
             marker = f"<!-- BEGIN generated: {name}" + (f" inputs={h}" if h else "") + " -->\n"
             if name in bodies:
                 new.append(marker + bodies[name])
+            elif name in todo:
+                # Its command failed: the old text stays, with its old marker.
+                new.append(text[start:body_start] + text[body_start:body_end])
             elif "--stamp" in argv and name in names:
                 new.append(marker + text[body_start:body_end])
             else:
@@ -159,8 +172,11 @@ def run(argv):
             else:
                 f.write_text(out)
                 print(f"[docs] wrote {f.relative_to(ROOT)}", file=sys.stderr)
-    if stale:
-        print("\n".join(stale), file=sys.stderr)
+    if stale or failed:
+        print("\n".join(stale + failed), file=sys.stderr)
+        if failed:
+            print(f"docs: {len(failed)} block(s) failed and kept their old text; the other blocks were "
+                  f"{'checked' if check else 'written'}", file=sys.stderr)
         return 1
     if check:
         print(f"docs: {len(bodies)} generated blocks rerun and equal; "

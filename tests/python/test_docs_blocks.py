@@ -60,3 +60,19 @@ def test_unknown_and_orphan_blocks_are_errors(tmp_path):
     readme.write_text("# t\n<!-- BEGIN generated: answer -->\nno end marker\n")
     r = run(tree, "--check")
     assert r.returncode != 0 and "no '<!-- END generated: answer -->'" in r.stderr
+
+
+def test_a_failing_block_keeps_its_text_and_the_others_are_still_written(tmp_path):
+    tree = make_tree(tmp_path)
+    assert run(tree, "--all").returncode == 0
+    reg = tree / "docs" / "generated.toml"
+    # `slow` now fails; `answer` changes: the run exits 1 naming `slow`, writes `answer`'s
+    # new text and leaves `slow`'s old text and marker as they were.
+    reg.write_text(reg.read_text().replace("print(6 * 7)", "print(6 * 8)").replace('command = "echo slow"', 'command = "exit 3"'))
+    before = (tree / "README.md").read_text()
+    r = run(tree, "--all")
+    assert r.returncode == 1 and "block slow: `exit 3` exited with 3" in r.stderr and "1 block(s) failed" in r.stderr, r.stderr
+    after = (tree / "README.md").read_text()
+    assert "<!-- BEGIN generated: answer -->\n48\n" in after, after
+    slow = lambda t: t[t.index("<!-- BEGIN generated: slow"):]
+    assert slow(after) == slow(before)
