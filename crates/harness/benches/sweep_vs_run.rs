@@ -5,6 +5,8 @@
 //!   Table 2 scenario (what `hydroarm run` does);
 //! * `sweep_vs_run/sweep_draw`: the same for draw 0 of the scenario's `[sweep]` (its drawn
 //!   scenario built by `Sweep::drawn_scenario`, as `hydroarm sweep` does per preset);
+//!   The drawn communication step (the control period, 1 or 2 ms) is set back to the
+//!   nominal 1 ms, so both runs take the same number of steps;
 //! * `sweep_vs_run/sweep_draw_no_waves`: that drawn scenario with the plant's
 //!   `wave.height` set to 0 (the plant's steady-flow fast path on again).
 //!
@@ -24,7 +26,9 @@ fn bench(c: &mut Criterion) {
     let dir = std::env::var_os("HYDROARM_FMU_DIR").map_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu"), Into::into);
     let f = Fmus::open(&s, &dir).expect("packaged FMUs: run cargo xtask package");
     let sweep = Sweep::new(&s, &f, Some(1), None).unwrap();
-    let drawn = sweep.drawn_scenario(0, &hydroarm::sweep::draw(&sweep.spec, 0)).unwrap();
+    let mut drawn = sweep.drawn_scenario(0, &hydroarm::sweep::draw(&sweep.spec, 0)).unwrap();
+    eprintln!("draw 0: step {} s (set back to {} s), gap {} m", drawn.experiment.step, s.experiment.step, drawn.posture.as_ref().map_or(f64::NAN, |p| p.gap));
+    drawn.experiment.step = s.experiment.step;
     let mut calm = drawn.clone();
     calm.components.get_mut("plant").unwrap().parameters.insert("wave.height".into(), Value { value: ParamValue::Float(0.0), why: "benchmark: no waves".into() });
     let run = |sc: &Scenario| {
