@@ -6,7 +6,10 @@
 //! * `sweep_vs_run/sweep_draw`: the same for draw 0 of the scenario's `[sweep]` (its drawn
 //!   scenario built by `Sweep::drawn_scenario`, as `hydroarm sweep` does per preset);
 //! * `sweep_vs_run/sweep_draw_no_waves`: that drawn scenario with the plant's
-//!   `wave.height` set to 0 (the plant's steady-flow fast path on again).
+//!   `wave.height` set to 0 (the plant's steady-flow fast path on again);
+//! * `sweep_vs_run/sweep_draw_quadrature_8`: the drawn scenario with the plant's
+//!   `water.quadrature_points` 8, the 8-point Gauss-Legendre strip law in waves that the
+//!   default closed form linearised about each link's mid-length (0) replaced.
 //!
 //! The ratio sweep_draw / sweep_draw_no_waves is what the drawn waves cost in the plant;
 //! sweep_draw_no_waves / plain_run what remains of the harness's own overhead and the
@@ -27,6 +30,8 @@ fn bench(c: &mut Criterion) {
     let drawn = sweep.drawn_scenario(0, &hydroarm::sweep::draw(&sweep.spec, 0)).unwrap();
     let mut calm = drawn.clone();
     calm.components.get_mut("plant").unwrap().parameters.insert("wave.height".into(), Value { value: ParamValue::Float(0.0), why: "benchmark: no waves".into() });
+    let mut quadrature = drawn.clone();
+    quadrature.components.get_mut("plant").unwrap().parameters.insert("water.quadrature_points".into(), Value { value: ParamValue::Int(8), why: "benchmark: the 8-point Gauss-Legendre strip law in waves".into() });
     let run = |sc: &Scenario| {
         let r = hydroarm::run_preset(sc, &f, "conventional", &[]).unwrap();
         hydroarm::evaluate(sc, &f, &r.trace, "conventional", &[]).unwrap()
@@ -36,6 +41,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("plain_run", |b| b.iter(|| run(&s)));
     g.bench_function("sweep_draw", |b| b.iter(|| run(&drawn)));
     g.bench_function("sweep_draw_no_waves", |b| b.iter(|| run(&calm)));
+    g.bench_function("sweep_draw_quadrature_8", |b| b.iter(|| run(&quadrature)));
     g.finish();
 }
 

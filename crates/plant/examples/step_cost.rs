@@ -1,7 +1,8 @@
 //! The plant's cost per 1 ms step as an instruction count, independent of the machine's load:
 //! runs `STEPS` steps of one of the benchmarks' trajectories (`crates/plant/benches`:
 //! `press N` both tips pressing with N links per arm, `gust N` the same in the gust's
-//! up-ramp (uniform accelerating water), `free N` free motion, `flex n` all four
+//! up-ramp (uniform accelerating water), `waves N` / `waves8 N` the same in Airy waves (H 1 m,
+//! T 4 s) with the linearised strip law / 8-point quadrature, `free N` free motion, `flex n` all four
 //! links flexible with n segments, aluminium EI) inside `measured`, and prints the internal
 //! integrator steps. Under callgrind:
 //!
@@ -16,7 +17,7 @@ use hydroarm_plant::{Integrator, Plant};
 
 #[path = "../benches/trajectories/mod.rs"]
 mod trajectories;
-use trajectories::{flexible, free, pressing, pressing_in_gust, EI_ALUMINIUM};
+use trajectories::{flexible, free, pressing, pressing_in_gust, pressing_in_waves, EI_ALUMINIUM};
 
 /// Joint PD torques towards `target`.
 fn pd(plant: &mut Plant, target: &[Vec<f64>], kp: f64, kd: f64) {
@@ -41,7 +42,7 @@ fn measured(plant: &mut Plant, target: Option<&[Vec<f64>]>, steps: usize) {
 
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    let usage = "usage: step_cost press|gust|free|flex N STEPS";
+    let usage = "usage: step_cost press|gust|waves|waves8|free|flex N STEPS";
     if a.len() != 4 {
         eprintln!("{usage}");
         std::process::exit(2);
@@ -50,6 +51,8 @@ fn main() {
     let (mut plant, target) = match kind {
         "press" => (pressing(n), None),
         "gust" => (pressing_in_gust(n), None),
+        "waves" => (pressing_in_waves(n, 0), None),
+        "waves8" => (pressing_in_waves(n, 8), None),
         "free" => {
             let (plant, target) = free(n);
             (plant, Some(target))

@@ -13,20 +13,32 @@ use nalgebra::Vector2;
 /// (`posture_at_gap`), the PD (gains times N/2 for the longer lever) towards 5 cm inside, so
 /// that every N presses (4-90 N per tip) and the figures compare the cost per body.
 pub fn pressing(n: usize) -> Plant {
-    pressing_with(n, None)
+    pressing_with(n, None, None)
 }
 
 /// [`pressing`] with the Table 2 gust (0.5 m/s, 1 s raised-cosine ramps) starting at 0.5 s,
 /// when the set-up ends: the steps that follow lie in the gust's up-ramp (0.5-1.5 s), where
 /// the water accelerates uniformly and the plant takes the full strip law.
 pub fn pressing_in_gust(n: usize) -> Plant {
-    pressing_with(n, Some(0.5))
+    pressing_with(n, Some(0.5), None)
 }
 
-fn pressing_with(n: usize, gust_onset: Option<f64>) -> Plant {
+/// [`pressing`] in Airy waves of the sweep's range from the start (H 1 m, T 4 s, 10 m above
+/// the base; `quadrature_points` 0: the law linearised about each link's mid-length, 1..=64
+/// Gauss-Legendre points).
+pub fn pressing_in_waves(n: usize, quadrature_points: usize) -> Plant {
+    pressing_with(n, None, Some(quadrature_points))
+}
+
+fn pressing_with(n: usize, gust_onset: Option<f64>, waves: Option<usize>) -> Plant {
     let mut p = PlantParams::with_links(n);
     if let Some(onset) = gust_onset {
         p.gust.onset = onset;
+    }
+    if let Some(points) = waves {
+        p.wave.height = 1.0;
+        p.wave.period = 4.0;
+        p.fluid.quadrature_points = points;
     }
     if n <= 2 {
         p.surface.offset += 0.04;
