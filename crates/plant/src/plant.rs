@@ -1883,7 +1883,8 @@ mod tests {
                 inner.step(t, 1e-3).unwrap();
             }
             println!("{mode:?}: largest relative difference of the accelerations {worst:e}, of the drag power {worst_power:e}");
-            // measured: accelerations 1.2e-15 to 2.4e-15, power 3.1e-14 to 7.5e-14
+            // measured (waves: the strip law linearised about the mid-length): accelerations
+            // 1.4e-15 to 3.5e-15, power 1.6e-14 to 1.0e-13
             assert!(worst < 2e-14 && worst_power < 5e-13, "{mode:?}: accelerations {worst:e}, power {worst_power:e}");
         }
     }

@@ -461,8 +461,11 @@ mod pair {
 /// * drag force `F_d = -c_n J0 n - c_t K0 a`; its moment about the origin
 ///   `n_O(p_0, F_d) - c_n J1 n_O(a, n)` (skin friction acts along `a`, through the joint:
 ///   `n_O(a, a) = 0`);
-/// * drag power `int f_d . v ds` with `v = v_r + u(s)`, `n . u(s) = n . u_0 + s n . u_s`:
-///   `-c_n (J3 + (n . u_0) J0 + (n . u_s) J1) - c_t (K3 + (a . u_0) K0 + (a . u_s) K1)`;
+/// * drag power `int f_d . v ds` with the rigid link's `v(s) = v_0 + omega s n`: the power of
+///   the drag's wrench, `F_d . v_0 + omega (-c_n J1 n_O(a, n))` (equal to `-c_n (J3 +
+///   (n . u_0) J0 + (n . u_s) J1) - c_t (K3 + (a . u_0) K0 + (a . u_s) K1)` since `J3 =
+///   a_n J0 + b_n J1` and `K3 = a_t K0 + b_t K1`, and closer in rounding to the power an
+///   external unit's wrench does on the link);
 /// * Froude-Krylov and flow-acceleration force per length, the acceleration taken to second
 ///   order (its curvature `du_ss` comes from the same evaluation and costs no transcendental
 ///   function): `f(s) = f_m + sigma f_s + sigma^2/2 f_ss`, `f_m = c_fk du_m + c_am (du_m . n)
@@ -489,10 +492,11 @@ pub fn strip_load_linearised(len: &StripLengths, c: &StripCoefficients, k: &Stri
     let u0 = w.u - w.u_s * half;
     let v0 = point_velocity(&v, k.joint);
     let vr0 = v0 - u0;
-    let (j0, j1, j3) = normal_drag_integrals_with(nm.dot(&vr0), v[0] - nm.dot(&w.u_s), len);
-    let (k0, k1, k3) = normal_drag_integrals_with(ax.dot(&vr0), -ax.dot(&w.u_s), len);
+    let (j0, j1, _) = normal_drag_integrals_with(nm.dot(&vr0), v[0] - nm.dot(&w.u_s), len);
+    let (k0, _, _) = normal_drag_integrals_with(ax.dot(&vr0), -ax.dot(&w.u_s), len);
     let fdrag = nm * (-cn * j0) + ax * (-ct * k0);
-    let drag_power = -cn * (j3 + nm.dot(&u0) * j0 + nm.dot(&w.u_s) * j1) - ct * (k3 + ax.dot(&u0) * k0 + ax.dot(&w.u_s) * k1);
+    let drag_moment = moment(ax, nm) * (-cn * j1);
+    let drag_power = fdrag.dot(&v0) + v[0] * drag_moment;
     let fm = w.du * c.c_fk + nm * (c.c_am * w.du.dot(&nm));
     let fs = w.du_s * c.c_fk + nm * (c.c_am * w.du_s.dot(&nm));
     let fss = w.du_ss * c.c_fk + nm * (c.c_am * w.du_ss.dot(&nm));
@@ -501,7 +505,7 @@ pub fn strip_load_linearised(len: &StripLengths, c: &StripCoefficients, k: &Stri
     let pm = k.joint + ax * half;
     let vm = v0 + nm * (v[0] * half);
     let f = fdrag + fm * ll + fss * l3_24;
-    let n_o = moment(k.joint, fdrag) + moment(ax, nm) * (-cn * j1) + moment(pm, fm) * ll + moment(ax, fs) * l3_12 + moment(pm, fss) * l3_24;
+    let n_o = moment(k.joint, fdrag) + drag_moment + moment(pm, fm) * ll + moment(ax, fs) * l3_12 + moment(pm, fss) * l3_24;
     StripLoad {
         wrench: V3::new(n_o, f.x, f.y),
         drag_power,
