@@ -23,7 +23,7 @@
  * names at run time with DualArmDynamics_hydroarmValueReference().
  * The item values DualArmDynamics_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics_GUID "{c293604e-2cf7-5839-b41e-f49d361def60}"
+#define DualArmDynamics_GUID "{1d09f393-29f6-5225-9fcc-2d512e844980}"
 #define DualArmDynamics_NUMBER_OF_VARIABLES 228u
 
 /** arm_left.r (Parameter Fixed Real, m) */

@@ -23,7 +23,7 @@
  * names at run time with DualArmDynamics3_hydroarmValueReference().
  * The item values DualArmDynamics3_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamics3_GUID "{1703a978-05c5-52d6-a199-6bcaf78887e6}"
+#define DualArmDynamics3_GUID "{c8e98791-c07a-5713-8b93-1ab448ef98e5}"
 #define DualArmDynamics3_NUMBER_OF_VARIABLES 284u
 
 /** arm_left.r (Parameter Fixed Real, m) */

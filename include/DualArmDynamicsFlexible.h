@@ -23,7 +23,7 @@
  * names at run time with DualArmDynamicsFlexible_hydroarmValueReference().
  * The item values DualArmDynamicsFlexible_ITEM_* of the Integer selection variables are stable.
  */
-#define DualArmDynamicsFlexible_GUID "{08e3ffce-8674-5dfa-83b3-686440e22493}"
+#define DualArmDynamicsFlexible_GUID "{6f24ea23-396f-5904-9ce9-aa8a6023415c}"
 #define DualArmDynamicsFlexible_NUMBER_OF_VARIABLES 263u
 
 /** arm_left.r (Parameter Fixed Real, m) */

@@ -23,7 +23,7 @@
  * names at run time with HybridImpedanceController_hydroarmValueReference().
  * The item values HybridImpedanceController_ITEM_* of the Integer selection variables are stable.
  */
-#define HybridImpedanceController_GUID "{2bfa5024-296e-5855-a90a-1c2493a16eb3}"
+#define HybridImpedanceController_GUID "{586840b5-9ff3-53b6-b801-6c77c1202209}"
 #define HybridImpedanceController_NUMBER_OF_VARIABLES 323u
 
 /** mode (Parameter Fixed Integer) */

@@ -23,7 +23,7 @@
  * names at run time with HybridImpedanceController3_hydroarmValueReference().
  * The item values HybridImpedanceController3_ITEM_* of the Integer selection variables are stable.
  */
-#define HybridImpedanceController3_GUID "{e50cf4fa-e10c-5255-a9f2-e7bed30450aa}"
+#define HybridImpedanceController3_GUID "{ce25d332-16be-59dd-8686-ee04283c5ba1}"
 #define HybridImpedanceController3_NUMBER_OF_VARIABLES 375u
 
 /** mode (Parameter Fixed Integer) */

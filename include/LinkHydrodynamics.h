@@ -23,7 +23,7 @@
  * names at run time with LinkHydrodynamics_hydroarmValueReference().
  * The item values LinkHydrodynamics_ITEM_* of the Integer selection variables are stable.
  */
-#define LinkHydrodynamics_GUID "{6be3f9fd-e7d1-59b5-9dd0-878e779ca3ec}"
+#define LinkHydrodynamics_GUID "{85fa2459-e228-58b6-b3f9-3219c156fcd0}"
 #define LinkHydrodynamics_NUMBER_OF_VARIABLES 70u
 
 /** arm_left.link[1].L (Parameter Fixed Real, m) */
