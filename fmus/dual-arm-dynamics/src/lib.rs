@@ -54,6 +54,11 @@ use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface,
 use hydroarm_plant::{BaseMode, Gust, GustChange, GustSchedule, Plant, PlantOutputs, PlantParams, PlantSnapshot, Work, MIN_GUST_RAMP, NWORK};
 use std::sync::OnceLock;
 
+// The two variant switches select different models under different identifiers; a build
+// with both would be neither (cargo unifies features, so `--all-features` would make one).
+#[cfg(all(feature = "three-links", feature = "flexible"))]
+compile_error!("the cargo features `three-links` and `flexible` of the DualArmDynamics source select two different FMUs (DualArmDynamics3, DualArmDynamicsFlexible): enable at most one");
+
 /// Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
 ///
 /// cbindgen:ignore
