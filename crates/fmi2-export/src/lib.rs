@@ -8,6 +8,7 @@
 pub mod instance;
 pub mod interface;
 pub mod model;
+pub mod params;
 pub mod readme;
 pub mod snapshot;
 pub mod variables;
