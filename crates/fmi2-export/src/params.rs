@@ -39,6 +39,8 @@ impl<P> Copy for Access<P> {}
 pub struct Param<P> {
     pub name: &'static str,
     pub unit: &'static str,
+    /// A unit per inner index, instead of `unit` (e.g. N/m, N/m, N.m/rad along y, z, psi).
+    pub units: Option<&'static [&'static str]>,
     pub description: &'static str,
     pub min: Option<f64>,
     pub max: Option<f64>,
@@ -49,7 +51,7 @@ pub struct Param<P> {
 
 impl<P> Param<P> {
     fn new(name: &'static str, unit: &'static str, description: &'static str, access: Access<P>) -> Self {
-        Param { name, unit, description, min: None, max: None, tunable: false, access }
+        Param { name, unit, units: None, description, min: None, max: None, tunable: false, access }
     }
     /// A fixed Real parameter stored as is in `P`.
     pub fn real(name: &'static str, unit: &'static str, description: &'static str, at: fn(&mut P, Ix) -> &mut f64) -> Self {
@@ -85,6 +87,11 @@ impl<P> Param<P> {
     /// `[min, +inf)` of a Real.
     pub fn min(mut self, min: f64) -> Self {
         self.min = Some(min);
+        self
+    }
+    /// One unit per inner index (the row's group must not count more).
+    pub fn units(mut self, per_index: &'static [&'static str]) -> Self {
+        self.units = Some(per_index);
         self
     }
     /// Settable between communication steps.
@@ -173,8 +180,8 @@ fn declare_row<P>(t: &mut TableBuilder, row: &Param<P>, ix: Ix, d: &mut P, subst
     let name = expand(row.name, ix, subst);
     let desc = expand(row.description, ix, subst);
     let slot = match row.access {
-        Access::Real(at) => real(t, row, &name, *at(d, ix), &desc),
-        Access::RealWith { get, .. } => real(t, row, &name, get(d, ix), &desc),
+        Access::Real(at) => real(t, row, ix, &name, *at(d, ix), &desc),
+        Access::RealWith { get, .. } => real(t, row, ix, &name, get(d, ix), &desc),
         Access::Integer { min, max, get, .. } => {
             let Integer(s) = t.integer_parameter(&name, get(d, ix), min, max, &desc);
             s
@@ -191,8 +198,9 @@ fn declare_row<P>(t: &mut TableBuilder, row: &Param<P>, ix: Ix, d: &mut P, subst
     bound.entries.push((row.access, ix, slot, name));
 }
 
-fn real<P>(t: &mut TableBuilder, row: &Param<P>, name: &str, start: f64, desc: &str) -> usize {
-    let Real(s) = if row.tunable { t.tunable(name, start, row.unit, desc) } else { t.parameter(name, start, row.unit, desc) };
+fn real<P>(t: &mut TableBuilder, row: &Param<P>, ix: Ix, name: &str, start: f64, desc: &str) -> usize {
+    let unit = row.units.and_then(|u| u.get(ix[1]).copied()).unwrap_or(row.unit);
+    let Real(s) = if row.tunable { t.tunable(name, start, unit, desc) } else { t.parameter(name, start, unit, desc) };
     if row.min.is_some() || row.max.is_some() {
         t.range(row.min, row.max);
     }
@@ -274,6 +282,7 @@ mod tests {
                 }),
                 Param::<P>::real("gust", "m/s", "Gust", |p, _| &mut p.gust).range(-1.0, 1.0).tunable(),
             ])]),
+            Section::once(vec![Group { count: 2, rows: vec![Param::<P>::real("k{i}", "", "Stiffness {i}", |p, ix| &mut p.arms[0].len[ix[1]]).units(&["N/m", "N.m/rad"])] }]),
         ]
     }
 
@@ -302,7 +311,7 @@ mod tests {
         let names: Vec<&str> = bound.names().collect();
         assert_eq!(
             names,
-            ["arm_left.r", "arm_left.link[1].L", "arm_left.link[2].L", "arm_right.r", "arm_right.link[1].L", "arm_right.link[2].L", "bw", "on", "mode", "gust"]
+            ["arm_left.r", "arm_left.link[1].L", "arm_left.link[2].L", "arm_right.r", "arm_right.link[1].L", "arm_right.link[2].L", "bw", "on", "mode", "gust", "k1", "k2"]
         );
         let v = |n: &str| table.by_name(n).unwrap().1.clone();
         assert_eq!(v("arm_right.link[2].L").description, "Length of link 2 of the right arm");
@@ -313,6 +322,7 @@ mod tests {
         assert_eq!(v("mode").ty, TypeSpec::Integer { start: Some(2), min: Some(1), max: Some(2) });
         assert_eq!(v("gust").variability, Variability::Tunable);
         assert_eq!(v("on").variability, Variability::Fixed);
+        assert_eq!(v("k2").ty, TypeSpec::Real { start: Some(2.0), unit: Some("N.m/rad"), min: None, max: None });
     }
 
     /// Start values map back onto the defaults; changed values land in their fields.

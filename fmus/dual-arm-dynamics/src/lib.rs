@@ -49,7 +49,8 @@
 
 use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
-use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
+use hydroarm_fmi2_export::params::{Bound, Group, Ix, Param, Section};
+use hydroarm_fmi2_export::variables::{Boolean, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
 use hydroarm_plant::{BaseMode, Gust, GustChange, GustSchedule, Plant, PlantOutputs, PlantParams, PlantSnapshot, Work, MIN_GUST_RAMP, NWORK};
 use std::sync::OnceLock;
@@ -115,29 +116,8 @@ const WORK_NAMES: [(&str, &str); NWORK] = [
     ("work.base_hydro", "Cumulative work of the floating base's hydrodynamic drag and Froude-Krylov forces"),
 ];
 
-/// Parameter handles of one link and the joint at its inner end.
-pub struct LinkVars {
-    length: Real,
-    diameter: Real,
-    mass: Real,
-    com: Real,
-    cob: Real,
-    inertia: Real,
-    c_a: Real,
-    c_d: Real,
-    c_f: Real,
-    viscous: Real,
-    coulomb: Real,
-    coulomb_eps: Real,
-}
-
 /// Handles of one arm's variables.
 pub struct ArmVars {
-    r: Real,
-    beta: Real,
-    links: Vec<LinkVars>,
-    q0: Vec<Real>,
-    qd0: Vec<Real>,
     tau: Vec<Real>,
     /// (F_y, F_z, M_x) per link.
     wrench: Vec<[Real; 3]>,
@@ -161,55 +141,8 @@ pub struct ArmVars {
 /// Handles of every variable.
 pub struct Vars {
     arms: Vec<ArmVars>,
-    rho: Real,
-    g: Real,
-    water_on: Boolean,
-    quadrature: Integer,
-    wave_height: Real,
-    wave_period: Real,
-    wave_direction: Real,
-    wave_depth: Real,
-    wave_surface_z: Real,
-    wave_phase: Real,
-    gust_onset: Real,
-    gust_duration: Real,
-    gust_speed: Real,
-    gust_direction: Real,
-    gust_ramp: Real,
-    contact_on: Boolean,
-    surface_tilt: Real,
-    surface_offset: Real,
-    surface_vn: Real,
-    surface_vt: Real,
-    k_e: Real,
-    hc_damping: Real,
-    mu: Real,
-    friction_eps: Real,
-    sensor_bandwidth: Real,
-    sensor_bias_n: Real,
-    sensor_bias_t: Real,
-    sensor_noise: Real,
-    sensor_seed: Integer,
-    base_mode: Integer,
-    base_y0: Real,
-    base_z0: Real,
-    base_psi0: Real,
-    fd_mass: Real,
-    fd_inertia: Real,
-    fd_k: [Real; 3],
-    fd_r: [Real; 3],
-    fl_mass: Real,
-    fl_inertia: Real,
-    fl_added: [Real; 3],
-    fl_volume: Real,
-    fl_cob: Real,
-    fl_lin: [Real; 3],
-    fl_quad: [Real; 3],
-    rtol: Real,
-    atol: Real,
-    h_max: Real,
-    h_min: Real,
-    max_steps: Integer,
+    /// Every parameter, from [`parameter_table`] (and the flexible variant's own).
+    params: Bound<PlantParams>,
     current_vy: Real,
     current_vz: Real,
     base_y: Real,
@@ -227,8 +160,6 @@ pub struct Vars {
     works: Vec<Real>,
     work_total: Real,
     residual: Real,
-    /// Link force families: buoyancy, added mass, Froude-Krylov, drag, skin friction.
-    families: [Boolean; 5],
     #[cfg(feature = "flexible")]
     flex: flexible::FlexVars,
     /// The Real slots of [`Inputs`] in their flat order, as runs of consecutive slots.
@@ -265,15 +196,6 @@ fn slot_runs(slots: &[Real]) -> Vec<SlotRun> {
     runs
 }
 
-/// The link force-family switches (`water.<family>.enabled`) and what each switches.
-const FAMILIES: [(&str, &str); 5] = [
-    ("water.buoyancy.enabled", "Link buoyancy rho V g at each centre of buoyancy (paper Eq. 2, G(q)); off with water.enabled = true: an external tool supplies it through the link wrench inputs"),
-    ("water.added_mass.enabled", "Link added mass C_a rho pi D^2/4 normal to the axis in M = M_RB + M_A (paper Eq. 3), with its velocity terms relative to the water and its flow-acceleration force; keep it on: an added mass of the order of the link's own cannot be exchanged explicitly between co-simulation units (README, Coupling your own hydrodynamics)"),
-    ("water.froude_krylov.enabled", "Froude-Krylov force rho A du/dt of accelerating water on the links (gust ramps, waves)"),
-    ("water.drag.enabled", "Morison normal drag 1/2 rho C_d D |v_rn| v_rn on the links, relative to the water; off: an external tool (e.g. LinkHydrodynamics.fmu) supplies it through the link wrench inputs"),
-    ("water.skin_friction.enabled", "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt on the links, relative to the water; off: an external tool supplies it through the link wrench inputs"),
-];
-
 const SIDE: [&str; ARMS] = ["left", "right"];
 const AXES: [&str; 3] = ["y", "z", "psi"];
 
@@ -283,179 +205,234 @@ pub const RTOL_RANGE: (f64, f64) = (1e-14, 0.1);
 /// `[min, max]` of `solver.atol` (mixed units of the state: rad, rad/s, m, m/s).
 pub const ATOL_RANGE: (f64, f64) = (1e-15, 1.0);
 
+type Row = Param<PlantParams>;
+
+/// Units along the base axes y, z, psi.
+const K_UNITS: &[&str] = &["N/m", "N/m", "N.m/rad"];
+const R_UNITS: &[&str] = &["N.s/m", "N.s/m", "N.m.s/rad"];
+const ADDED_UNITS: &[&str] = &["kg", "kg", "kg.m2"];
+const QUAD_UNITS: &[&str] = &["N.s2/m2", "N.s2/m2", "N.m.s2/rad2"];
+
+/// Items of `base.mode`.
+const BASE_ITEMS: &[(i32, &str)] = &[(BASE_FIXED, "fixed"), (BASE_PASSIVE_FOUNDATION, "passive_foundation"), (BASE_FLOATING, "floating")];
+
+/// What `{key}` stands for in the rows' names and descriptions, at index (arm or 0, link
+/// or axis).
+fn subst(key: &str, [o, i]: Ix) -> Option<String> {
+    Some(match key {
+        "arm" => ARM_NAMES[o].to_string(),
+        "side" => SIDE[o].to_string(),
+        "i" => (i + 1).to_string(),
+        "axis" => AXES[i].to_string(),
+        _ => return None,
+    })
+}
+
+/// The FMU's 0 for "none" (infinite depth or bandwidth, no displaced volume).
+fn zero_is_inf(x: f64) -> f64 {
+    if x == 0.0 {
+        f64::INFINITY
+    } else {
+        x
+    }
+}
+fn inf_is_zero(x: f64) -> f64 {
+    if x.is_finite() {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// Every parameter of the plant but the force-family switches, one row each, in the order
+/// of their value references: per arm (`{arm}`, `{side}`) its shoulder, per link `{i}` its
+/// geometry, coefficients and joint friction, the start angles and rates; then the water,
+/// waves, gust, surface and contact, sensor, base and integrator.
+fn parameter_table() -> [Section<PlantParams>; 2] {
+    let arms = Section {
+        outer: ARMS,
+        groups: vec![
+            Group::once(vec![
+                Row::real("{arm}.r", "m", "Distance of the {side} shoulder from the base centre (Eq. 11-12)", |p, [a, _]| &mut p.arms[a].r),
+                Row::real("{arm}.beta", "rad", "Base angle of the {side} shoulder, measured from +Z towards +Y (Eq. 11-12)", |p, [a, _]| &mut p.arms[a].beta),
+            ]),
+            Group {
+                count: LINKS,
+                rows: vec![
+                    Row::real("{arm}.link[{i}].L", "m", "Length of link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].length),
+                    Row::real("{arm}.link[{i}].D", "m", "Diameter of link {i} of the {side} arm (circular cylinder)", |p, [a, k]| &mut p.arms[a].links[k].diameter),
+                    Row::real("{arm}.link[{i}].m", "kg", "Mass of link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].mass),
+                    Row::real("{arm}.link[{i}].com", "m", "Centre of mass of link {i} of the {side} arm, distance from its joint along the link", |p, [a, k]| &mut p.arms[a].links[k].com),
+                    Row::real("{arm}.link[{i}].cob", "m", "Centre of buoyancy of link {i} of the {side} arm, distance from its joint along the link", |p, [a, k]| &mut p.arms[a].links[k].cob),
+                    Row::real("{arm}.link[{i}].I", "kg.m2", "Rotational inertia of link {i} of the {side} arm about its centre of mass", |p, [a, k]| &mut p.arms[a].links[k].inertia),
+                    Row::real("{arm}.link[{i}].C_a", "1", "Added-mass coefficient normal to the axis of link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].c_a).min(0.0),
+                    Row::real("{arm}.link[{i}].C_d", "1", "Normal drag coefficient of link {i} of the {side} arm (Morison, incl. finite-length factor)", |p, [a, k]| &mut p.arms[a].links[k].c_d).min(0.0),
+                    Row::real("{arm}.link[{i}].C_f", "1", "Tangential skin-friction coefficient of link {i} of the {side} arm, on the wetted perimeter pi D", |p, [a, k]| &mut p.arms[a].links[k].c_f).min(0.0),
+                    Row::real("{arm}.joint[{i}].friction.viscous", "N.m.s/rad", "Viscous friction of joint {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].joint_viscous).min(0.0),
+                    Row::real("{arm}.joint[{i}].friction.coulomb", "N.m", "Coulomb friction torque of joint {i} of the {side} arm (smoothed with tanh)", |p, [a, k]| &mut p.arms[a].links[k].joint_coulomb).min(0.0),
+                    Row::real(
+                        "{arm}.joint[{i}].friction.coulomb_eps",
+                        "rad/s",
+                        "Smoothing rate of the Coulomb friction of joint {i} of the {side} arm: tanh(qd / coulomb_eps)",
+                        |p, [a, k]| &mut p.arms[a].links[k].joint_coulomb_eps,
+                    ),
+                ],
+            },
+            Group {
+                count: LINKS,
+                rows: vec![Row::real(
+                    "{arm}.q_start[{i}]",
+                    "rad",
+                    "Initial angle of joint {i} of the {side} arm (relative to the previous link; joint 1 relative to beta + psi)",
+                    |p, [a, k]| &mut p.q0[a][k],
+                )],
+            },
+            Group { count: LINKS, rows: vec![Row::real("{arm}.qd_start[{i}]", "rad/s", "Initial rate of joint {i} of the {side} arm", |p, [a, k]| &mut p.qd0[a][k])] },
+        ],
+    };
+    let environment = Section::once(vec![
+        Group::once(vec![
+            Row::real("water.rho", "kg/m3", "Water density (sea water)", |p, _| &mut p.fluid.rho),
+            Row::real("g", "m/s2", "Gravitational acceleration (acts along -Z)", |p, _| &mut p.fluid.g),
+            Row::boolean("water.enabled", "Water on: added mass, buoyancy, drag and Froude-Krylov forces; off: the arms are in vacuum", |p, _| &mut p.fluid.water),
+            Row::integer(
+                "water.quadrature_points",
+                1,
+                64,
+                "Gauss-Legendre points per link for the strip integral with waves (uniform water: closed form)",
+                |p, _| p.fluid.quadrature_points as i32,
+                |p, _, n| {
+                    p.fluid.quadrature_points = n as usize;
+                    Ok(())
+                },
+            ),
+            Row::real("wave.height", "m", "Airy wave height H, crest to trough (0 = no waves)", |p, _| &mut p.wave.height).min(0.0),
+            Row::real("wave.period", "s", "Airy wave period T", |p, _| &mut p.wave.period),
+            Row::real("wave.direction", "1", "Wave propagation direction: +1 towards +Y, -1 towards -Y (sign only)", |p, _| &mut p.wave.direction).range(-1.0, 1.0),
+            Row::real_with("wave.depth", "m", "Mean water depth for the dispersion relation (0 = deep water)", |p, _| inf_is_zero(p.wave.depth), |p, _, x| p.wave.depth = zero_is_inf(x)).min(0.0),
+            Row::real("wave.surface_z", "m", "Z of the mean free surface in the world frame", |p, _| &mut p.wave.surface_z),
+            Row::real("wave.phase", "rad", "Phase offset of the wave", |p, _| &mut p.wave.phase),
+            Row::real("gust.onset", "s", "Current gust onset time (from the experiment start)", |p, _| &mut p.gust.onset).tunable(),
+            Row::real("gust.duration", "s", "Current gust duration, onset to the end of the down-ramp", |p, _| &mut p.gust.duration).tunable().min(0.0),
+            Row::real("gust.speed", "m/s", "Current gust peak speed (0 = no gust)", |p, _| &mut p.gust.speed).tunable(),
+            Row::real("gust.direction", "rad", "Current gust direction in the Y-Z plane, from +Y towards +Z", |p, _| &mut p.gust.direction).tunable(),
+            Row::real(
+                "gust.ramp",
+                "s",
+                "Raised-cosine ramp time of the gust, at least 1 ms (clamped to half the duration); a change of any gust.* parameter during the run blends the water velocity over this ramp",
+                |p, _| &mut p.gust.ramp,
+            )
+            .tunable()
+            .min(MIN_GUST_RAMP),
+            Row::boolean("contact.enabled", "Contact between the tips and the surface on/off", |p, _| &mut p.surface.enabled),
+            Row::real("surface.tilt", "rad", "Surface tilt: tangent (cos tilt, sin tilt), normal (-sin tilt, cos tilt) into the water", |p, _| &mut p.surface.tilt),
+            Row::real("surface.offset", "m", "Z where the surface crosses Y = 0 at the experiment start", |p, _| &mut p.surface.offset),
+            Row::real("surface.v_n", "m/s", "Surface velocity along its normal", |p, _| &mut p.surface.velocity_normal),
+            Row::real("surface.v_t", "m/s", "Surface velocity along its tangent", |p, _| &mut p.surface.velocity_tangential),
+            Row::real("contact.K_e", "N/m", "Contact stiffness K_e", |p, _| &mut p.surface.stiffness).min(0.0),
+            Row::real("contact.lambda", "s/m", "Hunt-Crossley damping lambda: F_n = K_e delta (1 + lambda d delta/dt)", |p, _| &mut p.surface.hc_damping).min(0.0),
+            Row::real("contact.mu", "1", "Contact friction coefficient mu", |p, _| &mut p.surface.friction).min(0.0),
+            Row::real("contact.v_eps", "m/s", "Friction smoothing velocity: F_t = -mu F_n tanh(v_slip / v_eps)", |p, _| &mut p.surface.friction_eps),
+            Row::real_with("sensor.bandwidth", "Hz", "Force-sensor first-order low-pass cut-off (0 = ideal, no filter)", |p, _| inf_is_zero(p.sensor.bandwidth_hz), |p, _, x| p.sensor.bandwidth_hz = zero_is_inf(x)).min(0.0),
+            Row::real("sensor.bias_n", "N", "Force-sensor bias of the normal reading", |p, _| &mut p.sensor.bias_n),
+            Row::real("sensor.bias_t", "N", "Force-sensor bias of the tangential reading", |p, _| &mut p.sensor.bias_t),
+            Row::real("sensor.noise_std", "N", "Standard deviation of the force-sensor's Gaussian white noise (per output sample)", |p, _| &mut p.sensor.noise_std).min(0.0),
+            Row::integer(
+                "sensor.seed",
+                0,
+                i32::MAX,
+                "Seed of the force-sensor noise generator (SplitMix64)",
+                |p, _| p.sensor.seed as i32,
+                |p, _, n| {
+                    p.sensor.seed = n as u64;
+                    Ok(())
+                },
+            ),
+            Row::selection(
+                "base.mode",
+                BASE_ITEMS,
+                "Base model (fixed: clamped at its start pose; passive_foundation: on linear spring-dampers in Y, Z and rotation, paper Fig. 2; floating: free planar vehicle with rigid-body and added mass, buoyancy and quadratic drag)",
+                |p, _| match p.base_mode {
+                    BaseMode::Fixed => BASE_FIXED,
+                    BaseMode::PassiveFoundation => BASE_PASSIVE_FOUNDATION,
+                    BaseMode::Floating => BASE_FLOATING,
+                },
+                |p, _, m| {
+                    p.base_mode = match m {
+                        BASE_FIXED => BaseMode::Fixed,
+                        BASE_PASSIVE_FOUNDATION => BaseMode::PassiveFoundation,
+                        BASE_FLOATING => BaseMode::Floating,
+                        m => return Err(format!("{m} is not a base model (1 = fixed, 2 = passive_foundation, 3 = floating)")),
+                    };
+                    Ok(())
+                },
+            ),
+            Row::real("base.y_start", "m", "Initial (for a fixed base: permanent) base Y; the foundation springs rest here", |p, _| &mut p.base_pose.y),
+            Row::real("base.z_start", "m", "Initial (for a fixed base: permanent) base Z; the foundation springs rest here", |p, _| &mut p.base_pose.z),
+            Row::real("base.psi_start", "rad", "Initial (for a fixed base: permanent) base angle psi", |p, _| &mut p.base_pose.psi),
+            Row::real("base.foundation.mass", "kg", "Passive-foundation base mass", |p, _| &mut p.foundation.mass),
+            Row::real("base.foundation.inertia", "kg.m2", "Passive-foundation base rotational inertia about its centre", |p, _| &mut p.foundation.inertia),
+        ]),
+        Group { count: 3, rows: vec![Row::real("base.foundation.K_{axis}", "", "Passive-foundation stiffness along {axis}", |p, [_, i]| &mut p.foundation.stiffness[i]).units(K_UNITS).min(0.0)] },
+        Group { count: 3, rows: vec![Row::real("base.foundation.R_{axis}", "", "Passive-foundation damping along {axis}", |p, [_, i]| &mut p.foundation.damping[i]).units(R_UNITS).min(0.0)] },
+        Group::once(vec![
+            Row::real("base.floating.mass", "kg", "Floating vehicle mass", |p, _| &mut p.floating.mass),
+            Row::real("base.floating.inertia", "kg.m2", "Floating vehicle rotational inertia about its centre", |p, _| &mut p.floating.inertia),
+        ]),
+        Group { count: 3, rows: vec![Row::real("base.floating.added_{axis}", "", "Floating vehicle added mass along the vehicle axis {axis}'", |p, [_, i]| &mut p.floating.added[i]).units(ADDED_UNITS)] },
+        Group::once(vec![
+            Row::real_with(
+                "base.floating.volume",
+                "m3",
+                "Floating vehicle displaced volume (0 = neutral trim of vehicle + arms)",
+                |p, _| p.floating.volume.unwrap_or(0.0),
+                |p, _, x| p.floating.volume = (x != 0.0).then_some(x),
+            )
+            .min(0.0),
+            Row::real("base.floating.cob_height", "m", "Centre of buoyancy above the vehicle's centre of mass (righting moment)", |p, _| &mut p.floating.cob_height),
+        ]),
+        Group { count: 3, rows: vec![Row::real("base.floating.drag_linear_{axis}", "", "Floating vehicle linear drag along the vehicle axis {axis}'", |p, [_, i]| &mut p.floating.drag_linear[i]).units(R_UNITS)] },
+        Group { count: 3, rows: vec![Row::real("base.floating.drag_quadratic_{axis}", "", "Floating vehicle quadratic drag along the vehicle axis {axis}'", |p, [_, i]| &mut p.floating.drag_quadratic[i]).units(QUAD_UNITS)] },
+        Group::once(vec![
+            Row::real("solver.rtol", "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator", |p, _| &mut p.rtol).range(RTOL_RANGE.0, RTOL_RANGE.1),
+            Row::real("solver.atol", "1", "Absolute tolerance of the internal integrator (mixed units of the state)", |p, _| &mut p.atol).range(ATOL_RANGE.0, ATOL_RANGE.1),
+            Row::real("solver.h_max", "s", "Largest internal integration step", |p, _| &mut p.h_max),
+            Row::real("solver.h_min", "s", "Smallest internal integration step (the step is discarded below it)", |p, _| &mut p.h_min).min(0.0),
+            Row::integer(
+                "solver.max_steps",
+                1,
+                i32::MAX,
+                "Largest number of internal steps per communication step",
+                |p, _| p.max_steps.min(i32::MAX as u64) as i32,
+                |p, _, n| {
+                    p.max_steps = n as u64;
+                    Ok(())
+                },
+            ),
+        ]),
+    ]);
+    [arms, environment]
+}
+
+/// The link force-family switches (`water.<family>.enabled`), appended after the original
+/// table (the older value references are unchanged).
+fn family_table() -> Section<PlantParams> {
+    Section::once(vec![Group::once(vec![
+        Row::boolean("water.buoyancy.enabled", "Link buoyancy rho V g at each centre of buoyancy (paper Eq. 2, G(q)); off with water.enabled = true: an external tool supplies it through the link wrench inputs", |p, _| &mut p.families.buoyancy),
+        Row::boolean("water.added_mass.enabled", "Link added mass C_a rho pi D^2/4 normal to the axis in M = M_RB + M_A (paper Eq. 3), with its velocity terms relative to the water and its flow-acceleration force; keep it on: an added mass of the order of the link's own cannot be exchanged explicitly between co-simulation units (README, Coupling your own hydrodynamics)", |p, _| &mut p.families.added_mass),
+        Row::boolean("water.froude_krylov.enabled", "Froude-Krylov force rho A du/dt of accelerating water on the links (gust ramps, waves)", |p, _| &mut p.families.froude_krylov),
+        Row::boolean("water.drag.enabled", "Morison normal drag 1/2 rho C_d D |v_rn| v_rn on the links, relative to the water; off: an external tool (e.g. LinkHydrodynamics.fmu) supplies it through the link wrench inputs", |p, _| &mut p.families.drag),
+        Row::boolean("water.skin_friction.enabled", "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt on the links, relative to the water; off: an external tool supplies it through the link wrench inputs", |p, _| &mut p.families.skin_friction),
+    ])])
+}
+
 fn build() -> (Interface, Vars) {
     let d = default_params();
     let mut t = TableBuilder::new();
-    let nonneg = |t: &mut TableBuilder| {
-        t.range(Some(0.0), None);
-    };
-
-    // ---- parameters: arms
-    let mut arm_params = Vec::new();
-    for (a, arm_name) in ARM_NAMES.iter().enumerate() {
-        let side = SIDE[a];
-        let da = &d.arms[a];
-        let r = t.parameter(&format!("{arm_name}.r"), da.r, "m", &format!("Distance of the {side} shoulder from the base centre (Eq. 11-12)"));
-        let beta = t.parameter(
-            &format!("{arm_name}.beta"),
-            da.beta,
-            "rad",
-            &format!("Base angle of the {side} shoulder, measured from +Z towards +Y (Eq. 11-12)"),
-        );
-        let mut links = Vec::new();
-        for (k, l) in da.links.iter().enumerate() {
-            let p = format!("{arm_name}.link[{}]", k + 1);
-            let j = format!("{arm_name}.joint[{}]", k + 1);
-            let which = format!("link {} of the {side} arm", k + 1);
-            let length = t.parameter(&format!("{p}.L"), l.length, "m", &format!("Length of {which}"));
-            let diameter = t.parameter(&format!("{p}.D"), l.diameter, "m", &format!("Diameter of {which} (circular cylinder)"));
-            let mass = t.parameter(&format!("{p}.m"), l.mass, "kg", &format!("Mass of {which}"));
-            let com = t.parameter(&format!("{p}.com"), l.com, "m", &format!("Centre of mass of {which}, distance from its joint along the link"));
-            let cob = t.parameter(&format!("{p}.cob"), l.cob, "m", &format!("Centre of buoyancy of {which}, distance from its joint along the link"));
-            let inertia = t.parameter(&format!("{p}.I"), l.inertia, "kg.m2", &format!("Rotational inertia of {which} about its centre of mass"));
-            let c_a = t.parameter(&format!("{p}.C_a"), l.c_a, "1", &format!("Added-mass coefficient normal to the axis of {which}"));
-            nonneg(&mut t);
-            let c_d = t.parameter(&format!("{p}.C_d"), l.c_d, "1", &format!("Normal drag coefficient of {which} (Morison, incl. finite-length factor)"));
-            nonneg(&mut t);
-            let c_f = t.parameter(&format!("{p}.C_f"), l.c_f, "1", &format!("Tangential skin-friction coefficient of {which}, on the wetted perimeter pi D"));
-            nonneg(&mut t);
-            let viscous = t.parameter(&format!("{j}.friction.viscous"), l.joint_viscous, "N.m.s/rad", &format!("Viscous friction of joint {} of the {side} arm", k + 1));
-            nonneg(&mut t);
-            let coulomb = t.parameter(&format!("{j}.friction.coulomb"), l.joint_coulomb, "N.m", &format!("Coulomb friction torque of joint {} of the {side} arm (smoothed with tanh)", k + 1));
-            nonneg(&mut t);
-            let coulomb_eps = t.parameter(
-                &format!("{j}.friction.coulomb_eps"),
-                l.joint_coulomb_eps,
-                "rad/s",
-                &format!("Smoothing rate of the Coulomb friction of joint {} of the {side} arm: tanh(qd / coulomb_eps)", k + 1),
-            );
-            links.push(LinkVars { length, diameter, mass, com, cob, inertia, c_a, c_d, c_f, viscous, coulomb, coulomb_eps });
-        }
-        let q0 = (0..LINKS)
-            .map(|k| {
-                t.parameter(
-                    &format!("{arm_name}.q_start[{}]", k + 1),
-                    d.q0[a][k],
-                    "rad",
-                    &format!("Initial angle of joint {} of the {side} arm (relative to the previous link; joint 1 relative to beta + psi)", k + 1),
-                )
-            })
-            .collect();
-        let qd0 = (0..LINKS)
-            .map(|k| t.parameter(&format!("{arm_name}.qd_start[{}]", k + 1), d.qd0[a][k], "rad/s", &format!("Initial rate of joint {} of the {side} arm", k + 1)))
-            .collect();
-        arm_params.push((r, beta, links, q0, qd0));
+    let mut params = Bound::default();
+    for section in parameter_table() {
+        section.declare(&mut t, &mut d.clone(), &subst, &mut params);
     }
-
-    // ---- parameters: fluid, waves, gust
-    let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
-    let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (acts along -Z)");
-    let water_on = t.boolean_parameter("water.enabled", d.fluid.water, "Water on: added mass, buoyancy, drag and Froude-Krylov forces; off: the arms are in vacuum");
-    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link for the strip integral with waves (uniform water: closed form)");
-    let wave_height = t.parameter("wave.height", d.wave.height, "m", "Airy wave height H, crest to trough (0 = no waves)");
-    nonneg(&mut t);
-    let wave_period = t.parameter("wave.period", d.wave.period, "s", "Airy wave period T");
-    let wave_direction = t.parameter("wave.direction", d.wave.direction, "1", "Wave propagation direction: +1 towards +Y, -1 towards -Y (sign only)");
-    t.range(Some(-1.0), Some(1.0));
-    let wave_depth = t.parameter("wave.depth", d.wave.depth, "m", "Mean water depth for the dispersion relation (0 = deep water)");
-    nonneg(&mut t);
-    let wave_surface_z = t.parameter("wave.surface_z", d.wave.surface_z, "m", "Z of the mean free surface in the world frame");
-    let wave_phase = t.parameter("wave.phase", d.wave.phase, "rad", "Phase offset of the wave");
-    let gust_onset = t.tunable("gust.onset", d.gust.onset, "s", "Current gust onset time (from the experiment start)");
-    let gust_duration = t.tunable("gust.duration", d.gust.duration, "s", "Current gust duration, onset to the end of the down-ramp");
-    nonneg(&mut t);
-    let gust_speed = t.tunable("gust.speed", d.gust.speed, "m/s", "Current gust peak speed (0 = no gust)");
-    let gust_direction = t.tunable("gust.direction", d.gust.direction, "rad", "Current gust direction in the Y-Z plane, from +Y towards +Z");
-    let gust_ramp = t.tunable(
-        "gust.ramp",
-        d.gust.ramp,
-        "s",
-        "Raised-cosine ramp time of the gust, at least 1 ms (clamped to half the duration); a change of any gust.* parameter during the run blends the water velocity over this ramp",
-    );
-    t.range(Some(MIN_GUST_RAMP), None);
-
-    // ---- parameters: surface, contact, sensor
-    let s = &d.surface;
-    let contact_on = t.boolean_parameter("contact.enabled", s.enabled, "Contact between the tips and the surface on/off");
-    let surface_tilt = t.parameter("surface.tilt", s.tilt, "rad", "Surface tilt: tangent (cos tilt, sin tilt), normal (-sin tilt, cos tilt) into the water");
-    let surface_offset = t.parameter("surface.offset", s.offset, "m", "Z where the surface crosses Y = 0 at the experiment start");
-    let surface_vn = t.parameter("surface.v_n", s.velocity_normal, "m/s", "Surface velocity along its normal");
-    let surface_vt = t.parameter("surface.v_t", s.velocity_tangential, "m/s", "Surface velocity along its tangent");
-    let k_e = t.parameter("contact.K_e", s.stiffness, "N/m", "Contact stiffness K_e");
-    nonneg(&mut t);
-    let hc_damping = t.parameter("contact.lambda", s.hc_damping, "s/m", "Hunt-Crossley damping lambda: F_n = K_e delta (1 + lambda d delta/dt)");
-    nonneg(&mut t);
-    let mu = t.parameter("contact.mu", s.friction, "1", "Contact friction coefficient mu");
-    nonneg(&mut t);
-    let friction_eps = t.parameter("contact.v_eps", s.friction_eps, "m/s", "Friction smoothing velocity: F_t = -mu F_n tanh(v_slip / v_eps)");
-    let sn = &d.sensor;
-    let bw = if sn.bandwidth_hz.is_finite() { sn.bandwidth_hz } else { 0.0 };
-    let sensor_bandwidth = t.parameter("sensor.bandwidth", bw, "Hz", "Force-sensor first-order low-pass cut-off (0 = ideal, no filter)");
-    nonneg(&mut t);
-    let sensor_bias_n = t.parameter("sensor.bias_n", sn.bias_n, "N", "Force-sensor bias of the normal reading");
-    let sensor_bias_t = t.parameter("sensor.bias_t", sn.bias_t, "N", "Force-sensor bias of the tangential reading");
-    let sensor_noise = t.parameter("sensor.noise_std", sn.noise_std, "N", "Standard deviation of the force-sensor's Gaussian white noise (per output sample)");
-    nonneg(&mut t);
-    let sensor_seed = t.integer_parameter("sensor.seed", sn.seed as i32, 0, i32::MAX, "Seed of the force-sensor noise generator (SplitMix64)");
-
-    // ---- parameters: base
-    let base_items = [(BASE_FIXED, "fixed"), (BASE_PASSIVE_FOUNDATION, "passive_foundation"), (BASE_FLOATING, "floating")];
-    let mode_start = match d.base_mode {
-        BaseMode::Fixed => BASE_FIXED,
-        BaseMode::PassiveFoundation => BASE_PASSIVE_FOUNDATION,
-        BaseMode::Floating => BASE_FLOATING,
-    };
-    let base_mode = t.selection_parameter(
-        "base.mode",
-        mode_start,
-        &base_items,
-        "Base model (fixed: clamped at its start pose; passive_foundation: on linear spring-dampers in Y, Z and rotation, paper Fig. 2; floating: free planar vehicle with rigid-body and added mass, buoyancy and quadratic drag)",
-    );
-    let base_y0 = t.parameter("base.y_start", d.base_pose.y, "m", "Initial (for a fixed base: permanent) base Y; the foundation springs rest here");
-    let base_z0 = t.parameter("base.z_start", d.base_pose.z, "m", "Initial (for a fixed base: permanent) base Z; the foundation springs rest here");
-    let base_psi0 = t.parameter("base.psi_start", d.base_pose.psi, "rad", "Initial (for a fixed base: permanent) base angle psi");
-    let f = &d.foundation;
-    let fd_mass = t.parameter("base.foundation.mass", f.mass, "kg", "Passive-foundation base mass");
-    let fd_inertia = t.parameter("base.foundation.inertia", f.inertia, "kg.m2", "Passive-foundation base rotational inertia about its centre");
-    let k_units = ["N/m", "N/m", "N.m/rad"];
-    let r_units = ["N.s/m", "N.s/m", "N.m.s/rad"];
-    let fd_k = [0, 1, 2].map(|i| {
-        let v = t.parameter(&format!("base.foundation.K_{}", AXES[i]), f.stiffness[i], k_units[i], &format!("Passive-foundation stiffness along {}", AXES[i]));
-        nonneg(&mut t);
-        v
-    });
-    let fd_r = [0, 1, 2].map(|i| {
-        let v = t.parameter(&format!("base.foundation.R_{}", AXES[i]), f.damping[i], r_units[i], &format!("Passive-foundation damping along {}", AXES[i]));
-        nonneg(&mut t);
-        v
-    });
-    let fl = &d.floating;
-    let fl_mass = t.parameter("base.floating.mass", fl.mass, "kg", "Floating vehicle mass");
-    let fl_inertia = t.parameter("base.floating.inertia", fl.inertia, "kg.m2", "Floating vehicle rotational inertia about its centre");
-    let added_units = ["kg", "kg", "kg.m2"];
-    let fl_added = [0, 1, 2].map(|i| {
-        t.parameter(&format!("base.floating.added_{}", AXES[i]), fl.added[i], added_units[i], &format!("Floating vehicle added mass along the vehicle axis {}'", AXES[i]))
-    });
-    let fl_volume = t.parameter("base.floating.volume", fl.volume.unwrap_or(0.0), "m3", "Floating vehicle displaced volume (0 = neutral trim of vehicle + arms)");
-    nonneg(&mut t);
-    let fl_cob = t.parameter("base.floating.cob_height", fl.cob_height, "m", "Centre of buoyancy above the vehicle's centre of mass (righting moment)");
-    let fl_lin = [0, 1, 2].map(|i| {
-        t.parameter(&format!("base.floating.drag_linear_{}", AXES[i]), fl.drag_linear[i], r_units[i], &format!("Floating vehicle linear drag along the vehicle axis {}'", AXES[i]))
-    });
-    let quad_units = ["N.s2/m2", "N.s2/m2", "N.m.s2/rad2"];
-    let fl_quad = [0, 1, 2].map(|i| {
-        t.parameter(&format!("base.floating.drag_quadratic_{}", AXES[i]), fl.drag_quadratic[i], quad_units[i], &format!("Floating vehicle quadratic drag along the vehicle axis {}'", AXES[i]))
-    });
-
-    // ---- parameters: integrator
-    let rtol = t.parameter("solver.rtol", d.rtol, "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator");
-    t.range(Some(RTOL_RANGE.0), Some(RTOL_RANGE.1));
-    let atol = t.parameter("solver.atol", d.atol, "1", "Absolute tolerance of the internal integrator (mixed units of the state)");
-    t.range(Some(ATOL_RANGE.0), Some(ATOL_RANGE.1));
-    let h_max = t.parameter("solver.h_max", d.h_max, "s", "Largest internal integration step");
-    let h_min = t.parameter("solver.h_min", d.h_min, "s", "Smallest internal integration step (the step is discarded below it)");
-    nonneg(&mut t);
-    let max_steps = t.integer_parameter("solver.max_steps", d.max_steps.min(i32::MAX as u64) as i32, 1, i32::MAX, "Largest number of internal steps per communication step");
 
     // ---- inputs
     let mut arm_inputs = Vec::new();
@@ -482,7 +459,7 @@ fn build() -> (Interface, Vars) {
 
     // ---- outputs
     let mut arms = Vec::new();
-    for (a, ((r, beta, links, q0, qd0), (tau, wrench))) in arm_params.into_iter().zip(arm_inputs).enumerate() {
+    for (a, (tau, wrench)) in arm_inputs.into_iter().enumerate() {
         let arm_name = ARM_NAMES[a];
         let side = SIDE[a];
         let q = (0..LINKS).map(|k| t.output(&format!("{arm_name}.q[{}]", k + 1), "rad", &format!("Angle of joint {} of the {side} arm", k + 1))).collect();
@@ -499,7 +476,7 @@ fn build() -> (Interface, Vars) {
         let sensor_f_n = t.output(&format!("{arm_name}.sensor.F_n"), "N", &format!("Force-sensor normal reading at the {side} tip (filter, bias, noise)"));
         let sensor_f_t = t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
         arms.push(ArmVars {
-            r, beta, links, q0, qd0, tau, wrench, q, qd, tip_y, tip_z, tip_vy, tip_vz, f_n, f_t, contact, penetration, slip,
+            tau, wrench, q, qd, tip_y, tip_z, tip_vy, tip_vz, f_n, f_t, contact, penetration, slip,
             sensor_f_n, sensor_f_t, link_out: Vec::new(),
         });
     }
@@ -542,8 +519,7 @@ fn build() -> (Interface, Vars) {
             })
             .collect();
     }
-    let on = [d.families.buoyancy, d.families.added_mass, d.families.froude_krylov, d.families.drag, d.families.skin_friction];
-    let families = [0, 1, 2, 3, 4].map(|i| t.boolean_parameter(FAMILIES[i].0, on[i], FAMILIES[i].1));
+    family_table().declare(&mut t, &mut d.clone(), &subst, &mut params);
 
     // No input reaches an output in initialization mode: the torques, disturbances and
     // sensor inputs act only through fmi2DoStep (tested by the misuse suite's perturbation).
@@ -557,12 +533,8 @@ fn build() -> (Interface, Vars) {
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: Some(d.rtol), step_size: Some(1e-3) },
     );
     let vars = Vars {
-        arms, rho, g, water_on, quadrature, wave_height, wave_period, wave_direction, wave_depth, wave_surface_z, wave_phase,
-        gust_onset, gust_duration, gust_speed, gust_direction, gust_ramp, contact_on, surface_tilt, surface_offset, surface_vn,
-        surface_vt, k_e, hc_damping, mu, friction_eps, sensor_bandwidth, sensor_bias_n, sensor_bias_t, sensor_noise, sensor_seed,
-        base_mode, base_y0, base_z0, base_psi0, fd_mass, fd_inertia, fd_k, fd_r, fl_mass, fl_inertia, fl_added, fl_volume, fl_cob,
-        fl_lin, fl_quad, rtol, atol, h_max, h_min, max_steps, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
-        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual, families,
+        arms, params, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
+        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual,
         #[cfg(feature = "flexible")]
         flex,
         input_runs: Vec::new(),
@@ -616,91 +588,9 @@ pub fn default_params() -> PlantParams {
 pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
     let h = vars();
     let mut p = default_params();
-    for (a, av) in h.arms.iter().enumerate() {
-        let arm = &mut p.arms[a];
-        arm.r = v.real(av.r);
-        arm.beta = v.real(av.beta);
-        for (l, lv) in arm.links.iter_mut().zip(&av.links) {
-            l.length = v.real(lv.length);
-            l.diameter = v.real(lv.diameter);
-            l.mass = v.real(lv.mass);
-            l.com = v.real(lv.com);
-            l.cob = v.real(lv.cob);
-            l.inertia = v.real(lv.inertia);
-            l.c_a = v.real(lv.c_a);
-            l.c_d = v.real(lv.c_d);
-            l.c_f = v.real(lv.c_f);
-            l.joint_viscous = v.real(lv.viscous);
-            l.joint_coulomb = v.real(lv.coulomb);
-            l.joint_coulomb_eps = v.real(lv.coulomb_eps);
-        }
-        p.q0[a] = av.q0.iter().map(|&x| v.real(x)).collect();
-        p.qd0[a] = av.qd0.iter().map(|&x| v.real(x)).collect();
-    }
-    p.fluid.rho = v.real(h.rho);
-    p.fluid.g = v.real(h.g);
-    p.fluid.water = v.boolean(h.water_on);
-    p.fluid.quadrature_points = v.integer(h.quadrature) as usize;
-    let [buoyancy, added_mass, froude_krylov, drag, skin_friction] = h.families.map(|b| v.boolean(b));
-    p.families = hydroarm_plant::ForceFamilies { buoyancy, added_mass, froude_krylov, drag, skin_friction };
-    p.wave.height = v.real(h.wave_height);
-    p.wave.period = v.real(h.wave_period);
-    p.wave.direction = v.real(h.wave_direction);
-    let depth = v.real(h.wave_depth);
-    p.wave.depth = if depth == 0.0 { f64::INFINITY } else { depth };
-    p.wave.surface_z = v.real(h.wave_surface_z);
-    p.wave.phase = v.real(h.wave_phase);
+    h.params.apply(v, &mut p)?;
     p.wave.g = p.fluid.g;
-    p.gust.onset = v.real(h.gust_onset);
-    p.gust.duration = v.real(h.gust_duration);
-    p.gust.speed = v.real(h.gust_speed);
-    p.gust.direction = v.real(h.gust_direction);
-    p.gust.ramp = v.real(h.gust_ramp);
     p.gust.validate().map_err(|e| format!("gust.*: {e}"))?;
-    let s = &mut p.surface;
-    s.enabled = v.boolean(h.contact_on);
-    s.tilt = v.real(h.surface_tilt);
-    s.offset = v.real(h.surface_offset);
-    s.velocity_normal = v.real(h.surface_vn);
-    s.velocity_tangential = v.real(h.surface_vt);
-    s.stiffness = v.real(h.k_e);
-    s.hc_damping = v.real(h.hc_damping);
-    s.friction = v.real(h.mu);
-    s.friction_eps = v.real(h.friction_eps);
-    let bw = v.real(h.sensor_bandwidth);
-    p.sensor.bandwidth_hz = if bw == 0.0 { f64::INFINITY } else { bw };
-    p.sensor.bias_n = v.real(h.sensor_bias_n);
-    p.sensor.bias_t = v.real(h.sensor_bias_t);
-    p.sensor.noise_std = v.real(h.sensor_noise);
-    p.sensor.seed = v.integer(h.sensor_seed) as u64;
-    p.base_mode = match v.integer(h.base_mode) {
-        BASE_FIXED => BaseMode::Fixed,
-        BASE_PASSIVE_FOUNDATION => BaseMode::PassiveFoundation,
-        BASE_FLOATING => BaseMode::Floating,
-        m => return Err(format!("base.mode {m} is not a base model (1 = fixed, 2 = passive_foundation, 3 = floating)")),
-    };
-    p.base_pose.y = v.real(h.base_y0);
-    p.base_pose.z = v.real(h.base_z0);
-    p.base_pose.psi = v.real(h.base_psi0);
-    p.foundation.mass = v.real(h.fd_mass);
-    p.foundation.inertia = v.real(h.fd_inertia);
-    for i in 0..3 {
-        p.foundation.stiffness[i] = v.real(h.fd_k[i]);
-        p.foundation.damping[i] = v.real(h.fd_r[i]);
-        p.floating.added[i] = v.real(h.fl_added[i]);
-        p.floating.drag_linear[i] = v.real(h.fl_lin[i]);
-        p.floating.drag_quadratic[i] = v.real(h.fl_quad[i]);
-    }
-    p.floating.mass = v.real(h.fl_mass);
-    p.floating.inertia = v.real(h.fl_inertia);
-    let vol = v.real(h.fl_volume);
-    p.floating.volume = (vol != 0.0).then_some(vol);
-    p.floating.cob_height = v.real(h.fl_cob);
-    p.rtol = v.real(h.rtol);
-    p.atol = v.real(h.atol);
-    p.h_max = v.real(h.h_max);
-    p.h_min = v.real(h.h_min);
-    p.max_steps = v.integer(h.max_steps) as u64;
     #[cfg(feature = "flexible")]
     flexible::params(&h.flex, v, &mut p);
     Ok(p)
