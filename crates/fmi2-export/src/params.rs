@@ -160,6 +160,16 @@ pub fn expand(template: &str, ix: Ix, subst: &dyn Fn(&str, Ix) -> Option<String>
     out
 }
 
+impl<P> Group<P> {
+    /// Declare the group's rows once, at index `ix` (for rows that sit between variables of
+    /// another kind, e.g. per link before that link's outputs).
+    pub fn declare_at(&self, t: &mut TableBuilder, defaults: &mut P, subst: &dyn Fn(&str, Ix) -> Option<String>, bound: &mut Bound<P>, ix: Ix) {
+        for row in &self.rows {
+            declare_row(t, row, ix, defaults, subst, bound);
+        }
+    }
+}
+
 impl<P> Section<P> {
     /// Declare every row of the section into `t`, in order, with its start value read
     /// from `defaults`; remember the slots in `bound`.

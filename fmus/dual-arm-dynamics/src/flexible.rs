@@ -13,7 +13,8 @@
 //! Rosenbrock-W integrator). `energy.total` then includes the segment springs and
 //! `work.total` the segment dampers.
 
-use super::{ARM_NAMES, LINKS};
+use super::{Row, ARM_NAMES, LINKS};
+use hydroarm_fmi2_export::params::{Bound, Group, Ix};
 use hydroarm_fmi2_export::variables::Real;
 use hydroarm_fmi2_export::{TableBuilder, ValueStore};
 use hydroarm_plant::{BeamParams, PlantOutputs, PlantParams, DEFAULT_HUB_INERTIA, DEFAULT_SEGMENTS};
@@ -30,63 +31,76 @@ pub const SEGMENTS: usize = DEFAULT_SEGMENTS;
 /// cbindgen:ignore
 pub const EI_ALUMINIUM: f64 = 8.46e4;
 
-/// Handles of the flexible-link variables.
+/// Handles of the flexible-link outputs (the parameters are rows of [`beam_rows`]).
 pub struct FlexVars {
-    /// Per arm and link: (EI, damping ratio, hub inertia).
-    beams: Vec<Vec<[Real; 3]>>,
     /// Per arm and link: the segment angles.
     theta: Vec<Vec<Vec<Real>>>,
     e_segments: Real,
     w_segments: Real,
-    stiff_rtol: Real,
+}
+
+/// The default beam of every link.
+fn default_beam() -> BeamParams {
+    BeamParams { ei: EI_ALUMINIUM, segments: SEGMENTS, damping_ratio: 0.02, hub_inertia: DEFAULT_HUB_INERTIA }
+}
+
+/// The beam of link `k` of arm `a` (the default one if the parameters have none).
+fn beam(p: &mut PlantParams, [a, k]: Ix) -> &mut BeamParams {
+    p.beams[a][k].get_or_insert_with(default_beam)
+}
+
+/// The parameters of one flexible link (arm `{arm}`, link `{i}`).
+fn beam_rows() -> Group<PlantParams> {
+    Group::once(vec![
+        Row::real("{arm}.link[{i}].EI", "N.m2", "Bending stiffness EI of link {i} of {arm} (Euler-Bernoulli beam, {segments} rigid finite elements)", |p, ix| &mut beam(p, ix).ei).min(0.0),
+        Row::real(
+            "{arm}.link[{i}].damping_ratio",
+            "1",
+            "Damping ratio of the first clamped-free bending mode of link {i} of {arm} in vacuum (Kelvin-Voigt: segment dampers proportional to the springs)",
+            |p, ix| &mut beam(p, ix).damping_ratio,
+        )
+        .min(0.0),
+        Row::real("{arm}.link[{i}].hub_inertia", "kg.m2", "Inertia of the hub turned by joint {i} of {arm} (flange and reflected rotor)", |p, ix| &mut beam(p, ix).hub_inertia).min(0.0),
+    ])
+}
+
+/// `{segments}` besides the keys of the plant's table.
+fn subst(key: &str, ix: Ix) -> Option<String> {
+    if key == "segments" {
+        Some(SEGMENTS.to_string())
+    } else {
+        super::subst(key, ix)
+    }
 }
 
 /// Every link flexible, aluminium, 2 % damping, the default hub.
 pub fn defaults(p: &mut PlantParams) {
-    let beam = BeamParams { ei: EI_ALUMINIUM, segments: SEGMENTS, damping_ratio: 0.02, hub_inertia: DEFAULT_HUB_INERTIA };
-    p.beams = vec![vec![Some(beam); LINKS]; ARM_NAMES.len()];
+    p.beams = vec![vec![Some(default_beam()); LINKS]; ARM_NAMES.len()];
 }
 
-pub fn build(t: &mut TableBuilder, d: &PlantParams) -> FlexVars {
-    let mut beams = vec![];
+pub fn build(t: &mut TableBuilder, d: &PlantParams, params: &mut Bound<PlantParams>) -> FlexVars {
+    let rows = beam_rows();
     let mut theta = vec![];
     for (a, arm) in ARM_NAMES.iter().enumerate() {
-        let mut bs = vec![];
         let mut th = vec![];
         for k in 0..LINKS {
-            let b = d.beams[a][k].expect("every link of this variant is flexible");
+            rows.declare_at(t, &mut d.clone(), &subst, params, [a, k]);
             let p = format!("{arm}.link[{}]", k + 1);
             let which = format!("link {} of {arm}", k + 1);
-            let ei = t.parameter(&format!("{p}.EI"), b.ei, "N.m2", &format!("Bending stiffness EI of {which} (Euler-Bernoulli beam, {SEGMENTS} rigid finite elements)"));
-            t.range(Some(0.0), None);
-            let zeta = t.parameter(&format!("{p}.damping_ratio"), b.damping_ratio, "1", &format!("Damping ratio of the first clamped-free bending mode of {which} in vacuum (Kelvin-Voigt: segment dampers proportional to the springs)"));
-            t.range(Some(0.0), None);
-            let hub = t.parameter(&format!("{p}.hub_inertia"), b.hub_inertia, "kg.m2", &format!("Inertia of the hub turned by joint {} of {arm} (flange and reflected rotor)", k + 1));
-            t.range(Some(0.0), None);
-            bs.push([ei, zeta, hub]);
             th.push(
                 (0..SEGMENTS)
                     .map(|j| t.output(&format!("{p}.theta[{}]", j + 1), "rad", &format!("Bending angle of segment joint {} of {which} (from the joint outwards)", j + 1)))
                     .collect(),
             );
         }
-        beams.push(bs);
         theta.push(th);
     }
     let e_segments = t.output("energy.spring_segments", "J", "Energy stored in the segment springs of the flexible links, sum 1/2 k theta^2 (in energy.total)");
     let w_segments = t.output("work.segment_damping", "J", "Cumulative work of the segment dampers of the flexible links (<= 0; in work.total)");
-    let stiff_rtol = t.parameter("solver.stiff_rtol", d.stiff_rtol, "1", "Relative tolerance of the internal Rosenbrock-W 2(3) integrator used with flexible links");
-    t.range(Some(super::RTOL_RANGE.0), Some(super::RTOL_RANGE.1));
-    FlexVars { beams, theta, e_segments, w_segments, stiff_rtol }
-}
-
-pub fn params(h: &FlexVars, v: &ValueStore, p: &mut PlantParams) {
-    for (a, bs) in h.beams.iter().enumerate() {
-        for (k, [ei, zeta, hub]) in bs.iter().enumerate() {
-            p.beams[a][k] = Some(BeamParams { ei: v.real(*ei), segments: SEGMENTS, damping_ratio: v.real(*zeta), hub_inertia: v.real(*hub) });
-        }
-    }
-    p.stiff_rtol = v.real(h.stiff_rtol);
+    let stiff_rtol = Group::once(vec![Row::real("solver.stiff_rtol", "1", "Relative tolerance of the internal Rosenbrock-W 2(3) integrator used with flexible links", |p, _| &mut p.stiff_rtol)
+        .range(super::RTOL_RANGE.0, super::RTOL_RANGE.1)]);
+    stiff_rtol.declare_at(t, &mut d.clone(), &subst, params, [0, 0]);
+    FlexVars { theta, e_segments, w_segments }
 }
 
 pub fn outputs(h: &FlexVars, o: &PlantOutputs, v: &mut ValueStore) {

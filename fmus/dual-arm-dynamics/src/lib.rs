@@ -496,7 +496,7 @@ fn build() -> (Interface, Vars) {
     let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
     let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
     #[cfg(feature = "flexible")]
-    let flex = flexible::build(&mut t, &d);
+    let flex = flexible::build(&mut t, &d, &mut params);
 
     // ---- appended after the original table (their value references stay): link kinematics
     // for external hydrodynamics, and the force-family switches.
@@ -591,8 +591,6 @@ pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
     h.params.apply(v, &mut p)?;
     p.wave.g = p.fluid.g;
     p.gust.validate().map_err(|e| format!("gust.*: {e}"))?;
-    #[cfg(feature = "flexible")]
-    flexible::params(&h.flex, v, &mut p);
     Ok(p)
 }
 
