@@ -103,6 +103,13 @@ pub fn build(t: &mut TableBuilder, d: &PlantParams, params: &mut Bound<PlantPara
     FlexVars { theta, e_segments, w_segments }
 }
 
+impl FlexVars {
+    /// The value-store slots of the Real outputs of this variant.
+    pub fn slots(&self) -> Vec<usize> {
+        self.theta.iter().flatten().flatten().chain([&self.e_segments, &self.w_segments]).map(|r| r.0).collect()
+    }
+}
+
 pub fn outputs(h: &FlexVars, o: &PlantOutputs, v: &mut ValueStore) {
     for (th, ao) in h.theta.iter().zip(&o.arms) {
         for (vr, x) in th.iter().flatten().zip(&ao.segment_angles) {

@@ -50,7 +50,8 @@
 use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
 use hydroarm_fmi2_export::params::{Bound, Group, Ix, Param, Section};
-use hydroarm_fmi2_export::variables::{Boolean, Real};
+use hydroarm_fmi2_export::schema::Causality;
+use hydroarm_fmi2_export::variables::{BaseType, Boolean, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
 use hydroarm_plant::{BaseMode, Gust, GustChange, GustSchedule, Plant, PlantOutputs, PlantParams, PlantSnapshot, Work, MIN_GUST_RAMP, NWORK};
 use std::sync::OnceLock;
@@ -116,50 +117,14 @@ const WORK_NAMES: [(&str, &str); NWORK] = [
     ("work.base_hydro", "Cumulative work of the floating base's hydrodynamic drag and Froude-Krylov forces"),
 ];
 
-/// Handles of one arm's variables.
-pub struct ArmVars {
-    tau: Vec<Real>,
-    /// (F_y, F_z, M_x) per link.
-    wrench: Vec<[Real; 3]>,
-    q: Vec<Real>,
-    qd: Vec<Real>,
-    tip_y: Real,
-    tip_z: Real,
-    tip_vy: Real,
-    tip_vz: Real,
-    f_n: Real,
-    f_t: Real,
-    contact: Boolean,
-    penetration: Real,
-    slip: Real,
-    sensor_f_n: Real,
-    sensor_f_t: Real,
-    /// Per link: (y, z, phi, v_y, v_z, omega, water v_y, water v_z) at the mid-length point.
-    link_out: Vec<[Real; 8]>,
-}
-
-/// Handles of every variable.
+/// Handles of the variables the model reads or writes one by one (the Real inputs and
+/// outputs are copied as runs of slots).
 pub struct Vars {
-    arms: Vec<ArmVars>,
-    /// Every parameter, from [`parameter_table`] (and the flexible variant's own).
+    /// Per arm, `A.tip.contact`.
+    contact: Vec<Boolean>,
+    /// Every parameter, from [`parameter_table`] and [`family_table`] (and the flexible
+    /// variant's beams).
     params: Bound<PlantParams>,
-    current_vy: Real,
-    current_vz: Real,
-    base_y: Real,
-    base_z: Real,
-    base_psi: Real,
-    base_vy: Real,
-    base_vz: Real,
-    base_omega: Real,
-    e_kin: Real,
-    e_pot: Real,
-    e_contact: Real,
-    e_foundation: Real,
-    e_total: Real,
-    e_initial: Real,
-    works: Vec<Real>,
-    work_total: Real,
-    residual: Real,
     #[cfg(feature = "flexible")]
     flex: flexible::FlexVars,
     /// The Real slots of [`Inputs`] in their flat order, as runs of consecutive slots.
@@ -434,67 +399,63 @@ fn build() -> (Interface, Vars) {
         section.declare(&mut t, &mut d.clone(), &subst, &mut params);
     }
 
-    // ---- inputs
-    let mut arm_inputs = Vec::new();
+    // ---- inputs, in the flat order of [`Inputs`]
     for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
-        let tau: Vec<Real> = (0..LINKS)
-            .map(|k| t.input(&format!("{arm_name}.tau[{}]", k + 1), 0.0, "N.m", &format!("Actuator torque of joint {} of the {side} arm (positive increases the joint angle)", k + 1)).1)
-            .collect();
-        let wrench: Vec<[Real; 3]> = (0..LINKS)
-            .map(|k| {
-                let p = format!("{arm_name}.link[{}].wrench", k + 1);
-                let which = format!("link {} of the {side} arm, at mid-length", k + 1);
-                [
-                    t.input(&format!("{p}.F_y"), 0.0, "N", &format!("External force along world Y on {which}")).1,
-                    t.input(&format!("{p}.F_z"), 0.0, "N", &format!("External force along world Z on {which}")).1,
-                    t.input(&format!("{p}.M_x"), 0.0, "N.m", &format!("External moment about world +X on {which} (positive turns +Y towards +Z)")).1,
-                ]
-            })
-            .collect();
-        arm_inputs.push((tau, wrench));
+        for k in 0..LINKS {
+            t.input(&format!("{arm_name}.tau[{}]", k + 1), 0.0, "N.m", &format!("Actuator torque of joint {} of the {side} arm (positive increases the joint angle)", k + 1));
+        }
+        for k in 0..LINKS {
+            let p = format!("{arm_name}.link[{}].wrench", k + 1);
+            let which = format!("link {} of the {side} arm, at mid-length", k + 1);
+            t.input(&format!("{p}.F_y"), 0.0, "N", &format!("External force along world Y on {which}"));
+            t.input(&format!("{p}.F_z"), 0.0, "N", &format!("External force along world Z on {which}"));
+            t.input(&format!("{p}.M_x"), 0.0, "N.m", &format!("External moment about world +X on {which} (positive turns +Y towards +Z)"));
+        }
     }
-    let current_vy = t.input("water.current.v_y", 0.0, "m/s", "Uniform current velocity along Y (held over each step; adds to gust and waves)").1;
-    let current_vz = t.input("water.current.v_z", 0.0, "m/s", "Uniform current velocity along Z (held over each step; adds to gust and waves)").1;
+    t.input("water.current.v_y", 0.0, "m/s", "Uniform current velocity along Y (held over each step; adds to gust and waves)");
+    t.input("water.current.v_z", 0.0, "m/s", "Uniform current velocity along Z (held over each step; adds to gust and waves)");
 
-    // ---- outputs
-    let mut arms = Vec::new();
-    for (a, (tau, wrench)) in arm_inputs.into_iter().enumerate() {
-        let arm_name = ARM_NAMES[a];
+    // ---- outputs: the Real ones (but the flexible variant's own) in the flat order of
+    // [`gather_outputs`] (checked by name in the tests)
+    let mut contact = Vec::new();
+    for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
-        let q = (0..LINKS).map(|k| t.output(&format!("{arm_name}.q[{}]", k + 1), "rad", &format!("Angle of joint {} of the {side} arm", k + 1))).collect();
-        let qd = (0..LINKS).map(|k| t.output(&format!("{arm_name}.qd[{}]", k + 1), "rad/s", &format!("Rate of joint {} of the {side} arm", k + 1))).collect();
-        let tip_y = t.output(&format!("{arm_name}.tip.y"), "m", &format!("{side} tip position Y (world)"));
-        let tip_z = t.output(&format!("{arm_name}.tip.z"), "m", &format!("{side} tip position Z (world)"));
-        let tip_vy = t.output(&format!("{arm_name}.tip.v_y"), "m/s", &format!("{side} tip velocity Y (world)"));
-        let tip_vz = t.output(&format!("{arm_name}.tip.v_z"), "m/s", &format!("{side} tip velocity Z (world)"));
-        let f_n = t.output(&format!("{arm_name}.tip.F_n"), "N", &format!("True normal contact force on the {side} tip (>= 0)"));
-        let f_t = t.output(&format!("{arm_name}.tip.F_t"), "N", &format!("True tangential contact force on the {side} tip, along the surface tangent"));
-        let contact = t.boolean_output(&format!("{arm_name}.tip.contact"), &format!("True while the {side} tip penetrates the surface"));
-        let penetration = t.output(&format!("{arm_name}.tip.penetration"), "m", &format!("Penetration of the {side} tip into the surface (0 out of contact)"));
-        let slip = t.output(&format!("{arm_name}.tip.slip"), "m/s", &format!("Slip velocity of the {side} tip relative to the surface along its tangent (0 out of contact)"));
-        let sensor_f_n = t.output(&format!("{arm_name}.sensor.F_n"), "N", &format!("Force-sensor normal reading at the {side} tip (filter, bias, noise)"));
-        let sensor_f_t = t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
-        arms.push(ArmVars {
-            tau, wrench, q, qd, tip_y, tip_z, tip_vy, tip_vz, f_n, f_t, contact, penetration, slip,
-            sensor_f_n, sensor_f_t, link_out: Vec::new(),
-        });
+        for k in 0..LINKS {
+            t.output(&format!("{arm_name}.q[{}]", k + 1), "rad", &format!("Angle of joint {} of the {side} arm", k + 1));
+        }
+        for k in 0..LINKS {
+            t.output(&format!("{arm_name}.qd[{}]", k + 1), "rad/s", &format!("Rate of joint {} of the {side} arm", k + 1));
+        }
+        t.output(&format!("{arm_name}.tip.y"), "m", &format!("{side} tip position Y (world)"));
+        t.output(&format!("{arm_name}.tip.z"), "m", &format!("{side} tip position Z (world)"));
+        t.output(&format!("{arm_name}.tip.v_y"), "m/s", &format!("{side} tip velocity Y (world)"));
+        t.output(&format!("{arm_name}.tip.v_z"), "m/s", &format!("{side} tip velocity Z (world)"));
+        t.output(&format!("{arm_name}.tip.F_n"), "N", &format!("True normal contact force on the {side} tip (>= 0)"));
+        t.output(&format!("{arm_name}.tip.F_t"), "N", &format!("True tangential contact force on the {side} tip, along the surface tangent"));
+        contact.push(t.boolean_output(&format!("{arm_name}.tip.contact"), &format!("True while the {side} tip penetrates the surface")));
+        t.output(&format!("{arm_name}.tip.penetration"), "m", &format!("Penetration of the {side} tip into the surface (0 out of contact)"));
+        t.output(&format!("{arm_name}.tip.slip"), "m/s", &format!("Slip velocity of the {side} tip relative to the surface along its tangent (0 out of contact)"));
+        t.output(&format!("{arm_name}.sensor.F_n"), "N", &format!("Force-sensor normal reading at the {side} tip (filter, bias, noise)"));
+        t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
     }
-    let base_y = t.output("base.y", "m", "Base centre Y");
-    let base_z = t.output("base.z", "m", "Base centre Z");
-    let base_psi = t.output("base.psi", "rad", "Base angle psi (same sense as the joint angles)");
-    let base_vy = t.output("base.v_y", "m/s", "Base centre velocity Y");
-    let base_vz = t.output("base.v_z", "m/s", "Base centre velocity Z");
-    let base_omega = t.output("base.omega", "rad/s", "Base angular rate d psi/dt");
-    let e_kin = t.output("energy.kinetic", "J", "Kinetic energy 1/2 qd^T M qd, rigid body + added mass");
-    let e_pot = t.output("energy.potential", "J", "Gravity minus buoyancy potential of links and base");
-    let e_contact = t.output("energy.spring_contact", "J", "Energy stored in the contact springs, 1/2 K_e delta^2");
-    let e_foundation = t.output("energy.spring_foundation", "J", "Energy stored in the foundation springs (incl. the preload balancing the initial weight)");
-    let e_total = t.output("energy.total", "J", "Stored energy: kinetic + potential + contact springs + foundation springs");
-    let e_initial = t.output("energy.initial", "J", "Stored energy at the experiment start");
-    let works = WORK_NAMES.iter().map(|(n, desc)| t.output(n, "J", desc)).collect();
-    let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
-    let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
+    t.output("base.y", "m", "Base centre Y");
+    t.output("base.z", "m", "Base centre Z");
+    t.output("base.psi", "rad", "Base angle psi (same sense as the joint angles)");
+    t.output("base.v_y", "m/s", "Base centre velocity Y");
+    t.output("base.v_z", "m/s", "Base centre velocity Z");
+    t.output("base.omega", "rad/s", "Base angular rate d psi/dt");
+    t.output("energy.kinetic", "J", "Kinetic energy 1/2 qd^T M qd, rigid body + added mass");
+    t.output("energy.potential", "J", "Gravity minus buoyancy potential of links and base");
+    t.output("energy.spring_contact", "J", "Energy stored in the contact springs, 1/2 K_e delta^2");
+    t.output("energy.spring_foundation", "J", "Energy stored in the foundation springs (incl. the preload balancing the initial weight)");
+    t.output("energy.total", "J", "Stored energy: kinetic + potential + contact springs + foundation springs");
+    t.output("energy.initial", "J", "Stored energy at the experiment start");
+    for (n, desc) in WORK_NAMES {
+        t.output(n, "J", desc);
+    }
+    t.output("work.total", "J", "Sum of all cumulative works done on the system");
+    t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
     #[cfg(feature = "flexible")]
     let flex = flexible::build(&mut t, &d, &mut params);
 
@@ -502,66 +463,51 @@ fn build() -> (Interface, Vars) {
     // for external hydrodynamics, and the force-family switches.
     for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
-        arms[a].link_out = (0..LINKS)
-            .map(|k| {
-                let p = format!("{arm_name}.link[{}]", k + 1);
-                let at = format!("link {} of the {side} arm at mid-length, where its wrench input acts", k + 1);
-                [
-                    t.output(&format!("{p}.y"), "m", &format!("Position Y (world) of {at} (Eq. 11-12)")),
-                    t.output(&format!("{p}.z"), "m", &format!("Position Z (world) of {at} (Eq. 11-12)")),
-                    t.output(&format!("{p}.phi"), "rad", &format!("Absolute angle phi = beta + psi + theta_1..{} of link {} of the {side} arm, from +Z towards +Y: the link points along (sin phi, cos phi)", k + 1, k + 1)),
-                    t.output(&format!("{p}.v_y"), "m/s", &format!("Velocity Y (world) of {at}")),
-                    t.output(&format!("{p}.v_z"), "m/s", &format!("Velocity Z (world) of {at}")),
-                    t.output(&format!("{p}.omega"), "rad/s", &format!("Angular rate d phi/dt of link {} of the {side} arm (phi sense; the wrench input M_x is about +X, the opposite sense)", k + 1)),
-                    t.output(&format!("{p}.water.v_y"), "m/s", &format!("Water velocity Y the plant uses at {at} (current input + gust + waves)")),
-                    t.output(&format!("{p}.water.v_z"), "m/s", &format!("Water velocity Z the plant uses at {at} (current input + gust + waves)")),
-                ]
-            })
-            .collect();
+        for k in 0..LINKS {
+            let p = format!("{arm_name}.link[{}]", k + 1);
+            let at = format!("link {} of the {side} arm at mid-length, where its wrench input acts", k + 1);
+            t.output(&format!("{p}.y"), "m", &format!("Position Y (world) of {at} (Eq. 11-12)"));
+            t.output(&format!("{p}.z"), "m", &format!("Position Z (world) of {at} (Eq. 11-12)"));
+            t.output(&format!("{p}.phi"), "rad", &format!("Absolute angle phi = beta + psi + theta_1..{} of link {} of the {side} arm, from +Z towards +Y: the link points along (sin phi, cos phi)", k + 1, k + 1));
+            t.output(&format!("{p}.v_y"), "m/s", &format!("Velocity Y (world) of {at}"));
+            t.output(&format!("{p}.v_z"), "m/s", &format!("Velocity Z (world) of {at}"));
+            t.output(&format!("{p}.omega"), "rad/s", &format!("Angular rate d phi/dt of link {} of the {side} arm (phi sense; the wrench input M_x is about +X, the opposite sense)", k + 1));
+            t.output(&format!("{p}.water.v_y"), "m/s", &format!("Water velocity Y the plant uses at {at} (current input + gust + waves)"));
+            t.output(&format!("{p}.water.v_z"), "m/s", &format!("Water velocity Z the plant uses at {at} (current input + gust + waves)"));
+        }
     }
     family_table().declare(&mut t, &mut d.clone(), &subst, &mut params);
 
     // No input reaches an output in initialization mode: the torques, disturbances and
     // sensor inputs act only through fmi2DoStep (tested by the misuse suite's perturbation).
     t.initial_dependencies(|_| InitialDependencies::ParametersAnd(Vec::new()));
+    let table = t.finish();
+    // The flat layouts are the table's Real inputs and outputs in declaration order.
+    #[cfg(feature = "flexible")]
+    let own = flex.slots();
+    #[cfg(not(feature = "flexible"))]
+    let own: Vec<usize> = Vec::new();
+    let real_slots = |c: Causality| -> Vec<Real> {
+        table.vars.iter().filter(|v| v.causality == c && v.ty.base_type() == BaseType::Real && !own.contains(&v.slot)).map(|v| Real(v.slot)).collect()
+    };
+    let (inputs, outputs) = (real_slots(Causality::Input), real_slots(Causality::Output));
+    assert_eq!((inputs.len(), outputs.len()), (NIN, NOUT), "the flat input and output layouts");
+    let vars = Vars {
+        contact,
+        params,
+        #[cfg(feature = "flexible")]
+        flex,
+        input_runs: slot_runs(&inputs),
+        output_runs: slot_runs(&outputs),
+    };
     let interface = Interface::new(
         MODEL_IDENTIFIER,
         MODEL_IDENTIFIER,
         DESCRIPTION,
-        t.finish(),
+        table,
         Vec::new(),
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: Some(d.rtol), step_size: Some(1e-3) },
     );
-    let vars = Vars {
-        arms, params, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
-        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual,
-        #[cfg(feature = "flexible")]
-        flex,
-        input_runs: Vec::new(),
-        output_runs: Vec::new(),
-    };
-    let mut vars = vars;
-    let mut inputs = Vec::with_capacity(NIN);
-    for av in &vars.arms {
-        inputs.extend(&av.tau);
-        inputs.extend(av.wrench.iter().flatten());
-    }
-    inputs.extend([vars.current_vy, vars.current_vz]);
-    let mut outputs = Vec::with_capacity(NOUT);
-    for av in &vars.arms {
-        outputs.extend(av.q.iter().chain(&av.qd));
-        outputs.extend([av.tip_y, av.tip_z, av.tip_vy, av.tip_vz, av.f_n, av.f_t, av.penetration, av.slip, av.sensor_f_n, av.sensor_f_t]);
-    }
-    outputs.extend([vars.base_y, vars.base_z, vars.base_psi, vars.base_vy, vars.base_vz, vars.base_omega]);
-    outputs.extend([vars.e_kin, vars.e_pot, vars.e_contact, vars.e_foundation, vars.e_total, vars.e_initial]);
-    outputs.extend(&vars.works);
-    outputs.extend([vars.work_total, vars.residual]);
-    for av in &vars.arms {
-        outputs.extend(av.link_out.iter().flatten());
-    }
-    assert_eq!((inputs.len(), outputs.len()), (NIN, NOUT), "the flat input and output layouts");
-    vars.input_runs = slot_runs(&inputs);
-    vars.output_runs = slot_runs(&outputs);
     (interface, vars)
 }
 
@@ -760,8 +706,8 @@ impl FmuModel for Model {
         for r in &h.output_runs {
             v.reals[r.slot..r.slot + r.len].copy_from_slice(&f[r.at..r.at + r.len]);
         }
-        for (av, ao) in h.arms.iter().zip(&o.arms) {
-            v.set_boolean(av.contact, ao.contact.in_contact);
+        for (c, ao) in h.contact.iter().zip(&o.arms) {
+            v.set_boolean(*c, ao.contact.in_contact);
         }
         #[cfg(feature = "flexible")]
         flexible::outputs(&h.flex, o, v);
@@ -904,6 +850,104 @@ hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamicsFlexible");
 #[cfg(test)]
 mod tests {
     use super::*;
+
+
+    /// The plant output a Real output variable names (the FMU's naming, read independently
+    /// of the flat order of `gather_outputs`).
+    fn field<'a>(o: &'a mut PlantOutputs, name: &str) -> Option<&'a mut f64> {
+        if let Some((a, rest)) = name.split_once('.').and_then(|(a, r)| Some((ARM_NAMES.iter().position(|n| *n == a)?, r))) {
+            let arm = &mut o.arms[a];
+            let index = |r: &str, head: &str| -> Option<(usize, String)> {
+                let (i, tail) = r.strip_prefix(head)?.strip_prefix('[')?.split_once(']')?;
+                Some((i.parse::<usize>().ok()? - 1, tail.trim_start_matches('.').to_string()))
+            };
+            if let Some((i, t)) = index(rest, "q").filter(|(_, t)| t.is_empty()) {
+                let _ = t;
+                return arm.q.get_mut(i);
+            }
+            if let Some((i, _)) = index(rest, "qd") {
+                return arm.qd.get_mut(i);
+            }
+            if let Some((i, t)) = index(rest, "link") {
+                let (l, u) = (arm.links.get_mut(i)?, arm.link_water_velocity.get_mut(i)?);
+                return Some(match t.as_str() {
+                    "y" => &mut l.position.x,
+                    "z" => &mut l.position.y,
+                    "phi" => &mut l.phi,
+                    "v_y" => &mut l.velocity.x,
+                    "v_z" => &mut l.velocity.y,
+                    "omega" => &mut l.omega,
+                    "water.v_y" => &mut u.x,
+                    "water.v_z" => &mut u.y,
+                    _ => return None,
+                });
+            }
+            return Some(match rest {
+                "tip.y" => &mut arm.tip.x,
+                "tip.z" => &mut arm.tip.y,
+                "tip.v_y" => &mut arm.tip_velocity.x,
+                "tip.v_z" => &mut arm.tip_velocity.y,
+                "tip.F_n" => &mut arm.contact.f_n,
+                "tip.F_t" => &mut arm.contact.f_t,
+                "tip.penetration" => &mut arm.contact.penetration,
+                "tip.slip" => &mut arm.contact.slip,
+                "sensor.F_n" => &mut arm.sensor_f_n,
+                "sensor.F_t" => &mut arm.sensor_f_t,
+                _ => return None,
+            });
+        }
+        if let Some(w) = WORK_NAMES.iter().position(|(n, _)| *n == name) {
+            return Some(&mut o.energy.works[w]);
+        }
+        let e = &mut o.energy;
+        Some(match name {
+            "base.y" => &mut o.base_pose.y,
+            "base.z" => &mut o.base_pose.z,
+            "base.psi" => &mut o.base_pose.psi,
+            "base.v_y" => &mut o.base_velocity[0],
+            "base.v_z" => &mut o.base_velocity[1],
+            "base.omega" => &mut o.base_velocity[2],
+            "energy.kinetic" => &mut e.kinetic,
+            "energy.potential" => &mut e.potential_gravity_buoyancy,
+            "energy.spring_contact" => &mut e.spring_contact,
+            "energy.spring_foundation" => &mut e.spring_foundation,
+            "energy.total" => &mut e.total,
+            "energy.initial" => &mut e.initial_total,
+            "work.total" => &mut e.work_total,
+            "energy.balance_residual" => &mut e.residual,
+            _ => return None,
+        })
+    }
+
+    /// The output order is defined once, by the table: every Real output (but the flexible
+    /// variant's own) gets a distinct value in the plant outputs by its name, and
+    /// `gather_outputs` with the output runs must put each one into that variable's slot.
+    #[test]
+    fn gathered_outputs_land_in_the_variables_of_their_names() {
+        let table = &Model::interface().table;
+        let values = table.start_values();
+        let m = Model::initialize(&values, &Experiment::default()).unwrap();
+        let mut o = m.plant().outputs().clone();
+        #[cfg(feature = "flexible")]
+        let own = vars().flex.slots();
+        #[cfg(not(feature = "flexible"))]
+        let own: Vec<usize> = Vec::new();
+        let named: Vec<_> = table.vars.iter().filter(|v| v.causality == Causality::Output && v.ty.base_type() == BaseType::Real && !own.contains(&v.slot)).collect();
+        assert_eq!(named.len(), NOUT);
+        for (k, v) in named.iter().enumerate() {
+            *field(&mut o, &v.name).unwrap_or_else(|| panic!("no plant output for {}", v.name)) = 1000.0 + k as f64;
+        }
+        let mut flat = [0.0; NOUT];
+        gather_outputs(&o, &mut flat);
+        let mut store = table.start_values();
+        for r in &vars().output_runs {
+            store.reals[r.slot..r.slot + r.len].copy_from_slice(&flat[r.at..r.at + r.len]);
+        }
+        for (k, v) in named.iter().enumerate() {
+            assert_eq!(store.reals[v.slot], 1000.0 + k as f64, "{} got another output's value", v.name);
+        }
+        println!("{} outputs in their named slots", named.len());
+    }
 
     #[test]
     fn start_values_are_the_plant_defaults() {
