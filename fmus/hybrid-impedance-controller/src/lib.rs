@@ -68,6 +68,7 @@ use hydroarm_control::{
 };
 use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
+use hydroarm_fmi2_export::params::{Bound, Group, Ix, Param, Section};
 use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
 use hydroarm_plant::{ArmModel, BasePose, Fluid, LinkParams, PlantParams};
@@ -201,106 +202,19 @@ SCALAR_SIGNALS: ScalarSignal, fn scalar_signals -> f64;
     ("t_contact", "s", "Time of the first contact detection (valid while contact_latched; 0 before)", |o| o.t_contact.unwrap_or(0.0)),
 }
 
-/// Parameter handles of one nominal link.
-pub struct NominalLinkVars {
-    length: Real,
-    diameter: Real,
-    mass: Real,
-    com: Real,
-    cob: Real,
-    inertia: Real,
-    c_a: Real,
-    c_d: Real,
-    c_f: Real,
-}
-
-/// Handles of one arm's own variables.
+/// Handles of one arm's inputs.
 pub struct ArmVars {
     q: Vec<Real>,
     qd: Vec<Real>,
     f_n: Real,
     f_t: Real,
-    amplitude: Real,
-    period: Real,
-    start_time: Real,
-    force_desired: Real,
-    force_ramp_duration: Real,
-    ramp_shape: Integer,
-    tangential_travel: Real,
-    tangential_delay: Real,
-    tangential_duration: Real,
-    contact_on_force: Real,
-    contact_off_force: Real,
-    contact_release_time: Real,
-    /// `contact_filter_time`, `contact_confirm_time`, `contact_distance`, `force_tare_time`.
-    detection: [Real; 4],
-    nominal_r: Real,
-    nominal_beta: Real,
-    nominal_links: Vec<NominalLinkVars>,
 }
 
-/// Handles of one PID's parameters.
-pub struct PidVars {
-    enabled: Boolean,
-    kp: Real,
-    ki: Real,
-    kd: Real,
-    tf: Real,
-    integrator_limit: Real,
-    output_limit: Real,
-    gating: Integer,
-}
-
-/// Handles of one half-plane slot.
-pub struct PlaneVars {
-    enabled: Boolean,
-    n_y: Real,
-    n_z: Real,
-    offset: Real,
-}
-
-/// Handles of every variable.
+/// Handles of the variables the model reads or writes at every step.
 pub struct Vars {
-    mode: Integer,
-    surface_tilt: Real,
-    surface_offset: Real,
-    surface_vn: Real,
-    surface_vt: Real,
-    kp: [Real; 2],
-    kv: [Real; 2],
-    k_fq: [Real; 2],
-    k_ft: [Real; 2],
-    position_shift_limit: Real,
-    velocity_shift_limit: Real,
-    force_feedforward: Boolean,
-    joint_damping: Real,
-    gravity_compensation: Boolean,
-    force_pid: PidVars,
-    tangential_pid: PidVars,
-    added_mass: Boolean,
-    coriolis: Boolean,
-    drag: Boolean,
-    friction: Boolean,
-    friction_mu: Real,
-    friction_v_eps: Real,
-    boundary_enabled: Boolean,
-    min_tip_distance: Real,
-    safety_distance: Real,
-    boundary_stiffness: Real,
-    boundary_damping: Real,
-    boundary_max_force: Real,
-    planes: Vec<PlaneVars>,
-    torque_limit: Real,
-    dls_damping: Real,
-    rate_filter_cutoff: Real,
+    /// Every parameter, from [`common_table`] and [`arm_table`].
+    params: Bound<Described>,
     current_measured: Boolean,
-    default_vy: Real,
-    default_vz: Real,
-    nominal_rho: Real,
-    nominal_g: Real,
-    nominal_water: Boolean,
-    nominal_quadrature: Integer,
-    nominal_base: [Real; 3],
     current_vy: Real,
     current_vz: Real,
     arms: Vec<ArmVars>,
@@ -331,198 +245,292 @@ fn gating_code(g: Gating) -> i32 {
 /// The largest value of every gain (stiffness, damping, compliance, PID gains), in its unit.
 pub const GAIN_MAX: f64 = 1e9;
 
-fn build() -> (Interface, Vars) {
-    let d = ControllerParams::default();
-    let plant = PlantParams::with_links(LINKS);
-    let mut t = TableBuilder::new();
-    let nonneg = |t: &mut TableBuilder| {
-        t.range(Some(0.0), None);
-    };
-    // Gains: >= 0 (the laws need it: a negative stiffness, damping or PID gain is positive
-    // feedback) and at most GAIN_MAX in their unit (a larger gain times any error saturates
-    // every torque; refused by fmi2SetReal with the range in the message).
-    let gain_range = |t: &mut TableBuilder| {
-        t.range(Some(0.0), Some(GAIN_MAX));
-    };
+/// What the parameters describe: the controller's parameters, its nominal models and the
+/// half-plane slots (`boundary.plane[k]`, the enabled ones become the boundaries).
+#[derive(Clone, Debug)]
+pub struct Described {
+    pub controller: ControllerParams,
+    /// The nominal arms (left, right).
+    pub arms: Vec<ArmModel>,
+    pub fluid: Fluid,
+    pub base: BasePose,
+    /// Per slot: enabled, and the half-plane.
+    pub planes: Vec<(bool, HalfPlane)>,
+    pub current_measured: bool,
+}
 
-    // ---- mode, surface
-    let mode = t.selection_parameter(
-        "mode",
-        if d.mode == Mode::Hybrid { MODE_HYBRID } else { MODE_CONVENTIONAL },
-        MODE_ITEMS,
-        "Controller, conventional impedance (Eq. 9-10) or hybrid impedance + PID + hydrodynamic compensation (Eq. 5)",
-    );
-    let s = &d.surface;
-    let surface_tilt = t.parameter("surface.tilt", s.alpha, "rad", "Surface tilt as the controller knows it: tangent (cos, sin), normal (-sin, cos) towards the arms");
-    let surface_offset = t.parameter("surface.offset", s.offset, "m", "Z where the surface line crosses Y = 0 at the experiment start");
-    let surface_vn = t.parameter("surface.v_n", s.normal_velocity, "m/s", "Velocity of the surface line along its normal");
-    let surface_vt = t.parameter("surface.v_t", s.tangential_velocity, "m/s", "Sliding velocity of the surface material along its tangent (friction direction)");
-
-    // ---- impedance (Eq. 9-10, 15-16 mapped onto the normal n and tangent t)
-    let im = &d.impedance;
-    let axes = [("n", "normal"), ("t", "tangential")];
-    let gain = |t: &mut TableBuilder, sym: &str, vals: [f64; 2], unit: &'static str, what: &str| -> [Real; 2] {
-        [0, 1].map(|k| {
-            let r = t.tunable(&format!("impedance.{sym}.{}", axes[k].0), vals[k], unit, &format!("{what}, {} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)", axes[k].1));
-            gain_range(t);
-            r
-        })
-    };
-    let kp = gain(&mut t, "K_p", [im.kp.normal, im.kp.tangential], "N/m", "Task stiffness K_p");
-    let kv = gain(&mut t, "K_v", [im.kv.normal, im.kv.tangential], "N.s/m", "Task damping K_v");
-    let k_fq = gain(&mut t, "K_Fq", [im.k_fq.normal, im.k_fq.tangential], "m/N", "Force-to-position compliance K_Fq: x_r = x_d + K_Fq e_F + xi");
-    let k_ft = gain(&mut t, "K_Ft", [im.k_ft.normal, im.k_ft.tangential], "m/(N.s)", "Force-to-velocity compliance K_Ft: v_r = v_d + K_Ft e_F, xi' = K_Ft e_F");
-    let position_shift_limit = t.parameter("impedance.position_shift_limit", im.position_shift_limit, "m", "Bound on the position-reference shift |K_Fq e_F + xi| per axis (anti-windup of xi)");
-    nonneg(&mut t);
-    let velocity_shift_limit = t.parameter("impedance.velocity_shift_limit", im.velocity_shift_limit, "m/s", "Bound on the velocity-reference shift |K_Ft e_F| per axis");
-    nonneg(&mut t);
-    let force_feedforward = t.boolean_parameter("impedance.force_feedforward", im.force_feedforward, "tau_E: feed-forward of the desired normal force J^T (-F_d n)");
-    let joint_damping = t.parameter("impedance.joint_damping", im.joint_damping, "N.m.s/rad", "tau_v: joint damping b, tau_v = -b qd");
-    gain_range(&mut t);
-    let gravity_compensation = t.boolean_parameter("impedance.gravity_compensation", im.gravity_compensation, "tau_g: nominal gravity/buoyancy compensation G(q)");
-
-    // ---- hybrid: PIDs, tau_H switches
-    let h = &d.hybrid;
-    let pid = |t: &mut TableBuilder, name: &str, p: &hydroarm_control::PidParams, units: [&'static str; 3], out_unit: &'static str, what: &str| -> PidVars {
-        let enabled = t.boolean_parameter(&format!("hybrid.{name}.enabled"), p.enabled, &format!("{what}: on/off (hybrid mode only)"));
-        let kp = t.tunable(&format!("hybrid.{name}.K_P"), p.kp, units[0], &format!("{what}: proportional gain"));
-        gain_range(t);
-        let ki = t.tunable(&format!("hybrid.{name}.K_I"), p.ki, units[1], &format!("{what}: integral gain"));
-        gain_range(t);
-        let kd = t.tunable(&format!("hybrid.{name}.K_D"), p.kd, units[2], &format!("{what}: derivative gain (first-order filtered)"));
-        gain_range(t);
-        let tf = t.parameter(&format!("hybrid.{name}.T_f"), p.tf, "s", &format!("{what}: derivative filter time constant (> 0)"));
-        t.range(Some(0.0), None);
-        let integrator_limit = t.parameter(&format!("hybrid.{name}.integrator_limit"), p.integrator_limit, out_unit, &format!("{what}: clamp of the integral term"));
-        nonneg(t);
-        let output_limit = t.parameter(&format!("hybrid.{name}.output_limit"), p.output_limit, out_unit, &format!("{what}: saturation of the output (conditional integration beyond it)"));
-        nonneg(t);
-        let gating = t.selection_parameter(&format!("hybrid.{name}.gating"), gating_code(p.gating), GATING_ITEMS, &format!("{what}, behaviour out of contact (run: always active; freeze: integrator holds, output applied; reset: output zero, integrator and filter reset)"));
-        PidVars { enabled, kp, ki, kd, tf, integrator_limit, output_limit, gating }
-    };
-    let force_pid = pid(&mut t, "force_pid", &h.force_pid, ["1", "1/s", "s"], "N", "Normal-force PID on F_d,ref - F_n (N -> N)");
-    let tangential_pid = pid(&mut t, "tangential_pid", &h.tangential_pid, ["N/m", "N/(m.s)", "N.s/m"], "N", "Tangential-position PID on s_ref - s (m -> N)");
-    let added_mass = t.boolean_parameter("hybrid.tau_H.added_mass", h.added_mass, "tau_H part: added-mass feed-forward M_A J^# (a_ref - J' qd)");
-    let coriolis = t.boolean_parameter("hybrid.tau_H.coriolis", h.coriolis, "tau_H part: nominal Coriolis/centrifugal compensation");
-    let drag = t.boolean_parameter("hybrid.tau_H.drag", h.drag, "tau_H part: nominal drag compensation relative to the (measured or default) current");
-    let friction = t.boolean_parameter("hybrid.tau_H.friction", h.friction, "tau_H part: contact-friction feed-forward -mu F_n tanh((v_surface - v_t)/v_eps) t");
-    let friction_mu = t.parameter("hybrid.friction.mu", h.friction_coefficient, "1", "Nominal contact friction coefficient of the friction feed-forward");
-    nonneg(&mut t);
-    let friction_v_eps = t.parameter("hybrid.friction.v_eps", h.friction_velocity_scale, "m/s", "Velocity scale of the smooth sign of the friction feed-forward (> 0)");
-    t.range(Some(0.0), None);
-
-    // ---- boundaries
-    let b = &d.boundaries;
-    let boundary_enabled = t.boolean_parameter("boundary.enabled", b.enabled, "Virtual boundaries on/off (distances are reported either way)");
-    let min_tip_distance = t.parameter("boundary.min_tip_distance", b.min_tip_distance, "m", "Minimum allowed distance between the two tips");
-    nonneg(&mut t);
-    let safety_distance = t.parameter("boundary.safety_distance", b.safety_distance, "m", "Width of the safety band in which barrier and command filter act (> 0)");
-    t.range(Some(0.0), None);
-    let boundary_stiffness = t.parameter("boundary.stiffness", b.stiffness, "N/m", "Barrier stiffness k: force k (d_s - d)^2 / d_s");
-    gain_range(&mut t);
-    let boundary_damping = t.parameter("boundary.damping", b.damping, "N.s/m", "Barrier damping on the approach velocity");
-    gain_range(&mut t);
-    let boundary_max_force = t.parameter("boundary.max_force", b.max_force, "N", "Bound on the barrier force");
-    nonneg(&mut t);
-    let planes = (0..HALF_PLANES)
-        .map(|k| {
-            let (on, hp) = match b.half_planes.get(k) {
+impl Default for Described {
+    fn default() -> Self {
+        let controller = ControllerParams::default();
+        let planes = (0..HALF_PLANES)
+            .map(|k| match controller.boundaries.half_planes.get(k) {
                 Some(hp) => (true, hp.clone()),
                 None => (false, HalfPlane::floor(-1.2)),
-            };
-            let p = format!("boundary.plane[{}]", k + 1);
-            let enabled = t.boolean_parameter(&format!("{p}.enabled"), on, &format!("Half-plane boundary {} on/off", k + 1));
-            let n_y = t.parameter(&format!("{p}.n_y"), hp.normal[0], "1", &format!("Half-plane {}: normal Y (allowed side n.p >= offset |n|, n need not be unit)", k + 1));
-            let n_z = t.parameter(&format!("{p}.n_z"), hp.normal[1], "1", &format!("Half-plane {}: normal Z", k + 1));
-            let offset = t.parameter(&format!("{p}.offset"), hp.offset, "m", &format!("Half-plane {}: offset (allowed side n_y y + n_z z >= offset)", k + 1));
-            PlaneVars { enabled, n_y, n_z, offset }
-        })
-        .collect();
-    let torque_limit = t.tunable("torque_limit", d.torque_limit, "N.m", "Per-joint torque limit (direction-preserving uniform scaling)");
-    nonneg(&mut t);
-    let dls_damping = t.parameter("dls_damping", d.dls_damping, "m", "Damping lambda of the damped-least-squares inverse J^T (J J^T + lambda^2 I)^-1 (> 0)");
-    t.range(Some(0.0), None);
-    let rate_filter_cutoff = t.parameter("rate_filter.cutoff", d.rate_filter_cutoff, "Hz", "Cutoff f_c of the first-order low-pass on the measured joint rates that every rate term reads, 0 = off");
-    nonneg(&mut t);
-    let current_measured = t.boolean_parameter("water.current.measured", false, "Use the inputs water.current.v_y/v_z as the measured current; otherwise use the defaults below");
-    let default_vy = t.parameter("water.current.default_v_y", d.default_current[0], "m/s", "Current Y assumed when it is not measured");
-    let default_vz = t.parameter("water.current.default_v_z", d.default_current[1], "m/s", "Current Z assumed when it is not measured");
-
-    // ---- per arm: reference generator and nominal arm
-    let mut arm_params = Vec::new();
-    let mut arm_detection = Vec::new();
-    for (a, arm) in ARM_NAMES.iter().enumerate() {
-        let side = SIDE[a];
-        let r = &d.reference[a];
-        let p = format!("{arm}.reference");
-        let amplitude = t.parameter(&format!("{p}.a"), r.amplitude, "m", &format!("Eq. 20 amplitude a of the {side} approach (normal distance of one half-cycle)"));
-        nonneg(&mut t);
-        let period = t.parameter(&format!("{p}.T"), r.period, "s", "Eq. 20 period T (the paper's omega = pi/2 is T = 4 s)");
-        t.range(Some(0.0), None);
-        let start_time = t.parameter(&format!("{p}.t_start"), r.start_time, "s", "Start of the approach (from the experiment start)");
-        let force_desired = t.tunable(&format!("{p}.F_d"), r.force_desired, "N", &format!("Desired normal contact force F_d of the {side} arm"));
-        nonneg(&mut t);
-        let force_ramp_duration = t.parameter(&format!("{p}.force_ramp_duration"), r.force_ramp_duration, "s", "Duration of the force ramp 0 -> F_d after contact detection");
-        nonneg(&mut t);
-        let ramp_shape = t.selection_parameter(
-            &format!("{p}.ramp_shape"),
-            if r.ramp_shape == RampShape::Quintic { RAMP_QUINTIC } else { RAMP_RAISED_COSINE },
-            RAMP_ITEMS,
-            "Shape of the force ramp, the normal blend and the tangential path (quintic: 10 s^3 - 15 s^4 + 6 s^5, C2; raised_cosine: (1 - cos(pi s)) / 2, C1)",
-        );
-        let tangential_travel = t.parameter(&format!("{p}.tangential_travel"), r.tangential_travel, "m", "Tangential travel along the surface after contact (may be negative)");
-        let tangential_delay = t.parameter(&format!("{p}.tangential_delay"), r.tangential_delay, "s", "Delay of the tangential motion after contact detection");
-        nonneg(&mut t);
-        let tangential_duration = t.parameter(&format!("{p}.tangential_duration"), r.tangential_duration, "s", "Duration of the tangential motion");
-        nonneg(&mut t);
-        let contact_on_force = t.parameter(&format!("{p}.contact_on_force"), r.contact_on_force, "N", "Contact is detected when the measured normal force reaches this (> contact_off_force)");
-        let contact_off_force = t.parameter(&format!("{p}.contact_off_force"), r.contact_off_force, "N", "Contact is lost when the force stays below this for contact_release_time");
-        let contact_release_time = t.parameter(&format!("{p}.contact_release_time"), r.contact_release_time, "s", "Release time of the contact flag");
-        nonneg(&mut t);
-        let filter_time = t.parameter(&format!("{p}.contact_filter_time"), r.contact_filter_time, "s", "Time constant of the low-pass on the normal force that contact detection uses (0 = unfiltered)");
-        nonneg(&mut t);
-        let confirm_time = t.parameter(&format!("{p}.contact_confirm_time"), r.contact_confirm_time, "s", "The filtered force must stay at or above contact_on_force this long before contact is declared");
-        nonneg(&mut t);
-        let contact_distance = t.parameter(&format!("{p}.contact_distance"), r.contact_distance, "m", "Contact is declared only with the tip within this distance of the surface; contact lost farther than this restarts the Eq. 20 approach");
-        t.range(Some(1e-6), None);
-        let tare_time = t.parameter(&format!("{p}.force_tare_time"), r.force_tare_time, "s", "Time constant of the force-sensor tare, averaged in free space farther than contact_distance from the surface (0 = no tare)");
-        nonneg(&mut t);
-        arm_detection.push([filter_time, confirm_time, contact_distance, tare_time]);
-        let na = if a == 0 { ArmModel::uniform(0.15, -std::f64::consts::FRAC_PI_2, LINKS, LinkParams::default()) } else { ArmModel::uniform(0.15, std::f64::consts::FRAC_PI_2, LINKS, LinkParams::default()) };
-        let np = format!("nominal.{arm}");
-        let nominal_r = t.parameter(&format!("{np}.r"), na.r, "m", &format!("Nominal distance of the {side} shoulder from the base centre"));
-        let nominal_beta = t.parameter(&format!("{np}.beta"), na.beta, "rad", &format!("Nominal base angle of the {side} shoulder (from +Z towards +Y)"));
-        let nominal_links = na
-            .links
-            .iter()
-            .enumerate()
-            .map(|(k, l)| {
-                let lp = format!("{np}.link[{}]", k + 1);
-                let which = format!("nominal link {} of the {side} arm", k + 1);
-                let length = t.parameter(&format!("{lp}.L"), l.length, "m", &format!("Length of {which}"));
-                let diameter = t.parameter(&format!("{lp}.D"), l.diameter, "m", &format!("Diameter of {which}"));
-                let mass = t.parameter(&format!("{lp}.m"), l.mass, "kg", &format!("Mass of {which}"));
-                let com = t.parameter(&format!("{lp}.com"), l.com, "m", &format!("Centre of mass of {which} from its joint"));
-                let cob = t.parameter(&format!("{lp}.cob"), l.cob, "m", &format!("Centre of buoyancy of {which} from its joint"));
-                let inertia = t.parameter(&format!("{lp}.I"), l.inertia, "kg.m2", &format!("Rotational inertia of {which} about its centre of mass"));
-                let c_a = t.parameter(&format!("{lp}.C_a"), l.c_a, "1", &format!("Added-mass coefficient of {which}"));
-                nonneg(&mut t);
-                let c_d = t.parameter(&format!("{lp}.C_d"), l.c_d, "1", &format!("Normal drag coefficient of {which}"));
-                nonneg(&mut t);
-                let c_f = t.parameter(&format!("{lp}.C_f"), l.c_f, "1", &format!("Tangential skin-friction coefficient of {which}"));
-                nonneg(&mut t);
-                NominalLinkVars { length, diameter, mass, com, cob, inertia, c_a, c_d, c_f }
             })
             .collect();
-        arm_params.push((amplitude, period, start_time, force_desired, force_ramp_duration, ramp_shape, tangential_travel, tangential_delay, tangential_duration, contact_on_force, contact_off_force, contact_release_time, nominal_r, nominal_beta, nominal_links));
+        let arm = |beta: f64| ArmModel::uniform(0.15, beta, LINKS, LinkParams::default());
+        Described {
+            controller,
+            arms: vec![arm(-std::f64::consts::FRAC_PI_2), arm(std::f64::consts::FRAC_PI_2)],
+            fluid: Fluid::default(),
+            base: BasePose::default(),
+            planes,
+            current_measured: false,
+        }
     }
-    let fl = Fluid::default();
-    let nominal_rho = t.parameter("nominal.water.rho", fl.rho, "kg/m3", "Nominal water density");
-    let nominal_g = t.parameter("nominal.g", fl.g, "m/s2", "Nominal gravitational acceleration");
-    let nominal_water = t.boolean_parameter("nominal.water.enabled", fl.water, "Nominal model in water (added mass, buoyancy, drag) or in vacuum");
-    let nominal_quadrature = t.integer_parameter("nominal.water.quadrature_points", fl.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link of the nominal drag strip integral");
-    let nominal_base = [("y", "m", "Y"), ("z", "m", "Z"), ("psi", "rad", "angle psi")]
-        .map(|(n, u, w)| t.parameter(&format!("nominal.base.{n}"), 0.0, u, &format!("Nominal (fixed) base pose: {w}; the controller does not measure base motion")));
+}
+
+type Row = Param<Described>;
+
+/// What `{key}` stands for in the rows' names and descriptions.
+fn subst(key: &str, [o, i]: Ix) -> Option<String> {
+    const PIDS: [(&str, &str); 2] = [("force_pid", "Normal-force PID on F_d,ref - F_n (N -> N)"), ("tangential_pid", "Tangential-position PID on s_ref - s (m -> N)")];
+    Some(match key {
+        "arm" => ARM_NAMES[o].to_string(),
+        "side" => SIDE[o].to_string(),
+        "i" => (i + 1).to_string(),
+        "ax" => ["n", "t"][i].to_string(),
+        "axis" => ["normal", "tangential"][i].to_string(),
+        "pid" => PIDS[i].0.to_string(),
+        "pid_what" => PIDS[i].1.to_string(),
+        _ => return None,
+    })
+}
+
+fn axis(a: &mut hydroarm_control::Axes, i: usize) -> &mut f64 {
+    if i == 0 {
+        &mut a.normal
+    } else {
+        &mut a.tangential
+    }
+}
+
+fn pid(p: &mut Described, i: usize) -> &mut hydroarm_control::PidParams {
+    if i == 0 {
+        &mut p.controller.hybrid.force_pid
+    } else {
+        &mut p.controller.hybrid.tangential_pid
+    }
+}
+
+/// One impedance gain per task axis (`{ax}` n, t), tunable, in `[0, GAIN_MAX]`.
+fn gain(name: &'static str, unit: &'static str, description: &'static str, at: fn(&mut Described, Ix) -> &mut f64) -> Group<Described> {
+    Group { count: 2, rows: vec![Row::real(name, unit, description, at).tunable().range(0.0, GAIN_MAX)] }
+}
+
+/// Every parameter before the per-arm ones, one row each, in the order of their value
+/// references. Gains: >= 0 (the laws need it: a negative stiffness, damping or PID gain is
+/// positive feedback) and at most GAIN_MAX in their unit (a larger gain times any error
+/// saturates every torque; refused by fmi2SetReal with the range in the message).
+fn common_table() -> Section<Described> {
+    Section::once(vec![
+        Group::once(vec![
+            Row::selection(
+                "mode",
+                MODE_ITEMS,
+                "Controller, conventional impedance (Eq. 9-10) or hybrid impedance + PID + hydrodynamic compensation (Eq. 5)",
+                |p, _| if p.controller.mode == Mode::Hybrid { MODE_HYBRID } else { MODE_CONVENTIONAL },
+                |p, _, m| {
+                    p.controller.mode = match m {
+                        MODE_CONVENTIONAL => Mode::Conventional,
+                        MODE_HYBRID => Mode::Hybrid,
+                        m => return Err(format!("{m} is not a controller (1 = conventional, 2 = hybrid)")),
+                    };
+                    Ok(())
+                },
+            ),
+            Row::real("surface.tilt", "rad", "Surface tilt as the controller knows it: tangent (cos, sin), normal (-sin, cos) towards the arms", |p, _| &mut p.controller.surface.alpha),
+            Row::real("surface.offset", "m", "Z where the surface line crosses Y = 0 at the experiment start", |p, _| &mut p.controller.surface.offset),
+            Row::real("surface.v_n", "m/s", "Velocity of the surface line along its normal", |p, _| &mut p.controller.surface.normal_velocity),
+            Row::real("surface.v_t", "m/s", "Sliding velocity of the surface material along its tangent (friction direction)", |p, _| &mut p.controller.surface.tangential_velocity),
+        ]),
+        gain("impedance.K_p.{ax}", "N/m", "Task stiffness K_p, {axis} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)", |p, [_, i]| axis(&mut p.controller.impedance.kp, i)),
+        gain("impedance.K_v.{ax}", "N.s/m", "Task damping K_v, {axis} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)", |p, [_, i]| axis(&mut p.controller.impedance.kv, i)),
+        gain(
+            "impedance.K_Fq.{ax}",
+            "m/N",
+            "Force-to-position compliance K_Fq: x_r = x_d + K_Fq e_F + xi, {axis} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)",
+            |p, [_, i]| axis(&mut p.controller.impedance.k_fq, i),
+        ),
+        gain(
+            "impedance.K_Ft.{ax}",
+            "m/(N.s)",
+            "Force-to-velocity compliance K_Ft: v_r = v_d + K_Ft e_F, xi' = K_Ft e_F, {axis} task axis (paper Eq. 15-16 first axis -> normal, second -> tangent)",
+            |p, [_, i]| axis(&mut p.controller.impedance.k_ft, i),
+        ),
+        Group::once(vec![
+            Row::real("impedance.position_shift_limit", "m", "Bound on the position-reference shift |K_Fq e_F + xi| per axis (anti-windup of xi)", |p, _| &mut p.controller.impedance.position_shift_limit).min(0.0),
+            Row::real("impedance.velocity_shift_limit", "m/s", "Bound on the velocity-reference shift |K_Ft e_F| per axis", |p, _| &mut p.controller.impedance.velocity_shift_limit).min(0.0),
+            Row::boolean("impedance.force_feedforward", "tau_E: feed-forward of the desired normal force J^T (-F_d n)", |p, _| &mut p.controller.impedance.force_feedforward),
+            Row::real("impedance.joint_damping", "N.m.s/rad", "tau_v: joint damping b, tau_v = -b qd", |p, _| &mut p.controller.impedance.joint_damping).range(0.0, GAIN_MAX),
+            Row::boolean("impedance.gravity_compensation", "tau_g: nominal gravity/buoyancy compensation G(q)", |p, _| &mut p.controller.impedance.gravity_compensation),
+        ]),
+        // the two PIDs ({pid}: force_pid, tangential_pid)
+        Group {
+            count: 2,
+            rows: vec![
+                Row::boolean("hybrid.{pid}.enabled", "{pid_what}: on/off (hybrid mode only)", |p, [_, i]| &mut pid(p, i).enabled),
+                Row::real("hybrid.{pid}.K_P", "", "{pid_what}: proportional gain", |p, [_, i]| &mut pid(p, i).kp).units(&["1", "N/m"]).tunable().range(0.0, GAIN_MAX),
+                Row::real("hybrid.{pid}.K_I", "", "{pid_what}: integral gain", |p, [_, i]| &mut pid(p, i).ki).units(&["1/s", "N/(m.s)"]).tunable().range(0.0, GAIN_MAX),
+                Row::real("hybrid.{pid}.K_D", "", "{pid_what}: derivative gain (first-order filtered)", |p, [_, i]| &mut pid(p, i).kd).units(&["s", "N.s/m"]).tunable().range(0.0, GAIN_MAX),
+                Row::real("hybrid.{pid}.T_f", "s", "{pid_what}: derivative filter time constant (> 0)", |p, [_, i]| &mut pid(p, i).tf).min(0.0),
+                Row::real("hybrid.{pid}.integrator_limit", "N", "{pid_what}: clamp of the integral term", |p, [_, i]| &mut pid(p, i).integrator_limit).min(0.0),
+                Row::real("hybrid.{pid}.output_limit", "N", "{pid_what}: saturation of the output (conditional integration beyond it)", |p, [_, i]| &mut pid(p, i).output_limit).min(0.0),
+                Row::selection(
+                    "hybrid.{pid}.gating",
+                    GATING_ITEMS,
+                    "{pid_what}, behaviour out of contact (run: always active; freeze: integrator holds, output applied; reset: output zero, integrator and filter reset)",
+                    |p, [_, i]| gating_code(if i == 0 { p.controller.hybrid.force_pid.gating } else { p.controller.hybrid.tangential_pid.gating }),
+                    |p, [_, i], c| {
+                        pid(p, i).gating = gating(c)?;
+                        Ok(())
+                    },
+                ),
+            ],
+        },
+        Group::once(vec![
+            Row::boolean("hybrid.tau_H.added_mass", "tau_H part: added-mass feed-forward M_A J^# (a_ref - J' qd)", |p, _| &mut p.controller.hybrid.added_mass),
+            Row::boolean("hybrid.tau_H.coriolis", "tau_H part: nominal Coriolis/centrifugal compensation", |p, _| &mut p.controller.hybrid.coriolis),
+            Row::boolean("hybrid.tau_H.drag", "tau_H part: nominal drag compensation relative to the (measured or default) current", |p, _| &mut p.controller.hybrid.drag),
+            Row::boolean("hybrid.tau_H.friction", "tau_H part: contact-friction feed-forward -mu F_n tanh((v_surface - v_t)/v_eps) t", |p, _| &mut p.controller.hybrid.friction),
+            Row::real("hybrid.friction.mu", "1", "Nominal contact friction coefficient of the friction feed-forward", |p, _| &mut p.controller.hybrid.friction_coefficient).min(0.0),
+            Row::real("hybrid.friction.v_eps", "m/s", "Velocity scale of the smooth sign of the friction feed-forward (> 0)", |p, _| &mut p.controller.hybrid.friction_velocity_scale).min(0.0),
+            Row::boolean("boundary.enabled", "Virtual boundaries on/off (distances are reported either way)", |p, _| &mut p.controller.boundaries.enabled),
+            Row::real("boundary.min_tip_distance", "m", "Minimum allowed distance between the two tips", |p, _| &mut p.controller.boundaries.min_tip_distance).min(0.0),
+            Row::real("boundary.safety_distance", "m", "Width of the safety band in which barrier and command filter act (> 0)", |p, _| &mut p.controller.boundaries.safety_distance).min(0.0),
+            Row::real("boundary.stiffness", "N/m", "Barrier stiffness k: force k (d_s - d)^2 / d_s", |p, _| &mut p.controller.boundaries.stiffness).range(0.0, GAIN_MAX),
+            Row::real("boundary.damping", "N.s/m", "Barrier damping on the approach velocity", |p, _| &mut p.controller.boundaries.damping).range(0.0, GAIN_MAX),
+            Row::real("boundary.max_force", "N", "Bound on the barrier force", |p, _| &mut p.controller.boundaries.max_force).min(0.0),
+        ]),
+        Group {
+            count: HALF_PLANES,
+            rows: vec![
+                Row::boolean("boundary.plane[{i}].enabled", "Half-plane boundary {i} on/off", |p, [_, k]| &mut p.planes[k].0),
+                Row::real("boundary.plane[{i}].n_y", "1", "Half-plane {i}: normal Y (allowed side n.p >= offset |n|, n need not be unit)", |p, [_, k]| &mut p.planes[k].1.normal[0]),
+                Row::real("boundary.plane[{i}].n_z", "1", "Half-plane {i}: normal Z", |p, [_, k]| &mut p.planes[k].1.normal[1]),
+                Row::real("boundary.plane[{i}].offset", "m", "Half-plane {i}: offset (allowed side n_y y + n_z z >= offset)", |p, [_, k]| &mut p.planes[k].1.offset),
+            ],
+        },
+        Group::once(vec![
+            Row::real("torque_limit", "N.m", "Per-joint torque limit (direction-preserving uniform scaling)", |p, _| &mut p.controller.torque_limit).tunable().min(0.0),
+            Row::real("dls_damping", "m", "Damping lambda of the damped-least-squares inverse J^T (J J^T + lambda^2 I)^-1 (> 0)", |p, _| &mut p.controller.dls_damping).min(0.0),
+            Row::real("rate_filter.cutoff", "Hz", "Cutoff f_c of the first-order low-pass on the measured joint rates that every rate term reads, 0 = off", |p, _| &mut p.controller.rate_filter_cutoff).min(0.0),
+            Row::boolean("water.current.measured", "Use the inputs water.current.v_y/v_z as the measured current; otherwise use the defaults below", |p, _| &mut p.current_measured),
+            Row::real("water.current.default_v_y", "m/s", "Current Y assumed when it is not measured", |p, _| &mut p.controller.default_current[0]),
+            Row::real("water.current.default_v_z", "m/s", "Current Z assumed when it is not measured", |p, _| &mut p.controller.default_current[1]),
+        ]),
+    ])
+}
+
+/// Per arm (`{arm}`, `{side}`): the reference generator and the nominal arm (links `{i}`);
+/// then the nominal water and base.
+fn arm_table() -> [Section<Described>; 2] {
+    let arms = Section {
+        outer: ARMS,
+        groups: vec![
+            Group::once(vec![
+                Row::real("{arm}.reference.a", "m", "Eq. 20 amplitude a of the {side} approach (normal distance of one half-cycle)", |p, [a, _]| &mut p.controller.reference[a].amplitude).min(0.0),
+                Row::real("{arm}.reference.T", "s", "Eq. 20 period T (the paper's omega = pi/2 is T = 4 s)", |p, [a, _]| &mut p.controller.reference[a].period).min(0.0),
+                Row::real("{arm}.reference.t_start", "s", "Start of the approach (from the experiment start)", |p, [a, _]| &mut p.controller.reference[a].start_time),
+                Row::real("{arm}.reference.F_d", "N", "Desired normal contact force F_d of the {side} arm", |p, [a, _]| &mut p.controller.reference[a].force_desired).tunable().min(0.0),
+                Row::real("{arm}.reference.force_ramp_duration", "s", "Duration of the force ramp 0 -> F_d after contact detection", |p, [a, _]| &mut p.controller.reference[a].force_ramp_duration).min(0.0),
+                Row::selection(
+                    "{arm}.reference.ramp_shape",
+                    RAMP_ITEMS,
+                    "Shape of the force ramp, the normal blend and the tangential path (quintic: 10 s^3 - 15 s^4 + 6 s^5, C2; raised_cosine: (1 - cos(pi s)) / 2, C1)",
+                    |p, [a, _]| if p.controller.reference[a].ramp_shape == RampShape::Quintic { RAMP_QUINTIC } else { RAMP_RAISED_COSINE },
+                    |p, [a, _], c| {
+                        p.controller.reference[a].ramp_shape = match c {
+                            RAMP_QUINTIC => RampShape::Quintic,
+                            RAMP_RAISED_COSINE => RampShape::RaisedCosine,
+                            c => return Err(format!("{c} is not a ramp shape (1 = quintic, 2 = raised_cosine)")),
+                        };
+                        Ok(())
+                    },
+                ),
+                Row::real("{arm}.reference.tangential_travel", "m", "Tangential travel along the surface after contact (may be negative)", |p, [a, _]| &mut p.controller.reference[a].tangential_travel),
+                Row::real("{arm}.reference.tangential_delay", "s", "Delay of the tangential motion after contact detection", |p, [a, _]| &mut p.controller.reference[a].tangential_delay).min(0.0),
+                Row::real("{arm}.reference.tangential_duration", "s", "Duration of the tangential motion", |p, [a, _]| &mut p.controller.reference[a].tangential_duration).min(0.0),
+                Row::real("{arm}.reference.contact_on_force", "N", "Contact is detected when the measured normal force reaches this (> contact_off_force)", |p, [a, _]| &mut p.controller.reference[a].contact_on_force),
+                Row::real("{arm}.reference.contact_off_force", "N", "Contact is lost when the force stays below this for contact_release_time", |p, [a, _]| &mut p.controller.reference[a].contact_off_force),
+                Row::real("{arm}.reference.contact_release_time", "s", "Release time of the contact flag", |p, [a, _]| &mut p.controller.reference[a].contact_release_time).min(0.0),
+                Row::real(
+                    "{arm}.reference.contact_filter_time",
+                    "s",
+                    "Time constant of the low-pass on the normal force that contact detection uses (0 = unfiltered)",
+                    |p, [a, _]| &mut p.controller.reference[a].contact_filter_time,
+                )
+                .min(0.0),
+                Row::real(
+                    "{arm}.reference.contact_confirm_time",
+                    "s",
+                    "The filtered force must stay at or above contact_on_force this long before contact is declared",
+                    |p, [a, _]| &mut p.controller.reference[a].contact_confirm_time,
+                )
+                .min(0.0),
+                Row::real(
+                    "{arm}.reference.contact_distance",
+                    "m",
+                    "Contact is declared only with the tip within this distance of the surface; contact lost farther than this restarts the Eq. 20 approach",
+                    |p, [a, _]| &mut p.controller.reference[a].contact_distance,
+                )
+                .min(1e-6),
+                Row::real(
+                    "{arm}.reference.force_tare_time",
+                    "s",
+                    "Time constant of the force-sensor tare, averaged in free space farther than contact_distance from the surface (0 = no tare)",
+                    |p, [a, _]| &mut p.controller.reference[a].force_tare_time,
+                )
+                .min(0.0),
+                Row::real("nominal.{arm}.r", "m", "Nominal distance of the {side} shoulder from the base centre", |p, [a, _]| &mut p.arms[a].r),
+                Row::real("nominal.{arm}.beta", "rad", "Nominal base angle of the {side} shoulder (from +Z towards +Y)", |p, [a, _]| &mut p.arms[a].beta),
+            ]),
+            Group {
+                count: LINKS,
+                rows: vec![
+                    Row::real("nominal.{arm}.link[{i}].L", "m", "Length of nominal link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].length),
+                    Row::real("nominal.{arm}.link[{i}].D", "m", "Diameter of nominal link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].diameter),
+                    Row::real("nominal.{arm}.link[{i}].m", "kg", "Mass of nominal link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].mass),
+                    Row::real("nominal.{arm}.link[{i}].com", "m", "Centre of mass of nominal link {i} of the {side} arm from its joint", |p, [a, k]| &mut p.arms[a].links[k].com),
+                    Row::real("nominal.{arm}.link[{i}].cob", "m", "Centre of buoyancy of nominal link {i} of the {side} arm from its joint", |p, [a, k]| &mut p.arms[a].links[k].cob),
+                    Row::real("nominal.{arm}.link[{i}].I", "kg.m2", "Rotational inertia of nominal link {i} of the {side} arm about its centre of mass", |p, [a, k]| &mut p.arms[a].links[k].inertia),
+                    Row::real("nominal.{arm}.link[{i}].C_a", "1", "Added-mass coefficient of nominal link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].c_a).min(0.0),
+                    Row::real("nominal.{arm}.link[{i}].C_d", "1", "Normal drag coefficient of nominal link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].c_d).min(0.0),
+                    Row::real("nominal.{arm}.link[{i}].C_f", "1", "Tangential skin-friction coefficient of nominal link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].c_f).min(0.0),
+                ],
+            },
+        ],
+    };
+    let nominal = Section::once(vec![Group::once(vec![
+        Row::real("nominal.water.rho", "kg/m3", "Nominal water density", |p, _| &mut p.fluid.rho),
+        Row::real("nominal.g", "m/s2", "Nominal gravitational acceleration", |p, _| &mut p.fluid.g),
+        Row::boolean("nominal.water.enabled", "Nominal model in water (added mass, buoyancy, drag) or in vacuum", |p, _| &mut p.fluid.water),
+        Row::integer(
+            "nominal.water.quadrature_points",
+            1,
+            64,
+            "Gauss-Legendre points per link of the nominal drag strip integral",
+            |p, _| p.fluid.quadrature_points as i32,
+            |p, _, n| {
+                p.fluid.quadrature_points = n as usize;
+                Ok(())
+            },
+        ),
+        Row::real("nominal.base.y", "m", "Nominal (fixed) base pose: Y; the controller does not measure base motion", |p, _| &mut p.base.y),
+        Row::real("nominal.base.z", "m", "Nominal (fixed) base pose: Z; the controller does not measure base motion", |p, _| &mut p.base.z),
+        Row::real("nominal.base.psi", "rad", "Nominal (fixed) base pose: angle psi; the controller does not measure base motion", |p, _| &mut p.base.psi),
+    ])]);
+    [arms, nominal]
+}
+
+fn build() -> (Interface, Vars) {
+    let plant = PlantParams::with_links(LINKS);
+    let mut t = TableBuilder::new();
+    let mut params = Bound::default();
+    common_table().declare(&mut t, &mut Described::default(), &subst, &mut params);
+    for section in arm_table() {
+        section.declare(&mut t, &mut Described::default(), &subst, &mut params);
+    }
 
     // ---- inputs
     let mut arm_inputs = Vec::new();
@@ -580,33 +588,8 @@ fn build() -> (Interface, Vars) {
         Vec::new(),
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: None, step_size: Some(1e-3) },
     );
-    let arms = arm_params
-        .into_iter()
-        .zip(arm_inputs)
-        .zip(arm_detection)
-        .map(|((p, (q, qd, f_n, f_t)), detection)| ArmVars {
-            q,
-            qd,
-            f_n,
-            f_t,
-            amplitude: p.0,
-            period: p.1,
-            start_time: p.2,
-            force_desired: p.3,
-            force_ramp_duration: p.4,
-            ramp_shape: p.5,
-            tangential_travel: p.6,
-            tangential_delay: p.7,
-            tangential_duration: p.8,
-            contact_on_force: p.9,
-            contact_off_force: p.10,
-            contact_release_time: p.11,
-            detection,
-            nominal_r: p.12,
-            nominal_beta: p.13,
-            nominal_links: p.14,
-        })
-        .collect();
+    let arms = arm_inputs.into_iter().map(|(q, qd, f_n, f_t)| ArmVars { q, qd, f_n, f_t }).collect();
+    let current_measured = Boolean(interface.table.by_name("water.current.measured").map_or(0, |(_, v)| v.slot));
     let out_blocks = (|| {
         Some([
             block_start(out_reals.iter().map(|h| h.0))?,
@@ -614,14 +597,7 @@ fn build() -> (Interface, Vars) {
             block_start(out_ints.iter().map(|h| h.0))?,
         ])
     })();
-    let vars = Vars {
-        mode, surface_tilt, surface_offset, surface_vn, surface_vt, kp, kv, k_fq, k_ft, position_shift_limit,
-        velocity_shift_limit, force_feedforward, joint_damping, gravity_compensation, force_pid, tangential_pid, added_mass,
-        coriolis, drag, friction, friction_mu, friction_v_eps, boundary_enabled, min_tip_distance, safety_distance,
-        boundary_stiffness, boundary_damping, boundary_max_force, planes, torque_limit, dls_damping, rate_filter_cutoff, current_measured,
-        default_vy, default_vz, nominal_rho, nominal_g, nominal_water, nominal_quadrature, nominal_base, current_vy,
-        current_vz, arms, out_blocks, out_reals, out_bools, out_ints,
-    };
+    let vars = Vars { params, current_measured, current_vy, current_vz, arms, out_blocks, out_reals, out_bools, out_ints };
     (interface, vars)
 }
 
@@ -643,132 +619,36 @@ fn gating(code: i32) -> Result<Gating, String> {
     }
 }
 
-fn pid_params(v: &ValueStore, h: &PidVars) -> Result<hydroarm_control::PidParams, String> {
-    Ok(hydroarm_control::PidParams {
-        enabled: v.boolean(h.enabled),
-        kp: v.real(h.kp),
-        ki: v.real(h.ki),
-        kd: v.real(h.kd),
-        tf: v.real(h.tf),
-        integrator_limit: v.real(h.integrator_limit),
-        output_limit: v.real(h.output_limit),
-        gating: gating(v.integer(h.gating))?,
-    })
+/// What the store describes (every parameter mapped by the tables).
+pub fn described(v: &ValueStore) -> Result<Described, String> {
+    let mut p = Described::default();
+    vars().params.apply(v, &mut p)?;
+    Ok(p)
 }
 
 /// The controller parameters described by the store (validated by the controller).
 pub fn controller_params(v: &ValueStore) -> Result<ControllerParams, String> {
-    let h = vars();
-    let mode = match v.integer(h.mode) {
-        MODE_CONVENTIONAL => Mode::Conventional,
-        MODE_HYBRID => Mode::Hybrid,
-        m => return Err(format!("mode {m} is not a controller (1 = conventional, 2 = hybrid)")),
-    };
-    let mut p = ControllerParams { mode, ..ControllerParams::default() };
-    p.surface.alpha = v.real(h.surface_tilt);
-    p.surface.offset = v.real(h.surface_offset);
-    p.surface.normal_velocity = v.real(h.surface_vn);
-    p.surface.tangential_velocity = v.real(h.surface_vt);
-    let im = &mut p.impedance;
-    im.kp = hydroarm_control::Axes::new(v.real(h.kp[0]), v.real(h.kp[1]));
-    im.kv = hydroarm_control::Axes::new(v.real(h.kv[0]), v.real(h.kv[1]));
-    im.k_fq = hydroarm_control::Axes::new(v.real(h.k_fq[0]), v.real(h.k_fq[1]));
-    im.k_ft = hydroarm_control::Axes::new(v.real(h.k_ft[0]), v.real(h.k_ft[1]));
-    im.position_shift_limit = v.real(h.position_shift_limit);
-    im.velocity_shift_limit = v.real(h.velocity_shift_limit);
-    im.force_feedforward = v.boolean(h.force_feedforward);
-    im.joint_damping = v.real(h.joint_damping);
-    im.gravity_compensation = v.boolean(h.gravity_compensation);
-    let hy = &mut p.hybrid;
-    hy.force_pid = pid_params(v, &h.force_pid)?;
-    hy.tangential_pid = pid_params(v, &h.tangential_pid)?;
-    hy.added_mass = v.boolean(h.added_mass);
-    hy.coriolis = v.boolean(h.coriolis);
-    hy.drag = v.boolean(h.drag);
-    hy.friction = v.boolean(h.friction);
-    hy.friction_coefficient = v.real(h.friction_mu);
-    hy.friction_velocity_scale = v.real(h.friction_v_eps);
-    let b = &mut p.boundaries;
-    b.enabled = v.boolean(h.boundary_enabled);
-    b.min_tip_distance = v.real(h.min_tip_distance);
-    b.safety_distance = v.real(h.safety_distance);
-    b.stiffness = v.real(h.boundary_stiffness);
-    b.damping = v.real(h.boundary_damping);
-    b.max_force = v.real(h.boundary_max_force);
-    b.half_planes = h
-        .planes
-        .iter()
-        .filter(|pl| v.boolean(pl.enabled))
-        .map(|pl| HalfPlane { normal: [v.real(pl.n_y), v.real(pl.n_z)], offset: v.real(pl.offset) })
-        .collect();
-    p.torque_limit = v.real(h.torque_limit);
-    p.dls_damping = v.real(h.dls_damping);
-    p.rate_filter_cutoff = v.real(h.rate_filter_cutoff);
-    p.default_current = [v.real(h.default_vy), v.real(h.default_vz)];
-    for (r, av) in p.reference.iter_mut().zip(&h.arms) {
-        r.amplitude = v.real(av.amplitude);
-        r.period = v.real(av.period);
-        r.start_time = v.real(av.start_time);
-        r.force_desired = v.real(av.force_desired);
-        r.force_ramp_duration = v.real(av.force_ramp_duration);
-        r.ramp_shape = match v.integer(av.ramp_shape) {
-            RAMP_QUINTIC => RampShape::Quintic,
-            RAMP_RAISED_COSINE => RampShape::RaisedCosine,
-            c => return Err(format!("{c} is not a ramp shape (1 = quintic, 2 = raised_cosine)")),
-        };
-        r.tangential_travel = v.real(av.tangential_travel);
-        r.tangential_delay = v.real(av.tangential_delay);
-        r.tangential_duration = v.real(av.tangential_duration);
-        r.contact_on_force = v.real(av.contact_on_force);
-        r.contact_off_force = v.real(av.contact_off_force);
-        r.contact_release_time = v.real(av.contact_release_time);
-        r.contact_filter_time = v.real(av.detection[0]);
-        r.contact_confirm_time = v.real(av.detection[1]);
-        r.contact_distance = v.real(av.detection[2]);
-        r.force_tare_time = v.real(av.detection[3]);
-    }
+    let d = described(v)?;
+    let mut p = d.controller;
+    p.boundaries.half_planes = d.planes.into_iter().filter(|(on, _)| *on).map(|(_, hp)| hp).collect();
     p.validate().map_err(|e| e.to_string())?;
     Ok(p)
 }
 
 /// The nominal models (left, right) described by the store.
 pub fn nominal_models(v: &ValueStore) -> Result<[PlantNominal; 2], String> {
-    let h = vars();
-    let fluid = Fluid {
-        rho: v.real(h.nominal_rho),
-        g: v.real(h.nominal_g),
-        water: v.boolean(h.nominal_water),
-        quadrature_points: v.integer(h.nominal_quadrature) as usize,
-    };
-    let base = BasePose { y: v.real(h.nominal_base[0]), z: v.real(h.nominal_base[1]), psi: v.real(h.nominal_base[2]) };
-    let arm = |av: &ArmVars| -> Result<ArmModel, String> {
-        let links: Vec<LinkParams> = av
-            .nominal_links
-            .iter()
-            .map(|lv| LinkParams {
-                length: v.real(lv.length),
-                diameter: v.real(lv.diameter),
-                mass: v.real(lv.mass),
-                com: v.real(lv.com),
-                cob: v.real(lv.cob),
-                inertia: v.real(lv.inertia),
-                c_a: v.real(lv.c_a),
-                c_d: v.real(lv.c_d),
-                c_f: v.real(lv.c_f),
-                ..LinkParams::default()
-            })
-            .collect();
-        for (k, l) in links.iter().enumerate() {
+    let d = described(v)?;
+    if !(d.fluid.rho >= 0.0) {
+        return Err("nominal.water.rho must be >= 0".into());
+    }
+    for arm in &d.arms {
+        for (k, l) in arm.links.iter().enumerate() {
             if !(l.length > 0.0 && l.diameter >= 0.0 && l.mass >= 0.0 && l.inertia >= 0.0) {
                 return Err(format!("nominal link {}: length must be > 0, diameter, mass and inertia >= 0", k + 1));
             }
         }
-        Ok(ArmModel { r: v.real(av.nominal_r), beta: v.real(av.nominal_beta), links })
-    };
-    if !(fluid.rho >= 0.0) {
-        return Err("nominal.water.rho must be >= 0".into());
     }
-    Ok([PlantNominal::new(arm(&h.arms[0])?, fluid, base), PlantNominal::new(arm(&h.arms[1])?, fluid, base)])
+    Ok([PlantNominal::new(d.arms[0].clone(), d.fluid, d.base), PlantNominal::new(d.arms[1].clone(), d.fluid, d.base)])
 }
 
 /// The held output values, in the order of [`Vars`]' output handles.
