@@ -27,7 +27,8 @@
 
 use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
-use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
+use hydroarm_fmi2_export::params::{Bound, Group, Ix, Param};
+use hydroarm_fmi2_export::variables::Real;
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
 use hydroarm_plant::water::WaterField;
 use hydroarm_plant::{AiryWave, ExternalWrench, Gust, LinkKinematics, LinkParams, PlantParams, StripDrag, MIN_GUST_RAMP};
@@ -47,12 +48,8 @@ pub const ARMS: usize = 2;
 pub const ARM_NAMES: [&str; ARMS] = ["arm_left", "arm_right"];
 const SIDE: [&str; ARMS] = ["left", "right"];
 
-/// Handles of one link's variables.
+/// Handles of one link's inputs and outputs.
 pub struct LinkVars {
-    length: Real,
-    diameter: Real,
-    c_d: Real,
-    c_f: Real,
     /// y, z, phi, v_y, v_z, omega.
     kin: [Real; 6],
     /// F_y, F_z, M_x.
@@ -62,32 +59,79 @@ pub struct LinkVars {
 /// Handles of every variable.
 pub struct Vars {
     links: Vec<[LinkVars; LINKS]>,
-    rho: Real,
-    g: Real,
-    quadrature: Integer,
-    drag_on: Boolean,
-    friction_on: Boolean,
-    wave: [Real; 6],
-    gust: [Real; 5],
+    /// Every parameter, from [`link_rows`] and [`water_rows`].
+    params: Bound<PlantParams>,
     current: [Real; 2],
+}
+
+type Row = Param<PlantParams>;
+
+/// What `{key}` stands for in the rows' names and descriptions: arm `{arm}` (`{side}`),
+/// link `{i}`.
+fn subst(key: &str, [a, k]: Ix) -> Option<String> {
+    Some(match key {
+        "arm" => ARM_NAMES[a].to_string(),
+        "side" => SIDE[a].to_string(),
+        "i" => (k + 1).to_string(),
+        _ => return None,
+    })
+}
+
+/// The parameters of one link (declared before its kinematics inputs).
+fn link_rows() -> Group<PlantParams> {
+    Group::once(vec![
+        Row::real("{arm}.link[{i}].L", "m", "Length of link {i} of the {side} arm", |p, [a, k]| &mut p.arms[a].links[k].length),
+        Row::real("{arm}.link[{i}].D", "m", "Diameter of link {i} of the {side} arm (circular cylinder)", |p, [a, k]| &mut p.arms[a].links[k].diameter),
+        Row::real("{arm}.link[{i}].C_d", "1", "Normal drag coefficient of link {i} of the {side} arm (Morison, incl. finite-length factor)", |p, [a, k]| &mut p.arms[a].links[k].c_d).min(0.0),
+        Row::real("{arm}.link[{i}].C_f", "1", "Tangential skin-friction coefficient of link {i} of the {side} arm, on the wetted perimeter pi D", |p, [a, k]| &mut p.arms[a].links[k].c_f).min(0.0),
+    ])
+}
+
+/// The water: density, gravity, quadrature, family switches, the plant's wave and gust
+/// (same names, meanings and defaults as `DualArmDynamics`'; here fixed, not tunable).
+fn water_rows() -> Group<PlantParams> {
+    Group::once(vec![
+        Row::real("water.rho", "kg/m3", "Water density (sea water)", |p, _| &mut p.fluid.rho),
+        Row::real("g", "m/s2", "Gravitational acceleration (for the wave dispersion relation)", |p, _| &mut p.fluid.g),
+        Row::integer(
+            "water.quadrature_points",
+            1,
+            64,
+            "Gauss-Legendre points per link for the drag strip integral, used only with waves (in a uniform current and gust the integral is exact, in closed form)",
+            |p, _| p.fluid.quadrature_points as i32,
+            |p, _, n| {
+                p.fluid.quadrature_points = usize::try_from(n).unwrap_or(0);
+                Ok(())
+            },
+        ),
+        Row::boolean("water.drag.enabled", "Morison normal drag 1/2 rho C_d D |v_rn| v_rn, relative to the water", |p, _| &mut p.families.drag),
+        Row::boolean("water.skin_friction.enabled", "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt, relative to the water", |p, _| &mut p.families.skin_friction),
+        Row::real("wave.height", "m", "Airy wave height H, crest to trough (0 = no waves)", |p, _| &mut p.wave.height),
+        Row::real("wave.period", "s", "Airy wave period T", |p, _| &mut p.wave.period),
+        Row::real("wave.direction", "1", "Wave propagation direction: +1 towards +Y, -1 towards -Y (sign only)", |p, _| &mut p.wave.direction),
+        Row::real("wave.depth", "m", "Mean water depth for the dispersion relation (0 = deep water)", |p, _| &mut p.wave.depth),
+        Row::real("wave.surface_z", "m", "Z of the mean free surface in the world frame", |p, _| &mut p.wave.surface_z),
+        Row::real("wave.phase", "rad", "Phase offset of the wave", |p, _| &mut p.wave.phase),
+        Row::real("gust.onset", "s", "Current gust onset time (from the experiment start)", |p, _| &mut p.gust.onset),
+        Row::real("gust.duration", "s", "Current gust duration, onset to the end of the down-ramp", |p, _| &mut p.gust.duration),
+        Row::real("gust.speed", "m/s", "Current gust peak speed (0 = no gust)", |p, _| &mut p.gust.speed),
+        Row::real("gust.direction", "rad", "Current gust direction in the Y-Z plane, from +Y towards +Z", |p, _| &mut p.gust.direction),
+        Row::real("gust.ramp", "s", "Raised-cosine ramp time of the gust, at least 1 ms (clamped to half the duration)", |p, _| &mut p.gust.ramp).min(MIN_GUST_RAMP),
+    ])
 }
 
 fn build() -> (Interface, Vars) {
     let d = PlantParams::with_links(LINKS);
     let mut t = TableBuilder::new();
+    let mut params = Bound::default();
+    let rows = link_rows();
     let mut links = Vec::new();
     for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
         let arm: [LinkVars; LINKS] = std::array::from_fn(|k| {
-            let l = &d.arms[a].links[k];
+            rows.declare_at(&mut t, &mut d.clone(), &subst, &mut params, [a, k]);
             let p = format!("{arm_name}.link[{}]", k + 1);
             let which = format!("link {} of the {side} arm", k + 1);
-            let length = t.parameter(&format!("{p}.L"), l.length, "m", &format!("Length of {which}"));
-            let diameter = t.parameter(&format!("{p}.D"), l.diameter, "m", &format!("Diameter of {which} (circular cylinder)"));
-            let c_d = t.parameter(&format!("{p}.C_d"), l.c_d, "1", &format!("Normal drag coefficient of {which} (Morison, incl. finite-length factor)"));
-            t.range(Some(0.0), None);
-            let c_f = t.parameter(&format!("{p}.C_f"), l.c_f, "1", &format!("Tangential skin-friction coefficient of {which}, on the wetted perimeter pi D"));
-            t.range(Some(0.0), None);
             let at = format!("{which} at mid-length (DualArmDynamics output of the same name)");
             let kin = [
                 t.input(&format!("{p}.y"), 0.0, "m", &format!("Position Y (world) of {at}")).1,
@@ -97,33 +141,11 @@ fn build() -> (Interface, Vars) {
                 t.input(&format!("{p}.v_z"), 0.0, "m/s", &format!("Velocity Z (world) of {at}")).1,
                 t.input(&format!("{p}.omega"), 0.0, "rad/s", &format!("Angular rate d phi/dt of {which}")).1,
             ];
-            LinkVars { length, diameter, c_d, c_f, kin, wrench: [Real(0); 3] }
+            LinkVars { kin, wrench: [Real(0); 3] }
         });
         links.push(arm);
     }
-    let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
-    let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (for the wave dispersion relation)");
-    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 1, 64, "Gauss-Legendre points per link for the drag strip integral, used only with waves (in a uniform current and gust the integral is exact, in closed form)");
-    let drag_on = t.boolean_parameter("water.drag.enabled", true, "Morison normal drag 1/2 rho C_d D |v_rn| v_rn, relative to the water");
-    let friction_on = t.boolean_parameter("water.skin_friction.enabled", true, "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt, relative to the water");
-    let w = &d.wave;
-    let wave = [
-        t.parameter("wave.height", w.height, "m", "Airy wave height H, crest to trough (0 = no waves)"),
-        t.parameter("wave.period", w.period, "s", "Airy wave period T"),
-        t.parameter("wave.direction", w.direction, "1", "Wave propagation direction: +1 towards +Y, -1 towards -Y (sign only)"),
-        t.parameter("wave.depth", w.depth, "m", "Mean water depth for the dispersion relation (0 = deep water)"),
-        t.parameter("wave.surface_z", w.surface_z, "m", "Z of the mean free surface in the world frame"),
-        t.parameter("wave.phase", w.phase, "rad", "Phase offset of the wave"),
-    ];
-    let gs = &d.gust;
-    let gust = [
-        t.parameter("gust.onset", gs.onset, "s", "Current gust onset time (from the experiment start)"),
-        t.parameter("gust.duration", gs.duration, "s", "Current gust duration, onset to the end of the down-ramp"),
-        t.parameter("gust.speed", gs.speed, "m/s", "Current gust peak speed (0 = no gust)"),
-        t.parameter("gust.direction", gs.direction, "rad", "Current gust direction in the Y-Z plane, from +Y towards +Z"),
-        t.parameter("gust.ramp", gs.ramp, "s", "Raised-cosine ramp time of the gust, at least 1 ms (clamped to half the duration)"),
-    ];
-    t.range(Some(MIN_GUST_RAMP), None);
+    water_rows().declare_at(&mut t, &mut d.clone(), &subst, &mut params, [0, 0]);
     let current = [
         t.input("water.current.v_y", 0.0, "m/s", "Uniform current velocity along Y (held over each step; adds to gust and waves)").1,
         t.input("water.current.v_z", 0.0, "m/s", "Uniform current velocity along Z (held over each step; adds to gust and waves)").1,
@@ -150,7 +172,7 @@ fn build() -> (Interface, Vars) {
         Vec::new(),
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: None, step_size: Some(1e-3) },
     );
-    (interface, Vars { links, rho, g, quadrature, drag_on, friction_on, wave, gust, current })
+    (interface, Vars { links, params, current })
 }
 
 fn table() -> &'static (Interface, Vars) {
@@ -232,24 +254,25 @@ fn positive(v: f64, what: &str) -> Result<f64, String> {
 
 impl Model {
     fn from_values(v: &ValueStore) -> Result<Self, String> {
-        let h = vars();
+        let mut p = PlantParams::with_links(LINKS);
+        vars().params.apply(v, &mut p)?;
         let mut links = [[LinkParams::default(); LINKS]; ARMS];
-        for (a, arm) in h.links.iter().enumerate() {
-            for (k, lv) in arm.iter().enumerate() {
+        for (a, arm) in links.iter_mut().enumerate() {
+            for (k, l) in arm.iter_mut().enumerate() {
                 let name = format!("{}.link[{}]", ARM_NAMES[a], k + 1);
-                let l = &mut links[a][k];
-                l.length = positive(v.real(lv.length), &format!("{name}.L"))?;
-                l.diameter = positive(v.real(lv.diameter), &format!("{name}.D"))?;
-                l.c_d = finite_nonneg(v.real(lv.c_d), &format!("{name}.C_d"))?;
-                l.c_f = finite_nonneg(v.real(lv.c_f), &format!("{name}.C_f"))?;
+                let given = &p.arms[a].links[k];
+                l.length = positive(given.length, &format!("{name}.L"))?;
+                l.diameter = positive(given.diameter, &format!("{name}.D"))?;
+                l.c_d = finite_nonneg(given.c_d, &format!("{name}.C_d"))?;
+                l.c_f = finite_nonneg(given.c_f, &format!("{name}.C_f"))?;
             }
         }
-        let rho = positive(v.real(h.rho), "water.rho")?;
-        let g = v.real(h.g);
+        let rho = positive(p.fluid.rho, "water.rho")?;
+        let g = p.fluid.g;
         if !g.is_finite() {
             return Err(format!("g must be finite (got {g})"));
         }
-        let [height, period, direction, depth, surface_z, phase] = h.wave.map(|x| v.real(x));
+        let AiryWave { height, period, direction, depth, surface_z, phase, .. } = p.wave;
         let wave = AiryWave { height, period, direction, depth: if depth == 0.0 { f64::INFINITY } else { depth }, surface_z, phase, g };
         if !(surface_z.is_finite() && phase.is_finite() && direction.is_finite()) {
             return Err("wave.surface_z, wave.phase and wave.direction must be finite".into());
@@ -261,10 +284,9 @@ impl Model {
                 return Err("wave.depth must be > 0 (0 = deep water)".into());
             }
         }
-        let [onset, duration, speed, dir, ramp] = h.gust.map(|x| v.real(x));
-        let gust = Gust { onset, duration, speed, direction: dir, ramp };
+        let gust = p.gust;
         gust.validate().map_err(|e| format!("gust.*: {e}"))?;
-        let points = v.integer(h.quadrature);
+        let points = p.fluid.quadrature_points;
         if !(1..=64).contains(&points) {
             return Err(format!("water.quadrature_points must be in 1..=64 (got {points})"));
         }
@@ -272,9 +294,9 @@ impl Model {
         Ok(Model {
             links,
             rho,
-            drag: v.boolean(h.drag_on),
-            skin_friction: v.boolean(h.friction_on),
-            strip: StripDrag::new(points as usize),
+            drag: p.families.drag,
+            skin_friction: p.families.skin_friction,
+            strip: StripDrag::new(points),
             water: WaterModel { current: V2::zeros(), gust, wave, k },
             start_time: 0.0,
             held: [[ExternalWrench::default(); LINKS]; ARMS],
