@@ -4,31 +4,49 @@
 
 use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
+use hydroarm_fmi2_export::params::{Bound, Group, Param};
 use hydroarm_fmi2_export::variables::{Boolean, Real};
 use hydroarm_fmi2_export::{Dependencies, Experiment, InitialDependencies, FmuModel, Interface, StepFailure, TableBuilder, ValueStore};
 use hydroarm_passive_foundation::{Params, PassiveFoundation, Solver};
 use std::sync::OnceLock;
 
-/// Handles of every variable, in the order of `modelDescription.xml`.
+/// What the parameters describe: the physics and the integrator.
+#[derive(Clone, Debug, Default)]
+pub struct Setup {
+    pub params: Params,
+    pub solver: Solver,
+}
+
+type Row = Param<Setup>;
+
+/// Every parameter, one row each, in the order of their value references.
+fn parameter_rows() -> Group<Setup> {
+    Group::once(vec![
+        Row::real("base.M_b", "kg", "Base mass M_b (Fig. 2)", |s, _| &mut s.params.base_mass),
+        Row::real("foundation.M_p", "kg", "Passive foundation mass M_p (Fig. 3)", |s, _| &mut s.params.foundation_mass),
+        Row::real("foundation.K_p", "N/m", "Passive foundation stiffness K_p", |s, _| &mut s.params.foundation_stiffness),
+        Row::real("foundation.R_p", "N.s/m", "Passive foundation damping R_p", |s, _| &mut s.params.foundation_damping),
+        Row::real("link.m_p", "kg", "Lumped link mass m_p", |s, _| &mut s.params.link_mass),
+        Row::real("impedance.K_d", "N/m", "Impedance stiffness between reference and link", |s, _| &mut s.params.impedance_stiffness).tunable(),
+        Row::real("impedance.B_d", "N.s/m", "Impedance damping between reference and link", |s, _| &mut s.params.impedance_damping).tunable(),
+        Row::real("reference.a", "m", "Amplitude a of the half-rectified sinusoidal velocity, Eq. (20)", |s, _| &mut s.params.amplitude),
+        Row::real("reference.omega", "rad/s", "Angular frequency of Eq. (20) (the paper's pi/2)", |s, _| &mut s.params.omega),
+        Row::real("environment.Z_w", "m", "Environment boundary position Z_w, Eq. (21)", |s, _| &mut s.params.wall_position),
+        Row::real("environment.K_e", "N/m", "Environment stiffness K_e, Eq. (21)", |s, _| &mut s.params.wall_stiffness),
+        Row::real("environment.R_e", "N.s/m", "Environment damping (only while in contact, never pulls)", |s, _| &mut s.params.wall_damping),
+        Row::real("base.z_start", "m", "Initial base displacement from the foundation's rest position", |s, _| &mut s.params.z_b0),
+        Row::real("base.v_start", "m/s", "Initial base velocity", |s, _| &mut s.params.v_b0),
+        Row::real("link.l_start", "m", "Initial actuator extension (also the reference's start)", |s, _| &mut s.params.l0),
+        Row::real("solver.rtol", "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator", |s, _| &mut s.solver.rtol),
+        Row::real("solver.atol", "1", "Absolute tolerance of the internal integrator", |s, _| &mut s.solver.atol),
+        Row::real("solver.h_max", "s", "Largest internal integration step", |s, _| &mut s.solver.h_max),
+    ])
+}
+
+/// Handles of the inputs and outputs, in the order of `modelDescription.xml`.
 pub struct Vars {
-    m_b: Real,
-    m_p_foundation: Real,
-    k_p: Real,
-    r_p: Real,
-    m_link: Real,
-    k_d: Real,
-    b_d: Real,
-    a: Real,
-    omega: Real,
-    z_w: Real,
-    k_e: Real,
-    r_e: Real,
-    z_b0: Real,
-    v_b0: Real,
-    l0: Real,
-    rtol: Real,
-    atol: Real,
-    h_max: Real,
+    /// Every parameter, from [`parameter_rows`].
+    params: Bound<Setup>,
     f_dist: Real,
     z_b: Real,
     v_b: Real,
@@ -59,24 +77,8 @@ fn build() -> (Interface, Vars) {
     let d = Params::default();
     let s = Solver::default();
     let mut t = TableBuilder::new();
-    let m_b = t.parameter("base.M_b", d.base_mass, "kg", "Base mass M_b (Fig. 2)");
-    let m_p_foundation = t.parameter("foundation.M_p", d.foundation_mass, "kg", "Passive foundation mass M_p (Fig. 3)");
-    let k_p = t.parameter("foundation.K_p", d.foundation_stiffness, "N/m", "Passive foundation stiffness K_p");
-    let r_p = t.parameter("foundation.R_p", d.foundation_damping, "N.s/m", "Passive foundation damping R_p");
-    let m_link = t.parameter("link.m_p", d.link_mass, "kg", "Lumped link mass m_p");
-    let k_d = t.tunable("impedance.K_d", d.impedance_stiffness, "N/m", "Impedance stiffness between reference and link");
-    let b_d = t.tunable("impedance.B_d", d.impedance_damping, "N.s/m", "Impedance damping between reference and link");
-    let a = t.parameter("reference.a", d.amplitude, "m", "Amplitude a of the half-rectified sinusoidal velocity, Eq. (20)");
-    let omega = t.parameter("reference.omega", d.omega, "rad/s", "Angular frequency of Eq. (20) (the paper's pi/2)");
-    let z_w = t.parameter("environment.Z_w", d.wall_position, "m", "Environment boundary position Z_w, Eq. (21)");
-    let k_e = t.parameter("environment.K_e", d.wall_stiffness, "N/m", "Environment stiffness K_e, Eq. (21)");
-    let r_e = t.parameter("environment.R_e", d.wall_damping, "N.s/m", "Environment damping (only while in contact, never pulls)");
-    let z_b0 = t.parameter("base.z_start", d.z_b0, "m", "Initial base displacement from the foundation's rest position");
-    let v_b0 = t.parameter("base.v_start", d.v_b0, "m/s", "Initial base velocity");
-    let l0 = t.parameter("link.l_start", d.l0, "m", "Initial actuator extension (also the reference's start)");
-    let rtol = t.parameter("solver.rtol", s.rtol, "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator");
-    let atol = t.parameter("solver.atol", s.atol, "1", "Absolute tolerance of the internal integrator");
-    let h_max = t.parameter("solver.h_max", s.h_max, "s", "Largest internal integration step");
+    let mut params = Bound::default();
+    parameter_rows().declare_at(&mut t, &mut Setup { params: d, solver: s }, &|_, _| None, &mut params, [0, 0]);
     let (f_dist_id, f_dist) = t.input("base.F_dist", 0.0, "N", "External force on the base along z (held over each step)");
     let z_b = t.output("base.z", "m", "Base position z_b");
     let v_b = t.output("base.v", "m/s", "Base velocity");
@@ -114,8 +116,7 @@ fn build() -> (Interface, Vars) {
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: Some(s.rtol), step_size: Some(1e-3) },
     );
     let vars = Vars {
-        m_b, m_p_foundation, k_p, r_p, m_link, k_d, b_d, a, omega, z_w, k_e, r_e, z_b0, v_b0, l0, rtol, atol, h_max,
-        f_dist, z_b, v_b, q_tip, v_tip, l, z_ref, v_ref, u, e_env, contact, p_act, p_kp, p_rp, p_env, p_dist, e_kin,
+        params, f_dist, z_b, v_b, q_tip, v_tip, l, z_ref, v_ref, u, e_env, contact, p_act, p_kp, p_rp, p_env, p_dist, e_kin,
         e_kp, e_ke, w_act, w_dist, w_rp, w_re, residual,
     };
     (interface, vars)
@@ -130,25 +131,16 @@ fn vars() -> &'static Vars {
     &table().1
 }
 
+/// What the store describes.
+fn setup(v: &ValueStore) -> Setup {
+    let mut s = Setup::default();
+    // Real parameters only: nothing to refuse.
+    let _ = vars().params.apply(v, &mut s);
+    s
+}
+
 fn params(v: &ValueStore) -> Params {
-    let h = vars();
-    Params {
-        base_mass: v.real(h.m_b),
-        foundation_mass: v.real(h.m_p_foundation),
-        foundation_stiffness: v.real(h.k_p),
-        foundation_damping: v.real(h.r_p),
-        link_mass: v.real(h.m_link),
-        impedance_stiffness: v.real(h.k_d),
-        impedance_damping: v.real(h.b_d),
-        amplitude: v.real(h.a),
-        omega: v.real(h.omega),
-        wall_position: v.real(h.z_w),
-        wall_stiffness: v.real(h.k_e),
-        wall_damping: v.real(h.r_e),
-        z_b0: v.real(h.z_b0),
-        v_b0: v.real(h.v_b0),
-        l0: v.real(h.l0),
-    }
+    setup(v).params
 }
 
 /// The FMU's model: the physics plus the time origin of the reference trajectory.
@@ -165,8 +157,8 @@ impl FmuModel for Model {
 
     fn initialize(values: &ValueStore, experiment: &Experiment) -> Result<Self, String> {
         let h = vars();
-        let solver = Solver { rtol: values.real(h.rtol), atol: values.real(h.atol), h_max: values.real(h.h_max) };
-        let mut sys = PassiveFoundation::new(params(values), solver)?;
+        let Setup { params, solver } = setup(values);
+        let mut sys = PassiveFoundation::new(params, solver)?;
         sys.disturbance = values.real(h.f_dist);
         Ok(Model { sys, start_time: experiment.start_time })
     }
