@@ -13,7 +13,8 @@
 //! Rosenbrock-W integrator). `energy.total` then includes the segment springs and
 //! `work.total` the segment dampers.
 
-use super::{Row, ARM_NAMES, LINKS};
+use super::parameters::Row;
+use super::{ARM_NAMES, LINKS};
 use hydroarm_fmi2_export::params::{Bound, Group, Ix};
 use hydroarm_fmi2_export::variables::Real;
 use hydroarm_fmi2_export::{TableBuilder, ValueStore};
@@ -69,7 +70,7 @@ fn subst(key: &str, ix: Ix) -> Option<String> {
     if key == "segments" {
         Some(SEGMENTS.to_string())
     } else {
-        super::subst(key, ix)
+        super::parameters::subst(key, ix)
     }
 }
 
