@@ -181,3 +181,49 @@ fn a_discarded_step_keeps_the_state_the_held_inputs_and_the_outputs() {
     }
     println!("20 steps bit-identical to the twin after the discard, left tip y {}", m.plant().outputs().arms[0].tip.x);
 }
+
+/// The plant input a Real input variable names (the FMU's naming, independent of the flat
+/// order of `Inputs`).
+fn input_field(i: &hydroarm_plant::PlantInputs, name: &str) -> Option<f64> {
+    match name {
+        "water.current.v_y" => return Some(i.current.x),
+        "water.current.v_z" => return Some(i.current.y),
+        _ => {}
+    }
+    let (arm, rest) = name.split_once('.')?;
+    let a = ARM_NAMES.iter().position(|n| *n == arm)?;
+    let index = |head: &str| -> Option<(usize, &str)> {
+        let (k, tail) = rest.strip_prefix(head)?.strip_prefix('[')?.split_once(']')?;
+        Some((k.parse::<usize>().ok()?.checked_sub(1)?, tail))
+    };
+    if let Some((k, "")) = index("tau") {
+        return i.tau[a].get(k).copied();
+    }
+    let (k, tail) = index("link")?;
+    let w = i.wrench[a].get(k)?;
+    match tail {
+        ".wrench.F_y" => Some(w.fy),
+        ".wrench.F_z" => Some(w.fz),
+        ".wrench.M_x" => Some(w.mx),
+        _ => None,
+    }
+}
+
+/// The input order is defined once, by the table: every Real input gets a distinct value
+/// by its name, and the plant must hold each one where that name says.
+#[test]
+fn inputs_land_in_the_plant_inputs_of_their_names() {
+    let table = &Model::interface().table;
+    let mut values = table.start_values();
+    let inputs: Vec<_> = table.vars.iter().filter(|v| v.causality == Causality::Input && v.ty.base_type() == BaseType::Real).collect();
+    assert_eq!(inputs.len(), NIN);
+    for (k, v) in inputs.iter().enumerate() {
+        values.reals[v.slot] = 1e-3 * (k + 1) as f64;
+    }
+    let m = Model::initialize(&values, &Experiment::default()).unwrap();
+    for (k, v) in inputs.iter().enumerate() {
+        let got = input_field(m.plant().inputs(), &v.name).unwrap_or_else(|| panic!("no plant input for {}", v.name));
+        assert_eq!(got, 1e-3 * (k + 1) as f64, "{} holds another input's value", v.name);
+    }
+    println!("{} inputs in the plant where their names say", inputs.len());
+}
