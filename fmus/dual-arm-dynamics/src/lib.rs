@@ -49,10 +49,17 @@
 
 use hydroarm_fmi2_export::schema::DefaultExperiment;
 use hydroarm_fmi2_export::snapshot::{StateError, StateReader, StateWriter};
-use hydroarm_fmi2_export::variables::{Boolean, Integer, Real};
+use hydroarm_fmi2_export::params::Bound;
+use hydroarm_fmi2_export::schema::Causality;
+use hydroarm_fmi2_export::variables::{BaseType, Boolean, Real};
 use hydroarm_fmi2_export::{Experiment, FmuModel, InitialDependencies, Interface, StepFailure, TableBuilder, ValueStore};
-use hydroarm_plant::{BaseMode, Gust, GustChange, GustSchedule, Plant, PlantOutputs, PlantParams, PlantSnapshot, Work, MIN_GUST_RAMP, NWORK};
+use hydroarm_plant::{Gust, GustChange, GustSchedule, Plant, PlantOutputs, PlantParams, PlantSnapshot, Work, NWORK};
 use std::sync::OnceLock;
+
+// The two variant switches select different models under different identifiers; a build
+// with both would be neither (cargo unifies features, so `--all-features` would make one).
+#[cfg(all(feature = "three-links", feature = "flexible"))]
+compile_error!("the cargo features `three-links` and `flexible` of the DualArmDynamics source select two different FMUs (DualArmDynamics3, DualArmDynamicsFlexible): enable at most one");
 
 /// Links (= joints) per arm, fixed at compile time (FMI 2.0 has no structural parameters).
 ///
@@ -74,6 +81,10 @@ pub const MODEL_IDENTIFIER: &str = "DualArmDynamicsFlexible";
 #[cfg(feature = "flexible")]
 #[path = "flexible.rs"]
 mod flexible;
+// (`#[path]` because the variant crates include this file as a module)
+#[path = "parameters.rs"]
+mod parameters;
+use parameters::{family_table, parameter_table, subst};
 #[cfg(not(any(feature = "three-links", feature = "flexible")))]
 const DESCRIPTION: &str = "Planar dual-arm underwater manipulator (two links per arm): added mass, drag relative to the water, buoyancy, currents, waves, gust, moving tilted contact surface, fixed / passive-foundation / floating base";
 #[cfg(feature = "three-links")]
@@ -110,120 +121,14 @@ const WORK_NAMES: [(&str, &str); NWORK] = [
     ("work.base_hydro", "Cumulative work of the floating base's hydrodynamic drag and Froude-Krylov forces"),
 ];
 
-/// Parameter handles of one link and the joint at its inner end.
-pub struct LinkVars {
-    length: Real,
-    diameter: Real,
-    mass: Real,
-    com: Real,
-    cob: Real,
-    inertia: Real,
-    c_a: Real,
-    c_d: Real,
-    c_f: Real,
-    viscous: Real,
-    coulomb: Real,
-    coulomb_eps: Real,
-}
-
-/// Handles of one arm's variables.
-pub struct ArmVars {
-    r: Real,
-    beta: Real,
-    links: Vec<LinkVars>,
-    q0: Vec<Real>,
-    qd0: Vec<Real>,
-    tau: Vec<Real>,
-    /// (F_y, F_z, M_x) per link.
-    wrench: Vec<[Real; 3]>,
-    q: Vec<Real>,
-    qd: Vec<Real>,
-    tip_y: Real,
-    tip_z: Real,
-    tip_vy: Real,
-    tip_vz: Real,
-    f_n: Real,
-    f_t: Real,
-    contact: Boolean,
-    penetration: Real,
-    slip: Real,
-    sensor_f_n: Real,
-    sensor_f_t: Real,
-    /// Per link: (y, z, phi, v_y, v_z, omega, water v_y, water v_z) at the mid-length point.
-    link_out: Vec<[Real; 8]>,
-}
-
-/// Handles of every variable.
+/// Handles of the variables the model reads or writes one by one (the Real inputs and
+/// outputs are copied as runs of slots).
 pub struct Vars {
-    arms: Vec<ArmVars>,
-    rho: Real,
-    g: Real,
-    water_on: Boolean,
-    quadrature: Integer,
-    wave_height: Real,
-    wave_period: Real,
-    wave_direction: Real,
-    wave_depth: Real,
-    wave_surface_z: Real,
-    wave_phase: Real,
-    gust_onset: Real,
-    gust_duration: Real,
-    gust_speed: Real,
-    gust_direction: Real,
-    gust_ramp: Real,
-    contact_on: Boolean,
-    surface_tilt: Real,
-    surface_offset: Real,
-    surface_vn: Real,
-    surface_vt: Real,
-    k_e: Real,
-    hc_damping: Real,
-    mu: Real,
-    friction_eps: Real,
-    sensor_bandwidth: Real,
-    sensor_bias_n: Real,
-    sensor_bias_t: Real,
-    sensor_noise: Real,
-    sensor_seed: Integer,
-    base_mode: Integer,
-    base_y0: Real,
-    base_z0: Real,
-    base_psi0: Real,
-    fd_mass: Real,
-    fd_inertia: Real,
-    fd_k: [Real; 3],
-    fd_r: [Real; 3],
-    fl_mass: Real,
-    fl_inertia: Real,
-    fl_added: [Real; 3],
-    fl_volume: Real,
-    fl_cob: Real,
-    fl_lin: [Real; 3],
-    fl_quad: [Real; 3],
-    rtol: Real,
-    atol: Real,
-    h_max: Real,
-    h_min: Real,
-    max_steps: Integer,
-    current_vy: Real,
-    current_vz: Real,
-    base_y: Real,
-    base_z: Real,
-    base_psi: Real,
-    base_vy: Real,
-    base_vz: Real,
-    base_omega: Real,
-    e_kin: Real,
-    e_pot: Real,
-    e_contact: Real,
-    e_foundation: Real,
-    e_total: Real,
-    e_initial: Real,
-    works: Vec<Real>,
-    work_total: Real,
-    residual: Real,
-    /// Link force families: buoyancy, added mass, Froude-Krylov, drag, skin friction.
-    families: [Boolean; 5],
+    /// Per arm, `A.tip.contact`.
+    contact: Vec<Boolean>,
+    /// Every parameter, from [`parameter_table`] and [`family_table`] (and the flexible
+    /// variant's beams).
+    params: Bound<PlantParams>,
     #[cfg(feature = "flexible")]
     flex: flexible::FlexVars,
     /// The Real slots of [`Inputs`] in their flat order, as runs of consecutive slots.
@@ -260,15 +165,6 @@ fn slot_runs(slots: &[Real]) -> Vec<SlotRun> {
     runs
 }
 
-/// The link force-family switches (`water.<family>.enabled`) and what each switches.
-const FAMILIES: [(&str, &str); 5] = [
-    ("water.buoyancy.enabled", "Link buoyancy rho V g at each centre of buoyancy (paper Eq. 2, G(q)); off with water.enabled = true: an external tool supplies it through the link wrench inputs"),
-    ("water.added_mass.enabled", "Link added mass C_a rho pi D^2/4 normal to the axis in M = M_RB + M_A (paper Eq. 3), with its velocity terms relative to the water and its flow-acceleration force; keep it on: an added mass of the order of the link's own cannot be exchanged explicitly between co-simulation units (README, Coupling your own hydrodynamics)"),
-    ("water.froude_krylov.enabled", "Froude-Krylov force rho A du/dt of accelerating water on the links (gust ramps, waves)"),
-    ("water.drag.enabled", "Morison normal drag 1/2 rho C_d D |v_rn| v_rn on the links, relative to the water; off: an external tool (e.g. LinkHydrodynamics.fmu) supplies it through the link wrench inputs"),
-    ("water.skin_friction.enabled", "Tangential skin friction 1/2 rho C_f pi D |v_rt| v_rt on the links, relative to the water; off: an external tool supplies it through the link wrench inputs"),
-];
-
 const SIDE: [&str; ARMS] = ["left", "right"];
 const AXES: [&str; 3] = ["y", "z", "psi"];
 
@@ -281,310 +177,120 @@ pub const ATOL_RANGE: (f64, f64) = (1e-15, 1.0);
 fn build() -> (Interface, Vars) {
     let d = default_params();
     let mut t = TableBuilder::new();
-    let nonneg = |t: &mut TableBuilder| {
-        t.range(Some(0.0), None);
-    };
+    let mut params = Bound::default();
+    for section in parameter_table() {
+        section.declare(&mut t, &mut d.clone(), &subst, &mut params);
+    }
 
-    // ---- parameters: arms
-    let mut arm_params = Vec::new();
+    // ---- inputs, in the flat order of [`Inputs`]
     for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
-        let da = &d.arms[a];
-        let r = t.parameter(&format!("{arm_name}.r"), da.r, "m", &format!("Distance of the {side} shoulder from the base centre (Eq. 11-12)"));
-        let beta = t.parameter(
-            &format!("{arm_name}.beta"),
-            da.beta,
-            "rad",
-            &format!("Base angle of the {side} shoulder, measured from +Z towards +Y (Eq. 11-12)"),
-        );
-        let mut links = Vec::new();
-        for (k, l) in da.links.iter().enumerate() {
-            let p = format!("{arm_name}.link[{}]", k + 1);
-            let j = format!("{arm_name}.joint[{}]", k + 1);
-            let which = format!("link {} of the {side} arm", k + 1);
-            let length = t.parameter(&format!("{p}.L"), l.length, "m", &format!("Length of {which}"));
-            let diameter = t.parameter(&format!("{p}.D"), l.diameter, "m", &format!("Diameter of {which} (circular cylinder)"));
-            let mass = t.parameter(&format!("{p}.m"), l.mass, "kg", &format!("Mass of {which}"));
-            let com = t.parameter(&format!("{p}.com"), l.com, "m", &format!("Centre of mass of {which}, distance from its joint along the link"));
-            let cob = t.parameter(&format!("{p}.cob"), l.cob, "m", &format!("Centre of buoyancy of {which}, distance from its joint along the link"));
-            let inertia = t.parameter(&format!("{p}.I"), l.inertia, "kg.m2", &format!("Rotational inertia of {which} about its centre of mass"));
-            let c_a = t.parameter(&format!("{p}.C_a"), l.c_a, "1", &format!("Added-mass coefficient normal to the axis of {which}"));
-            nonneg(&mut t);
-            let c_d = t.parameter(&format!("{p}.C_d"), l.c_d, "1", &format!("Normal drag coefficient of {which} (Morison, incl. finite-length factor)"));
-            nonneg(&mut t);
-            let c_f = t.parameter(&format!("{p}.C_f"), l.c_f, "1", &format!("Tangential skin-friction coefficient of {which}, on the wetted perimeter pi D"));
-            nonneg(&mut t);
-            let viscous = t.parameter(&format!("{j}.friction.viscous"), l.joint_viscous, "N.m.s/rad", &format!("Viscous friction of joint {} of the {side} arm", k + 1));
-            nonneg(&mut t);
-            let coulomb = t.parameter(&format!("{j}.friction.coulomb"), l.joint_coulomb, "N.m", &format!("Coulomb friction torque of joint {} of the {side} arm (smoothed with tanh)", k + 1));
-            nonneg(&mut t);
-            let coulomb_eps = t.parameter(
-                &format!("{j}.friction.coulomb_eps"),
-                l.joint_coulomb_eps,
-                "rad/s",
-                &format!("Smoothing rate of the Coulomb friction of joint {} of the {side} arm: tanh(qd / coulomb_eps)", k + 1),
-            );
-            links.push(LinkVars { length, diameter, mass, com, cob, inertia, c_a, c_d, c_f, viscous, coulomb, coulomb_eps });
+        for k in 0..LINKS {
+            t.input(&format!("{arm_name}.tau[{}]", k + 1), 0.0, "N.m", &format!("Actuator torque of joint {} of the {side} arm (positive increases the joint angle)", k + 1));
         }
-        let q0 = (0..LINKS)
-            .map(|k| {
-                t.parameter(
-                    &format!("{arm_name}.q_start[{}]", k + 1),
-                    d.q0[a][k],
-                    "rad",
-                    &format!("Initial angle of joint {} of the {side} arm (relative to the previous link; joint 1 relative to beta + psi)", k + 1),
-                )
-            })
-            .collect();
-        let qd0 = (0..LINKS)
-            .map(|k| t.parameter(&format!("{arm_name}.qd_start[{}]", k + 1), d.qd0[a][k], "rad/s", &format!("Initial rate of joint {} of the {side} arm", k + 1)))
-            .collect();
-        arm_params.push((r, beta, links, q0, qd0));
+        for k in 0..LINKS {
+            let p = format!("{arm_name}.link[{}].wrench", k + 1);
+            let which = format!("link {} of the {side} arm, at mid-length", k + 1);
+            t.input(&format!("{p}.F_y"), 0.0, "N", &format!("External force along world Y on {which}"));
+            t.input(&format!("{p}.F_z"), 0.0, "N", &format!("External force along world Z on {which}"));
+            t.input(&format!("{p}.M_x"), 0.0, "N.m", &format!("External moment about world +X on {which} (positive turns +Y towards +Z)"));
+        }
     }
+    t.input("water.current.v_y", 0.0, "m/s", "Uniform current velocity along Y (held over each step; adds to gust and waves)");
+    t.input("water.current.v_z", 0.0, "m/s", "Uniform current velocity along Z (held over each step; adds to gust and waves)");
 
-    // ---- parameters: fluid, waves, gust
-    let rho = t.parameter("water.rho", d.fluid.rho, "kg/m3", "Water density (sea water)");
-    let g = t.parameter("g", d.fluid.g, "m/s2", "Gravitational acceleration (acts along -Z)");
-    let water_on = t.boolean_parameter("water.enabled", d.fluid.water, "Water on: added mass, buoyancy, drag and Froude-Krylov forces; off: the arms are in vacuum");
-    let quadrature = t.integer_parameter("water.quadrature_points", d.fluid.quadrature_points as i32, 0, 64, "strip integral with waves: 0 = closed form of the law linearised about each link's mid-length (water velocity linear, acceleration quadratic along the link), 1..=64 = Gauss-Legendre points per link (uniform water: exact closed form)");
-    let wave_height = t.parameter("wave.height", d.wave.height, "m", "Airy wave height H, crest to trough (0 = no waves)");
-    nonneg(&mut t);
-    let wave_period = t.parameter("wave.period", d.wave.period, "s", "Airy wave period T");
-    let wave_direction = t.parameter("wave.direction", d.wave.direction, "1", "Wave propagation direction: +1 towards +Y, -1 towards -Y (sign only)");
-    t.range(Some(-1.0), Some(1.0));
-    let wave_depth = t.parameter("wave.depth", d.wave.depth, "m", "Mean water depth for the dispersion relation (0 = deep water)");
-    nonneg(&mut t);
-    let wave_surface_z = t.parameter("wave.surface_z", d.wave.surface_z, "m", "Z of the mean free surface in the world frame");
-    let wave_phase = t.parameter("wave.phase", d.wave.phase, "rad", "Phase offset of the wave");
-    let gust_onset = t.tunable("gust.onset", d.gust.onset, "s", "Current gust onset time (from the experiment start)");
-    let gust_duration = t.tunable("gust.duration", d.gust.duration, "s", "Current gust duration, onset to the end of the down-ramp");
-    nonneg(&mut t);
-    let gust_speed = t.tunable("gust.speed", d.gust.speed, "m/s", "Current gust peak speed (0 = no gust)");
-    let gust_direction = t.tunable("gust.direction", d.gust.direction, "rad", "Current gust direction in the Y-Z plane, from +Y towards +Z");
-    let gust_ramp = t.tunable(
-        "gust.ramp",
-        d.gust.ramp,
-        "s",
-        "Raised-cosine ramp time of the gust, at least 1 ms (clamped to half the duration); a change of any gust.* parameter during the run blends the water velocity over this ramp",
-    );
-    t.range(Some(MIN_GUST_RAMP), None);
-
-    // ---- parameters: surface, contact, sensor
-    let s = &d.surface;
-    let contact_on = t.boolean_parameter("contact.enabled", s.enabled, "Contact between the tips and the surface on/off");
-    let surface_tilt = t.parameter("surface.tilt", s.tilt, "rad", "Surface tilt: tangent (cos tilt, sin tilt), normal (-sin tilt, cos tilt) into the water");
-    let surface_offset = t.parameter("surface.offset", s.offset, "m", "Z where the surface crosses Y = 0 at the experiment start");
-    let surface_vn = t.parameter("surface.v_n", s.velocity_normal, "m/s", "Surface velocity along its normal");
-    let surface_vt = t.parameter("surface.v_t", s.velocity_tangential, "m/s", "Surface velocity along its tangent");
-    let k_e = t.parameter("contact.K_e", s.stiffness, "N/m", "Contact stiffness K_e");
-    nonneg(&mut t);
-    let hc_damping = t.parameter("contact.lambda", s.hc_damping, "s/m", "Hunt-Crossley damping lambda: F_n = K_e delta (1 + lambda d delta/dt)");
-    nonneg(&mut t);
-    let mu = t.parameter("contact.mu", s.friction, "1", "Contact friction coefficient mu");
-    nonneg(&mut t);
-    let friction_eps = t.parameter("contact.v_eps", s.friction_eps, "m/s", "Friction smoothing velocity: F_t = -mu F_n tanh(v_slip / v_eps)");
-    let sn = &d.sensor;
-    let bw = if sn.bandwidth_hz.is_finite() { sn.bandwidth_hz } else { 0.0 };
-    let sensor_bandwidth = t.parameter("sensor.bandwidth", bw, "Hz", "Force-sensor first-order low-pass cut-off (0 = ideal, no filter)");
-    nonneg(&mut t);
-    let sensor_bias_n = t.parameter("sensor.bias_n", sn.bias_n, "N", "Force-sensor bias of the normal reading");
-    let sensor_bias_t = t.parameter("sensor.bias_t", sn.bias_t, "N", "Force-sensor bias of the tangential reading");
-    let sensor_noise = t.parameter("sensor.noise_std", sn.noise_std, "N", "Standard deviation of the force-sensor's Gaussian white noise (per output sample)");
-    nonneg(&mut t);
-    let sensor_seed = t.integer_parameter("sensor.seed", sn.seed as i32, 0, i32::MAX, "Seed of the force-sensor noise generator (SplitMix64)");
-
-    // ---- parameters: base
-    let base_items = [(BASE_FIXED, "fixed"), (BASE_PASSIVE_FOUNDATION, "passive_foundation"), (BASE_FLOATING, "floating")];
-    let mode_start = match d.base_mode {
-        BaseMode::Fixed => BASE_FIXED,
-        BaseMode::PassiveFoundation => BASE_PASSIVE_FOUNDATION,
-        BaseMode::Floating => BASE_FLOATING,
-    };
-    let base_mode = t.selection_parameter(
-        "base.mode",
-        mode_start,
-        &base_items,
-        "Base model (fixed: clamped at its start pose; passive_foundation: on linear spring-dampers in Y, Z and rotation, paper Fig. 2; floating: free planar vehicle with rigid-body and added mass, buoyancy and quadratic drag)",
-    );
-    let base_y0 = t.parameter("base.y_start", d.base_pose.y, "m", "Initial (for a fixed base: permanent) base Y; the foundation springs rest here");
-    let base_z0 = t.parameter("base.z_start", d.base_pose.z, "m", "Initial (for a fixed base: permanent) base Z; the foundation springs rest here");
-    let base_psi0 = t.parameter("base.psi_start", d.base_pose.psi, "rad", "Initial (for a fixed base: permanent) base angle psi");
-    let f = &d.foundation;
-    let fd_mass = t.parameter("base.foundation.mass", f.mass, "kg", "Passive-foundation base mass");
-    let fd_inertia = t.parameter("base.foundation.inertia", f.inertia, "kg.m2", "Passive-foundation base rotational inertia about its centre");
-    let k_units = ["N/m", "N/m", "N.m/rad"];
-    let r_units = ["N.s/m", "N.s/m", "N.m.s/rad"];
-    let fd_k = [0, 1, 2].map(|i| {
-        let v = t.parameter(&format!("base.foundation.K_{}", AXES[i]), f.stiffness[i], k_units[i], &format!("Passive-foundation stiffness along {}", AXES[i]));
-        nonneg(&mut t);
-        v
-    });
-    let fd_r = [0, 1, 2].map(|i| {
-        let v = t.parameter(&format!("base.foundation.R_{}", AXES[i]), f.damping[i], r_units[i], &format!("Passive-foundation damping along {}", AXES[i]));
-        nonneg(&mut t);
-        v
-    });
-    let fl = &d.floating;
-    let fl_mass = t.parameter("base.floating.mass", fl.mass, "kg", "Floating vehicle mass");
-    let fl_inertia = t.parameter("base.floating.inertia", fl.inertia, "kg.m2", "Floating vehicle rotational inertia about its centre");
-    let added_units = ["kg", "kg", "kg.m2"];
-    let fl_added = [0, 1, 2].map(|i| {
-        t.parameter(&format!("base.floating.added_{}", AXES[i]), fl.added[i], added_units[i], &format!("Floating vehicle added mass along the vehicle axis {}'", AXES[i]))
-    });
-    let fl_volume = t.parameter("base.floating.volume", fl.volume.unwrap_or(0.0), "m3", "Floating vehicle displaced volume (0 = neutral trim of vehicle + arms)");
-    nonneg(&mut t);
-    let fl_cob = t.parameter("base.floating.cob_height", fl.cob_height, "m", "Centre of buoyancy above the vehicle's centre of mass (righting moment)");
-    let fl_lin = [0, 1, 2].map(|i| {
-        t.parameter(&format!("base.floating.drag_linear_{}", AXES[i]), fl.drag_linear[i], r_units[i], &format!("Floating vehicle linear drag along the vehicle axis {}'", AXES[i]))
-    });
-    let quad_units = ["N.s2/m2", "N.s2/m2", "N.m.s2/rad2"];
-    let fl_quad = [0, 1, 2].map(|i| {
-        t.parameter(&format!("base.floating.drag_quadratic_{}", AXES[i]), fl.drag_quadratic[i], quad_units[i], &format!("Floating vehicle quadratic drag along the vehicle axis {}'", AXES[i]))
-    });
-
-    // ---- parameters: integrator
-    let rtol = t.parameter("solver.rtol", d.rtol, "1", "Relative tolerance of the internal Dormand-Prince 5(4) integrator");
-    t.range(Some(RTOL_RANGE.0), Some(RTOL_RANGE.1));
-    let atol = t.parameter("solver.atol", d.atol, "1", "Absolute tolerance of the internal integrator (mixed units of the state)");
-    t.range(Some(ATOL_RANGE.0), Some(ATOL_RANGE.1));
-    let h_max = t.parameter("solver.h_max", d.h_max, "s", "Largest internal integration step");
-    let h_min = t.parameter("solver.h_min", d.h_min, "s", "Smallest internal integration step (the step is discarded below it)");
-    nonneg(&mut t);
-    let max_steps = t.integer_parameter("solver.max_steps", d.max_steps.min(i32::MAX as u64) as i32, 1, i32::MAX, "Largest number of internal steps per communication step");
-
-    // ---- inputs
-    let mut arm_inputs = Vec::new();
+    // ---- outputs: the Real ones (but the flexible variant's own) in the flat order of
+    // [`gather_outputs`] (checked by name in the tests)
+    let mut contact = Vec::new();
     for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
-        let tau: Vec<Real> = (0..LINKS)
-            .map(|k| t.input(&format!("{arm_name}.tau[{}]", k + 1), 0.0, "N.m", &format!("Actuator torque of joint {} of the {side} arm (positive increases the joint angle)", k + 1)).1)
-            .collect();
-        let wrench: Vec<[Real; 3]> = (0..LINKS)
-            .map(|k| {
-                let p = format!("{arm_name}.link[{}].wrench", k + 1);
-                let which = format!("link {} of the {side} arm, at mid-length", k + 1);
-                [
-                    t.input(&format!("{p}.F_y"), 0.0, "N", &format!("External force along world Y on {which}")).1,
-                    t.input(&format!("{p}.F_z"), 0.0, "N", &format!("External force along world Z on {which}")).1,
-                    t.input(&format!("{p}.M_x"), 0.0, "N.m", &format!("External moment about world +X on {which} (positive turns +Y towards +Z)")).1,
-                ]
-            })
-            .collect();
-        arm_inputs.push((tau, wrench));
+        for k in 0..LINKS {
+            t.output(&format!("{arm_name}.q[{}]", k + 1), "rad", &format!("Angle of joint {} of the {side} arm", k + 1));
+        }
+        for k in 0..LINKS {
+            t.output(&format!("{arm_name}.qd[{}]", k + 1), "rad/s", &format!("Rate of joint {} of the {side} arm", k + 1));
+        }
+        t.output(&format!("{arm_name}.tip.y"), "m", &format!("{side} tip position Y (world)"));
+        t.output(&format!("{arm_name}.tip.z"), "m", &format!("{side} tip position Z (world)"));
+        t.output(&format!("{arm_name}.tip.v_y"), "m/s", &format!("{side} tip velocity Y (world)"));
+        t.output(&format!("{arm_name}.tip.v_z"), "m/s", &format!("{side} tip velocity Z (world)"));
+        t.output(&format!("{arm_name}.tip.F_n"), "N", &format!("True normal contact force on the {side} tip (>= 0)"));
+        t.output(&format!("{arm_name}.tip.F_t"), "N", &format!("True tangential contact force on the {side} tip, along the surface tangent"));
+        contact.push(t.boolean_output(&format!("{arm_name}.tip.contact"), &format!("True while the {side} tip penetrates the surface")));
+        t.output(&format!("{arm_name}.tip.penetration"), "m", &format!("Penetration of the {side} tip into the surface (0 out of contact)"));
+        t.output(&format!("{arm_name}.tip.slip"), "m/s", &format!("Slip velocity of the {side} tip relative to the surface along its tangent (0 out of contact)"));
+        t.output(&format!("{arm_name}.sensor.F_n"), "N", &format!("Force-sensor normal reading at the {side} tip (filter, bias, noise)"));
+        t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
     }
-    let current_vy = t.input("water.current.v_y", 0.0, "m/s", "Uniform current velocity along Y (held over each step; adds to gust and waves)").1;
-    let current_vz = t.input("water.current.v_z", 0.0, "m/s", "Uniform current velocity along Z (held over each step; adds to gust and waves)").1;
-
-    // ---- outputs
-    let mut arms = Vec::new();
-    for (a, ((r, beta, links, q0, qd0), (tau, wrench))) in arm_params.into_iter().zip(arm_inputs).enumerate() {
-        let arm_name = ARM_NAMES[a];
-        let side = SIDE[a];
-        let q = (0..LINKS).map(|k| t.output(&format!("{arm_name}.q[{}]", k + 1), "rad", &format!("Angle of joint {} of the {side} arm", k + 1))).collect();
-        let qd = (0..LINKS).map(|k| t.output(&format!("{arm_name}.qd[{}]", k + 1), "rad/s", &format!("Rate of joint {} of the {side} arm", k + 1))).collect();
-        let tip_y = t.output(&format!("{arm_name}.tip.y"), "m", &format!("{side} tip position Y (world)"));
-        let tip_z = t.output(&format!("{arm_name}.tip.z"), "m", &format!("{side} tip position Z (world)"));
-        let tip_vy = t.output(&format!("{arm_name}.tip.v_y"), "m/s", &format!("{side} tip velocity Y (world)"));
-        let tip_vz = t.output(&format!("{arm_name}.tip.v_z"), "m/s", &format!("{side} tip velocity Z (world)"));
-        let f_n = t.output(&format!("{arm_name}.tip.F_n"), "N", &format!("True normal contact force on the {side} tip (>= 0)"));
-        let f_t = t.output(&format!("{arm_name}.tip.F_t"), "N", &format!("True tangential contact force on the {side} tip, along the surface tangent"));
-        let contact = t.boolean_output(&format!("{arm_name}.tip.contact"), &format!("True while the {side} tip penetrates the surface"));
-        let penetration = t.output(&format!("{arm_name}.tip.penetration"), "m", &format!("Penetration of the {side} tip into the surface (0 out of contact)"));
-        let slip = t.output(&format!("{arm_name}.tip.slip"), "m/s", &format!("Slip velocity of the {side} tip relative to the surface along its tangent (0 out of contact)"));
-        let sensor_f_n = t.output(&format!("{arm_name}.sensor.F_n"), "N", &format!("Force-sensor normal reading at the {side} tip (filter, bias, noise)"));
-        let sensor_f_t = t.output(&format!("{arm_name}.sensor.F_t"), "N", &format!("Force-sensor tangential reading at the {side} tip (filter, bias, noise)"));
-        arms.push(ArmVars {
-            r, beta, links, q0, qd0, tau, wrench, q, qd, tip_y, tip_z, tip_vy, tip_vz, f_n, f_t, contact, penetration, slip,
-            sensor_f_n, sensor_f_t, link_out: Vec::new(),
-        });
+    t.output("base.y", "m", "Base centre Y");
+    t.output("base.z", "m", "Base centre Z");
+    t.output("base.psi", "rad", "Base angle psi (same sense as the joint angles)");
+    t.output("base.v_y", "m/s", "Base centre velocity Y");
+    t.output("base.v_z", "m/s", "Base centre velocity Z");
+    t.output("base.omega", "rad/s", "Base angular rate d psi/dt");
+    t.output("energy.kinetic", "J", "Kinetic energy 1/2 qd^T M qd, rigid body + added mass");
+    t.output("energy.potential", "J", "Gravity minus buoyancy potential of links and base");
+    t.output("energy.spring_contact", "J", "Energy stored in the contact springs, 1/2 K_e delta^2");
+    t.output("energy.spring_foundation", "J", "Energy stored in the foundation springs (incl. the preload balancing the initial weight)");
+    t.output("energy.total", "J", "Stored energy: kinetic + potential + contact springs + foundation springs");
+    t.output("energy.initial", "J", "Stored energy at the experiment start");
+    for (n, desc) in WORK_NAMES {
+        t.output(n, "J", desc);
     }
-    let base_y = t.output("base.y", "m", "Base centre Y");
-    let base_z = t.output("base.z", "m", "Base centre Z");
-    let base_psi = t.output("base.psi", "rad", "Base angle psi (same sense as the joint angles)");
-    let base_vy = t.output("base.v_y", "m/s", "Base centre velocity Y");
-    let base_vz = t.output("base.v_z", "m/s", "Base centre velocity Z");
-    let base_omega = t.output("base.omega", "rad/s", "Base angular rate d psi/dt");
-    let e_kin = t.output("energy.kinetic", "J", "Kinetic energy 1/2 qd^T M qd, rigid body + added mass");
-    let e_pot = t.output("energy.potential", "J", "Gravity minus buoyancy potential of links and base");
-    let e_contact = t.output("energy.spring_contact", "J", "Energy stored in the contact springs, 1/2 K_e delta^2");
-    let e_foundation = t.output("energy.spring_foundation", "J", "Energy stored in the foundation springs (incl. the preload balancing the initial weight)");
-    let e_total = t.output("energy.total", "J", "Stored energy: kinetic + potential + contact springs + foundation springs");
-    let e_initial = t.output("energy.initial", "J", "Stored energy at the experiment start");
-    let works = WORK_NAMES.iter().map(|(n, desc)| t.output(n, "J", desc)).collect();
-    let work_total = t.output("work.total", "J", "Sum of all cumulative works done on the system");
-    let residual = t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
+    t.output("work.total", "J", "Sum of all cumulative works done on the system");
+    t.output("energy.balance_residual", "J", "energy.total - energy.initial - work.total (zero up to the integration error)");
     #[cfg(feature = "flexible")]
-    let flex = flexible::build(&mut t, &d);
+    let flex = flexible::build(&mut t, &d, &mut params);
 
     // ---- appended after the original table (their value references stay): link kinematics
     // for external hydrodynamics, and the force-family switches.
     for (a, arm_name) in ARM_NAMES.iter().enumerate() {
         let side = SIDE[a];
-        arms[a].link_out = (0..LINKS)
-            .map(|k| {
-                let p = format!("{arm_name}.link[{}]", k + 1);
-                let at = format!("link {} of the {side} arm at mid-length, where its wrench input acts", k + 1);
-                [
-                    t.output(&format!("{p}.y"), "m", &format!("Position Y (world) of {at} (Eq. 11-12)")),
-                    t.output(&format!("{p}.z"), "m", &format!("Position Z (world) of {at} (Eq. 11-12)")),
-                    t.output(&format!("{p}.phi"), "rad", &format!("Absolute angle phi = beta + psi + theta_1..{} of link {} of the {side} arm, from +Z towards +Y: the link points along (sin phi, cos phi)", k + 1, k + 1)),
-                    t.output(&format!("{p}.v_y"), "m/s", &format!("Velocity Y (world) of {at}")),
-                    t.output(&format!("{p}.v_z"), "m/s", &format!("Velocity Z (world) of {at}")),
-                    t.output(&format!("{p}.omega"), "rad/s", &format!("Angular rate d phi/dt of link {} of the {side} arm (phi sense; the wrench input M_x is about +X, the opposite sense)", k + 1)),
-                    t.output(&format!("{p}.water.v_y"), "m/s", &format!("Water velocity Y the plant uses at {at} (current input + gust + waves)")),
-                    t.output(&format!("{p}.water.v_z"), "m/s", &format!("Water velocity Z the plant uses at {at} (current input + gust + waves)")),
-                ]
-            })
-            .collect();
+        for k in 0..LINKS {
+            let p = format!("{arm_name}.link[{}]", k + 1);
+            let at = format!("link {} of the {side} arm at mid-length, where its wrench input acts", k + 1);
+            t.output(&format!("{p}.y"), "m", &format!("Position Y (world) of {at} (Eq. 11-12)"));
+            t.output(&format!("{p}.z"), "m", &format!("Position Z (world) of {at} (Eq. 11-12)"));
+            t.output(&format!("{p}.phi"), "rad", &format!("Absolute angle phi = beta + psi + theta_1..{} of link {} of the {side} arm, from +Z towards +Y: the link points along (sin phi, cos phi)", k + 1, k + 1));
+            t.output(&format!("{p}.v_y"), "m/s", &format!("Velocity Y (world) of {at}"));
+            t.output(&format!("{p}.v_z"), "m/s", &format!("Velocity Z (world) of {at}"));
+            t.output(&format!("{p}.omega"), "rad/s", &format!("Angular rate d phi/dt of link {} of the {side} arm (phi sense; the wrench input M_x is about +X, the opposite sense)", k + 1));
+            t.output(&format!("{p}.water.v_y"), "m/s", &format!("Water velocity Y the plant uses at {at} (current input + gust + waves)"));
+            t.output(&format!("{p}.water.v_z"), "m/s", &format!("Water velocity Z the plant uses at {at} (current input + gust + waves)"));
+        }
     }
-    let on = [d.families.buoyancy, d.families.added_mass, d.families.froude_krylov, d.families.drag, d.families.skin_friction];
-    let families = [0, 1, 2, 3, 4].map(|i| t.boolean_parameter(FAMILIES[i].0, on[i], FAMILIES[i].1));
+    family_table().declare(&mut t, &mut d.clone(), &subst, &mut params);
 
     // No input reaches an output in initialization mode: the torques, disturbances and
     // sensor inputs act only through fmi2DoStep (tested by the misuse suite's perturbation).
     t.initial_dependencies(|_| InitialDependencies::ParametersAnd(Vec::new()));
+    let table = t.finish();
+    // The flat layouts are the table's Real inputs and outputs in declaration order.
+    #[cfg(feature = "flexible")]
+    let own = flex.slots();
+    #[cfg(not(feature = "flexible"))]
+    let own: Vec<usize> = Vec::new();
+    let real_slots = |c: Causality| -> Vec<Real> {
+        table.vars.iter().filter(|v| v.causality == c && v.ty.base_type() == BaseType::Real && !own.contains(&v.slot)).map(|v| Real(v.slot)).collect()
+    };
+    let (inputs, outputs) = (real_slots(Causality::Input), real_slots(Causality::Output));
+    assert_eq!((inputs.len(), outputs.len()), (NIN, NOUT), "the flat input and output layouts");
+    let vars = Vars {
+        contact,
+        params,
+        #[cfg(feature = "flexible")]
+        flex,
+        input_runs: slot_runs(&inputs),
+        output_runs: slot_runs(&outputs),
+    };
     let interface = Interface::new(
         MODEL_IDENTIFIER,
         MODEL_IDENTIFIER,
         DESCRIPTION,
-        t.finish(),
+        table,
         Vec::new(),
         DefaultExperiment { start_time: Some(0.0), stop_time: Some(5.0), tolerance: Some(d.rtol), step_size: Some(1e-3) },
     );
-    let vars = Vars {
-        arms, rho, g, water_on, quadrature, wave_height, wave_period, wave_direction, wave_depth, wave_surface_z, wave_phase,
-        gust_onset, gust_duration, gust_speed, gust_direction, gust_ramp, contact_on, surface_tilt, surface_offset, surface_vn,
-        surface_vt, k_e, hc_damping, mu, friction_eps, sensor_bandwidth, sensor_bias_n, sensor_bias_t, sensor_noise, sensor_seed,
-        base_mode, base_y0, base_z0, base_psi0, fd_mass, fd_inertia, fd_k, fd_r, fl_mass, fl_inertia, fl_added, fl_volume, fl_cob,
-        fl_lin, fl_quad, rtol, atol, h_max, h_min, max_steps, current_vy, current_vz, base_y, base_z, base_psi, base_vy, base_vz,
-        base_omega, e_kin, e_pot, e_contact, e_foundation, e_total, e_initial, works, work_total, residual, families,
-        #[cfg(feature = "flexible")]
-        flex,
-        input_runs: Vec::new(),
-        output_runs: Vec::new(),
-    };
-    let mut vars = vars;
-    let mut inputs = Vec::with_capacity(NIN);
-    for av in &vars.arms {
-        inputs.extend(&av.tau);
-        inputs.extend(av.wrench.iter().flatten());
-    }
-    inputs.extend([vars.current_vy, vars.current_vz]);
-    let mut outputs = Vec::with_capacity(NOUT);
-    for av in &vars.arms {
-        outputs.extend(av.q.iter().chain(&av.qd));
-        outputs.extend([av.tip_y, av.tip_z, av.tip_vy, av.tip_vz, av.f_n, av.f_t, av.penetration, av.slip, av.sensor_f_n, av.sensor_f_t]);
-    }
-    outputs.extend([vars.base_y, vars.base_z, vars.base_psi, vars.base_vy, vars.base_vz, vars.base_omega]);
-    outputs.extend([vars.e_kin, vars.e_pot, vars.e_contact, vars.e_foundation, vars.e_total, vars.e_initial]);
-    outputs.extend(&vars.works);
-    outputs.extend([vars.work_total, vars.residual]);
-    for av in &vars.arms {
-        outputs.extend(av.link_out.iter().flatten());
-    }
-    assert_eq!((inputs.len(), outputs.len()), (NIN, NOUT), "the flat input and output layouts");
-    vars.input_runs = slot_runs(&inputs);
-    vars.output_runs = slot_runs(&outputs);
     (interface, vars)
 }
 
@@ -611,93 +317,9 @@ pub fn default_params() -> PlantParams {
 pub fn plant_params(v: &ValueStore) -> Result<PlantParams, String> {
     let h = vars();
     let mut p = default_params();
-    for (a, av) in h.arms.iter().enumerate() {
-        let arm = &mut p.arms[a];
-        arm.r = v.real(av.r);
-        arm.beta = v.real(av.beta);
-        for (l, lv) in arm.links.iter_mut().zip(&av.links) {
-            l.length = v.real(lv.length);
-            l.diameter = v.real(lv.diameter);
-            l.mass = v.real(lv.mass);
-            l.com = v.real(lv.com);
-            l.cob = v.real(lv.cob);
-            l.inertia = v.real(lv.inertia);
-            l.c_a = v.real(lv.c_a);
-            l.c_d = v.real(lv.c_d);
-            l.c_f = v.real(lv.c_f);
-            l.joint_viscous = v.real(lv.viscous);
-            l.joint_coulomb = v.real(lv.coulomb);
-            l.joint_coulomb_eps = v.real(lv.coulomb_eps);
-        }
-        p.q0[a] = av.q0.iter().map(|&x| v.real(x)).collect();
-        p.qd0[a] = av.qd0.iter().map(|&x| v.real(x)).collect();
-    }
-    p.fluid.rho = v.real(h.rho);
-    p.fluid.g = v.real(h.g);
-    p.fluid.water = v.boolean(h.water_on);
-    p.fluid.quadrature_points = v.integer(h.quadrature) as usize;
-    let [buoyancy, added_mass, froude_krylov, drag, skin_friction] = h.families.map(|b| v.boolean(b));
-    p.families = hydroarm_plant::ForceFamilies { buoyancy, added_mass, froude_krylov, drag, skin_friction };
-    p.wave.height = v.real(h.wave_height);
-    p.wave.period = v.real(h.wave_period);
-    p.wave.direction = v.real(h.wave_direction);
-    let depth = v.real(h.wave_depth);
-    p.wave.depth = if depth == 0.0 { f64::INFINITY } else { depth };
-    p.wave.surface_z = v.real(h.wave_surface_z);
-    p.wave.phase = v.real(h.wave_phase);
+    h.params.apply(v, &mut p)?;
     p.wave.g = p.fluid.g;
-    p.gust.onset = v.real(h.gust_onset);
-    p.gust.duration = v.real(h.gust_duration);
-    p.gust.speed = v.real(h.gust_speed);
-    p.gust.direction = v.real(h.gust_direction);
-    p.gust.ramp = v.real(h.gust_ramp);
     p.gust.validate().map_err(|e| format!("gust.*: {e}"))?;
-    let s = &mut p.surface;
-    s.enabled = v.boolean(h.contact_on);
-    s.tilt = v.real(h.surface_tilt);
-    s.offset = v.real(h.surface_offset);
-    s.velocity_normal = v.real(h.surface_vn);
-    s.velocity_tangential = v.real(h.surface_vt);
-    s.stiffness = v.real(h.k_e);
-    s.hc_damping = v.real(h.hc_damping);
-    s.friction = v.real(h.mu);
-    s.friction_eps = v.real(h.friction_eps);
-    let bw = v.real(h.sensor_bandwidth);
-    p.sensor.bandwidth_hz = if bw == 0.0 { f64::INFINITY } else { bw };
-    p.sensor.bias_n = v.real(h.sensor_bias_n);
-    p.sensor.bias_t = v.real(h.sensor_bias_t);
-    p.sensor.noise_std = v.real(h.sensor_noise);
-    p.sensor.seed = v.integer(h.sensor_seed) as u64;
-    p.base_mode = match v.integer(h.base_mode) {
-        BASE_FIXED => BaseMode::Fixed,
-        BASE_PASSIVE_FOUNDATION => BaseMode::PassiveFoundation,
-        BASE_FLOATING => BaseMode::Floating,
-        m => return Err(format!("base.mode {m} is not a base model (1 = fixed, 2 = passive_foundation, 3 = floating)")),
-    };
-    p.base_pose.y = v.real(h.base_y0);
-    p.base_pose.z = v.real(h.base_z0);
-    p.base_pose.psi = v.real(h.base_psi0);
-    p.foundation.mass = v.real(h.fd_mass);
-    p.foundation.inertia = v.real(h.fd_inertia);
-    for i in 0..3 {
-        p.foundation.stiffness[i] = v.real(h.fd_k[i]);
-        p.foundation.damping[i] = v.real(h.fd_r[i]);
-        p.floating.added[i] = v.real(h.fl_added[i]);
-        p.floating.drag_linear[i] = v.real(h.fl_lin[i]);
-        p.floating.drag_quadratic[i] = v.real(h.fl_quad[i]);
-    }
-    p.floating.mass = v.real(h.fl_mass);
-    p.floating.inertia = v.real(h.fl_inertia);
-    let vol = v.real(h.fl_volume);
-    p.floating.volume = (vol != 0.0).then_some(vol);
-    p.floating.cob_height = v.real(h.fl_cob);
-    p.rtol = v.real(h.rtol);
-    p.atol = v.real(h.atol);
-    p.h_max = v.real(h.h_max);
-    p.h_min = v.real(h.h_min);
-    p.max_steps = v.integer(h.max_steps) as u64;
-    #[cfg(feature = "flexible")]
-    flexible::params(&h.flex, v, &mut p);
     Ok(p)
 }
 
@@ -867,8 +489,8 @@ impl FmuModel for Model {
         for r in &h.output_runs {
             v.reals[r.slot..r.slot + r.len].copy_from_slice(&f[r.at..r.at + r.len]);
         }
-        for (av, ao) in h.arms.iter().zip(&o.arms) {
-            v.set_boolean(av.contact, ao.contact.in_contact);
+        for (c, ao) in h.contact.iter().zip(&o.arms) {
+            v.set_boolean(*c, ao.contact.in_contact);
         }
         #[cfg(feature = "flexible")]
         flexible::outputs(&h.flex, o, v);
@@ -1009,88 +631,5 @@ hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamics3");
 hydroarm_fmi2_export::export_fmu!(Model, "DualArmDynamicsFlexible");
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn start_values_are_the_plant_defaults() {
-        let values = Model::interface().table.start_values();
-        let p = plant_params(&values).unwrap();
-        assert_eq!(p, default_params());
-    }
-
-    /// The finiteness check against `is_finite` value by value: one NaN, +inf or -inf at
-    /// any place, and finite values whose sum overflows (still all finite).
-    #[test]
-    fn all_finite_is_each_value_finite() {
-        let mut cases = 0;
-        for len in [0, 1, 3, 4, 5, 8, 9, NOUT] {
-            for base in [0.0, -0.0, 1.5, 1e308, -1e308] {
-                let mut f = vec![base; len];
-                assert!(all_finite(&f), "{len} x {base}");
-                for k in 0..len {
-                    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
-                        f[k] = bad;
-                        assert!(!all_finite(&f), "{len} x {base}, {bad} at {k}");
-                        cases += 1;
-                    }
-                    f[k] = base;
-                }
-            }
-        }
-        println!("{cases} arrays with a non-finite value refused");
-    }
-
-    /// A discarded step (absurd torques the integrator cannot take) leaves the model as it
-    /// was: the plant's state, its held inputs (torques, current, wrenches) and outputs, and
-    /// the outputs it writes, bit for bit; the steps after it are those of a twin model that
-    /// never tried the failing step.
-    #[test]
-    fn a_discarded_step_keeps_the_state_the_held_inputs_and_the_outputs() {
-        let experiment = Experiment { start_time: 0.0, stop_time: None, tolerance: None, resource_dir: None };
-        let slot = |name: &str| Real(Model::interface().table.by_name(name).unwrap().1.slot);
-        let mut values = Model::interface().table.start_values();
-        for (n, x) in [("arm_left.tau[1]", 0.5), ("arm_right.tau[2]", -0.5), ("water.current.v_y", 0.1), ("arm_left.link[2].wrench.F_z", -20.0)] {
-            values.set_real(slot(n), x);
-        }
-        let mut m = Model::initialize(&values, &experiment).unwrap();
-        let mut twin = Model::initialize(&values, &experiment).unwrap();
-        let h = 1e-3;
-        for k in 0..10 {
-            m.do_step(k as f64 * h, h, &values).unwrap();
-            twin.do_step(k as f64 * h, h, &values).unwrap();
-        }
-        let bits = |m: &Model| {
-            let s = m.plant().state_ref();
-            let i = s.inputs;
-            let mut f: Vec<f64> = [s.time].into_iter().chain(s.x.iter().copied()).chain(i.tau.iter().flatten().copied()).collect();
-            f.extend([i.current.x, i.current.y]);
-            f.extend(i.wrench.iter().flatten().flat_map(|w| [w.fy, w.fz, w.mx]));
-            f.iter().map(|x| x.to_bits()).collect::<Vec<_>>()
-        };
-        let written = |m: &Model| {
-            let mut v = Model::interface().table.start_values();
-            m.compute_outputs(0.0, &mut v);
-            v
-        };
-        let (state, outputs, store) = (bits(&m), m.plant().outputs().clone(), written(&m));
-        let mut absurd = values.clone();
-        absurd.set_real(slot("arm_left.tau[1]"), 1e12);
-        absurd.set_real(slot("arm_right.tau[2]"), -1e12);
-        absurd.set_real(slot("water.current.v_y"), 0.3);
-        absurd.set_real(slot("arm_right.link[1].wrench.M_x"), 5.0);
-        match m.do_step(10.0 * h, h, &absurd) {
-            Err(StepFailure::Discard(e)) => println!("discarded: {e}"),
-            r => panic!("the step should be discarded, got {r:?}"),
-        }
-        assert!(bits(&m) == state, "the state or the held inputs changed");
-        assert!(*m.plant().outputs() == outputs, "the plant's outputs changed");
-        assert!(written(&m) == store, "the outputs written changed");
-        for k in 10..20 {
-            m.do_step(k as f64 * h, h, &values).unwrap();
-            twin.do_step(k as f64 * h, h, &values).unwrap();
-            assert!(bits(&m) == bits(&twin) && written(&m) == written(&twin), "step {k} differs from the twin's");
-        }
-        println!("20 steps bit-identical to the twin after the discard, left tip y {}", m.plant().outputs().arms[0].tip.x);
-    }
-}
+#[path = "tests.rs"]
+mod tests;
