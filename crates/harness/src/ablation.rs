@@ -125,21 +125,12 @@ pub fn draw_set(study: &Scenario, fmus: &Fmus, set: &DrawSet, n: u64) -> Result<
     let mut out = DrawScenarios { indices: Vec::new(), parameters: Vec::new(), scenarios: Vec::new() };
     for i in 0..n {
         let values = crate::sweep::draw(&sweep.spec, i);
-        let params: serde_json::Map<String, Json> = sweep.spec.parameters.iter().zip(&values).map(|(p, v)| (p.name.clone(), param_json(v))).collect();
+        let params = crate::sweep::drawn_parameters(&sweep.spec, &values);
         out.scenarios.push(sweep.drawn_scenario(i, &values)?);
         out.parameters.push(Json::Object(params));
         out.indices.push(i);
     }
     Ok(out)
-}
-
-fn param_json(v: &ParamValue) -> Json {
-    match v {
-        ParamValue::Float(x) => json!(x),
-        ParamValue::Int(i) => json!(i),
-        ParamValue::Bool(b) => json!(b),
-        ParamValue::Str(s) => json!(s),
-    }
 }
 
 /// One run of a preset on one draw: its per-arm metrics and cost terms.

@@ -706,6 +706,51 @@ mod tests {
         assert!(negative_zeros > 0);
     }
 
+    /// A random link with its kinematics for the paired-law tests: both signs of `v_n`, the
+    /// root of `v_n` inside the link, at its ends and beyond them, `omega = +-0`, signed zeros
+    /// in every input and, in some draws, zero drag coefficients (`zero_fk_am`: also a zero
+    /// Froude-Krylov or added-mass coefficient).
+    fn random_strip_link(next: &mut dyn FnMut() -> f64, zero_fk_am: bool) -> (StripLengths, StripCoefficients, StripKinematics) {
+        let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.2);
+        let length = 0.1 + next();
+        let len = StripLengths::new(length);
+        let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
+        let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
+        if zero_fk_am {
+            match (next() * 10.0) as usize {
+                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
+                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
+                2 => c.c_fk = [0.0, -0.0][usize::from(next() < 0.5)],
+                3 => c.c_am = [0.0, -0.0][usize::from(next() < 0.5)],
+                4 => (c.c_n, c.c_t) = (0.0, 0.0),
+                _ => {}
+            }
+        } else {
+            match (next() * 8.0) as usize {
+                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
+                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
+                2 => (c.c_n, c.c_t) = (0.0, 0.0),
+                _ => {}
+            }
+        }
+        let axis = random_axis(next);
+        let normal = V2::new(axis.y, -axis.x);
+        let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
+        let omega = pick(next, 3.0);
+        // v_n at the joint `a`: random, or with its root at a chosen arc length s* (a =
+        // -omega s*) inside the link, at its ends or beyond them
+        let a = match (next() * 4.0) as usize {
+            0 | 1 => pick(next, 2.0),
+            2 => -omega * length * (1.5 * next() - 0.25),
+            _ => -omega * [0.0, length, -0.0, 2.0 * length][(next() * 4.0) as usize],
+        };
+        let vt = pick(next, 1.0);
+        // the velocity of the joint `vt a + a n`, as the spatial velocity's v_O
+        let v0 = axis * vt + normal * a;
+        let velocity = V3::new(omega, v0.x - omega * joint.y, v0.y + omega * joint.x);
+        (len, c, StripKinematics { joint, axis, normal, velocity })
+    }
+
     /// The paired strip law gives each lane's scalar [`strip_load_steady`] bit for bit (the
     /// whole load, its -0 Froude-Krylov power included), and the wrench and drag power of
     /// [`strip_load_with`] at `du = (+0, +0)`: random link kinematics with both signs of
@@ -716,34 +761,7 @@ mod tests {
     fn paired_steady_strip_law_is_the_scalar_one_bit_for_bit() {
         let mut next = split_mix(0x6a09_e667_f3bc_c908);
         let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.2);
-        let link = |next: &mut dyn FnMut() -> f64| {
-            let length = 0.1 + next();
-            let len = StripLengths::new(length);
-            let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
-            let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
-            match (next() * 8.0) as usize {
-                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
-                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
-                2 => (c.c_n, c.c_t) = (0.0, 0.0),
-                _ => {}
-            }
-            let axis = random_axis(next);
-            let normal = V2::new(axis.y, -axis.x);
-            let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
-            let omega = pick(next, 3.0);
-            // v_n at the joint `a`: random, or with its root at a chosen arc length s* (a =
-            // -omega s*) inside the link, at its ends or beyond them
-            let a = match (next() * 4.0) as usize {
-                0 | 1 => pick(next, 2.0),
-                2 => -omega * length * (1.5 * next() - 0.25),
-                _ => -omega * [0.0, length, -0.0, 2.0 * length][(next() * 4.0) as usize],
-            };
-            let vt = pick(next, 1.0);
-            // the velocity of the joint `vt a + a n`, as the spatial velocity's v_O
-            let v0 = axis * vt + normal * a;
-            let velocity = V3::new(omega, v0.x - omega * joint.y, v0.y + omega * joint.x);
-            (len, c, StripKinematics { joint, axis, normal, velocity })
-        };
+        let link = |next: &mut dyn FnMut() -> f64| random_strip_link(next, false);
         let bits = |s: &StripLoad| [s.wrench[0].to_bits(), s.wrench[1].to_bits(), s.wrench[2].to_bits(), s.drag_power.to_bits(), s.froude_krylov_power.to_bits()];
         let (mut inside, mut outside, mut zero_wrench, mut cases) = (0, 0, 0, 0);
         for _ in 0..100_000 {
@@ -781,33 +799,7 @@ mod tests {
     fn paired_full_strip_law_is_the_scalar_one_bit_for_bit() {
         let mut next = split_mix(0xbb67_ae85_84ca_a73b);
         let pick = |next: &mut dyn FnMut() -> f64, scale: f64| signed_zero_or_uniform(next, scale, 0.2);
-        let link = |next: &mut dyn FnMut() -> f64| {
-            let length = 0.1 + next();
-            let len = StripLengths::new(length);
-            let l = LinkParams { length, diameter: 0.02 + 0.2 * next(), ..LinkParams::default() };
-            let mut c = StripCoefficients::new(&l, 1025.0, &ForceFamilies::ALL);
-            match (next() * 10.0) as usize {
-                0 => c.c_n = [0.0, -0.0][usize::from(next() < 0.5)],
-                1 => c.c_t = [0.0, -0.0][usize::from(next() < 0.5)],
-                2 => c.c_fk = [0.0, -0.0][usize::from(next() < 0.5)],
-                3 => c.c_am = [0.0, -0.0][usize::from(next() < 0.5)],
-                4 => (c.c_n, c.c_t) = (0.0, 0.0),
-                _ => {}
-            }
-            let axis = random_axis(next);
-            let normal = V2::new(axis.y, -axis.x);
-            let joint = V2::new(pick(next, 1.0), pick(next, 1.0));
-            let omega = pick(next, 3.0);
-            let a = match (next() * 4.0) as usize {
-                0 | 1 => pick(next, 2.0),
-                2 => -omega * length * (1.5 * next() - 0.25),
-                _ => -omega * [0.0, length, -0.0, 2.0 * length][(next() * 4.0) as usize],
-            };
-            let vt = pick(next, 1.0);
-            let v0 = axis * vt + normal * a;
-            let velocity = V3::new(omega, v0.x - omega * joint.y, v0.y + omega * joint.x);
-            (len, c, StripKinematics { joint, axis, normal, velocity })
-        };
+        let link = |next: &mut dyn FnMut() -> f64| random_strip_link(next, true);
         let bits = |s: &StripLoad| [s.wrench[0].to_bits(), s.wrench[1].to_bits(), s.wrench[2].to_bits(), s.drag_power.to_bits(), s.froude_krylov_power.to_bits()];
         let (mut inside, mut cases, mut zero_fk, mut nonzero_fk) = (0, 0, 0, 0);
         for _ in 0..100_000 {
