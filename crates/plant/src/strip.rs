@@ -345,9 +345,33 @@ mod pair {
         ]
     }
 
-    /// [`super::strip_load_steady`] of links 0 and 1 in lanes 0 and 1.
+    /// The part of the paired law that both cases share (the module's `strip_load_in` up to
+    /// the drag force, lane by lane): the lanes of the kinematics, the relative velocity's
+    /// axial component `vt`, the normal drag integrals `(J0, J1, J3)` of
+    /// `normal_drag_integrals_with(a, b = omega)` (both branches, selected by `inside`), the
+    /// drag force `fd = -c_n J0 n - c_t |v_t| v_t L a`, and the drag's moment and power terms.
+    struct DragLanes {
+        px: F,
+        py: F,
+        axx: F,
+        axy: F,
+        nmx: F,
+        nmy: F,
+        w: F,
+        v0x: F,
+        v0y: F,
+        ll: F,
+        half_sq: F,
+        fdx: F,
+        fdy: F,
+        /// `(a x n) (-c_n J1)`, the normal drag's moment about the joint beyond `p x fd`.
+        drag_moment: F,
+        /// `-c_n J3 - c_t |v_t| v_t^2 L + fd . u`.
+        drag_power: F,
+    }
+
     #[inline(always)]
-    pub(super) fn strip_load_steady(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
+    fn drag_lanes(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2) -> DragLanes {
         let [k0, k1] = k;
         let (px, py) = (lanes(k0.joint.x, k1.joint.x), lanes(k0.joint.y, k1.joint.y));
         let (axx, axy) = (lanes(k0.axis.x, k1.axis.x), lanes(k0.axis.y, k1.axis.y));
@@ -357,12 +381,11 @@ mod pair {
         let (half, half_sq) = (load(&p.half), load(&p.half_sq));
         let (cn, ct) = (load(&p.c_n), load(&p.c_t));
         let (ux, uy) = (splat(u.x), splat(u.y));
-        // point_velocity(v, joint) - u, its axial and normal components
-        let rx = sub(add(vy, mul(w, py)), ux);
-        let ry = sub(sub(vz, mul(w, px)), uy);
+        // v0 = point_velocity(v, joint), vr0 = v0 - u, its axial and normal components
+        let (v0x, v0y) = (add(vy, mul(w, py)), sub(vz, mul(w, px)));
+        let (rx, ry) = (sub(v0x, ux), sub(v0y, uy));
         let vt = add(mul(axx, rx), mul(axy, ry));
         let a = add(mul(nmx, rx), mul(nmy, ry));
-        // normal_drag_integrals_with(a, b = omega): both branches, selected by `inside`
         let b = w;
         let root = div(neg(a), b);
         let fl = antiderivatives(a, b, ll, l2, l3, l4);
@@ -375,19 +398,28 @@ mod pair {
         let s = sign(add(a, mul(b, half)));
         let j = |i: usize| select(inside, sub(mul(mul(splat(2.0), s1), fr[i]), mul(s1, fl[i])), mul(s, fl[i]));
         let (j0, j1, j3) = (j(0), j(1), j(2));
-        // strip_load_in's steady case
         let ft = mul(mul(mul(neg(ct), abs(vt)), vt), ll);
         let cnj0 = mul(neg(cn), j0);
         let fdx = add(mul(nmx, cnj0), mul(axx, ft));
         let fdy = add(mul(nmy, cnj0), mul(axy, ft));
-        let (fx, fy) = (add(fdx, zero), add(fdy, zero));
-        let joint_moment = sub(mul(py, fx), mul(px, fy));
         let axis_moment = sub(mul(axy, nmx), mul(axx, nmy));
-        let zero_moment = sub(mul(axy, zero), mul(axx, zero));
-        let n_o = add(add(joint_moment, mul(axis_moment, mul(neg(cn), j1))), mul(zero_moment, half_sq));
+        let drag_moment = mul(axis_moment, mul(neg(cn), j1));
         let friction_power = mul(mul(mul(mul(ct, abs(vt)), vt), vt), ll);
-        let power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
-        let (n_o, fx, fy, power) = (split(n_o), split(fx), split(fy), split(power));
+        let drag_power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
+        DragLanes { px, py, axx, axy, nmx, nmy, w, v0x, v0y, ll, half_sq, fdx, fdy, drag_moment, drag_power }
+    }
+
+    /// [`super::strip_load_steady`] of links 0 and 1 in lanes 0 and 1.
+    #[inline(always)]
+    pub(super) fn strip_load_steady(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2) -> [StripLoad; 2] {
+        let d = drag_lanes(p, k, u);
+        // strip_load_in's steady case: no flow-acceleration force (+0 added, as the scalar law)
+        let zero = splat(0.0);
+        let (fx, fy) = (add(d.fdx, zero), add(d.fdy, zero));
+        let joint_moment = sub(mul(d.py, fx), mul(d.px, fy));
+        let zero_moment = sub(mul(d.axy, zero), mul(d.axx, zero));
+        let n_o = add(add(joint_moment, d.drag_moment), mul(zero_moment, d.half_sq));
+        let (n_o, fx, fy, power) = (split(n_o), split(fx), split(fy), split(d.drag_power));
         std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: -0.0 })
     }
 
@@ -395,54 +427,21 @@ mod pair {
     /// [`super::strip_load_in`], `du` any).
     #[inline(always)]
     pub(super) fn strip_load_full(p: &StripPairConstants, k: [&StripKinematics; 2], u: V2, du: V2) -> [StripLoad; 2] {
-        let [k0, k1] = k;
-        let (px, py) = (lanes(k0.joint.x, k1.joint.x), lanes(k0.joint.y, k1.joint.y));
-        let (axx, axy) = (lanes(k0.axis.x, k1.axis.x), lanes(k0.axis.y, k1.axis.y));
-        let (nmx, nmy) = (lanes(k0.normal.x, k1.normal.x), lanes(k0.normal.y, k1.normal.y));
-        let (w, vy, vz) = (lanes(k0.velocity[0], k1.velocity[0]), lanes(k0.velocity[1], k1.velocity[1]), lanes(k0.velocity[2], k1.velocity[2]));
-        let (ll, l2, l3, l4) = (load(&p.l), load(&p.l2), load(&p.l3), load(&p.l4));
-        let (half, half_sq) = (load(&p.half), load(&p.half_sq));
-        let (cn, ct, cfk, cam) = (load(&p.c_n), load(&p.c_t), load(&p.c_fk), load(&p.c_am));
-        let (ux, uy) = (splat(u.x), splat(u.y));
+        let d = drag_lanes(p, k, u);
+        let (cfk, cam) = (load(&p.c_fk), load(&p.c_am));
         let (dux, duy) = (splat(du.x), splat(du.y));
-        // v0 = point_velocity(v, joint), vr0 = v0 - u, its axial and normal components
-        let (v0x, v0y) = (add(vy, mul(w, py)), sub(vz, mul(w, px)));
-        let (rx, ry) = (sub(v0x, ux), sub(v0y, uy));
-        let vt = add(mul(axx, rx), mul(axy, ry));
-        let a = add(mul(nmx, rx), mul(nmy, ry));
-        // normal_drag_integrals_with(a, b = omega): both branches, selected by `inside`
-        let b = w;
-        let root = div(neg(a), b);
-        let fl = antiderivatives(a, b, ll, l2, l3, l4);
-        let zero = splat(0.0);
-        // SAFETY: SSE2 intrinsics, enabled (the module's cfg)
-        let inside = unsafe { _mm_and_pd(_mm_cmpgt_pd(root, zero), _mm_cmplt_pd(root, ll)) };
-        let r2 = mul(root, root);
-        let fr = antiderivatives(a, b, root, r2, mul(r2, root), mul(r2, r2));
-        let s1 = sign(a);
-        let s = sign(add(a, mul(b, half)));
-        let j = |i: usize| select(inside, sub(mul(mul(splat(2.0), s1), fr[i]), mul(s1, fl[i])), mul(s, fl[i]));
-        let (j0, j1, j3) = (j(0), j(1), j(2));
-        // strip_load_in's full case
-        let ft = mul(mul(mul(neg(ct), abs(vt)), vt), ll);
-        let cnj0 = mul(neg(cn), j0);
-        let fdx = add(mul(nmx, cnj0), mul(axx, ft));
-        let fdy = add(mul(nmy, cnj0), mul(axy, ft));
-        // ff = du c_fk + n (c_am (du . n))
-        let dun = mul(cam, add(mul(dux, nmx), mul(duy, nmy)));
-        let (ffx, ffy) = (add(mul(dux, cfk), mul(nmx, dun)), add(mul(duy, cfk), mul(nmy, dun)));
-        let (fx, fy) = (add(fdx, mul(ffx, ll)), add(fdy, mul(ffy, ll)));
-        let joint_moment = sub(mul(py, fx), mul(px, fy));
-        let axis_moment = sub(mul(axy, nmx), mul(axx, nmy));
-        let ff_moment = sub(mul(axy, ffx), mul(axx, ffy));
-        let n_o = add(add(joint_moment, mul(axis_moment, mul(neg(cn), j1))), mul(ff_moment, half_sq));
-        let friction_power = mul(mul(mul(mul(ct, abs(vt)), vt), vt), ll);
-        let power = add(sub(mul(neg(cn), j3), friction_power), add(mul(fdx, ux), mul(fdy, uy)));
+        // strip_load_in's full case: ff = du c_fk + n (c_am (du . n))
+        let dun = mul(cam, add(mul(dux, d.nmx), mul(duy, d.nmy)));
+        let (ffx, ffy) = (add(mul(dux, cfk), mul(d.nmx, dun)), add(mul(duy, cfk), mul(d.nmy, dun)));
+        let (fx, fy) = (add(d.fdx, mul(ffx, d.ll)), add(d.fdy, mul(ffy, d.ll)));
+        let joint_moment = sub(mul(d.py, fx), mul(d.px, fy));
+        let ff_moment = sub(mul(d.axy, ffx), mul(d.axx, ffy));
+        let n_o = add(add(joint_moment, d.drag_moment), mul(ff_moment, d.half_sq));
         // ff . (v0 L + n (omega 0.5 L L))
-        let wl = mul(mul(mul(w, splat(0.5)), ll), ll);
-        let (qx, qy) = (add(mul(v0x, ll), mul(nmx, wl)), add(mul(v0y, ll), mul(nmy, wl)));
+        let wl = mul(mul(mul(d.w, splat(0.5)), d.ll), d.ll);
+        let (qx, qy) = (add(mul(d.v0x, d.ll), mul(d.nmx, wl)), add(mul(d.v0y, d.ll), mul(d.nmy, wl)));
         let fk_power = add(mul(ffx, qx), mul(ffy, qy));
-        let (n_o, fx, fy, power, fk_power) = (split(n_o), split(fx), split(fy), split(power), split(fk_power));
+        let (n_o, fx, fy, power, fk_power) = (split(n_o), split(fx), split(fy), split(d.drag_power), split(fk_power));
         std::array::from_fn(|i| StripLoad { wrench: V3::new(n_o[i], fx[i], fy[i]), drag_power: power[i], froude_krylov_power: fk_power[i] })
     }
 }
